@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{4d3c22a5-77ef-59d0-b4fb-9cd5ed012720}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{ecf38dde-6ce1-33c5-ff2c-79aa206ea2f5}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -104,7 +104,7 @@
     <Category name="logEvents" description="Life cycle: instantiation, experiment set-up, initialisation, termination, reset, FMU state get/set"/>
     <Category name="logAll" description="Everything, including a trace of every step and set call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.002"/>
   <ModelVariables>
     <ScalarVariable name="body.wheelbase" valueReference="0" description="wheelbase, front to rear axle at design" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="20.0" nominal="2.65" start="2.65"/>
@@ -451,8 +451,8 @@
     <ScalarVariable name="driveline.max_brake_torque" valueReference="114" description="largest total brake torque at the wheels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Nm" min="0.0" max="100000.0" nominal="10000.0" start="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driveline.brake_smoothing_speed" valueReference="115" description="wheel speed over which the brake torque changes sign (Ω_ε); keep T_b/(Ω_ε I_w) below ~2.5/step for the explicit integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" min="0.001" max="20.0" nominal="2.0" start="2.0"/>
+    <ScalarVariable name="driveline.brake_hold_time" valueReference="115" description="time constant τ with which a braked wheel is brought to rest once the brake can hold it (stick; rate 1/τ)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="tire.rolling_radius_ratio" valueReference="116" description="scale on the effective rolling radius of the tyre file (calibration)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.5" max="1.5" nominal="1.0" start="1.0"/>
@@ -751,472 +751,474 @@
     <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="214" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="215" description="fixed integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
+    <ScalarVariable name="solver.step" valueReference="215" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="0.01" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="216" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="216" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
+      <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fmu.initial_speed" valueReference="217" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="217" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.steering_mode" valueReference="218" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="218" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.external_road" valueReference="219" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="219" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_angle" valueReference="220" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="220" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_torque" valueReference="221" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="221" description="total drive torque at the driven wheels" causality="input" variability="continuous">
+    <ScalarVariable name="driver.drive_torque" valueReference="222" description="total drive torque at the driven wheels" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="222" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+    <ScalarVariable name="driver.brake_torque" valueReference="223" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="223" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="224" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="224" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="225" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="225" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="226" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="226" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="227" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="227" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="228" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="228" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="229" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="229" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="230" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="230" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="231" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="231" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="232" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="232" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="233" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="233" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="234" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="234" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="235" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="235" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="236" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="236" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="237" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="237" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="238" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="238" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="239" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="239" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="240" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="240" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="241" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="241" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="242" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="242" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="243" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="243" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="244" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="244" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="245" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="245" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="246" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="246" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="247" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="247" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="248" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="248" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="249" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="249" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="250" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="250" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="251" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="251" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="252" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="252" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="253" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="253" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="254" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="254" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="255" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="255" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="256" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="256" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="257" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="257" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="258" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="258" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="259" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="259" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="260" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="260" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="261" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="261" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="262" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="262" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="263" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="263" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="264" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="264" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="265" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="265" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="266" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="266" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="267" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="267" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="268" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="268" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="269" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="269" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="270" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="270" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="271" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="271" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="272" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="272" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="273" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="273" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="274" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="274" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="275" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="275" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="276" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="276" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="277" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="277" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="278" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="278" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="279" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="279" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="280" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="280" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="281" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="281" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="282" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="282" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="283" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="283" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="284" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="284" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="285" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="285" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="286" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="286" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="287" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="287" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="288" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="288" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="289" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="289" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="290" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="290" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="291" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="291" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="292" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="292" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="293" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="293" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="294" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="294" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="295" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="295" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="296" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="296" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="297" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="297" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="298" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="298" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="299" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="299" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="300" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="300" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="301" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="301" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="302" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="302" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="303" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="303" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="304" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="304" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="305" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="305" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="306" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="306" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="307" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="307" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="308" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="308" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="309" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="309" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="310" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="310" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="311" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="311" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="312" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="312" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="313" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="313" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="314" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="314" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="315" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="315" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="316" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="316" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="317" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="317" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="318" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="318" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="319" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="319" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="320" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="320" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="321" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="321" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="322" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="322" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="323" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="323" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="324" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="324" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="325" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="325" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="326" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="326" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="327" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="327" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="328" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="328" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="329" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="329" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="330" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="330" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="331" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="331" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="332" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="332" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="333" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="333" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="334" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="334" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="335" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="335" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="336" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="336" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="337" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="337" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="338" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="338" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="339" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="339" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="340" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="340" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="341" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="341" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="342" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="342" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="343" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="343" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="344" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="344" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="345" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="345" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="346" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="346" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="347" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="347" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="348" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="348" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="349" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="349" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="350" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="350" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="351" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="351" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="352" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="352" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="353" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="353" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="354" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="354" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="355" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="355" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="356" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="356" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="357" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="357" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="358" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="358" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="359" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="359" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="360" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="360" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="361" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="361" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="362" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="362" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="363" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="363" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="364" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="364" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="365" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="365" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="366" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="366" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="367" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="367" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="368" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="368" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="369" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="228"/>
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
@@ -1358,9 +1360,9 @@
       <Unknown index="367"/>
       <Unknown index="368"/>
       <Unknown index="369"/>
+      <Unknown index="370"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="228"/>
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
@@ -1502,6 +1504,7 @@
       <Unknown index="367"/>
       <Unknown index="368"/>
       <Unknown index="369"/>
+      <Unknown index="370"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

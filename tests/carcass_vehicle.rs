@@ -69,7 +69,9 @@ fn carcass_changes_the_peak_wheel_centre_loads_on_the_cleat() {
 #[test]
 fn carcass_on_stays_finite_on_every_manoeuvre_at_1ms() {
     let v = vehicle_with(&[ON]);
-    assert_eq!(v.params.solver.step, 0.001);
+    // The default 2 ms step is halved for the ring's highest mode (RK3 bound, tire::ring "Integration").
+    let model = wheelload::sim::assembly::VehicleModel::new(&v, wheelload::sim::assembly::SteeringInput::Angle).unwrap();
+    assert_eq!(model.step, 0.001);
     for (name, _) in maneuver::builtin() {
         let (m, base) = maneuver::load(name).unwrap();
         let rec = run(&v, &m, Path::new(&base), &RunOptions { sample_rate: Some(50.0), progress: false }).unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -155,7 +155,9 @@ fn every_effect_on_with_stiff_friction_stays_finite_on_every_manoeuvre_at_1ms() 
     sets.push("effects.kingpin_friction.lugre.presliding=0.0001".into());
     let refs: Vec<&str> = sets.iter().map(|s| s.as_str()).collect();
     let v = vehicle_with(&refs);
-    assert_eq!(v.params.solver.step, 0.001);
+    // The default 2 ms step is halved for the ring's highest mode (RK3 bound, tire::ring "Integration").
+    let model = wheelload::sim::assembly::VehicleModel::new(&v, wheelload::sim::assembly::SteeringInput::Angle).unwrap();
+    assert_eq!(model.step, 0.001);
     for (name, _) in maneuver::builtin() {
         let (m, base) = maneuver::load(name).unwrap();
         let rec = run(&v, &m, Path::new(&base), &RunOptions { sample_rate: Some(50.0), progress: false })

@@ -32,7 +32,9 @@ fn importer_run_matches_the_native_simulation() {
     let fmu = export(&dir);
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fmu/step_open_loop.toml");
     let (m, base) = maneuver::load(file.to_str().unwrap()).unwrap();
-    let native = run(&Vehicle::default_car(), &m, &base, &RunOptions { sample_rate: Some(1000.0), progress: false }).unwrap();
+    // One communication step = one internal step of the default vehicle, sampled at every step natively.
+    let h = Vehicle::default_car().params.solver.step;
+    let native = run(&Vehicle::default_car(), &m, &base, &RunOptions { sample_rate: Some(1.0 / h), progress: false }).unwrap();
 
     let import: Fmi2Import = fmi::import::from_path(&fmu).unwrap();
     let vr = |n: &str| import.model_description().model_variable_by_name(n).unwrap_or_else(|_| panic!("{n}")).value_reference;
@@ -46,7 +48,6 @@ fn importer_run_matches_the_native_simulation() {
     let sw = native.channel("driver.sw_angle").unwrap();
     let drive = native.channel("driver.drive_torque").unwrap();
     let cols: Vec<Vec<f64>> = names.iter().map(|n| native.channel(n).unwrap()).collect();
-    let h = 0.001;
     let mut worst = 0.0f64;
     for k in 0..native.len() {
         // Inputs of sample k, then the outputs at t_k (before the step), as the native record holds them.

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 use wheelload::model::tire::ring::{RimMotion, Ring, RingHysteresis, RingParams, Wrench};
-use wheelload::sim::integrator::Rk4;
+use wheelload::sim::integrator::ExplicitRk;
 
 const H: f64 = 1e-3;
 
@@ -25,7 +25,7 @@ fn first6(x: &[f64; 12]) -> [f64; 6] {
 
 /// RK4 at 1 ms of the ring on a rim with prescribed motion; `contact(t, x)` is the contact wrench on the ring.
 fn run(ring: &Ring, x0: [f64; 12], steps: usize, rim: RimMotion, contact: impl Fn(f64, &[f64; 12]) -> Wrench) -> Vec<[f64; 12]> {
-    let mut rk = Rk4::new(12);
+    let mut rk = ExplicitRk::rk4(12);
     let mut x = x0;
     let mut hyst = RingHysteresis::at_rest(&first6(&x0));
     let mut out = vec![x0];
@@ -281,7 +281,7 @@ impl QuarterCar {
         let preload = fz0 - self.unsprung * g;
         let mut x = [0.0; 14];
         x[..12].copy_from_slice(&ring0);
-        let mut rk = Rk4::new(14);
+        let mut rk = ExplicitRk::rk4(14);
         let mut out = vec![x];
         for n in 0..steps {
             let t = n as f64 * H;
@@ -327,7 +327,7 @@ fn amplitude_zero_is_exactly_the_rigid_tyre() {
     let g = 9.81;
     let preload = tyre(QC.rho0, 0.0) - QC.unsprung * g;
     let mut x = vec![0.0, 0.0];
-    let mut rk = Rk4::new(2);
+    let mut rk = ExplicitRk::rk4(2);
     for (n, row) in with_ring.iter().enumerate().skip(1) {
         let t = (n - 1) as f64 * H;
         let (_, f_body) = load(t);
@@ -362,7 +362,7 @@ fn rk4_at_1ms_is_stable_with_every_nonlinearity_under_5kn_steps() {
     p.windup.cubic = 1e8;
     p.yaw.cubic = 1e8;
     let ring = Ring::new(&p, 1.0).unwrap();
-    ring.check_step(H).unwrap();
+    assert!(ring.max_step(wheelload::sim::integrator::Method::Classical4.imaginary_axis_bound()).unwrap() >= H);
     println!("ω_max h = {:.3} (for 10 mm / 20 mrad)", ring.max_angular_frequency([0.01, 0.01, 0.01, 0.02, 0.02, 0.02]) * H);
     let step = |t: f64, t0: f64| if t >= t0 { 1.0 } else { 0.0 };
     // 5 kN steps: braking Fx, lateral Fy on the ring and a downward 5 kN on the rim; moments from the contact.

@@ -65,7 +65,8 @@ def test_simulate_fmu_reproduces_the_native_run(work):
     inputs = np.array(list(zip(t, nat["driver.sw_angle"], nat["driver.drive_torque"])),
                       dtype=[("time", float), ("driver.sw_angle", float), ("driver.drive_torque", float)])
     outputs = wheel_load_names(md) + ["body.yaw_rate", "susp.FL.travel"]
-    res = simulate_fmu(work["fmu"], start_time=0.0, stop_time=float(t[-1]), step_size=0.001, output_interval=0.001,
+    h = float(t[1] - t[0])  # the native record holds every internal step
+    res = simulate_fmu(work["fmu"], start_time=0.0, stop_time=float(t[-1]), step_size=h, output_interval=h,
                        start_values={"fmu.initial_speed": 22.2222}, input=inputs, output=outputs)
     assert len(res) == len(t)
     worst = 0.0

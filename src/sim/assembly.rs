@@ -29,6 +29,7 @@ use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, W
 use crate::model::tire::magic_formula::MagicFormula;
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::model::road::Road;
+use crate::sim::integrator::Method;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 pub const GRAVITY: f64 = 9.81;
@@ -76,7 +77,7 @@ pub enum SteeringInput {
 }
 
 /// Inputs held constant over an integration step.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Inputs {
     /// Steering-wheel angle (rad) or torque (Nm), by the steering mode.
     pub steer: f64,
@@ -154,6 +155,10 @@ pub struct VehicleModel {
     pub(crate) rings: [Ring; 4],
     /// Notes about unsupported parts of the tyre file.
     pub tire_notes: Vec<String>,
+    /// The step integrated (s): `solver.step`, divided where a stiff effect needs it.
+    pub step: f64,
+    /// The explicit Runge–Kutta method (`solver.order`).
+    pub method: Method,
 }
 
 pub(crate) fn axle(p: &VehicleParams, c: Corner) -> &AxleParams {
@@ -162,6 +167,16 @@ pub(crate) fn axle(p: &VehicleParams, c: Corner) -> &AxleParams {
 
 fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -p.z, p.y, p.z, 0.0, -p.x, -p.y, p.x, 0.0)
+}
+
+/// The step actually integrated: the largest step divided by the smallest whole number that keeps the ring
+/// carcass's highest mode inside the method's stability bound (see `tire::ring`, "Integration").
+fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result<f64, String> {
+    let Some(ring) = ring else { return Ok(largest) };
+    let limit = ring.max_step(method.imaginary_axis_bound()).ok_or_else(|| {
+        format!("effects.carcass: solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages())
+    })?;
+    Ok(largest / (largest / limit).ceil().max(1.0))
 }
 
 impl VehicleModel {
@@ -185,8 +200,9 @@ impl VehicleModel {
             ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| format!("effects.carcass.ring: {e}"))?;
         }
         let ring = Ring::new(&ring_p, a_ring).map_err(|e| format!("effects.carcass: {e}"))?;
+        let method = Method::from_order(p.solver.order)?;
+        let step = integration_step(p.solver.step, method, (a_ring != 0.0).then_some(&ring))?;
         if a_ring != 0.0 {
-            ring.check_step(p.solver.step).map_err(|e| format!("effects.carcass: {e}"))?;
             for c in Corner::ALL {
                 let ax = axle(&p, c);
                 let sh = ring.inertia_share();
@@ -197,6 +213,8 @@ impl VehicleModel {
         }
         let rings = [ring.clone(), ring.clone(), ring.clone(), ring];
         let mut m = Self {
+            step,
+            method,
             bump_table,
             rings,
             settings: ContactSettings {
@@ -385,9 +403,10 @@ impl VehicleModel {
             }
             let axis_y_w = carrier_w.column(1).into_owned();
             let (drive, brake_mag) = dl.wheel_torques(c.is_front(), inp.drive_torque, inp.brake_torque);
-            let brake = dl.brake_torque(brake_mag, spin);
             let spin_inertia = ax.spin_inertia() - rg.inertia_share().inertia[1];
-            let spin_accel = (drive + brake + wc_moment.dot(&axis_y_w)) / spin_inertia;
+            let other_torque = drive + wc_moment.dot(&axis_y_w);
+            let brake = dl.brake_torque(brake_mag, spin, other_torque, spin_inertia);
+            let spin_accel = (brake + other_torque) / spin_inertia;
             dx[corner(i, SPIN)] = spin_accel;
             // Transmitted to the body: the tyre wrench less what accelerates the spinning parts.
             let m_trans_w = wc_moment - axis_y_w * (spin_inertia * spin_accel);

@@ -5,7 +5,7 @@ use crate::model::body;
 use crate::model::road::Road;
 use crate::ports::{OutputSink, Port, PortCollector, ValueCollector};
 use crate::sim::assembly::{layout, Discrete, Eval, Inputs, SteeringInput, VehicleModel};
-use crate::sim::integrator::Rk4;
+use crate::sim::integrator::ExplicitRk;
 
 pub struct Simulation {
     pub model: VehicleModel,
@@ -17,9 +17,13 @@ pub struct Simulation {
     pub disc: Discrete,
     /// Yaw angle continued across ±π.
     pub yaw_unwrapped: f64,
-    rk: Rk4,
+    rk: ExplicitRk,
     ev: Eval,
     dx: Vec<f64>,
+    /// What `refresh` last evaluated at (inputs, discrete state, step, state): a step from exactly there takes that
+    /// evaluation as its first stage, bit for bit, and saves one evaluation per recorded sample.
+    refreshed: Option<(Inputs, Discrete, f64)>,
+    refreshed_x: Vec<f64>,
 }
 
 impl Simulation {
@@ -29,21 +33,28 @@ impl Simulation {
         let x = model.initial_state(speed, h0);
         let n = x.len();
         let disc = Discrete { effects: model.initial_effects(), ..Discrete::default() };
-        Self { model, road, x, t: 0.0, disc, yaw_unwrapped: 0.0, rk: Rk4::new(n), ev: Eval::default(), dx: vec![0.0; n] }
+        // With rigid tyres the ring states (last in the layout) never move: skip them in the stage updates.
+        let active = if model.rings.iter().all(|r| r.is_rigid()) { layout::RING0 } else { n };
+        let rk = ExplicitRk::new(n, model.method).with_active(active);
+        Self { model, road, x, t: 0.0, disc, yaw_unwrapped: 0.0, rk, ev: Eval::default(), dx: vec![0.0; n], refreshed: None, refreshed_x: vec![0.0; n] }
     }
 
+    /// The step the model integrates (see `VehicleModel::step`).
     pub fn step_size(&self) -> f64 {
-        self.model.p.solver.step
+        self.model.step
     }
 
-    /// One RK4 step of `h` with the inputs held.
+    /// One Runge–Kutta step of `h` with the inputs held.
     pub fn step(&mut self, inp: &Inputs, h: f64) {
         let model = &self.model;
         let road = self.road.as_ref();
         let disc = self.disc;
-        let mut first_stage_forces = disc.held;
+        let reuse = self.refreshed == Some((*inp, disc, h)) && self.refreshed_x == self.x;
+        self.refreshed = None;
+        let mut first_stage_forces = if reuse { VehicleModel::held_forces(&self.ev) } else { disc.held };
         let ev = &mut self.ev;
-        self.rk.step(&mut self.x, h, |stage, x, dx| {
+        let first = reuse.then_some(self.dx.as_slice());
+        self.rk.step_from(&mut self.x, h, first, |stage, x, dx| {
             model.evaluate(x, inp, &disc, h, road, dx, ev);
             if stage == 0 {
                 first_stage_forces = VehicleModel::held_forces(ev);
@@ -52,7 +63,7 @@ impl Simulation {
         self.disc.held = first_stage_forces;
         self.model.update_effects(&self.x, inp, h, &mut self.disc.effects);
         self.t += h;
-        // Keep the attitude quaternion unit length (RK4 drifts slowly off the unit sphere).
+        // Keep the attitude quaternion unit length (explicit Runge–Kutta drifts slowly off the unit sphere).
         let q = &mut self.x[layout::QUAT..layout::QUAT + 4];
         let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
         q.iter_mut().for_each(|c| *c /= n);
@@ -70,6 +81,8 @@ impl Simulation {
     pub fn refresh(&mut self, inp: &Inputs) -> &Eval {
         let h = self.step_size();
         self.model.evaluate(&self.x, inp, &self.disc, h, self.road.as_ref(), &mut self.dx, &mut self.ev);
+        self.refreshed = Some((*inp, self.disc, h));
+        self.refreshed_x.copy_from_slice(&self.x);
         &self.ev
     }
 

@@ -5,7 +5,7 @@
 //!   ż = v − σ0 |v| z / g(v),   F = σ0 z + σ2 v   (σ1 = 0: no micro-damping; the structure's damping acts).
 //! Integration: the bristle state is updated once per step by backward Euler with v frozen,
 //!   z⁺ = (z + h v) / (1 + h σ0 |v| / g(v)),
-//! which is unconditionally stable however stiff σ0 is (Chrono's bristle update). Inside the RK4 stages the
+//! which is unconditionally stable however stiff σ0 is (Chrono's bristle update). Inside the Runge–Kutta stages the
 //! force uses the same update with the stage velocity, so it is a smooth function of v and adds no stiffness.
 //! Units are generic: force/velocity/deflection, or torque/angular rate/angle for a rotational joint.
 

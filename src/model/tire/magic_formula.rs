@@ -1184,7 +1184,8 @@ impl MagicFormula {
         };
         // combined Fy (4.E58-67)
         let dvyk = y.muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gy) * cos_atan(c.RVY4 * a);
-        let svyk = if dvyk != 0.0 { dvyk * (c.RVY5 * (c.RVY6 * kappa).atan()).sin() * c.LVYKA } else { 0.0 };
+        // sin(RVY5 atan(RVY6 κ)) is exactly 0 when RVY6 κ = 0 (many files have RVY6 = 0).
+        let svyk = if dvyk != 0.0 && c.RVY6 * kappa != 0.0 { dvyk * (c.RVY5 * (c.RVY6 * kappa).atan()).sin() * c.LVYKA } else { 0.0 };
         let gyk = if self.combined_y {
             let shyk = c.RHY1 + c.RHY2 * dfz;
             let byk = (c.RBY1 + c.RBY4 * gy * gy) * cos_atan(c.RBY2 * (a - c.RBY3)) * c.LYKA;

@@ -14,7 +14,7 @@
 //! # Frames, signs, states
 //! Carrier frame (non-spinning wheel carrier, ISO 8855 / TYDEX-W like the contact model): x forward in the wheel
 //! plane, y along the spin axis (left), z up; rotations right-handed about those axes. Index i = 0..6 is
-//! (x, y, z, rot x = camber, rot y = wind-up, rot z = yaw). The continuous state (12, for the vehicle's RK4) is
+//! (x, y, z, rot x = camber, rot y = wind-up, rot z = yaw). The continuous state (12, for the vehicle's Runge–Kutta integrator) is
 //!   `x[0..6]`  = d = ring − rim: translations (m) and small rotations (rad) of the ring relative to the rim,
 //!   `x[6..12]` = ḋ, their rates (m/s, rad/s).
 //! d_z > 0: the ring has moved up towards the rim (carcass compressed by the wheel load); θ_y > 0: the ring is
@@ -32,7 +32,7 @@
 //!   envelopes ±Fh and β = δh):  F_h = Fh·w,  dw/dd = (1 − w·sgn ḋ)/δh,  |w| ≤ 1. Rate-independent: w depends on the deflection path
 //!   only. Closed form for a monotone increment Δ (exact, unconditionally stable, keeps |w| ≤ 1):
 //!   w(Δ) = s + (w₀ − s)·exp(−|Δ|/δh),  s = sgn Δ. The memory holds w₀ and the deflection d_ref at the start of
-//!   the step; inside the RK4 stages F_h = Fh·w(d − d_ref) (a continuous hysteretic spring, tangent stiffness
+//!   the step; inside the Runge–Kutta stages F_h = Fh·w(d − d_ref) (a continuous hysteretic spring, tangent stiffness
 //!   ≤ 2Fh/δh right after a reversal, Fh/δh from rest); after the step w₀ ← w(d_end − d_ref), d_ref ← d_end.
 //!   A slow cycle of amplitude X ≫ δh gives a loop of width 2Fh and area ≈ 4 Fh X at every rate.
 //! * Viscous: F_v = k_i ḋ (adds loop area π k ω X², ∝ frequency).
@@ -59,11 +59,12 @@
 //! share is zero; the caller then uses the tyre file's own vertical force instead of `contact_normal_force`.
 //!
 //! # Integration
-//! RK4 at h = 1 ms (the vehicle's fixed step) is stable for ω h < 2√2 and accurate (phase error ≈ (ωh)⁴/120) for
+//! RK4 is stable for ω h < 2√2 and RK3 for ω h < √3, both accurate (phase error ≈ (ωh)⁴/120 for RK4) for
 //! ω h ≲ 1. Defaults: highest mode = vertical ring grounded through c_rz, √((c_bz + c_rz)/m_b) = 2π·82 Hz,
-//! ω h = 0.52 (0.56 with the hysteresis tangent). [`Ring::max_angular_frequency`] / [`Ring::check_step`]
-//! check a parameter set (asymmetric branch, cubic term at a given deflection, hysteresis tangent 2Fh/δh,
-//! residual). Damping ratios here are ≤ 0.1, far from RK4's real-axis limit.
+//! ω h = 0.52 at 1 ms (0.56 with the hysteresis tangent). [`Ring::max_angular_frequency`] / [`Ring::max_step`]
+//! give the largest step for a parameter set (asymmetric branch, cubic term at a given deflection, hysteresis
+//! tangent 2Fh/δh, residual); the vehicle divides its step until it is inside (1 ms for the defaults with RK3).
+//! Damping ratios here are ≤ 0.1, far from the real-axis limits.
 //!
 //! # Defaults (205/55R16 C-segment tyre)
 //! TNO MF-Swift 205/60R15 data (physics.md §2.4) taken for the 205/55R16 (same width, R0 0.316 vs 0.313 m):
@@ -419,13 +420,12 @@ impl Ring {
         w
     }
 
-    /// Checks that an RK4 step h keeps ω h ≤ 1.5 for deflections up to 10 mm / 20 mrad (stability limit 2√2).
-    pub fn check_step(&self, h: f64) -> Result<(), String> {
+    /// Largest step for an explicit method whose imaginary-axis stability bound is `bound` (ω h): the ring's
+    /// highest mode, for deflections up to 10 mm / 20 mrad, is kept at ω h ≤ 0.53·bound (1.5 for RK4, 0.92 for
+    /// RK3), where the phase error is small too. None when the method cannot integrate undamped oscillations.
+    pub fn max_step(&self, bound: f64) -> Option<f64> {
         let w = self.max_angular_frequency([0.01, 0.01, 0.01, 0.02, 0.02, 0.02]);
-        if w * h > 1.5 {
-            return Err(format!("ring: highest mode {:.0} Hz gives ω h = {:.2} > 1.5 at h = {h} s", w / (2.0 * std::f64::consts::PI), w * h));
-        }
-        Ok(())
+        (bound > 0.0).then(|| 0.53 * bound / w)
     }
 
     /// The inertia moving with the ring, a·(m_b, I_bx, I_by, I_bz): remove it from the rim side.
@@ -589,7 +589,8 @@ mod tests {
         // Highest mode at 1 ms: ω h ≈ 0.5.
         let wh = r.max_angular_frequency([0.0; 6]) * 1e-3;
         assert!(wh > 0.45 && wh < 0.6, "{wh}");
-        r.check_step(1e-3).unwrap();
+        let rk4 = crate::sim::integrator::Method::Classical4.imaginary_axis_bound();
+        assert!(r.max_step(rk4).unwrap() > 1e-3);
     }
 
     #[test]

@@ -248,12 +248,20 @@ impl PathLine {
         self.kappa[k - 1] + u * (self.kappa[k] - self.kappa[k - 1])
     }
 
-    /// Nearest foot point of (px, py). With a `hint` (previous index) only a window of 5 m behind and 30 m ahead
-    /// is searched (the whole path if the point is then farther than 5 m from it); without one, the whole path.
+    /// Nearest foot point of (px, py). With a `hint` (previous index) a window of 1 m behind and 2 m ahead is
+    /// searched first (a vehicle moves a few centimetres per step), accepted when the foot lies inside it; else a
+    /// window of 5 m behind and 30 m ahead (the whole path if the point is then farther than 5 m from it);
+    /// without a hint, the whole path.
     pub fn project(&self, px: f64, py: f64, hint: Option<usize>) -> Projection {
         let nseg = if self.closed { self.x.len() } else { self.x.len() - 1 };
         if let Some(h) = hint {
             if nseg > 140 {
+                let (lo, hi) = (h as isize - 4, h as isize + 8);
+                let (d2, p) = self.project_in(px, py, lo, hi);
+                let inside = |i: usize| (i as isize - lo).rem_euclid(nseg as isize) > 0 && (hi - i as isize).rem_euclid(nseg as isize) > 0;
+                if d2 < 25.0 && inside(p.index) {
+                    return p;
+                }
                 let (d2, p) = self.project_in(px, py, h as isize - 20, h as isize + 120);
                 if d2 < 25.0 {
                     return p;

@@ -6,7 +6,7 @@
 
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{layout, Inputs, SteeringInput, VehicleModel};
-use crate::sim::integrator::Rk4;
+use crate::sim::integrator::ExplicitRk;
 use crate::model::effects::EffectState;
 
 pub struct SteeringRigOutput {
@@ -22,7 +22,7 @@ pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffne
     let mut x = vec![0.0; layout::LEN];
     x[layout::VEL] = speed;
     let mut st = EffectState::default();
-    let mut rk = Rk4::new(4);
+    let mut rk = ExplicitRk::rk4(4);
     let mut s = [0.0; 4];
     let mut out = SteeringRigOutput { sw_torque: Vec::new(), rack: Vec::new(), assist_torque: Vec::new() };
     let a = vehicle.params.effects.steering_assist();

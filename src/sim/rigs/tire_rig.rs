@@ -30,7 +30,7 @@ use crate::model::corner::Corner;
 use crate::model::tire::magic_formula::MagicFormula;
 use crate::model::tire::ring::{RimMotion, Ring, RingHysteresis, Wrench};
 use crate::sim::assembly::VehicleModel;
-use crate::sim::integrator::Rk4;
+use crate::sim::integrator::ExplicitRk;
 
 /// Pad displacement: z (+ into the tyre), x, y (m), rotation about z (rad).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -123,7 +123,7 @@ impl<'a> TireRig<'a> {
         let n = pad.len();
         let mut x = vec![0.0; 12];
         let mut hyst = RingHysteresis::default();
-        let mut rk = Rk4::new(12);
+        let mut rk = ExplicitRk::rk4(12);
         let mut out = Vec::with_capacity(n);
         let rate = |k: usize| -> Pad {
             if n < 2 {
