@@ -17,20 +17,21 @@
 
 use crate::model::body::{self, BodyParams};
 use crate::model::corner::Corner;
-use crate::model::driveline::DrivelineParams;
 use crate::model::effects::EffectState;
 use crate::model::table::Table1;
 use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
 use crate::model::suspension::spring::Spring;
 use crate::model::suspension::AxleParams;
-use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample, WheelKinematics};
+use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample};
 use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, Wrench};
 use crate::model::tire::magic_formula::MagicFormula;
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::model::road::Road;
 use crate::sim::integrator::Method;
-use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
+
+pub mod corner;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 pub const GRAVITY: f64 = 9.81;
 
@@ -317,9 +318,9 @@ impl VehicleModel {
         let st: &SteeringParams = &p.steering;
         let rack = x[RACK];
         let rack_rate = x[RACK_RATE];
-        let dl: &DrivelineParams = &p.driveline;
 
         // Per-corner kinematics, contact and suspension forces.
+        let body_motion = corner::BodyMotion { pos, rot, v, w };
         let mut r_c = [Vector3::zeros(); 4];
         let mut e_c = [Vector3::zeros(); 4];
         let mut c_c = [Vector3::zeros(); 4];
@@ -331,38 +332,15 @@ impl VehicleModel {
         let mut rack_moment_sum = 0.0;
         for c in Corner::ALL {
             let i = c.index();
-            let ax = axle(p, c);
             let side = c.side();
             let z = x[corner(i, TRAVEL)];
             let zd = x[corner(i, TRAVEL_RATE)];
             let spin = x[corner(i, SPIN)];
-            let design = &self.design[i];
-            let r_l0 = self.tires[i].unloaded_radius() - design.static_deflection;
-            let pose = ax.kinematics.pose(z, side, r_l0);
-            let mut comp = ax.compliance.deflection(held[i][0], held[i][1], held[i][2], side);
-            // K&C hysteresis (Fancher offsets, held over the step like the compliance), mirrored per side.
-            comp.add_offsets(disc.effects.kc_offset[i], side);
             let (delta, d_delta) = if c.is_front() { st.wheel_angle(rack, side) } else { (0.0, 0.0) };
-            let steer = pose.steer + comp.steer + delta;
-            let incl = pose.inclination + comp.inclination;
-            let r = design.centre + Vector3::new(pose.offset[0] + comp.dx, pose.offset[1] + comp.dy, pose.offset[2]);
-            let e = Vector3::new(pose.d_offset[0], pose.d_offset[1], pose.d_offset[2]);
-            let de = Vector3::new(pose.dd_offset[0], pose.dd_offset[1], pose.dd_offset[2]);
-            let d_rot = Vector3::new(pose.d_rotation[0], pose.d_rotation[1], pose.d_rotation[2]);
-            // Carrier axes: toe/steer about body z, then inclination about the carrier x.
-            let carrier_b: Matrix3<f64> =
-                *(Rotation3::from_axis_angle(&Vector3::z_axis(), steer) * Rotation3::from_axis_angle(&Vector3::x_axis(), incl)).matrix();
-            let carrier_w = rot * carrier_b;
-            let w_carrier_b = w + d_rot * zd + Vector3::new(0.0, 0.0, d_delta * rack_rate);
-            let vel_b = v + w.cross(&r) + e * zd;
-            let mut kin = WheelKinematics {
-                centre: pos + rot * r,
-                velocity: rot * vel_b,
-                carrier_rate: rot * w_carrier_b,
-                axis_y: carrier_w.column(1).into_owned(),
-                spin,
-            };
-            carrier_bs[i] = carrier_b;
+            let pose = self.corner_pose(i, &body_motion, z, zd, spin, delta, d_delta * rack_rate, &held[i], disc.effects.kc_offset[i]);
+            let mut kin = pose.kin;
+            let carrier_w = pose.carrier_w;
+            carrier_bs[i] = pose.carrier_b;
             let rg = &self.rings[i];
             let live = !rg.is_rigid();
             let xr: [f64; 12] = std::array::from_fn(|k| x[ring(i, k)]);
@@ -387,9 +365,8 @@ impl VehicleModel {
             dx[corner(i, RELAX_U)] = ct.du;
             dx[corner(i, RELAX_V)] = ct.dv;
 
-            // Wrench at the wheel centre (world), then in body axes.
-            let mut wc_force = ct.force;
-            let mut wc_moment = ct.moment + (ct.point - kin.centre).cross(&ct.force);
+            // Wrench at the wheel centre (world).
+            let (mut wc_force, mut wc_moment) = corner::centre_wrench(&ct, &kin.centre);
             if live {
                 // Contact wrench about the ring's evaluation centre in carrier axes → carcass → rim wrench.
                 let fc = carrier_w.transpose() * wc_force;
@@ -401,39 +378,28 @@ impl VehicleModel {
                 wc_moment = carrier_w * Vector3::new(rw[3], rw[4], rw[5]);
                 ring_io[i] = Some((xr, cw, wr));
             }
-            let axis_y_w = carrier_w.column(1).into_owned();
-            let (drive, brake_mag) = dl.wheel_torques(c.is_front(), inp.drive_torque, inp.brake_torque);
-            let spin_inertia = ax.spin_inertia() - rg.inertia_share().inertia[1];
-            let other_torque = drive + wc_moment.dot(&axis_y_w);
-            let brake = dl.brake_torque(brake_mag, spin, other_torque, spin_inertia);
-            let spin_accel = (brake + other_torque) / spin_inertia;
-            dx[corner(i, SPIN)] = spin_accel;
-            // Transmitted to the body: the tyre wrench less what accelerates the spinning parts.
-            let m_trans_w = wc_moment - axis_y_w * (spin_inertia * spin_accel);
-            let fb = rot.transpose() * wc_force;
-            let mb = rot.transpose() * m_trans_w;
-            // The part carried by the carrier (inboard drive torque goes straight to the body).
-            let m_carrier_b = mb + carrier_b.column(1).into_owned() * drive;
-
-            let spring_f = self.springs[i].wheel_force(z);
-            let damper_f = self.dampers[i].wheel_force(zd);
             let zp = x[corner(c.partner().index(), TRAVEL)];
-            let arb_f = ax.anti_roll_bar_rate * (z - zp);
-            let effects_f = self.suspension_effects(i, z, zd, &disc.effects, h);
-            let f_susp = spring_f + damper_f + arb_f + effects_f;
-            q_z[i] = fb.dot(&e) + m_carrier_b.dot(&d_rot) - f_susp;
-
-            r_c[i] = r;
-            e_c[i] = e;
-            c_c[i] = w.cross(&v) + w.cross(&w.cross(&r)) + 2.0 * w.cross(&(e * zd)) + de * (zd * zd);
-            f_b[i] = fb;
-            m_b[i] = mb;
-
-            // Kingpin moment from the contact wrench in contact axes (≈ carrier axes).
-            let f_cp = [ct.forces.fx, ct.forces.fy, ct.fz];
-            let m_cp = [ct.forces.mx, ct.forces.my, ct.forces.mz];
-            let kp = if c.is_front() { st.kingpin_moment(side, f_cp, m_cp) } else { 0.0 };
-            rack_moment_sum += kp * d_delta;
+            let loads = self.corner_loads(
+                i,
+                &body_motion,
+                &pose,
+                &ct,
+                (wc_force, wc_moment),
+                (z, zd),
+                zp,
+                spin,
+                (inp.drive_torque, inp.brake_torque),
+                &disc.effects,
+                h,
+            );
+            dx[corner(i, SPIN)] = loads.spin_accel;
+            q_z[i] = loads.travel_force;
+            r_c[i] = pose.r;
+            e_c[i] = pose.e;
+            c_c[i] = pose.velocity_terms(&body_motion, zd);
+            f_b[i] = loads.force_b;
+            m_b[i] = loads.moment_b;
+            rack_moment_sum += loads.kingpin_moment * d_delta;
 
             let ce = &mut ev.corners[i];
             ce.contact = ct;
@@ -441,15 +407,15 @@ impl VehicleModel {
             ce.carrier = carrier_w;
             ce.wc_force = wc_force;
             ce.wc_moment = wc_moment;
-            ce.toe = -side * (steer - delta);
-            ce.camber = -side * incl;
-            ce.road_wheel_angle = steer;
-            ce.spring_force = spring_f;
-            ce.damper_force = damper_f;
-            ce.arb_force = arb_f;
-            ce.effects_force = effects_f;
-            ce.spin_accel = spin_accel;
-            ce.kingpin_moment = kp;
+            ce.toe = -side * (pose.steer - delta);
+            ce.camber = -side * pose.inclination;
+            ce.road_wheel_angle = pose.steer;
+            ce.spring_force = loads.spring_force;
+            ce.damper_force = loads.damper_force;
+            ce.arb_force = loads.arb_force;
+            ce.effects_force = loads.effects_force;
+            ce.spin_accel = loads.spin_accel;
+            ce.kingpin_moment = loads.kingpin_moment;
         }
 
         // Mass matrix and right-hand side (Kane's equations; see the module doc).
@@ -467,7 +433,7 @@ impl VehicleModel {
         let mut i_w = inertia;
         let mut m_tot = ms;
         for i in 0..4 {
-            let mu = axle(p, Corner::ALL[i]).unsprung_mass - self.rings[i].inertia_share().mass;
+            let mu = self.unsprung_mass(i);
             let (r, e, cc) = (r_c[i], e_c[i], c_c[i]);
             let sk = skew(&r);
             let rxe = r.cross(&e);
