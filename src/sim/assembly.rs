@@ -602,20 +602,28 @@ impl VehicleModel {
                 self.rings[i].update_hysteresis(&xr, &mut st.ring[i]);
             }
         }
-        let s = &self.p.steering;
+        let (sw, sw_rate) = match self.steering_input {
+            SteeringInput::Angle => (inp.steer, 0.0),
+            SteeringInput::Torque => (x[SW_ANGLE], x[SW_RATE]),
+        };
+        self.update_steering_effects([x[RACK], x[RACK_RATE], sw, sw_rate], x[VEL], h, st);
+    }
+
+    /// The steering effects' memory after a step that ended at rack travel and rate, steering-wheel angle and
+    /// rate `s`, vehicle speed `speed` (m/s): kingpin-friction bristles, assist torque (motor lag).
+    pub fn update_steering_effects(&self, s: [f64; 4], speed: f64, h: f64, st: &mut EffectState) {
+        let e = &self.p.effects;
+        let p = &self.p.steering;
+        let [rack, rack_rate, sw, sw_rate] = s;
         if e.kingpin_friction() != 0.0 {
             for (k, side) in [1.0, -1.0].into_iter().enumerate() {
-                let (_, g) = s.wheel_angle(x[RACK], side);
-                st.kingpin_bristle[k] = e.kingpin_friction.lugre.bristle_after(st.kingpin_bristle[k], g * x[RACK_RATE], h);
+                let (_, g) = p.wheel_angle(rack, side);
+                st.kingpin_bristle[k] = e.kingpin_friction.lugre.bristle_after(st.kingpin_bristle[k], g * rack_rate, h);
             }
         }
         if e.steering_assist() != 0.0 {
-            let (sw, sw_rate) = match self.steering_input {
-                SteeringInput::Angle => (inp.steer, 0.0),
-                SteeringInput::Torque => (x[SW_ANGLE], x[SW_RATE]),
-            };
-            let t_tb = s.torsion_bar_torque(sw, sw_rate, x[RACK], x[RACK_RATE]);
-            let target = e.steering_assist.eps.target(t_tb, x[VEL].abs());
+            let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate);
+            let target = e.steering_assist.eps.target(t_tb, speed.abs());
             st.assist_torque = e.steering_assist.eps.after_lag(st.assist_torque, target, h);
         }
     }
@@ -638,7 +646,7 @@ impl VehicleModel {
     }
 }
 
-fn sample_road(road: &dyn Road, x: f64, y: f64) -> RoadSample {
+pub(crate) fn sample_road(road: &dyn Road, x: f64, y: f64) -> RoadSample {
     // Central differences over ±1 cm for the height gradient (used only for ḣ in the tyre damping).
     let d = 0.01;
     let h = road.height(x, y);

@@ -62,6 +62,11 @@ impl Method {
         }
     }
 
+    /// Where stage `s` sits in the step, as a fraction of h (the tableau's c).
+    pub fn stage_fraction(self, s: usize) -> f64 {
+        self.tableau().0[s]
+    }
+
     /// Butcher tableau: (c, a, b) with a lower triangular.
     fn tableau(self) -> (&'static [f64], &'static [&'static [f64]], &'static [f64]) {
         match self {

@@ -8,3 +8,4 @@ pub mod record;
 pub mod rigs;
 pub mod run;
 pub mod simulation;
+pub mod subsystem;

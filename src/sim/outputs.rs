@@ -4,7 +4,7 @@
 use crate::model::body;
 use crate::model::corner::Corner;
 use crate::ports::OutputSink;
-use crate::sim::assembly::{axle, layout, Eval, Inputs, SteeringInput, VehicleModel, GRAVITY};
+use crate::sim::assembly::{layout, Eval, Inputs, SteeringInput, VehicleModel, GRAVITY};
 use nalgebra::{Matrix3, Vector3};
 
 impl VehicleModel {
@@ -21,16 +21,7 @@ impl VehicleModel {
         for c in Corner::ALL {
             let i = c.index();
             let ce = &ev.corners[i];
-            let ax = axle(&self.p, c);
-            // Wheel-centre loads as a hub WFT sees them, in the non-rotating carrier frame:
-            // F = F_tyre − m_w (a − g), M = M_wc − I_w Ω̇ about the spin axis.
-            let acc_w = rot * ce.accel;
-            let g_w = rot * g_b;
-            let share = self.rings[i].inertia_share();
-            let f = ce.wc_force - (acc_w - g_w) * (ax.wheel_mass - share.mass);
-            let m = ce.wc_moment - ce.carrier.column(1) * ((ax.wheel_spin_inertia - share.inertia[1]) * ce.spin_accel);
-            let fc = ce.carrier.transpose() * f;
-            let mc = ce.carrier.transpose() * m;
+            let (fc, mc) = self.transducer_loads(i, &ce.carrier, (ce.wc_force, ce.wc_moment), rot * ce.accel, rot * g_b, ce.spin_accel);
             let co = Some(c);
             out.put("wheel", co, "Fx", "N", "wheel-centre longitudinal force, carrier frame (WFT)", fc.x);
             out.put("wheel", co, "Fy", "N", "wheel-centre lateral force, carrier frame (WFT)", fc.y);

@@ -6,7 +6,7 @@
 use super::{axle, VehicleModel, GRAVITY};
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
-use crate::model::tire::contact::{ContactResult, WheelKinematics};
+use crate::model::tire::contact::{self, ContactResult, NormalForce, RoadSample, WheelKinematics};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// The body's motion as a corner sees it: reference-point position (world), attitude (body → world), velocity
@@ -163,6 +163,34 @@ impl VehicleModel {
         let m_cp = [ct.forces.mx, ct.forces.my, ct.forces.mz];
         let kingpin_moment = if c.is_front() { self.p.steering.kingpin_moment(c.side(), f_cp, m_cp) } else { 0.0 };
         CornerLoads { spin_accel, force_b, moment_b, travel_force, spring_force, damper_force, arb_force, effects_force, kingpin_moment }
+    }
+
+    /// The rigid tyre's contact at corner i (the tyre file's vertical force).
+    pub fn tyre_contact(&self, i: usize, kin: &WheelKinematics, road: &RoadSample, u: f64, v: f64) -> ContactResult {
+        contact::evaluate_with(&self.tires[i], &self.settings, kin, road, u, v, NormalForce::TyreFile)
+    }
+
+    /// The body's motion in the initial state (level, at design ride height, rolling at `speed`).
+    pub fn initial_body_motion(&self, speed: f64) -> BodyMotion {
+        let x = self.initial_state(speed, 0.0);
+        use super::layout::*;
+        BodyMotion {
+            pos: Vector3::new(x[POS], x[POS + 1], x[POS + 2]),
+            rot: Matrix3::identity(),
+            v: Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]),
+            w: Vector3::zeros(),
+        }
+    }
+
+    /// Wheel-centre loads as a hub wheel-force transducer sees them, in the non-rotating carrier frame:
+    /// F = F_tyre − m_w (a − g), M = M_wc − I_w Ω̇ about the spin axis (world accel and gravity).
+    #[allow(clippy::too_many_arguments)]
+    pub fn transducer_loads(&self, i: usize, carrier_w: &Matrix3<f64>, wc: (Vector3<f64>, Vector3<f64>), accel_w: Vector3<f64>, gravity_w: Vector3<f64>, spin_accel: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let ax = axle(&self.p, Corner::ALL[i]);
+        let share = self.rings[i].inertia_share();
+        let f = wc.0 - (accel_w - gravity_w) * (ax.wheel_mass - share.mass);
+        let m = wc.1 - carrier_w.column(1) * ((ax.wheel_spin_inertia - share.inertia[1]) * spin_accel);
+        (carrier_w.transpose() * f, carrier_w.transpose() * m)
     }
 
     /// Unsprung mass of corner i (less the part moving with the ring carcass).

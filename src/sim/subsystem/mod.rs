@@ -1,0 +1,174 @@
+//! Subsystems of the vehicle for supplier–OEM exchange: the tyre, a corner (suspension, wheel spin, brakes),
+//! the steering and the chassis (body), each a continuous model with its own states, inputs and outputs, built
+//! from the same `VehicleModel` functions the full vehicle evaluates (DESIGN.md, "one model, two packagings").
+//! `fmu::subsystem_fmu` wraps one as an FMU, `fmu::ssp` writes the system that reconnects them.
+//!
+//! # Interface
+//! Ports carry global names (`wheel.FL.centre.x`, `tire.FL.wc.Fz`, `body.q0`, ...): an input is fed by the
+//! output of the same name of another subsystem, or, for `driver.*`, by the system's input. [`connections`]
+//! derives the wiring from the names alone. Vectors are in world axes unless the name says body (`corner.*`,
+//! `body.v*`, `body.w*`), units SI.
+//!
+//! # Coupling and its limits
+//! In the full vehicle the unsprung masses, body and steering are solved together (Kane's equations); split,
+//! each subsystem holds its inputs over a communication step (zero-order hold), so the inertial coupling of the
+//! unsprung masses with the body goes through the body's acceleration of the last communication point (the
+//! corner's reaction contains −m_u a_u). Masters should iterate the output → input exchange at a communication
+//! point (the FMUs have direct feedthrough) before stepping. The rigid-ring carcass and the K&C hysteresis
+//! effects are not available split (their states span corner and tyre); `build` names them if switched on.
+
+pub mod chassis;
+pub mod corner;
+pub mod master;
+pub mod runner;
+pub mod steering;
+pub mod tire;
+
+use crate::model::corner::Corner;
+use crate::model::road::Road;
+use crate::model::vehicle::Vehicle;
+use crate::ports::{OutputSink, Port, PortCollector};
+use crate::sim::assembly::{SteeringInput, VehicleModel};
+
+/// Which subsystem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Tire,
+    Corner,
+    Steering,
+    Chassis,
+}
+
+impl Kind {
+    pub const ALL: [Kind; 4] = [Kind::Tire, Kind::Corner, Kind::Steering, Kind::Chassis];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Tire => "tire",
+            Kind::Corner => "corner",
+            Kind::Steering => "steering",
+            Kind::Chassis => "chassis",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Kind> {
+        Kind::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// True for the subsystems that exist once per wheel.
+    pub fn per_corner(self) -> bool {
+        matches!(self, Kind::Tire | Kind::Corner)
+    }
+
+    /// The vehicle-file groups whose parameters this subsystem exposes (all are in its resources).
+    pub fn parameter_prefixes(self) -> &'static [&'static str] {
+        match self {
+            Kind::Tire => &["tire.", "effects.tire_relaxation."],
+            Kind::Corner => &["axle.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
+            Kind::Steering => &["steering.", "effects.kingpin_friction.", "effects.steering_assist."],
+            Kind::Chassis => &["body."],
+        }
+    }
+
+    /// Instance name in a system: `tire_FL`, `steering`.
+    pub fn instance(self, corner: Option<Corner>) -> String {
+        match corner {
+            Some(c) => format!("{}_{}", self.name(), c.name()),
+            None => self.name().to_string(),
+        }
+    }
+}
+
+/// One input port: name, unit, description and start value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputPort {
+    pub name: String,
+    pub unit: &'static str,
+    pub description: String,
+    pub start: f64,
+}
+
+pub(crate) fn input(name: String, unit: &'static str, description: &str, start: f64) -> InputPort {
+    InputPort { name, unit, description: description.to_string(), start }
+}
+
+/// A continuous subsystem: states integrated by [`runner::SubsystemSim`] with the inputs held over a
+/// communication step; `tau` is the time since the start of that step (for extrapolating positions).
+pub trait Subsystem: Send {
+    fn kind(&self) -> Kind;
+    fn corner(&self) -> Option<Corner>;
+    fn inputs(&self) -> &[InputPort];
+    /// The initial continuous state.
+    fn initial_state(&self) -> Vec<f64>;
+    fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]);
+    /// After an internal step of `h` that ended in `x`: memory updates (effects), state projections.
+    fn after_step(&mut self, _x: &mut [f64], _u: &[f64], _h: f64) {}
+    /// Outputs at state x with inputs u, written in port-table order.
+    fn outputs(&self, x: &[f64], u: &[f64], out: &mut dyn OutputSink);
+    /// The discrete memory (effects) as numbers, for FMU state saving.
+    fn memory(&self) -> Vec<f64> {
+        Vec::new()
+    }
+    fn set_memory(&mut self, _m: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+    /// The integration step (the vehicle's).
+    fn step(&self) -> f64;
+}
+
+impl dyn Subsystem {
+    pub fn output_ports(&self) -> Vec<Port> {
+        let mut c = PortCollector::default();
+        let x = self.initial_state();
+        let u: Vec<f64> = self.inputs().iter().map(|p| p.start).collect();
+        self.outputs(&x, &u, &mut c);
+        c.0
+    }
+}
+
+/// Builds a subsystem of a vehicle (`corner` for the per-wheel kinds); `road` is the tyre's internal road.
+pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, String> {
+    let e = &vehicle.params.effects;
+    if e.carcass() != 0.0 {
+        return Err("effects.carcass: the rigid-ring carcass is not available in the split packaging (its states couple tyre and corner); export the full vehicle".into());
+    }
+    if e.kc_hysteresis() != 0.0 {
+        return Err("effects.kc_hysteresis: not available in the split packaging; export the full vehicle".into());
+    }
+    let need_corner = |c: Option<Corner>| c.ok_or_else(|| format!("the {} subsystem needs a corner (FL, FR, RL or RR)", kind.name()));
+    let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
+    Ok(match kind {
+        Kind::Tire => Box::new(tire::TireSubsystem::new(model, need_corner(corner)?, road, initial_speed)),
+        Kind::Corner => Box::new(corner::CornerSubsystem::new(model, need_corner(corner)?, initial_speed)),
+        Kind::Steering => Box::new(steering::SteeringSubsystem::new(model, initial_speed)),
+        Kind::Chassis => Box::new(chassis::ChassisSubsystem::new(model, initial_speed)),
+    })
+}
+
+/// Every subsystem of a split vehicle, in the order a Gauss–Seidel master would step them.
+pub fn split_members() -> Vec<(Kind, Option<Corner>)> {
+    let mut v = vec![(Kind::Chassis, None), (Kind::Steering, None)];
+    v.extend(Corner::ALL.map(|c| (Kind::Corner, Some(c))));
+    v.extend(Corner::ALL.map(|c| (Kind::Tire, Some(c))));
+    v
+}
+
+/// A connection: (from instance, output), (to instance, input); a `None` source instance is the system's input.
+pub type Connection = ((Option<String>, String), (String, String));
+
+/// The wiring of a set of subsystems from their port names: each input is fed by the output of the same name,
+/// `driver.*` and `road.*` inputs by the system input of that name. An input with neither is an error naming it.
+pub fn connections(members: &[(String, Vec<String>, Vec<String>)]) -> Result<Vec<Connection>, String> {
+    let mut out = Vec::new();
+    for (inst, inputs, _) in members {
+        for name in inputs {
+            let src = members.iter().find(|(_, _, outs)| outs.contains(name)).map(|(i, _, _)| i.clone());
+            match src {
+                Some(s) => out.push(((Some(s), name.clone()), (inst.clone(), name.clone()))),
+                None if name.starts_with("driver.") || name.starts_with("road.") => out.push(((None, name.clone()), (inst.clone(), name.clone()))),
+                None => return Err(format!("{inst}: input {name} has no source in the system")),
+            }
+        }
+    }
+    Ok(out)
+}
