@@ -38,7 +38,7 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Export the full vehicle as an FMI 2.0 co-simulation FMU.
+    /// Export the full vehicle as an FMI 2.0 co-simulation FMU, or subsystem FMUs and an SSP.
     Export {
         /// Vehicle file (TOML); the embedded default when omitted.
         #[arg(long)]
@@ -49,7 +49,16 @@ enum Command {
         /// Put this manoeuvre's road (built-in name or file) into the FMU's resources as its internal road.
         #[arg(long)]
         road_from: Option<String>,
-        /// Output FMU file.
+        /// Export one subsystem instead of the full vehicle: tire, corner, steering or chassis.
+        #[arg(long, value_name = "KIND", conflicts_with = "split")]
+        subsystem: Option<String>,
+        /// Corner(s) of a per-wheel subsystem (FL FR RL RR); all four when omitted.
+        #[arg(long, num_args = 1.., value_name = "CORNER")]
+        corner: Vec<String>,
+        /// Export every subsystem and an .ssp that reconnects them (`--out` is then a directory).
+        #[arg(long)]
+        split: bool,
+        /// Output FMU file (a directory for --split or several corners).
         #[arg(long, default_value = "wheelload.fmu")]
         out: PathBuf,
     },
@@ -166,10 +175,13 @@ fn main() -> ExitCode {
             sample_rate,
             progress: !quiet,
         }),
-        Command::Export { vehicle, set, road_from, out } => cli::export::run(&cli::export::Args {
+        Command::Export { vehicle, set, road_from, subsystem, corner, split, out } => cli::export::run(&cli::export::Args {
             vehicle: vehicle.as_deref(),
             set: &set,
             road_from: road_from.as_deref(),
+            subsystem: subsystem.as_deref(),
+            corners: &corner,
+            split,
             out: &out,
         }),
         Command::Params { vehicle } => cli::params(vehicle.as_deref().map(Path::new)),

@@ -1,8 +1,13 @@
-//! `wheelload export`: the full vehicle as an FMI 2.0 co-simulation FMU.
+//! `wheelload export`: the full vehicle as an FMI 2.0 co-simulation FMU; with `--subsystem`, one subsystem
+//! (tire, corner, steering, chassis) per FMU; with `--split`, all ten and an SSP that reconnects them.
 
 use crate::fmu::package;
 use crate::fmu::resources::ResourceFiles;
+use crate::fmu::ssp;
+use crate::model::corner::Corner;
+use crate::model::vehicle::Vehicle;
 use crate::sim::maneuver;
+use crate::sim::subsystem::{split_members, Kind};
 use std::path::Path;
 
 pub struct Args<'a> {
@@ -10,6 +15,9 @@ pub struct Args<'a> {
     pub set: &'a [String],
     /// A manoeuvre (built-in name or file) whose road goes into the FMU's resources.
     pub road_from: Option<&'a str>,
+    pub subsystem: Option<&'a str>,
+    pub corners: &'a [String],
+    pub split: bool,
     pub out: &'a Path,
 }
 
@@ -22,10 +30,71 @@ pub fn run(a: &Args) -> Result<(), String> {
             Some(m.road.ok_or_else(|| format!("manoeuvre '{}' has no [road] table", m.name))?)
         }
     };
-    let files = ResourceFiles::for_vehicle(&vehicle, road.as_ref())?;
     let binary = package::find_binary()?;
-    let desc = format!("{}: full-vehicle wheel-centre loads (wheelload)", vehicle.params.name);
-    let e = package::write_fmu(&files, "wheelload", &desc, vehicle.params.solver.step, &binary, a.out)?;
-    println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
+    if a.split {
+        return split(&vehicle, road.as_ref(), &binary, a.out);
+    }
+    let Some(kind) = a.subsystem else {
+        let files = ResourceFiles::for_vehicle(&vehicle, road.as_ref())?;
+        let desc = format!("{}: full-vehicle wheel-centre loads (wheelload)", vehicle.params.name);
+        let e = package::write_fmu(&files, "wheelload", &desc, vehicle.params.solver.step, &binary, a.out)?;
+        println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
+        return Ok(());
+    };
+    let kind = Kind::parse(kind).ok_or_else(|| format!("--subsystem {kind}: one of tire, corner, steering, chassis"))?;
+    let corners: Vec<Option<Corner>> = if !kind.per_corner() {
+        if !a.corners.is_empty() {
+            return Err(format!("--corner: the {} subsystem is not per wheel", kind.name()));
+        }
+        vec![None]
+    } else if a.corners.is_empty() {
+        Corner::ALL.map(Some).to_vec()
+    } else {
+        a.corners.iter().map(|c| Corner::parse(c).map(Some).ok_or_else(|| format!("--corner {c}: one of FL, FR, RL, RR"))).collect::<Result<_, _>>()?
+    };
+    if corners.len() == 1 {
+        let e = write_member(&vehicle, road.as_ref(), kind, corners[0], &binary, a.out)?;
+        println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
+        return Ok(());
+    }
+    std::fs::create_dir_all(a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    for c in corners {
+        let path = a.out.join(format!("{}.fmu", kind.instance(c)));
+        let e = write_member(&vehicle, road.as_ref(), kind, c, &binary, &path)?;
+        println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+    }
+    Ok(())
+}
+
+pub fn write_member(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>, binary: &Path, out: &Path) -> Result<package::Exported, String> {
+    let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
+    let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
+    let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
+    package::write_fmu(&files, "wheelload", &desc, 0.001, binary, out)
+}
+
+/// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
+pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut components = Vec::new();
+    for (kind, corner) in split_members() {
+        let name = kind.instance(corner);
+        let path = dir.join(format!("{name}.fmu"));
+        let e = write_member(vehicle, road, kind, corner, binary, &path)?;
+        let fmu = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
+        let (_, _, _, vars) = package::describe(&files, &name, "", 0.001)?;
+        println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+        components.push(ssp::Component { name, fmu, vars });
+    }
+    let outputs: Vec<String> = Corner::ALL
+        .iter()
+        .flat_map(|c| ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", c.name())))
+        .collect();
+    let ssd = ssp::system_structure("wheelload_split", &components, &outputs, 10.0)?;
+    let ssv = ssp::parameter_values(&components, &[])?;
+    let out = dir.join("wheelload_split.ssp");
+    ssp::write_ssp(&out, &ssd, &ssv, &components)?;
+    println!("SSP written: {} ({} components)", out.display(), components.len());
     Ok(())
 }

@@ -15,5 +15,5 @@ pub fn instantiate(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, 
              (modelDescription.xml and binary/resources do not belong together)"
         ));
     }
-    Ok(Box::new(model))
+    Ok(model)
 }

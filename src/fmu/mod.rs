@@ -5,5 +5,7 @@ pub mod guid;
 pub mod model_description;
 pub mod package;
 pub mod resources;
+pub mod ssp;
+pub mod subsystem_fmu;
 pub mod units;
 pub mod vehicle_fmu;

@@ -27,9 +27,9 @@ fn attr_num(x: f64) -> String {
     format!("{x:?}")
 }
 
-type W = Writer<Vec<u8>>;
+pub(crate) type W = Writer<Vec<u8>>;
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -37,7 +37,7 @@ fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> 
     w.write_event(Event::Empty(e)).map_err(|e| e.to_string())
 }
 
-fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+pub(crate) fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -45,7 +45,7 @@ fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
     w.write_event(Event::Start(e)).map_err(|e| e.to_string())
 }
 
-fn close(w: &mut W, name: &str) -> Result<(), String> {
+pub(crate) fn close(w: &mut W, name: &str) -> Result<(), String> {
     w.write_event(Event::End(BytesEnd::new(name))).map_err(|e| e.to_string())
 }
 

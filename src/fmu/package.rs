@@ -2,13 +2,15 @@
 //! resources, and documentation/index.html (from the template in `fmu/`). The zip is written to a temporary
 //! file and renamed, so a failed export leaves no partial FMU.
 
-use crate::fmi::model::{Causality, CoSimModel, Variable};
+use crate::fmi::model::{Causality, Variable};
 use crate::fmu::model_description::{self, Description};
 use crate::fmu::resources::ResourceFiles;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 const DOC_TEMPLATE: &str = include_str!("../../fmu/documentation.html");
+const USE_VEHICLE: &str = include_str!("../../fmu/use_vehicle.html");
+const USE_SUBSYSTEM: &str = include_str!("../../fmu/use_subsystem.html");
 pub const MODEL_IDENTIFIER: &str = "wheelload";
 
 /// What an export produced.
@@ -34,7 +36,7 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable]) -> String {
+fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable], kind: &str) -> String {
     let rows: String = vars
         .iter()
         .enumerate()
@@ -53,6 +55,7 @@ fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable]) -
         .replace("{{DESCRIPTION}}", &escape(description))
         .replace("{{VERSION}}", env!("CARGO_PKG_VERSION"))
         .replace("{{GUID}}", guid)
+        .replace("{{USE}}", &if kind == "vehicle" { USE_VEHICLE.to_string() } else { USE_SUBSYSTEM.replace("{{KIND}}", kind) })
         .replace("{{ROWS}}", &rows)
 }
 
@@ -87,7 +90,7 @@ pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64
         for (fname, bytes) in &files.0 {
             add(&format!("resources/{fname}"), bytes)?;
         }
-        add("documentation/index.html", documentation(name, description, &guid, &vars).as_bytes())?;
+        add("documentation/index.html", documentation(name, description, &guid, &vars, &files.kind()).as_bytes())?;
         z.finish().map_err(|e| e.to_string())?;
         Ok(())
     })();

@@ -1,12 +1,15 @@
 //! The FMU's resources directory: what the binary builds its model from at fmi2Instantiate.
 //!
-//! `fmu.toml` names the model kind and its files; `vehicle.toml` is the full documented vehicle file,
+//! `fmu.toml` names the model kind (vehicle, tire, corner, steering, chassis) and corner; `vehicle.toml` is the full documented vehicle file,
 //! `tire.tir` the tyre property file, `road.toml` (optional) the internal road as a manoeuvre's `[road]` table.
 //! The exporter writes these files and the binary reads the same bytes, so the GUID both derive agrees.
 
-use crate::fmi::model::Variable;
+use crate::fmi::model::{CoSimModel, Variable};
 use crate::fmu::guid;
+use crate::fmu::subsystem_fmu::SubsystemFmu;
 use crate::fmu::vehicle_fmu::VehicleFmu;
+use crate::model::corner::Corner;
+use crate::sim::subsystem::Kind;
 use crate::model::vehicle::Vehicle;
 use std::path::Path;
 
@@ -20,10 +23,22 @@ pub struct ResourceFiles(pub Vec<(String, Vec<u8>)>);
 
 impl ResourceFiles {
     pub fn for_vehicle(vehicle: &Vehicle, road: Option<&toml::Table>) -> Result<Self, String> {
+        Self::with_config(vehicle, road, "kind = \"vehicle\"\n")
+    }
+
+    /// Resources of a subsystem FMU: the whole vehicle file (its neighbours' design data), the tyre file and,
+    /// for a tyre, its road.
+    pub fn for_subsystem(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>) -> Result<Self, String> {
+        let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
+        let road = if kind == Kind::Tire { road } else { None };
+        Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}", kind.name()))
+    }
+
+    fn with_config(vehicle: &Vehicle, road: Option<&toml::Table>, config: &str) -> Result<Self, String> {
         let mut v = vehicle.clone();
         v.params.tire.file = TIRE.to_string();
         let mut files = vec![
-            (CONFIG.to_string(), format!("# wheelload FMU resources\nkind = \"vehicle\"\nroad = {}\n", road.is_some()).into_bytes()),
+            (CONFIG.to_string(), format!("# wheelload FMU resources\n{config}road = {}\n", road.is_some()).into_bytes()),
             (VEHICLE.to_string(), v.to_documented_toml().into_bytes()),
             (TIRE.to_string(), vehicle.tire_text.clone().into_bytes()),
         ];
@@ -56,18 +71,32 @@ impl ResourceFiles {
     }
 
     /// Builds the model these files describe. `dir` resolves relative paths (CRG road files).
-    pub fn model(&self, dir: &Path) -> Result<VehicleFmu, String> {
+    pub fn model(&self, dir: &Path) -> Result<Box<dyn CoSimModel>, String> {
         let config: toml::Table = self.text(CONFIG)?.parse().map_err(|e| format!("resources {CONFIG}: {e}"))?;
-        match config.get("kind").and_then(|k| k.as_str()) {
-            Some("vehicle") => {}
-            other => return Err(format!("resources {CONFIG}: unknown model kind {other:?}")),
-        }
         let vehicle = Vehicle::from_parts(self.text(VEHICLE)?, &format!("resources {VEHICLE}"), self.text(TIRE)?, &format!("resources {TIRE}"))?;
         let road = match self.get(ROAD) {
             Some(_) => Some(self.text(ROAD)?.parse::<toml::Table>().map_err(|e| format!("resources {ROAD}: {e}"))?),
             None => None,
         };
-        VehicleFmu::new(vehicle, road, dir)
+        let kind = config.get("kind").and_then(|k| k.as_str());
+        if kind == Some("vehicle") {
+            return Ok(Box::new(VehicleFmu::new(vehicle, road, dir)?));
+        }
+        let kind = kind.and_then(Kind::parse).ok_or_else(|| format!("resources {CONFIG}: unknown model kind {kind:?}"))?;
+        let corner = match config.get("corner").and_then(|c| c.as_str()) {
+            Some(c) => Some(Corner::parse(c).ok_or_else(|| format!("resources {CONFIG}: unknown corner {c:?}"))?),
+            None => None,
+        };
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir)?))
+    }
+
+    /// The model kind named in `fmu.toml` ("vehicle" when unreadable).
+    pub fn kind(&self) -> String {
+        self.text(CONFIG)
+            .ok()
+            .and_then(|t| t.parse::<toml::Table>().ok())
+            .and_then(|c| c.get("kind").and_then(|k| k.as_str()).map(str::to_string))
+            .unwrap_or_else(|| "vehicle".into())
     }
 
     pub fn guid(&self, vars: &[Variable]) -> String {

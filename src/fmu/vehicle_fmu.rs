@@ -53,7 +53,7 @@ fn output_ports(vehicle: &Vehicle) -> Result<Vec<Port>, String> {
     Ok(Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports())
 }
 
-fn param_var(f: &FlatParam, is_flag: bool) -> Variable {
+pub(crate) fn param_var(f: &FlatParam, is_flag: bool) -> Variable {
     Variable {
         name: f.key.clone(),
         causality: Causality::Parameter,
@@ -220,7 +220,7 @@ impl VehicleFmu {
     }
 }
 
-fn input_var(name: &str, unit: &str, doc: &str) -> Variable {
+pub(crate) fn input_var(name: &str, unit: &str, doc: &str) -> Variable {
     Variable {
         name: name.to_string(),
         causality: Causality::Input,
@@ -237,7 +237,7 @@ fn input_var(name: &str, unit: &str, doc: &str) -> Variable {
 
 /// Typical magnitudes of car-level forces and moments, so importers scale the load channels sensibly;
 /// other quantities keep FMI's default nominal of 1.
-fn nominal_for_unit(unit: &str) -> Option<f64> {
+pub(crate) fn nominal_for_unit(unit: &str) -> Option<f64> {
     match unit {
         "N" => Some(1000.0),
         "N.m" => Some(100.0),
@@ -246,7 +246,7 @@ fn nominal_for_unit(unit: &str) -> Option<f64> {
 }
 
 /// Keys of the boolean (switch) parameters.
-fn flag_keys(p: &mut VehicleParams) -> Vec<String> {
+pub(crate) fn flag_keys(p: &mut VehicleParams) -> Vec<String> {
     struct F(Vec<String>, Vec<String>);
     impl params::Visitor for F {
         fn enter(&mut self, key: &str, _: &str) {

@@ -31,6 +31,7 @@ pub struct Master<M: Member> {
     outputs: Vec<Vec<f64>>,
     pub exchanges: usize,
     pub t: f64,
+    initialised: bool,
 }
 
 impl<M: Member> Master<M> {
@@ -59,12 +60,15 @@ impl<M: Member> Master<M> {
             sources.push(src);
         }
         let outputs = vec![Vec::new(); members.len()];
-        Ok(Self { members, sources, system_inputs, outputs, exchanges, t: 0.0 })
+        Ok(Self { members, sources, system_inputs, outputs, exchanges, t: 0.0, initialised: false })
     }
 
-    /// Output → input exchange at the current communication point, with the system inputs `system`.
+    /// Output → input exchange at the current communication point, with the system inputs `system`. The first
+    /// exchange (initialisation: inputs still at their start values) runs three times as many passes.
     pub fn exchange(&mut self, system: &[f64]) -> Result<(), String> {
-        for _ in 0..self.exchanges.max(1) {
+        let passes = if self.initialised { self.exchanges.max(1) } else { 3 * self.exchanges.max(1) };
+        self.initialised = true;
+        for _ in 0..passes {
             for (k, m) in self.members.iter_mut().enumerate() {
                 self.outputs[k] = m.outputs()?;
             }

@@ -60,14 +60,17 @@ impl Kind {
         matches!(self, Kind::Tire | Kind::Corner)
     }
 
-    /// The vehicle-file groups whose parameters this subsystem exposes (all are in its resources).
-    pub fn parameter_prefixes(self) -> &'static [&'static str] {
-        match self {
-            Kind::Tire => &["tire.", "effects.tire_relaxation."],
-            Kind::Corner => &["axle.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
-            Kind::Steering => &["steering.", "effects.kingpin_friction.", "effects.steering_assist."],
-            Kind::Chassis => &["body."],
-        }
+    /// True for the vehicle parameters (flattened keys) this subsystem exposes as FMU parameters; the others
+    /// are in its resources too (the vehicle file) but belong to its neighbours.
+    pub fn exposes(self, key: &str, corner: Option<Corner>) -> bool {
+        let prefixes: &[&str] = match (self, corner) {
+            (Kind::Tire, _) => &["tire.", "effects.tire_relaxation."],
+            (Kind::Corner, Some(c)) if c.is_front() => &["axle.front.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
+            (Kind::Corner, _) => &["axle.rear.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
+            (Kind::Steering, _) => &["steering.", "effects.kingpin_friction.", "effects.steering_assist."],
+            (Kind::Chassis, _) => &["body."],
+        };
+        key.starts_with("solver.") || prefixes.iter().any(|p| key.starts_with(p))
     }
 
     /// Instance name in a system: `tire_FL`, `steering`.

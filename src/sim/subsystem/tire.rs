@@ -25,7 +25,6 @@ pub struct TireSubsystem {
     road: Box<dyn Road>,
     inputs: Vec<InputPort>,
     design: WheelKinematics,
-    initial_speed: f64,
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -53,7 +52,7 @@ impl TireSubsystem {
         inputs.push(input(format!("wheel.{c}.spin"), "rad/s", "wheel spin speed relative to the carrier", spin));
         inputs.push(input(format!("wheel.{c}.spin_accel"), "rad/s2", "wheel spin acceleration (extrapolates the spin inside a communication step)", 0.0));
         inputs.push(input(format!("road.{c}.height"), "m", "road height added to the tyre's own road under the wheel", 0.0));
-        Self { model, corner, road, inputs, design, initial_speed }
+        Self { model, corner, road, inputs, design }
     }
 
     /// Wheel kinematics from the inputs, `tau` after the start of the communication step.
@@ -85,7 +84,6 @@ impl Subsystem for TireSubsystem {
         &self.inputs
     }
     fn initial_state(&self) -> Vec<f64> {
-        let _ = self.initial_speed;
         vec![0.0, 0.0]
     }
     fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]) {

@@ -1,0 +1,278 @@
+//! A subsystem (`sim::subsystem`) as an FMI co-simulation model. Variables, in value-reference order:
+//! 1. parameters: the vehicle parameters of the subsystem's groups (`Kind::exposes`, table elements
+//!    as `key[i]`), then `fmu.initial_speed`;
+//! 2. inputs: the subsystem's interface inputs (global names, `sim::subsystem` module doc);
+//! 3. outputs: its outputs.
+//! The rest of the vehicle file in the resources fixes what the subsystem needs of its neighbours' design
+//! (e.g. the static loads that set the design ride height), so every FMU of a split is built from one file.
+
+use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use crate::fmu::vehicle_fmu::{flag_keys, nominal_for_unit, param_var};
+use crate::model::corner::Corner;
+use crate::model::road::{FlatRoad, Road, RoadSpec};
+use crate::model::vehicle::{Vehicle, VehicleParams};
+use crate::params;
+use crate::sim::integrator::Method;
+use crate::sim::subsystem::runner::SubsystemSim;
+use crate::sim::subsystem::{build, Kind, Subsystem};
+use std::path::{Path, PathBuf};
+
+const STATE_MAGIC: &[u8; 4] = b"WLSS";
+const STATE_VERSION: u32 = 1;
+
+pub struct SubsystemFmu {
+    kind: Kind,
+    corner: Option<Corner>,
+    base: Vehicle,
+    road_spec: Option<toml::Table>,
+    resources: PathBuf,
+    vars: Vec<Variable>,
+    flat_keys: Vec<String>,
+    params: VehicleParams,
+    param_values: Vec<f64>,
+    initial_speed: f64,
+    inputs: Vec<f64>,
+    n_outputs: usize,
+    sim: Option<SubsystemSim>,
+    outputs: Vec<f64>,
+    outputs_valid: bool,
+}
+
+impl SubsystemFmu {
+    pub fn new(kind: Kind, corner: Option<Corner>, base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, String> {
+        let mut params = base.params.clone();
+        let flags = flag_keys(&mut params);
+        let flat: Vec<_> = params::flatten(&mut params).into_iter().filter(|f| kind.exposes(&f.key, corner)).collect();
+        let mut vars: Vec<Variable> = flat.iter().map(|f| param_var(f, flags.contains(&f.key))).collect();
+        vars.push(Variable {
+            name: "fmu.initial_speed".into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            var_type: VarType::Real,
+            unit: "m/s".into(),
+            description: "forward speed at the start, rolling straight at design ride height".into(),
+            start: Some(0.0),
+            min: Some(0.0),
+            max: Some(100.0),
+            nominal: None,
+        });
+        let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0)?;
+        let mut inputs = Vec::new();
+        for p in sub.inputs() {
+            vars.push(Variable {
+                name: p.name.clone(),
+                causality: Causality::Input,
+                variability: Variability::Continuous,
+                var_type: VarType::Real,
+                unit: p.unit.to_string(),
+                description: p.description.clone(),
+                start: Some(p.start),
+                min: None,
+                max: None,
+                nominal: nominal_for_unit(p.unit),
+            });
+            inputs.push(p.start);
+        }
+        let ports = sub.output_ports();
+        for p in &ports {
+            vars.push(Variable {
+                name: p.name.clone(),
+                causality: Causality::Output,
+                variability: Variability::Continuous,
+                var_type: VarType::Real,
+                unit: p.unit.clone(),
+                description: p.description.clone(),
+                start: None,
+                min: None,
+                max: None,
+                nominal: nominal_for_unit(&p.unit),
+            });
+        }
+        Ok(Self {
+            kind,
+            corner,
+            flat_keys: flat.iter().map(|f| f.key.clone()).collect(),
+            param_values: flat.iter().map(|f| f.value).collect(),
+            params,
+            base,
+            road_spec,
+            resources: resources.to_path_buf(),
+            vars,
+            initial_speed: 0.0,
+            inputs,
+            n_outputs: ports.len(),
+            sim: None,
+            outputs: Vec::new(),
+            outputs_valid: false,
+        })
+    }
+
+    fn build_subsystem(kind: Kind, corner: Option<Corner>, v: &Vehicle, road_spec: Option<&toml::Table>, dir: &Path, speed: f64) -> Result<Box<dyn Subsystem>, String> {
+        let road: Box<dyn Road> = match road_spec {
+            Some(t) => {
+                let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("resources road.toml: {e}"))?;
+                spec.build(dir).map_err(|e| format!("resources road.toml: {e}"))?
+            }
+            None => Box::new(FlatRoad),
+        };
+        build(kind, corner, v, road, speed)
+    }
+
+    fn n_params(&self) -> usize {
+        self.flat_keys.len() + 1
+    }
+
+    fn refresh_outputs(&mut self) {
+        if self.outputs_valid {
+            return;
+        }
+        match self.sim.as_mut() {
+            Some(sim) => {
+                sim.u.copy_from_slice(&self.inputs);
+                sim.outputs(&mut self.outputs);
+            }
+            None => self.outputs = vec![0.0; self.n_outputs],
+        }
+        self.outputs_valid = true;
+    }
+
+    fn build_sim(&self) -> Result<SubsystemSim, String> {
+        let mut v = self.base.clone();
+        v.params = self.params.clone();
+        let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed)?;
+        let method = Method::from_order(v.params.solver.order)?;
+        Ok(SubsystemSim::new(sub, method))
+    }
+}
+
+impl CoSimModel for SubsystemFmu {
+    fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{} = {value}: not a finite number", self.vars[vr].name));
+        }
+        let np = self.flat_keys.len();
+        if vr < np {
+            params::set_flat(&mut self.params, &self.flat_keys[vr], value)?;
+            self.param_values[vr] = value;
+        } else if vr == np {
+            if !(0.0..=100.0).contains(&value) {
+                return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+            }
+            self.initial_speed = value;
+        } else if vr < self.n_params() + self.inputs.len() {
+            let i = vr - self.n_params();
+            self.inputs[i] = value;
+            self.outputs_valid = false;
+        } else {
+            return Err(format!("{} is an output", self.vars[vr].name));
+        }
+        Ok(())
+    }
+
+    fn get_value(&mut self, vr: usize) -> Result<f64, String> {
+        let np = self.flat_keys.len();
+        if vr < np {
+            Ok(self.param_values[vr])
+        } else if vr == np {
+            Ok(self.initial_speed)
+        } else if vr < self.n_params() + self.inputs.len() {
+            Ok(self.inputs[vr - self.n_params()])
+        } else {
+            self.refresh_outputs();
+            Ok(self.outputs[vr - self.n_params() - self.inputs.len()])
+        }
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        let mut sim = self.build_sim()?;
+        sim.t = start_time;
+        self.sim = Some(sim);
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), StepError> {
+        let sim = self.sim.as_mut().ok_or_else(|| StepError::Error("not initialised".into()))?;
+        sim.u.copy_from_slice(&self.inputs);
+        self.outputs_valid = false;
+        sim.step(h).map_err(StepError::Discard)
+    }
+
+    fn reset(&mut self) -> Result<(), String> {
+        *self = SubsystemFmu::new(self.kind, self.corner, self.base.clone(), self.road_spec.clone(), &self.resources.clone())?;
+        Ok(())
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        let mut b = Vec::new();
+        b.extend_from_slice(STATE_MAGIC);
+        b.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        let mut vals: Vec<f64> = self.param_values.clone();
+        vals.push(self.initial_speed);
+        vals.extend(&self.inputs);
+        match &self.sim {
+            None => vals.push(0.0),
+            Some(sim) => {
+                vals.push(1.0);
+                vals.push(sim.t);
+                vals.extend(&sim.x);
+                vals.extend(sim.sub.memory());
+            }
+        }
+        for v in vals {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        b
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        if bytes.len() < 8 || &bytes[0..4] != STATE_MAGIC {
+            return Err("not a wheelload subsystem state".into());
+        }
+        let version = u32::from_le_bytes(bytes[4..8].try_into().unwrap());
+        if version != STATE_VERSION {
+            return Err(format!("state format version {version}, this FMU reads {STATE_VERSION}"));
+        }
+        if (bytes.len() - 8) % 8 != 0 {
+            return Err("state size is not a whole number of values".into());
+        }
+        let vals: Vec<f64> = bytes[8..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
+        let (np, ni) = (self.flat_keys.len(), self.inputs.len());
+        let fixed = np + 1 + ni + 1;
+        if vals.len() < fixed {
+            return Err("state too short".into());
+        }
+        let mut params = self.base.params.clone();
+        for (k, v) in self.flat_keys.iter().zip(&vals[..np]) {
+            params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
+        }
+        self.params = params;
+        self.param_values = vals[..np].to_vec();
+        self.initial_speed = vals[np];
+        self.inputs.copy_from_slice(&vals[np + 1..np + 1 + ni]);
+        self.outputs_valid = false;
+        if vals[fixed - 1] == 0.0 {
+            self.sim = None;
+            return Ok(());
+        }
+        let mut sim = self.build_sim()?;
+        let rest = &vals[fixed..];
+        let (nx, nm) = (sim.x.len(), sim.sub.memory().len());
+        if rest.len() != 1 + nx + nm {
+            return Err(format!("state holds {} model values, this model has {}", rest.len(), 1 + nx + nm));
+        }
+        sim.t = rest[0];
+        sim.x.copy_from_slice(&rest[1..1 + nx]);
+        sim.sub.set_memory(&rest[1 + nx..])?;
+        self.sim = Some(sim);
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(0.0, |s| s.t)
+    }
+}
