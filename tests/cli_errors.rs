@@ -141,3 +141,21 @@ fn compare_runs_an_experiment_and_writes_json() {
     let o = wheelload().arg("compare").arg(&bad).output().unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("nope.csv"));
 }
+
+#[test]
+fn bad_subsystem_exports_are_named_and_write_nothing() {
+    let dir = scratch("subsystem");
+    let out = dir.join("x.fmu");
+    let cases: [(&[&str], &str); 4] = [
+        (&["--subsystem", "wheel"], "--subsystem wheel"),
+        (&["--subsystem", "tire", "--corner", "XX"], "--corner XX"),
+        (&["--subsystem", "steering", "--corner", "FL"], "not per wheel"),
+        (&["--subsystem", "corner", "--corner", "FL", "--set", "effects.carcass.enabled=true"], "effects.carcass"),
+    ];
+    for (args, expect) in cases {
+        let o = wheelload().arg("export").args(args).arg("--out").arg(&out).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(expect), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} left an output");
+    }
+}

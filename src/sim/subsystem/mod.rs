@@ -175,3 +175,39 @@ pub fn connections(members: &[(String, Vec<String>, Vec<String>)]) -> Result<Vec
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn connections_follow_the_names_and_name_what_is_missing() {
+        let m = |n: &str, i: &[&str], o: &[&str]| (n.to_string(), i.iter().map(|s| s.to_string()).collect(), o.iter().map(|s| s.to_string()).collect());
+        let members = vec![m("a", &["x", "driver.sw_angle"], &["y"]), m("b", &["y"], &["x"])];
+        let c = connections(&members).unwrap();
+        assert!(c.contains(&((Some("b".into()), "x".into()), ("a".into(), "x".into()))));
+        assert!(c.contains(&((None, "driver.sw_angle".into()), ("a".into(), "driver.sw_angle".into()))));
+        assert!(c.contains(&((Some("a".into()), "y".into()), ("b".into(), "y".into()))));
+        let e = connections(&[m("a", &["z"], &[])]).unwrap_err();
+        assert!(e.contains("a: input z"), "{e}");
+    }
+
+    #[test]
+    fn the_split_members_are_wired_completely() {
+        let v = Vehicle::default_car();
+        let table: Vec<_> = split_members()
+            .into_iter()
+            .map(|(k, c)| {
+                let s = build(k, c, &v, Box::new(crate::model::road::FlatRoad), 0.0).unwrap();
+                let ins = s.inputs().iter().map(|p| p.name.clone()).collect();
+                let outs = s.output_ports().into_iter().map(|p| p.name).collect();
+                (k.instance(c), ins, outs)
+            })
+            .collect();
+        let c = connections(&table).unwrap();
+        let system: std::collections::BTreeSet<_> = c.iter().filter(|((f, _), _)| f.is_none()).map(|((_, n), _)| n.clone()).collect();
+        let expected: std::collections::BTreeSet<String> =
+            ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque", "road.FL.height", "road.FR.height", "road.RL.height", "road.RR.height"].iter().map(|s| s.to_string()).collect();
+        assert_eq!(system, expected);
+    }
+}

@@ -1,0 +1,125 @@
+"""The split vehicle through fmpy: every subsystem FMU validates; fmpy's own SSP master (`simulate_ssp`, plain
+Jacobi, every connection starting at 0) runs the .ssp with its .ssv parameter set, settles to the full
+vehicle's static loads and reaches its bump peaks; and every subsystem FMU, run alone on the inputs recorded from that run (open-loop replay),
+reproduces its recorded outputs."""
+import csv
+import glob
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import read_ssd, read_ssv
+from fmpy.validation import validate_fmu
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "target", "release", "wheelload")
+SPEED = 8.3333  # the ride bump's 30 km/h
+H = 0.001
+STOP = 3.0
+LOADS = [f"wheel.{c}.{q}" for c in ("FL", "FR", "RL", "RR") for q in ("Fx", "Fy", "Fz", "Mx", "My", "Mz")]
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    data = np.array([[float(x) for x in r] for r in rows[1:]])
+    return {n: data[:, i] for i, n in enumerate(rows[0])}
+
+
+@pytest.fixture(scope="module")
+def split(tmp_path_factory):
+    d = tmp_path_factory.mktemp("split")
+    subprocess.run([BIN, "export", "--split", "--road-from", "ride_bump", "--out", str(d)], check=True)
+    native = str(d / "native.csv")
+    subprocess.run([BIN, "simulate", "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--quiet", "--out", native], check=True)
+    ssp = str(d / "wheelload_split.ssp")
+    params = read_ssv(ssp, resource="resources/parameters.ssv")
+    for p in params.parameters:
+        if p.name.endswith(".fmu.initial_speed"):
+            p.value = str(SPEED)
+    nat = read_csv(native)
+    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
+    res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+    return {"dir": str(d), "ssp": ssp, "res": res, "native": nat, "params": params}
+
+
+def test_every_subsystem_fmu_validates(split):
+    fmus = sorted(glob.glob(os.path.join(split["dir"], "*.fmu")))
+    assert len(fmus) == 10
+    for f in fmus:
+        assert validate_fmu(f) == [], f
+
+
+def test_fmpy_runs_the_ssp_and_settles_to_the_full_vehicle(split):
+    res, nat = split["res"], split["native"]
+    assert len(res) >= round(STOP / H)  # fmpy steps while time < stop_time (float sums: one more)
+    for n in LOADS:
+        assert np.all(np.isfinite(res[n])), n
+    # fmpy starts every connection at 0, so the first step runs on zero inputs (the FMUs then use their design
+    # state); after that transient, over the drive onto and off the front-wheel bump (t = 1.0 ... 3.0 s):
+    t = res["time"] + H  # fmpy records the connectors after the step
+    worst = 0.0
+    for n in LOADS:
+        ref = np.interp(t, nat["time"], nat[n])
+        window = t >= 1.0
+        rng = np.ptp(ref[window])
+        err = np.sqrt(np.mean((res[n][window] - ref[window]) ** 2)) / rng
+        worst = max(worst, err)
+        if n.endswith("Fz"):
+            # static load before the bump within 0.5 %
+            before = (t > 1.0) & (t < 2.0)
+            assert abs(np.mean(res[n][before]) / np.mean(ref[before]) - 1) < 5e-3, n
+    # fmpy's Jacobi master exchanges once per step, so each link of the chain body -> corner -> tyre -> corner
+    # adds a step of delay (the Rust master of tests/split_fmu.rs iterates the exchange and stays within 1 %):
+    # here the peak loads of the bump are compared, not the time histories.
+    for c in ("FL", "RL"):
+        n = f"wheel.{c}.Fz"
+        peak, ref_peak = np.max(res[n]), np.max(nat[n][nat["time"] <= STOP])
+        print(f"{n}: bump peak {peak:.0f} N split (fmpy) vs {ref_peak:.0f} N full vehicle")
+        assert abs(peak / ref_peak - 1) < 0.05, n
+    print(f"fmpy simulate_ssp vs full vehicle, t >= 1 s: worst wheel-load RMS error {worst:.2e} of range")
+    assert worst < 0.1
+
+
+def component_connectors(ssp):
+    system = read_ssd(ssp).system
+    return {c.name: (c.source, [k.name for k in c.connectors if k.kind == "input"], [k.name for k in c.connectors if k.kind == "output"])
+            for c in system.elements}
+
+
+def test_every_subsystem_alone_reproduces_its_recorded_outputs(split):
+    res = split["res"]
+    n_steps = 1500  # through the approach (the bump is at t = 2.4 s)
+    for name, (source, inputs, outputs) in component_connectors(split["ssp"]).items():
+        unzipped = extract(os.path.join(split["dir"], os.path.basename(source)))
+        md = read_model_description(unzipped)
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        for p in split["params"].parameters:
+            if p.name.startswith(name + "."):
+                s.setReal([vr[p.name[len(name) + 1:]]], [float(p.value)])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        in_vrs = [vr[n] for n in inputs]
+        out_vrs = [vr[n] for n in outputs]
+        worst = 0.0
+        for k in range(n_steps):
+            # The inputs fmpy gave this component in step k: the connector values after step k-1 (0 at first).
+            u = [0.0] * len(inputs) if k == 0 else [float(res[f"{name}.{n}"][k - 1]) for n in inputs]
+            s.setReal(in_vrs, u)
+            s.doStep(k * H, H)
+            y = np.array(s.getReal(out_vrs))
+            ref = np.array([res[f"{name}.{n}"][k] for n in outputs])
+            worst = max(worst, float(np.max(np.abs(y - ref) / np.maximum(np.abs(ref), 1.0))))
+        s.terminate()
+        s.freeInstance()
+        shutil.rmtree(unzipped, ignore_errors=True)
+        print(f"{name}: {n_steps} steps replayed alone, worst relative difference {worst:.1e}")
+        assert worst < 1e-6, name
