@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The main job on the embedded default vehicle: set-up, release build, the ISO 7401 step steer simulated
-# natively (every channel to out/iso7401_step.csv, metrics printed and in out/iso7401_step.json), the default
-# FMU exported to out/wheelload.fmu and simulated through fmpy with the same inputs.
+# The main job on the embedded default vehicle: set-up, release build, then `wheelload demo`: the default FMU
+# exported to out/wheelload.fmu, and the whole measurement loop on an embedded bench record with a hidden
+# effect (compare, diagnose, refit with the named effect, out/report.html, out/fitted_vehicle.toml, figures
+# in out/demo.json). Then the ISO 7401 step steer simulated natively (out/iso7401_step.csv and .json) and the
+# exported FMU driven through fmpy with the same inputs.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
 bash scripts/setup.sh >/dev/null
 cargo build --release --quiet
 mkdir -p out
-./target/release/wheelload simulate --maneuver iso7401_step --sample-rate 1000 --out out/iso7401_step.csv --json out/iso7401_step.json
-./target/release/wheelload export --out out/wheelload.fmu
+./target/release/wheelload demo --out out --json out/demo.json
+./target/release/wheelload simulate --maneuver iso7401_step --sample-rate 1000 --quiet --out out/iso7401_step.csv --json out/iso7401_step.json
 .venv/bin/python scripts/fmu_demo.py out/wheelload.fmu out/iso7401_step.csv

@@ -120,7 +120,7 @@ enum Command {
     /// Identify parameters from rig records (suspension_bench: static stage from slow triangle waves, then
     /// dynamic stage from sine sweeps); prints values with standard deviations, writes the updated vehicle.
     Fit {
-        /// Rig the records come from: suspension_bench.
+        /// Rig the records come from (suspension_bench, with --static/--dynamic), or an experiment TOML (with --add).
         rig: String,
         #[arg(long)]
         vehicle: Option<PathBuf>,
@@ -134,9 +134,34 @@ enum Command {
         /// Dynamic record(s) (sine sweeps), same columns.
         #[arg(long)]
         dynamic: Vec<PathBuf>,
+        /// Refit the experiment with this effect of the catalogue added (see `wheelload effects`).
+        #[arg(long, value_name = "EFFECT")]
+        add: Option<String>,
+        /// Further parameters to free in the refit, by key (repeatable).
+        #[arg(long = "free", value_name = "KEY")]
+        free: Vec<String>,
         /// Write the vehicle file with the fitted parameters.
         #[arg(long)]
         out: Option<PathBuf>,
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// One self-contained HTML page for an experiment: metrics, overlays, loops, residual maps, the
+    /// diagnosis and the error before and after the refit with the named (or --add) effect.
+    Report {
+        experiment: PathBuf,
+        #[arg(long, default_value = "report.html")]
+        out: PathBuf,
+        #[arg(long, value_name = "EFFECT")]
+        add: Option<String>,
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// The whole loop on an embedded data set with a hidden effect: export the FMU, compare, diagnose,
+    /// refit with the effect, report.
+    Demo {
+        #[arg(long, default_value = "out/demo")]
+        out: PathBuf,
         #[arg(long)]
         json: Option<PathBuf>,
     },
@@ -190,7 +215,10 @@ fn main() -> ExitCode {
         Command::Compare { experiment, json } => {
             wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}"))
         }
-        Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, out, json } => cli::fit::run(&cli::fit::Args {
+        Command::Fit { rig, add: Some(effect), free, out, json, .. } => {
+            cli::close_loop::fit_experiment(Path::new(&rig), &effect, &free, out.as_deref(), json.as_deref())
+        }
+        Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, out, json, .. } => cli::fit::run(&cli::fit::Args {
             rig: &rig,
             vehicle: vehicle.as_deref(),
             set: &set,
@@ -200,6 +228,8 @@ fn main() -> ExitCode {
             out: out.as_deref(),
             json: json.as_deref(),
         }),
+        Command::Report { experiment, out, add, json } => cli::close_loop::report_command(&experiment, &out, add.as_deref(), json.as_deref()),
+        Command::Demo { out, json } => cli::close_loop::demo(&out, json.as_deref()),
         Command::Study { vehicle, set, maneuver, effects, basquin, out, json } => cli::study::run(&cli::study::Args {
             vehicle: vehicle.as_deref(),
             set: &set,

@@ -4,62 +4,19 @@
 //! (beyond the 60 mm jounce clearance) plus sweeps at 5 and 20 mm (0.5–8 Hz), dt = 2 ms, with white force
 //! noise σ = 1 % of the force range (NRMSE noise floor ≈ 0.01). The diagnosis must rank the hidden effect first
 //! and confirm it by refit; the control case must end with "no missing effect found".
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use std::path::PathBuf;
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
-use wheelload::model::corner::Corner;
+use wheelload::analysis::synthetic::BenchData;
 use wheelload::model::vehicle::Vehicle;
-use wheelload::sim::assembly::{SteeringInput, VehicleModel};
-use wheelload::sim::record::Record;
-use wheelload::sim::rigs::suspension_bench;
 
-const DT: f64 = 2e-3;
 const NOISE: f64 = 0.01;
-
-fn normal(rng: &mut impl Rng) -> f64 {
-    let u1: f64 = rng.random::<f64>().max(1e-300);
-    let u2: f64 = rng.random();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-}
-
-fn travel() -> Vec<f64> {
-    let mut z = suspension_bench::triangle(0.07, 0.01, 1.0, DT);
-    z.extend(suspension_bench::sweeps(&[0.005, 0.02], 0.5, 8.0, 10.0, DT));
-    z
-}
 
 /// Writes the measurement and experiment into a temp dir and runs the diagnosis.
 fn case(name: &str, hidden: &[&str], seed: u64) -> Diagnosis {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    let base = Vehicle::default_car();
-    let mut truth = base.clone();
-    let k = base.params.axle.front.spring.rate * 1.03;
-    truth.set(&format!("axle.front.spring.rate={k:?}")).unwrap();
-    for s in hidden {
-        truth.set(s).unwrap();
-    }
-    let z = travel();
-    let model = VehicleModel::new(&truth, SteeringInput::Angle).unwrap();
-    let mut f = suspension_bench::run(&model, Corner::FL, &z, DT);
-    let lo = f.iter().cloned().fold(f64::INFINITY, f64::min);
-    let hi = f.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    f.iter_mut().for_each(|v| *v += NOISE * (hi - lo) * normal(&mut rng));
-    let mut rec = Record::new(&["susp.FL.travel", "bench.force"], &["m", "N"]);
-    for (i, (zi, fi)) in z.iter().zip(&f).enumerate() {
-        rec.push(i as f64 * DT, &[*zi, *fi]);
-    }
-    rec.write_csv(&d.join("meas.csv")).unwrap();
-    let p: PathBuf = d.join("exp.toml");
-    std::fs::write(
-        &p,
-        "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n",
-    )
-    .unwrap();
+    let data = BenchData { hidden, noise: NOISE, seed, ..BenchData::default() };
+    let p = data.write(&Vehicle::default_car(), &d).unwrap();
     let e = experiment::load(&p).unwrap();
     let dg = diagnose(&e).unwrap();
     println!("== {name}\n{}", report(&dg));
@@ -105,4 +62,44 @@ fn control_finds_nothing() {
     assert!(dg.winner.is_none(), "{}", report(&dg));
     assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
     assert!(dg.whiteness_q < 37.6);
+}
+
+/// `fit --add`: the hidden effect added and refitted at least halves the error and ends near the noise floor.
+fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) -> wheelload::analysis::add_effect::AddedFit {
+    let d = std::env::temp_dir().join(format!("wheelload_addfit_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let data = BenchData { hidden, noise: NOISE, seed, drift, ..BenchData::default() };
+    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
+    let a = wheelload::analysis::add_effect::fit_with_effect(&e, effect, &[]).unwrap();
+    println!("== {name}\n{}", wheelload::analysis::add_effect::report(&a));
+    let _ = std::fs::remove_dir_all(&d);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned, "{name}: {} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * (NOISE * NOISE + drift * drift / 2.0).sqrt(), "{name}: {}", a.nrmse_after);
+    a
+}
+
+#[test]
+fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
+    let a = refit_case("friction", &["effects.strut_friction.enabled=true"], "strut_friction", 21, 0.0);
+    assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
+    let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true"], "damper_asymmetry", 22, 0.0);
+    assert!((a.values[2] - 600.0).abs() < 60.0, "Δc {}", a.values[2]);
+    let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, 0.0);
+    assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
+    // The spring mismatch is recovered too (3 % stiffer truth).
+    let k0 = Vehicle::default_car().params.axle.front.spring.rate;
+    assert!((a.values[0] / k0 - 1.03).abs() < 0.01, "spring {}", a.values[0] / k0);
+}
+
+#[test]
+fn a_slow_sensor_drift_does_not_hide_the_friction() {
+    let drift = 0.005; // 0.5 % of the force range at 0.05 Hz
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_drift_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let data = BenchData { hidden: &["effects.strut_friction.enabled=true"], noise: NOISE, seed: 31, drift, ..BenchData::default() };
+    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    assert_eq!(dg.candidates[0].name, "strut_friction", "{}", report(&dg));
+    refit_case("friction_drift", &["effects.strut_friction.enabled=true"], "strut_friction", 31, drift);
 }

@@ -31,12 +31,10 @@
 //! clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); the ΔBIC
 //! acceptance (< −10) is reported, not enforced; σ and LM assume white noise (N_eff corrects LM only); only
 //! the three bench effects; bench force is the only channel (no per-channel σ weighting).
-use crate::analysis::experiment::{Experiment, Rig};
+use crate::analysis::bench_problem::Bench;
+use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
-use crate::model::vehicle::Vehicle;
-use crate::sim::assembly::{SteeringInput, VehicleModel};
-use crate::sim::rigs::suspension_bench;
 use nalgebra::DMatrix;
 use serde::Serialize;
 
@@ -83,15 +81,15 @@ pub struct Diagnosis {
     pub whiteness_q: f64,
 }
 
-struct Lib {
-    name: &'static str,
-    delta: f64,
-    min: f64,
-    max: f64,
-    signed: bool,
+pub(crate) struct Lib {
+    pub name: &'static str,
+    pub delta: f64,
+    pub min: f64,
+    pub max: f64,
+    pub signed: bool,
 }
 
-const LIBRARY: [Lib; 3] = [
+pub(crate) const LIBRARY: [Lib; 3] = [
     Lib { name: "strut_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "damper_asymmetry", delta: 100.0, min: -1e4, max: 1e4, signed: true },
     Lib { name: "bump_stop", delta: 0.2, min: 0.0, max: 10.0, signed: false },
@@ -106,34 +104,6 @@ fn separating(a: &str, b: &str) -> &'static str {
         "small-stroke cycles inside the jounce clearance (only friction acts there)"
     } else {
         "slow strokes past the jounce clearance and fast strokes inside it"
-    }
-}
-
-/// The bench model for fixed assignments.
-struct Bench {
-    base: Vehicle,
-    corner: crate::model::corner::Corner,
-    travel: Vec<f64>,
-    dt: f64,
-    spring_key: String,
-    damper_key: String,
-    damper_table: Vec<f64>,
-}
-
-impl Bench {
-    /// Force for θ = [spring rate, damper scale] and an optional (effect, amplitude).
-    fn force(&self, theta: &[f64], effect: Option<(&str, f64)>) -> Option<Vec<f64>> {
-        let mut v = self.base.clone();
-        v.set(&format!("{}={:?}", self.spring_key, theta[0])).ok()?;
-        for (i, f) in self.damper_table.iter().enumerate() {
-            v.set(&format!("{}[{}]={:?}", self.damper_key, i + 1, f * theta[1])).ok()?;
-        }
-        if let Some((name, a)) = effect {
-            v.set(&format!("effects.{name}.enabled=true")).ok()?;
-            v.set(&format!("effects.{name}.amplitude={a:?}")).ok()?;
-        }
-        let model = VehicleModel::new(&v, SteeringInput::Angle).ok()?;
-        Some(suspension_bench::run(&model, self.corner, &self.travel, self.dt))
     }
 }
 
@@ -176,40 +146,11 @@ pub fn effective_samples(r: &[f64]) -> f64 {
 /// Runs OSR on a suspension-bench experiment (see the module doc).
 pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     let f = exp.file.display();
-    if exp.spec.rig != Rig::SuspensionBench {
-        return Err(format!("{f}: diagnose: only rig = \"suspension_bench\" is supported so far"));
-    }
-    let corner = exp.corner.ok_or_else(|| format!("{f}: diagnose: no corner"))?;
-    let travel = exp.meas.channel(&exp.spec.drive[0]).ok_or_else(|| format!("{f}: diagnose: no drive channel"))?;
-    let y = exp
-        .meas
-        .channel("bench.force")
-        .ok_or_else(|| format!("{f}: diagnose: the bench experiment must compare 'bench.force'"))?;
-    let axle = if corner.is_front() { "front" } else { "rear" };
-    let damper_table =
-        if corner.is_front() { exp.vehicle.params.axle.front.damper.force.clone() } else { exp.vehicle.params.axle.rear.damper.force.clone() };
-    let k0 = if corner.is_front() { exp.vehicle.params.axle.front.spring.rate } else { exp.vehicle.params.axle.rear.spring.rate };
-    let mut base = exp.vehicle.clone();
-    for l in &LIBRARY {
-        base.set(&format!("effects.{}.enabled=false", l.name)).map_err(|e| format!("{f}: diagnose: {e}"))?;
-    }
-    let bench = Bench {
-        base,
-        corner,
-        travel,
-        dt: exp.dt,
-        spring_key: format!("axle.{axle}.spring.rate"),
-        damper_key: format!("axle.{axle}.damper.force"),
-        damper_table,
-    };
+    let (bench, y, free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
     let n = y.len();
     let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
 
     // 1. Baseline re-tune.
-    let free = vec![
-        FreeParam::new(bench.spring_key.clone(), k0, 0.2 * k0, 5.0 * k0),
-        FreeParam::new(format!("{}[*] scale", bench.damper_key), 1.0, 0.05, 20.0),
-    ];
     let base_fit = fit(&free, &mut |x: &[f64]| bench.force(x, None).map(|m| resid(&m)))
         .map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
     let theta0 = base_fit.values.clone();

@@ -6,11 +6,15 @@
 //!   parameters (spring rate, strut friction) first, then dynamic ones (damper scale, damper asymmetry).
 //! - [`fancher_fit`]: identification of Fancher hysteresis envelopes and β, one-shot and step by step.
 pub mod bench_fit;
+pub mod bench_problem;
+pub mod add_effect;
 pub mod fancher_fit;
 pub mod fit;
 pub mod plot;
 pub mod rainflow;
+pub mod report;
 pub mod study;
+pub mod synthetic;
 pub mod compare;
 pub mod diagnose;
 pub mod experiment;

@@ -1,6 +1,7 @@
 //! Command implementations behind `src/main.rs`: each returns an error message for the user, never panics,
 //! and writes no partial output.
 
+pub mod close_loop;
 pub mod export;
 pub mod fit;
 pub mod rig;

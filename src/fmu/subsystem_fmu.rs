@@ -3,6 +3,7 @@
 //!    as `key[i]`), then `fmu.initial_speed`;
 //! 2. inputs: the subsystem's interface inputs (global names, `sim::subsystem` module doc);
 //! 3. outputs: its outputs.
+//!
 //! The rest of the vehicle file in the resources fixes what the subsystem needs of its neighbours' design
 //! (e.g. the static loads that set the design ride height), so every FMU of a split is built from one file.
 
@@ -237,7 +238,7 @@ impl CoSimModel for SubsystemFmu {
         if version != STATE_VERSION {
             return Err(format!("state format version {version}, this FMU reads {STATE_VERSION}"));
         }
-        if (bytes.len() - 8) % 8 != 0 {
+        if !(bytes.len() - 8).is_multiple_of(8) {
             return Err("state size is not a whole number of values".into());
         }
         let vals: Vec<f64> = bytes[8..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();

@@ -120,7 +120,8 @@ impl CornerSubsystem {
     fn body(&self, u: &[f64]) -> BodyMotion {
         let q = &u[BODY_Q..BODY_Q + 4];
         let n = q.iter().map(|a| a * a).sum::<f64>().sqrt();
-        if !((n - 1.0).abs() < 0.5) {
+        // Also catches NaN: anything but a near-unit quaternion is no pose.
+        if (n - 1.0).abs().partial_cmp(&0.5) != Some(std::cmp::Ordering::Less) {
             return self.design_body;
         }
         let v3 = |k: usize| Vector3::new(u[k], u[k + 1], u[k + 2]);

@@ -59,7 +59,8 @@ impl TireSubsystem {
     fn kinematics(&self, u: &[f64], tau: f64) -> WheelKinematics {
         let v3 = |k: usize| Vector3::new(u[k], u[k + 1], u[k + 2]);
         let axis = v3(9);
-        if !((axis.norm() - 1.0).abs() < 0.5) {
+        // Also catches NaN: anything but a near-unit axis is no pose.
+        if (axis.norm() - 1.0).abs().partial_cmp(&0.5) != Some(std::cmp::Ordering::Less) {
             return self.design;
         }
         WheelKinematics { centre: v3(0) + v3(3) * tau, velocity: v3(3), carrier_rate: v3(6), axis_y: axis / axis.norm(), spin: u[12] + u[13] * tau }

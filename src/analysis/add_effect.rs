@@ -1,0 +1,103 @@
+//! `fit EXPERIMENT --add EFFECT [--free KEY ...]`: refit a bench experiment with an effect of the catalogue
+//! added — the base parameters (spring rate, damper scale, as `diagnose` re-tunes them), the effect's
+//! amplitude and any further parameters by key, by the bounded Levenberg–Marquardt of `analysis::fit` with
+//! standard deviations from the final Jacobian — and give the error before and after and the updated vehicle.
+
+use crate::analysis::bench_problem::Bench;
+use crate::analysis::diagnose::LIBRARY;
+use crate::analysis::experiment::Experiment;
+use crate::analysis::fit::{fit, FreeParam};
+use crate::analysis::metrics::nrmse;
+use crate::model::vehicle::Vehicle;
+use crate::params;
+use serde::Serialize;
+
+/// The outcome of a refit with an added effect.
+#[derive(Debug, Clone, Serialize)]
+pub struct AddedFit {
+    pub effect: String,
+    pub names: Vec<String>,
+    pub values: Vec<f64>,
+    pub std_dev: Vec<f64>,
+    /// NRMSE (RMS over the measured range) of the vehicle as given, after re-tuning the base parameters
+    /// without the effect, and with the effect added.
+    pub nrmse_given: f64,
+    pub nrmse_retuned: f64,
+    pub nrmse_after: f64,
+    pub termination: String,
+    #[serde(skip)]
+    pub vehicle: Vehicle,
+    /// The model's force before (re-tuned, no effect) and after (with the effect), for reports.
+    #[serde(skip)]
+    pub model_before: Vec<f64>,
+    #[serde(skip)]
+    pub model_after: Vec<f64>,
+}
+
+/// Start value and bounds of a parameter by key (its table's physical bounds).
+fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
+    let mut p = v.params.clone();
+    let flat = params::flatten(&mut p);
+    let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
+    Ok(FreeParam::new(key, f.value, f.meta.min, f.meta.max))
+}
+
+pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> Result<AddedFit, String> {
+    let f = exp.file.display();
+    let lib = LIBRARY.iter().find(|l| l.name == effect).ok_or_else(|| {
+        let names: Vec<&str> = LIBRARY.iter().map(|l| l.name).collect();
+        format!("--add {effect}: not identifiable on the suspension bench; bench effects: {}", names.join(", "))
+    })?;
+    let (bench, y, base_free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
+    let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
+    let theta_given: Vec<f64> = base_free.iter().map(|p| p.start).collect();
+    let given = bench.force(&theta_given, None).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let retune = fit(&base_free, &mut |x: &[f64]| bench.force(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: re-tune: {e}"))?;
+    let before = bench.force(&retune.values, None).ok_or_else(|| format!("{f}: re-tuned model failed"))?;
+
+    let mut free = base_free.clone();
+    for (p, v) in free.iter_mut().zip(&retune.values) {
+        p.start = *v;
+    }
+    let start = if lib.signed { 0.0 } else { 1.0f64.clamp(lib.min, lib.max) };
+    free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
+    let n_fixed = free.len();
+    for k in free_keys {
+        free.push(free_by_key(&bench.base, k)?);
+    }
+    let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };
+    let r = fit(&free, &mut |x: &[f64]| bench.force_with(&x[..2], Some((effect, x[2])), &extra(x)).map(|m| resid(&m)))
+        .map_err(|e| format!("{f}: refit with {effect}: {e}"))?;
+    let after = bench.force_with(&r.values[..2], Some((effect, r.values[2])), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
+    let vehicle = bench.vehicle(&r.values[..2], Some((effect, r.values[2])), &extra(&r.values))?;
+    Ok(AddedFit {
+        effect: effect.to_string(),
+        names: r.names.clone(),
+        values: r.values.clone(),
+        std_dev: r.std_dev.clone(),
+        nrmse_given: nrmse(&y, &given),
+        nrmse_retuned: nrmse(&y, &before),
+        nrmse_after: nrmse(&y, &after),
+        termination: r.termination.clone(),
+        vehicle,
+        model_before: before,
+        model_after: after,
+    })
+}
+
+/// Plain-text report.
+pub fn report(a: &AddedFit) -> String {
+    let mut s = format!("refit with {} added:\n", a.effect);
+    for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
+        s.push_str(&format!("  {n:<40} {v:>14.6} ± {sd:.3e}\n"));
+    }
+    s.push_str(&format!(
+        "NRMSE: vehicle as given {:.4}, base parameters re-tuned {:.4}, with {} {:.4} ({:.1}x lower)\n",
+        a.nrmse_given,
+        a.nrmse_retuned,
+        a.effect,
+        a.nrmse_after,
+        a.nrmse_retuned / a.nrmse_after.max(1e-12)
+    ));
+    s
+}

@@ -1,0 +1,170 @@
+//! `wheelload report EXPERIMENT --out report.html`: one self-contained HTML page (inline SVG, no network)
+//! telling the story of a bench experiment: how well the vehicle as given matches (per-channel metrics,
+//! overlays, force–travel loops, where the residual sits over travel × rate, the worst windows and their
+//! events), which effect the diagnosis names, and the error before and after refitting with it.
+
+use crate::analysis::add_effect::AddedFit;
+use crate::analysis::compare::{compare_records, Comparison, ResidualMap};
+use crate::analysis::diagnose::Diagnosis;
+use crate::analysis::experiment::Experiment;
+use crate::analysis::plot;
+use crate::sim::record::Record;
+use std::fmt::Write;
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// Every k-th sample so a chart holds at most `max` points.
+fn thin(x: &[f64], max: usize) -> Vec<f64> {
+    let k = x.len().div_ceil(max).max(1);
+    x.iter().step_by(k).copied().collect()
+}
+
+fn metrics_table(title: &str, c: &Comparison) -> String {
+    let mut s = format!("<h3>{}</h3><table><tr><th>channel</th><th>NRMSE</th><th>peak error</th><th>correlation</th><th>ISO/TS 18571 R</th><th>grade</th><th>damage ratio</th><th>verdict</th></tr>", esc(title));
+    for ch in &c.channels {
+        let m = &ch.metrics;
+        let _ = write!(
+            s,
+            "<tr><td>{}</td><td>{:.4}</td><td>{:.4e}</td><td>{:.4}</td><td>{:.3}</td><td>{}</td><td>{:.3}</td><td>{}</td></tr>",
+            esc(&m.channel),
+            m.nrmse,
+            m.peak_error,
+            m.correlation,
+            m.iso18571.rating,
+            esc(&m.iso18571.grade),
+            m.damage_ratio,
+            esc(&m.verdict)
+        );
+    }
+    s + "</table>"
+}
+
+/// The residual map as a coloured table (blue: model below the measurement, red: above).
+fn map_table(title: &str, m: &ResidualMap) -> String {
+    let peak = m.mean.iter().flatten().flatten().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
+    let mut s = format!(
+        "<h3>{}</h3><p>Mean residual (model − measured) over {} (rows) × its rate (columns, {:.3} … {:.3}); blank: fewer than 10 samples; colour scale ±{:.3e}.</p><table class=map>",
+        esc(title),
+        esc(&m.x_channel),
+        m.y_edges[0],
+        m.y_edges[m.y_edges.len() - 1],
+        peak
+    );
+    for (i, row) in m.mean.iter().enumerate() {
+        let _ = write!(s, "<tr><th>{:.4}</th>", m.x_edges[i]);
+        for v in row {
+            match v {
+                Some(x) => {
+                    let a = (x / peak).clamp(-1.0, 1.0);
+                    let (r, b) = if a > 0.0 { (255, (255.0 * (1.0 - a)) as u8) } else { ((255.0 * (1.0 + a)) as u8, 255) };
+                    let g = (255.0 * (1.0 - a.abs())) as u8;
+                    let _ = write!(s, "<td style=\"background:rgb({r},{g},{b})\" title=\"{x:.3e}\"></td>");
+                }
+                None => s.push_str("<td></td>"),
+            }
+        }
+        s.push_str("</tr>");
+    }
+    s + "</table>"
+}
+
+fn with_channel(e: &Experiment, name: &str, y: &[f64]) -> Record {
+    let mut r = Record::new(&[name], &[""]);
+    for (t, v) in e.meas.time.iter().zip(y) {
+        r.push(*t, &[*v]);
+    }
+    r
+}
+
+/// The page. `model_given` is the model as given on the measurement instants (`compare::simulate`).
+pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: Option<&AddedFit>) -> Result<String, String> {
+    let given = compare_records(e, model_given)?;
+    let ch = "bench.force";
+    let meas = e.meas.channel(ch).ok_or("report: the experiment compares no bench.force")?;
+    let drive = e.meas.channel(&e.spec.drive[0]).ok_or("report: no drive channel")?;
+    let model0 = model_given.channel(ch).ok_or("report: the model has no bench.force")?;
+    let after = match added {
+        Some(a) => Some(compare_records(e, &with_channel(e, ch, &a.model_after))?),
+        None => None,
+    };
+    let mut s = String::from(
+        "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}</style></head><body>",
+    );
+    let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code>, {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
+    for n in &given.notes {
+        let _ = write!(s, "<p>note: {}</p>", esc(n));
+    }
+    // The story in numbers.
+    s.push_str("<h2>Summary</h2><p class=big>");
+    let _ = write!(s, "Diagnosis: <b>{}</b>.<br>", esc(&diagnosis.verdict));
+    if let Some(a) = added {
+        let _ = write!(
+            s,
+            "NRMSE of {}: vehicle as given {:.4} → base parameters re-tuned {:.4} → with <b>{}</b> added {:.4} ({:.1}× lower than re-tuned).",
+            ch,
+            a.nrmse_given,
+            a.nrmse_retuned,
+            esc(&a.effect),
+            a.nrmse_after,
+            a.nrmse_retuned / a.nrmse_after.max(1e-12)
+        );
+    }
+    s.push_str("</p>");
+    s.push_str(&metrics_table("Vehicle as given", &given));
+    if let Some(c) = &after {
+        s.push_str(&metrics_table("With the added effect (refitted)", c));
+    }
+    // Overlays: the whole record, then the worst window of the vehicle as given.
+    s.push_str("<h2>Where it fails</h2>");
+    let t = &e.meas.time;
+    let mut series: Vec<(&str, Vec<f64>)> = vec![("measured", meas.clone()), ("model as given", model0.clone())];
+    if let Some(a) = added {
+        series.push(("with the added effect", a.model_after.clone()));
+    }
+    let thin_series: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(y, 3000))).collect();
+    let refs: Vec<(&str, &[f64])> = thin_series.iter().map(|(n, y)| (*n, y.as_slice())).collect();
+    s.push_str(&plot::overlay(&format!("{ch}, whole record"), "N", &thin(t, 3000), &refs)?);
+    if let Some(w) = given.channels.first().and_then(|c| c.worst_windows.first()) {
+        let idx: Vec<usize> = (0..t.len()).filter(|&k| t[k] >= w.t_start && t[k] <= w.t_end).collect();
+        let tw: Vec<f64> = idx.iter().map(|&k| t[k]).collect();
+        let cut: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, idx.iter().map(|&k| y[k]).collect())).collect();
+        let refs: Vec<(&str, &[f64])> = cut.iter().map(|(n, y)| (*n, y.as_slice())).collect();
+        s.push_str(&plot::overlay(&format!("{ch}, worst window {:.2}–{:.2} s (NRMSE {:.4})", w.t_start, w.t_end, w.nrmse), "N", &tw, &refs)?);
+    }
+    // Loops over the slow triangle (first quarter of the record) and over the whole record.
+    let n4 = t.len() / 4;
+    let loop_curves: Vec<(&str, Vec<f64>, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(&drive[..n4], 3000), thin(&y[..n4], 3000))).collect();
+    let refs: Vec<(&str, &[f64], &[f64])> = loop_curves.iter().map(|(n, x, y)| (*n, x.as_slice(), y.as_slice())).collect();
+    s.push_str(&plot::xy("force against travel, first quarter of the record", "travel [m]", "force [N]", &refs)?);
+    s.push_str("<h3>Worst windows of the vehicle as given, with their events</h3><ul>");
+    for ch in &given.channels {
+        for w in &ch.worst_windows {
+            let evs: Vec<String> = w.events.iter().map(|ev| format!("{:.3} s {}", ev.t, esc(&ev.kind))).collect();
+            let _ = write!(s, "<li>{:.3}–{:.3} s: NRMSE {:.4}; {}</li>", w.t_start, w.t_end, w.nrmse, if evs.is_empty() { "no event".into() } else { evs.join(", ") });
+        }
+    }
+    s.push_str("</ul>");
+    if let Some(c) = given.channels.first() {
+        s.push_str(&map_table("Residual map, vehicle as given", &c.map));
+    }
+    if let Some(c) = after.as_ref().and_then(|a| a.channels.first()) {
+        s.push_str(&map_table("Residual map, with the added effect", &c.map));
+    }
+    // The diagnosis.
+    s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>κ</th><th>LM</th><th>flags</th></tr>");
+    for c in &diagnosis.candidates {
+        let _ = write!(s, "<tr><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td></tr>", esc(&c.name), c.err, c.amplitude, c.kappa, c.lm, esc(&c.flags.join("; ")));
+    }
+    let _ = write!(s, "</table><p>Residual whiteness of the re-tuned baseline: Ljung–Box Q(20) = {:.1}.</p>", diagnosis.whiteness_q);
+    if let Some(a) = added {
+        s.push_str("<h2>Refit with the effect added</h2><table><tr><th>parameter</th><th>value</th><th>standard deviation</th></tr>");
+        for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
+            let _ = write!(s, "<tr><td><code>{}</code></td><td>{v:.6}</td><td>{sd:.3e}</td></tr>", esc(n));
+        }
+        s.push_str("</table>");
+    }
+    s.push_str("</body></html>");
+    Ok(s)
+}

@@ -1,0 +1,74 @@
+//! The loop from the command line: `demo` names the hidden effect and its error falls; `fit EXPERIMENT --add`
+//! writes a vehicle file that, compared again, has the lower error; `report` writes one self-contained page;
+//! bad `--add`/`--free` are named and write nothing.
+
+use std::path::PathBuf;
+use std::process::Command;
+use wheelload::analysis::synthetic::BenchData;
+use wheelload::model::vehicle::Vehicle;
+
+fn wheelload() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_wheelload"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("wheelload-loop-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn demo_names_the_hidden_effect_and_the_error_falls() {
+    let d = scratch("demo");
+    let json = d.join("demo.json");
+    let o = wheelload().args(["demo", "--out"]).arg(&d).arg("--json").arg(&json).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["diagnosis"]["candidates"][0]["name"], "strut_friction");
+    let (before, after) = (v["refit"]["nrmse_retuned"].as_f64().unwrap(), v["refit"]["nrmse_after"].as_f64().unwrap());
+    assert!(after <= 0.5 * before && after < 0.015, "{before} -> {after}");
+    let page = std::fs::read_to_string(d.join("report.html")).unwrap();
+    // Self-contained: inline SVG charts, nothing fetched from a network.
+    assert!(page.contains("<svg") && page.contains("strut_friction"));
+    assert!(!page.contains("src=\"http") && !page.contains("href=\"http") && !page.contains("<script"));
+    assert!(d.join("wheelload.fmu").is_file() && d.join("fitted_vehicle.toml").is_file());
+}
+
+#[test]
+fn fit_add_writes_a_vehicle_whose_comparison_error_is_lower() {
+    let d = scratch("fit");
+    let exp = BenchData { hidden: &["effects.damper_asymmetry.enabled=true"], seed: 5, ..BenchData::default() }.write(&Vehicle::default_car(), &d).unwrap();
+    let car = d.join("fitted.toml");
+    let o = wheelload().arg("fit").arg(&exp).args(["--add", "damper_asymmetry", "--out"]).arg(&car).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let nrmse = |vehicle: Option<&PathBuf>| {
+        let e = d.join("e2.toml");
+        let mut text = std::fs::read_to_string(&exp).unwrap();
+        if let Some(v) = vehicle {
+            text.push_str(&format!("vehicle = {:?}\n", v.to_str().unwrap()));
+        }
+        std::fs::write(&e, text).unwrap();
+        let j = d.join("c.json");
+        let o = wheelload().arg("compare").arg(&e).arg("--json").arg(&j).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+        v["channels"][0]["metrics"]["nrmse"].as_f64().unwrap()
+    };
+    let (given, fitted) = (nrmse(None), nrmse(Some(&car)));
+    println!("compare NRMSE: default vehicle {given:.4}, fitted vehicle {fitted:.4}");
+    assert!(fitted < 0.5 * given && fitted < 0.015, "{given} -> {fitted}");
+}
+
+#[test]
+fn bad_add_and_free_are_named_and_write_nothing() {
+    let d = scratch("bad");
+    let exp = BenchData::default().write(&Vehicle::default_car(), &d).unwrap();
+    let car = d.join("never.toml");
+    for (args, expect) in [(&["--add", "carcass"][..], "not identifiable on the suspension bench"), (&["--add", "strut_friction", "--free", "axle.front.nope"][..], "--free axle.front.nope")] {
+        let o = wheelload().arg("fit").arg(&exp).args(args).arg("--out").arg(&car).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(expect), "{args:?}: {err}");
+        assert!(!car.exists());
+    }
+}
