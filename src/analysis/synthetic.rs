@@ -21,11 +21,13 @@ pub struct BenchData<'a> {
     pub drift: f64,
     pub seed: u64,
     pub dt: f64,
+    /// Record length (s): the stroke program (≈ 50 s) is repeated or cut to it; None keeps it as it is.
+    pub duration: Option<f64>,
 }
 
 impl Default for BenchData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], spring_mismatch: 0.03, noise: 0.01, drift: 0.0, seed: 1, dt: 2e-3 }
+        Self { hidden: &[], spring_mismatch: 0.03, noise: 0.01, drift: 0.0, seed: 1, dt: 2e-3, duration: None }
     }
 }
 
@@ -52,7 +54,11 @@ impl BenchData<'_> {
         for s in self.hidden {
             truth.set(s)?;
         }
-        let z = travel(self.dt);
+        let mut z = travel(self.dt);
+        if let Some(d) = self.duration {
+            let n = (d / self.dt).round() as usize + 1;
+            z = z.iter().cycle().take(n).copied().collect();
+        }
         let model = VehicleModel::new(&truth, SteeringInput::Angle)?;
         let mut f = suspension_bench::run(&model, Corner::FL, &z, self.dt);
         let lo = f.iter().cloned().fold(f64::INFINITY, f64::min);
