@@ -94,11 +94,12 @@ pub fn simulate(e: &Experiment) -> Result<Record, String> {
             }
             Ok(r)
         }
-        Rig::Vehicle => simulate_vehicle(e),
+        Rig::Vehicle => simulate_vehicle(e, &e.vehicle),
     }
 }
 
-fn simulate_vehicle(e: &Experiment) -> Result<Record, String> {
+/// A vehicle experiment's compared channels for another vehicle (identification).
+pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, String> {
     let f = e.file.display();
     let name = e.spec.maneuver.as_deref().unwrap_or_default();
     let local = e.base_dir.join(name);
@@ -137,7 +138,7 @@ fn simulate_vehicle(e: &Experiment) -> Result<Record, String> {
         });
     }
     m.duration = m.duration.min(time[time.len() - 1]);
-    let rec = run(&e.vehicle, &m, &mdir, &RunOptions { sample_rate: Some(1.0 / e.dt), progress: false })?;
+    let rec = run(vehicle, &m, &mdir, &RunOptions { sample_rate: Some(1.0 / e.dt), progress: false })?;
     let mut out = Record::new(&[], &[]);
     out.time = time.clone();
     out.rows = vec![Vec::new(); time.len()];

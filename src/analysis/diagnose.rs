@@ -16,9 +16,11 @@
 //!    excitation; (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ_r(τ)), the sum of the
 //!    residual autocorrelation over the first lags until it drops below 0.05. Whiteness: Ljung–Box Q(20) of the
 //!    residual against χ²₂₀(0.99) = 37.6.
-//! 5. Verdict: the highest-ERR candidate passing all guards is confirmed by an LM refit of (θ, α_j) from α̂_j,
-//!    reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE before/after (RMS over the measured range) and
-//!    ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1). If no candidate passes and the residual is white: "no missing
+//! 5. Verdict: once a candidate passes every guard, each screened candidate (physical sign, excited, κ ≥ 0.1;
+//!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
+//!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
+//!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
+//!    lowest wins. If no candidate passes and the residual is white: "no missing
 //!    effect found"; if none passes and it is coloured: "residual not white but unexplained by the library".
 //!
 //! References: Chen, Billings & Luo, Int. J. Control 50(5) 1989 (ERR/FROLS); Ljung, *System Identification*,
@@ -32,7 +34,8 @@
 //! acceptance (< −10) is reported, not enforced; σ and LM assume white noise (N_eff corrects LM only); only
 //! the three bench effects; bench force is the only channel (no per-channel σ weighting).
 use crate::analysis::bench_problem::Bench;
-use crate::analysis::experiment::Experiment;
+use crate::analysis::experiment::{Experiment, Rig};
+use crate::analysis::vehicle_problem::{VehicleProblem, VEHICLE_LIBRARY};
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
 use nalgebra::DMatrix;
@@ -81,7 +84,7 @@ pub struct Diagnosis {
     pub whiteness_q: f64,
 }
 
-pub(crate) struct Lib {
+pub struct Lib {
     pub name: &'static str,
     pub delta: f64,
     pub min: f64,
@@ -145,16 +148,45 @@ pub fn effective_samples(r: &[f64]) -> f64 {
 
 /// Runs OSR on a suspension-bench experiment (see the module doc).
 pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
-    let f = exp.file.display();
-    let (bench, y, free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
+    match exp.spec.rig {
+        Rig::SuspensionBench => {
+            let (bench, y, free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
+            let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force(x, effect);
+            let score = |m: &[f64]| nrmse(&y, m);
+            osr(&Problem { file: &exp.file.display().to_string(), y: &y, base: &free, library: &LIBRARY, model: &model, score: &score })
+        }
+        Rig::Vehicle => {
+            let p = VehicleProblem::from_experiment(exp)?;
+            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect);
+            let score = |m: &[f64]| p.score(m);
+            osr(&Problem { file: &exp.file.display().to_string(), y: &p.y, base: &p.base, library: &VEHICLE_LIBRARY, model: &model, score: &score })
+        }
+    }
+}
+
+/// An identification problem for the OSR: measured y, the base parameters, the candidate effects, the model
+/// ŷ(θ, effect) on the same samples, and the error measure reported (NRMSE).
+pub struct Problem<'a> {
+    pub file: &'a str,
+    pub y: &'a [f64],
+    pub base: &'a [FreeParam],
+    pub library: &'a [Lib],
+    pub model: &'a dyn Fn(&[f64], Option<(&str, f64)>) -> Option<Vec<f64>>,
+    pub score: &'a dyn Fn(&[f64]) -> f64,
+}
+
+/// The orthogonalised sensitivity ranking of the module doc on a problem.
+pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
+    let f = pb.file;
+    let (y, free) = (pb.y, pb.base);
     let n = y.len();
     let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
+    let model = pb.model;
 
     // 1. Baseline re-tune.
-    let base_fit = fit(&free, &mut |x: &[f64]| bench.force(x, None).map(|m| resid(&m)))
-        .map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
+    let base_fit = fit(free, &mut |x: &[f64]| model(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
     let theta0 = base_fit.values.clone();
-    let y0 = bench.force(&theta0, None).ok_or_else(|| format!("{f}: diagnose: baseline model failed"))?;
+    let y0 = model(&theta0, None).ok_or_else(|| format!("{f}: diagnose: baseline model failed"))?;
     let r = resid(&y0);
     let sse0 = dot(&r, &r);
     let rnorm2 = sse0.max(1e-300);
@@ -165,7 +197,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
         let h = 1e-4 * theta0[i].abs().max(1e-6);
         let mut th = theta0.clone();
         th[i] += h;
-        let yi = bench.force(&th, None).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
+        let yi = model(&th, None).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
         jcols.push(nalgebra::DVector::from_iterator(n, yi.iter().zip(&y0).map(|(a, b)| (a - b) / h)));
     }
     let q = DMatrix::from_columns(&jcols).qr().q();
@@ -182,8 +214,8 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     // 3–4. Candidate scores.
     let mut cands = Vec::new();
     let mut tildes = Vec::new();
-    for l in &LIBRARY {
-        let yj = bench.force(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
+    for l in pb.library {
+        let yj = model(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
         let s: Vec<f64> = yj.iter().zip(&y0).map(|(a, b)| (a - b) / l.delta).collect();
         let st = project_out(&s);
         let (sn2, stn2) = (dot(&s, &s), dot(&st, &st));
@@ -240,45 +272,57 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     }
     cands.sort_by(|a, b| b.err.total_cmp(&a.err));
     let eligible = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected"));
+    // Screened: physical sign, excited, not absorbed by the re-tune; the LM test may still fail for effects
+    // whose one-step (linearised) score understates them (dry friction).
+    let screened = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected") && !s.starts_with("rejected: LM"));
 
-    // 5. Confirm the winner.
-    let nrmse_before = nrmse(&y, &y0);
+    // 5. Confirm by refit: every screened candidate once one passes all guards; the lowest ΔBIC wins.
+    let nrmse_before = (pb.score)(&y0);
     let white = whiteness_q < LB_THRESHOLD;
-    let Some(best) = cands.iter().find(|c| eligible(c)).cloned() else {
+    if !cands.iter().any(eligible) {
         let verdict = if white {
             "no missing effect found".to_string()
         } else {
             format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
         };
         return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q });
-    };
-    let lib = LIBRARY.iter().find(|l| l.name == best.name).expect("library entry");
-    let mut free1 = free.clone();
-    free1[0].start = theta0[0];
-    free1[1].start = theta0[1];
-    let start = best.amplitude.clamp(lib.min, lib.max);
-    free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), start, lib.min, lib.max));
-    let refit = fit(&free1, &mut |x: &[f64]| bench.force(&x[..2], Some((lib.name, x[2]))).map(|m| resid(&m)))
-        .map_err(|e| format!("{f}: diagnose: refit of {}: {e}", lib.name))?;
-    let y1 = bench
-        .force(&refit.values[..2], Some((lib.name, refit.values[2])))
-        .ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
-    let r1 = resid(&y1);
-    let sse1 = dot(&r1, &r1).max(1e-300);
+    }
+    let nb = free.len();
     let nf = n as f64;
-    let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + nf.ln();
-    let winner = Refit {
-        name: lib.name.to_string(),
-        amplitude: refit.values[2],
-        std_dev: refit.std_dev[2],
-        nrmse_before,
-        nrmse_after: nrmse(&y, &y1),
-        delta_bic,
-    };
-    let verdict = if delta_bic < -10.0 {
+    let mut refits: Vec<(usize, Refit)> = Vec::new();
+    for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
+        let lib = pb.library.iter().find(|l| l.name == c.name).expect("library entry");
+        let mut free1 = free.to_vec();
+        for (p, v) in free1.iter_mut().zip(&theta0) {
+            p.start = *v;
+        }
+        let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
+        free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), start.clamp(lib.min, lib.max), lib.min, lib.max));
+        let refit = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| resid(&m)))
+            .map_err(|e| format!("{f}: diagnose: refit of {}: {e}", lib.name))?;
+        let y1 = model(&refit.values[..nb], Some((lib.name, refit.values[nb]))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
+        let r1 = resid(&y1);
+        let sse1 = dot(&r1, &r1).max(1e-300);
+        let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + nf.ln();
+        refits.push((
+            k,
+            Refit { name: lib.name.to_string(), amplitude: refit.values[nb], std_dev: refit.std_dev[nb], nrmse_before, nrmse_after: (pb.score)(&y1), delta_bic },
+        ));
+    }
+    for (k, r) in &refits {
+        let c = &mut cands[*k];
+        c.flags.retain(|s| !s.starts_with("rejected: LM"));
+        c.flags.push(format!("refit: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}", r.amplitude, r.std_dev, r.nrmse_before, r.nrmse_after, r.delta_bic));
+    }
+    refits.sort_by(|a, b| a.1.delta_bic.total_cmp(&b.1.delta_bic));
+    // Ranking: the refitted candidates by ΔBIC, then the others by ERR.
+    let order: Vec<usize> = refits.iter().map(|(k, _)| *k).chain((0..cands.len()).filter(|k| !refits.iter().any(|(j, _)| j == k))).collect();
+    let cands: Vec<Candidate> = order.into_iter().map(|k| cands[k].clone()).collect();
+    let winner = refits.into_iter().next().map(|(_, r)| r).expect("at least one refit");
+    let verdict = if winner.delta_bic < -10.0 {
         format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev)
     } else {
-        format!("{} ranked first but the refit does not pay for it (ΔBIC = {delta_bic:.1} >= -10)", winner.name)
+        format!("{} ranked first but the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.name, winner.delta_bic)
     };
     Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q })
 }

@@ -14,6 +14,7 @@ pub mod plot;
 pub mod rainflow;
 pub mod report;
 pub mod study;
+pub mod vehicle_problem;
 pub mod synthetic;
 pub mod compare;
 pub mod diagnose;

@@ -82,7 +82,7 @@ fn with_channel(e: &Experiment, name: &str, y: &[f64]) -> Record {
 pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: Option<&AddedFit>) -> Result<String, String> {
     let given = compare_records(e, model_given)?;
     let ch = "bench.force";
-    let meas = e.meas.channel(ch).ok_or("report: the experiment compares no bench.force")?;
+    let meas = e.meas.channel(ch).ok_or("report: suspension-bench experiments (bench.force) only so far")?;
     let drive = e.meas.channel(&e.spec.drive[0]).ok_or("report: no drive channel")?;
     let model0 = model_given.channel(ch).ok_or("report: the model has no bench.force")?;
     let after = match added {
