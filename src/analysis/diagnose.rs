@@ -164,6 +164,9 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     }
 }
 
+/// ŷ(θ, optional (effect, amplitude)); None when that model cannot run.
+pub type ModelFn<'a> = dyn Fn(&[f64], Option<(&str, f64)>) -> Option<Vec<f64>> + 'a;
+
 /// An identification problem for the OSR: measured y, the base parameters, the candidate effects, the model
 /// ŷ(θ, effect) on the same samples, and the error measure reported (NRMSE).
 pub struct Problem<'a> {
@@ -171,7 +174,7 @@ pub struct Problem<'a> {
     pub y: &'a [f64],
     pub base: &'a [FreeParam],
     pub library: &'a [Lib],
-    pub model: &'a dyn Fn(&[f64], Option<(&str, f64)>) -> Option<Vec<f64>>,
+    pub model: &'a ModelFn<'a>,
     pub score: &'a dyn Fn(&[f64]) -> f64,
 }
 

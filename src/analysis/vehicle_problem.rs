@@ -40,7 +40,7 @@ impl<'a> VehicleProblem<'a> {
         for c in &exp.spec.compare {
             let m = exp.meas.channel(c).ok_or_else(|| format!("{f}: compare: no measured '{c}'"))?;
             let range = m.iter().cloned().fold(f64::MIN, f64::max) - m.iter().cloned().fold(f64::MAX, f64::min);
-            if !(range > 0.0) {
+            if range.is_nan() || range <= 0.0 {
                 return Err(format!("{f}: compare: '{c}' is constant in the record (nothing to identify from)"));
             }
             scales.push(1.0 / range);
