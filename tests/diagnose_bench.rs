@@ -103,3 +103,42 @@ fn a_slow_sensor_drift_does_not_hide_the_friction() {
     assert_eq!(dg.candidates[0].name, "strut_friction", "{}", report(&dg));
     refit_case("friction_drift", &["effects.strut_friction.enabled=true"], "strut_friction", 31, drift);
 }
+
+#[test]
+fn two_hidden_effects_are_found_one_after_the_other() {
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_pair_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let hidden = ["effects.strut_friction.enabled=true", "effects.bump_stop.enabled=true"];
+    let data = BenchData { hidden: &hidden, noise: NOISE, seed: 51, ..BenchData::default() };
+    let exp = data.write(&Vehicle::default_car(), &d).unwrap();
+    // Round 1 on the default car.
+    let e = experiment::load(&exp).unwrap();
+    let first = diagnose(&e).unwrap();
+    println!("== round 1\n{}", report(&first));
+    let a = first.winner.as_ref().expect("round 1 finds an effect").name.clone();
+    assert!(["strut_friction", "bump_stop"].contains(&a.as_str()), "{}", report(&first));
+    let fit1 = wheelload::analysis::add_effect::fit_with_effect(&e, &a, &[]).unwrap();
+    // Round 2 on the vehicle with the first effect added (what `fit --add --out` writes).
+    let mut v1 = fit1.vehicle.clone();
+    std::fs::write(d.join("v1.toml"), v1.to_documented_toml()).unwrap();
+    let mut text = std::fs::read_to_string(&exp).unwrap();
+    text.push_str("vehicle = \"v1.toml\"\n");
+    let exp2 = d.join("exp2.toml");
+    std::fs::write(&exp2, text).unwrap();
+    let e2 = experiment::load(&exp2).unwrap();
+    let second = diagnose(&e2).unwrap();
+    println!("== round 2\n{}", report(&second));
+    let b = second.winner.as_ref().expect("round 2 finds the other effect").name.clone();
+    assert_ne!(a, b, "{}", report(&second));
+    assert!(["strut_friction", "bump_stop"].contains(&b.as_str()));
+    let fit2 = wheelload::analysis::add_effect::fit_with_effect(&e2, &b, &[]).unwrap();
+    println!("NRMSE: {:.4} -> {:.4} ({a}) -> {:.4} ({b})", fit1.nrmse_retuned, fit1.nrmse_after, fit2.nrmse_after);
+    assert!(fit2.nrmse_after <= 0.5 * fit1.nrmse_retuned && fit2.nrmse_after <= 1.5 * NOISE);
+    // And a third round finds nothing more.
+    let mut v2 = fit2.vehicle.clone();
+    std::fs::write(d.join("v1.toml"), v2.to_documented_toml()).unwrap();
+    let third = diagnose(&experiment::load(&exp2).unwrap()).unwrap();
+    println!("== round 3\n{}", report(&third));
+    assert!(third.winner.is_none(), "{}", report(&third));
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -48,7 +48,7 @@ pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> 
         let names: Vec<&str> = LIBRARY.iter().map(|l| l.name).collect();
         format!("--add {effect}: not identifiable on the suspension bench; bench effects: {}", names.join(", "))
     })?;
-    let (bench, y, base_free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
+    let (bench, y, base_free) = Bench::from_experiment(exp, &[effect])?;
     let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
     let theta_given: Vec<f64> = base_free.iter().map(|p| p.start).collect();
     let given = bench.force(&theta_given, None).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;

@@ -84,6 +84,7 @@ pub struct Diagnosis {
     pub whiteness_q: f64,
 }
 
+#[derive(Debug, Clone, Copy)]
 pub struct Lib {
     pub name: &'static str,
     pub delta: f64,
@@ -148,20 +149,32 @@ pub fn effective_samples(r: &[f64]) -> f64 {
 
 /// Runs OSR on a suspension-bench experiment (see the module doc).
 pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
+    let file = exp.file.display().to_string();
+    // Candidates are the library's effects the vehicle does not have yet; those it has stay in the baseline
+    // (a second round after `fit --add` looks for the next effect).
+    let missing = |lib: &[Lib]| -> Vec<Lib> { lib.iter().filter(|l| !effect_enabled(&exp.vehicle, l.name)).copied().collect() };
     match exp.spec.rig {
         Rig::SuspensionBench => {
-            let (bench, y, free) = Bench::from_experiment(exp, &LIBRARY.map(|l| l.name))?;
+            let library = missing(&LIBRARY);
+            let (bench, y, free) = Bench::from_experiment(exp, &[])?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force(x, effect);
             let score = |m: &[f64]| nrmse(&y, m);
-            osr(&Problem { file: &exp.file.display().to_string(), y: &y, base: &free, library: &LIBRARY, model: &model, score: &score })
+            osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score })
         }
         Rig::Vehicle => {
+            let library = missing(&VEHICLE_LIBRARY);
             let p = VehicleProblem::from_experiment(exp)?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect);
             let score = |m: &[f64]| p.score(m);
-            osr(&Problem { file: &exp.file.display().to_string(), y: &p.y, base: &p.base, library: &VEHICLE_LIBRARY, model: &model, score: &score })
+            osr(&Problem { file: &file, y: &p.y, base: &p.base, library: &library, model: &model, score: &score })
         }
     }
+}
+
+/// True when `effects.<name>.enabled` is set in the vehicle.
+pub fn effect_enabled(v: &crate::model::vehicle::Vehicle, name: &str) -> bool {
+    let mut p = v.params.clone();
+    crate::params::flatten(&mut p).iter().any(|f| f.key == format!("effects.{name}.enabled") && f.value != 0.0)
 }
 
 /// ŷ(θ, optional (effect, amplitude)); None when that model cannot run.

@@ -31,10 +31,7 @@ pub struct VehicleProblem<'a> {
 impl<'a> VehicleProblem<'a> {
     pub fn from_experiment(exp: &'a Experiment) -> Result<Self, String> {
         let f = exp.file.display();
-        let mut base_vehicle = exp.vehicle.clone();
-        for l in &VEHICLE_LIBRARY {
-            base_vehicle.set(&format!("effects.{}.enabled=false", l.name)).map_err(|e| format!("{f}: {e}"))?;
-        }
+        let base_vehicle = exp.vehicle.clone();
         let mut y = Vec::new();
         let mut scales = Vec::new();
         for c in &exp.spec.compare {
