@@ -23,7 +23,7 @@ fn normal(rng: &mut impl Rng) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 
-fn case(name: &str, hidden: &[&str], seed: u64) -> Diagnosis {
+fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_vehicle_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
@@ -62,7 +62,7 @@ fn case(name: &str, hidden: &[&str], seed: u64) -> Diagnosis {
     let dg = diagnose(&e).unwrap();
     println!("== {name} ({:.1} s)\n{}", t0.elapsed().as_secs_f64(), report(&dg));
     let _ = std::fs::remove_dir_all(&d);
-    dg
+    (dg, e)
 }
 
 /// Ranked first, confirmed (ΔBIC < −10), amplitude close to the truth (1), error at the noise floor; and the
@@ -81,16 +81,25 @@ fn assert_found(dg: &Diagnosis, name: &str, amplitude_tol: f64) {
 
 #[test]
 fn hidden_load_dependent_relaxation_is_found_on_a_step_steer() {
-    assert_found(&case("relaxation", &["effects.tire_relaxation.enabled=true"], 41), "tire_relaxation", 0.25);
+    assert_found(&case("relaxation", &["effects.tire_relaxation.enabled=true"], 41).0, "tire_relaxation", 0.25);
 }
 
 #[test]
 fn hidden_kingpin_friction_is_found_on_a_step_steer() {
-    assert_found(&case("kingpin", &["effects.kingpin_friction.enabled=true"], 42), "kingpin_friction", 0.1);
+    let (dg, e) = case("kingpin", &["effects.kingpin_friction.enabled=true"], 42);
+    assert_found(&dg, "kingpin_friction", 0.1);
+    // `fit --add kingpin_friction` at vehicle level recovers the base mismatches too (izz +5 %, gain −3 %).
+    let t0 = std::time::Instant::now();
+    let a = wheelload::analysis::add_effect::fit_with_effect(&e, "kingpin_friction", &[]).unwrap();
+    println!("{}fitted in {:.1} s", wheelload::analysis::add_effect::report(&a), t0.elapsed().as_secs_f64());
+    let p = Vehicle::default_car().params;
+    assert!((a.values[0] / p.body.izz - 1.05).abs() < 0.03, "izz {}", a.values[0] / p.body.izz);
+    assert!((a.values[1] / p.steering.steer_gain - 0.97).abs() < 0.01, "gain {}", a.values[1] / p.steering.steer_gain);
+    assert!((a.values[2] - 1.0).abs() < 0.1 && a.nrmse_after <= 1.5 * NOISE);
 }
 
 #[test]
 fn control_step_steer_finds_nothing() {
-    let dg = case("control", &[], 43);
+    let (dg, _) = case("control", &[], 43);
     assert!(dg.winner.is_none(), "{}", report(&dg));
 }

@@ -1,11 +1,13 @@
-//! `fit EXPERIMENT --add EFFECT [--free KEY ...]`: refit a bench experiment with an effect of the catalogue
-//! added — the base parameters (spring rate, damper scale, as `diagnose` re-tunes them), the effect's
+//! `fit EXPERIMENT --add EFFECT [--free KEY ...]`: refit an experiment with an effect of the catalogue
+//! added — the base parameters (bench: spring rate, damper scale; vehicle: yaw inertia, steer gain, as
+//! `diagnose` re-tunes them), the effect's
 //! amplitude and any further parameters by key, by the bounded Levenberg–Marquardt of `analysis::fit` with
 //! standard deviations from the final Jacobian — and give the error before and after and the updated vehicle.
 
 use crate::analysis::bench_problem::Bench;
-use crate::analysis::diagnose::LIBRARY;
-use crate::analysis::experiment::Experiment;
+use crate::analysis::diagnose::{Lib, LIBRARY};
+use crate::analysis::experiment::{Experiment, Rig};
+use crate::analysis::vehicle_problem::{VehicleProblem, VEHICLE_LIBRARY};
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
 use crate::model::vehicle::Vehicle;
@@ -27,7 +29,8 @@ pub struct AddedFit {
     pub termination: String,
     #[serde(skip)]
     pub vehicle: Vehicle,
-    /// The model's force before (re-tuned, no effect) and after (with the effect), for reports.
+    /// The model before (re-tuned, no effect) and after (with the effect), for reports: the bench force (N), or
+    /// the vehicle's compared channels scaled by their ranges and stacked.
     #[serde(skip)]
     pub model_before: Vec<f64>,
     #[serde(skip)]
@@ -42,20 +45,69 @@ fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
     Ok(FreeParam::new(key, f.value, f.meta.min, f.meta.max))
 }
 
+/// ŷ or the vehicle for (θ, effect, extra keys).
+type Eval<'a, T> = Box<dyn Fn(&[f64], Option<(&str, f64)>, &[(String, f64)]) -> T + 'a>;
+
+/// The rig's identification problem in one shape: measured y, base parameters, model, vehicle, error measure.
+struct Setup<'a> {
+    y: Vec<f64>,
+    base: Vec<FreeParam>,
+    base_vehicle: Vehicle,
+    library: &'static [Lib],
+    model: Eval<'a, Option<Vec<f64>>>,
+    vehicle: Eval<'a, Result<Vehicle, String>>,
+    score: Box<dyn Fn(&[f64]) -> f64 + 'a>,
+}
+
+fn setup<'a>(exp: &'a Experiment, effect: &str) -> Result<Setup<'a>, String> {
+    Ok(match exp.spec.rig {
+        Rig::SuspensionBench => {
+            let (bench, y, base) = Bench::from_experiment(exp, &[effect])?;
+            let bench = std::rc::Rc::new(bench);
+            let (b1, b2) = (bench.clone(), bench.clone());
+            let y2 = y.clone();
+            Setup {
+                base_vehicle: bench.base.clone(),
+                y,
+                base,
+                library: &LIBRARY,
+                model: Box::new(move |x, e, extra| b1.force_with(x, e, extra)),
+                vehicle: Box::new(move |x, e, extra| b2.vehicle(x, e, extra)),
+                score: Box::new(move |m| nrmse(&y2, m)),
+            }
+        }
+        Rig::Vehicle => {
+            let p = std::rc::Rc::new(VehicleProblem::from_experiment(exp)?);
+            let (p1, p2, p3) = (p.clone(), p.clone(), p.clone());
+            Setup {
+                base_vehicle: p.base_vehicle.clone(),
+                y: p.y.clone(),
+                base: p.base.clone(),
+                library: &VEHICLE_LIBRARY,
+                model: Box::new(move |x, e, extra| p1.response(x, e, extra)),
+                vehicle: Box::new(move |x, e, extra| p2.vehicle(x, e, extra)),
+                score: Box::new(move |m| p3.score(m)),
+            }
+        }
+    })
+}
+
 pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> Result<AddedFit, String> {
     let f = exp.file.display();
-    let lib = LIBRARY.iter().find(|l| l.name == effect).ok_or_else(|| {
-        let names: Vec<&str> = LIBRARY.iter().map(|l| l.name).collect();
-        format!("--add {effect}: not identifiable on the suspension bench; bench effects: {}", names.join(", "))
+    let s = setup(exp, effect)?;
+    let lib = s.library.iter().find(|l| l.name == effect).ok_or_else(|| {
+        let names: Vec<&str> = s.library.iter().map(|l| l.name).collect();
+        format!("--add {effect}: not identifiable on this rig; its effects: {}", names.join(", "))
     })?;
-    let (bench, y, base_free) = Bench::from_experiment(exp, &[effect])?;
+    let y = &s.y;
     let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
-    let theta_given: Vec<f64> = base_free.iter().map(|p| p.start).collect();
-    let given = bench.force(&theta_given, None).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
-    let retune = fit(&base_free, &mut |x: &[f64]| bench.force(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: re-tune: {e}"))?;
-    let before = bench.force(&retune.values, None).ok_or_else(|| format!("{f}: re-tuned model failed"))?;
+    let nb = s.base.len();
+    let theta_given: Vec<f64> = s.base.iter().map(|p| p.start).collect();
+    let given = (s.model)(&theta_given, None, &[]).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let retune = fit(&s.base, &mut |x: &[f64]| (s.model)(x, None, &[]).map(|m| resid(&m))).map_err(|e| format!("{f}: re-tune: {e}"))?;
+    let before = (s.model)(&retune.values, None, &[]).ok_or_else(|| format!("{f}: re-tuned model failed"))?;
 
-    let mut free = base_free.clone();
+    let mut free = s.base.clone();
     for (p, v) in free.iter_mut().zip(&retune.values) {
         p.start = *v;
     }
@@ -63,21 +115,21 @@ pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> 
     free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
     let n_fixed = free.len();
     for k in free_keys {
-        free.push(free_by_key(&bench.base, k)?);
+        free.push(free_by_key(&s.base_vehicle, k)?);
     }
     let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };
-    let r = fit(&free, &mut |x: &[f64]| bench.force_with(&x[..2], Some((effect, x[2])), &extra(x)).map(|m| resid(&m)))
+    let r = fit(&free, &mut |x: &[f64]| (s.model)(&x[..nb], Some((effect, x[nb])), &extra(x)).map(|m| resid(&m)))
         .map_err(|e| format!("{f}: refit with {effect}: {e}"))?;
-    let after = bench.force_with(&r.values[..2], Some((effect, r.values[2])), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
-    let vehicle = bench.vehicle(&r.values[..2], Some((effect, r.values[2])), &extra(&r.values))?;
+    let after = (s.model)(&r.values[..nb], Some((effect, r.values[nb])), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
+    let vehicle = (s.vehicle)(&r.values[..nb], Some((effect, r.values[nb])), &extra(&r.values))?;
     Ok(AddedFit {
         effect: effect.to_string(),
         names: r.names.clone(),
         values: r.values.clone(),
         std_dev: r.std_dev.clone(),
-        nrmse_given: nrmse(&y, &given),
-        nrmse_retuned: nrmse(&y, &before),
-        nrmse_after: nrmse(&y, &after),
+        nrmse_given: (s.score)(&given),
+        nrmse_retuned: (s.score)(&before),
+        nrmse_after: (s.score)(&after),
         termination: r.termination.clone(),
         vehicle,
         model_before: before,

@@ -164,7 +164,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
         Rig::Vehicle => {
             let library = missing(&VEHICLE_LIBRARY);
             let p = VehicleProblem::from_experiment(exp)?;
-            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect);
+            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect, &[]);
             let score = |m: &[f64]| p.score(m);
             osr(&Problem { file: &file, y: &p.y, base: &p.base, library: &library, model: &model, score: &score })
         }

@@ -22,7 +22,7 @@ const BASE_KEYS: [&str; 2] = ["body.izz", "steering.steer_gain"];
 
 pub struct VehicleProblem<'a> {
     exp: &'a Experiment,
-    base_vehicle: Vehicle,
+    pub base_vehicle: Vehicle,
     scales: Vec<f64>,
     pub y: Vec<f64>,
     pub base: Vec<FreeParam>,
@@ -51,9 +51,12 @@ impl<'a> VehicleProblem<'a> {
         Ok(Self { exp, base_vehicle, scales, y, base })
     }
 
-    /// The vehicle for base parameters θ and an optional (effect, amplitude).
-    pub fn vehicle(&self, theta: &[f64], effect: Option<(&str, f64)>) -> Result<Vehicle, String> {
+    /// The vehicle for base parameters θ, an optional (effect, amplitude) and extra (key, value).
+    pub fn vehicle(&self, theta: &[f64], effect: Option<(&str, f64)>, extra: &[(String, f64)]) -> Result<Vehicle, String> {
         let mut v = self.base_vehicle.clone();
+        for (k, x) in extra {
+            v.set(&format!("{k}={x:?}"))?;
+        }
         for (k, x) in BASE_KEYS.iter().zip(theta) {
             v.set(&format!("{k}={x:?}"))?;
         }
@@ -65,8 +68,8 @@ impl<'a> VehicleProblem<'a> {
     }
 
     /// Stacked, range-scaled model channels; None when the vehicle is invalid or the run fails.
-    pub fn response(&self, theta: &[f64], effect: Option<(&str, f64)>) -> Option<Vec<f64>> {
-        let v = self.vehicle(theta, effect).ok()?;
+    pub fn response(&self, theta: &[f64], effect: Option<(&str, f64)>, extra: &[(String, f64)]) -> Option<Vec<f64>> {
+        let v = self.vehicle(theta, effect, extra).ok()?;
         let rec = simulate_vehicle(self.exp, &v).ok()?;
         let mut out = Vec::with_capacity(self.y.len());
         for (c, s) in self.exp.spec.compare.iter().zip(&self.scales) {
