@@ -29,7 +29,8 @@ fn assert_found(dg: &Diagnosis, name: &str) -> f64 {
     assert_eq!(dg.candidates[0].name, name, "{}", report(dg));
     let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(dg)));
     assert_eq!(w.name, name);
-    assert!(w.delta_bic < -10.0, "{}", report(dg));
+    assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(dg));
+    assert!(dg.input_q > 38.9, "the missing effect leaves the residual correlated with the input\n{}", report(dg));
     assert!(w.nrmse_after <= 0.5 * w.nrmse_before, "{}", report(dg));
     assert!(w.nrmse_after <= 1.5 * NOISE, "{}", report(dg));
     w.amplitude
@@ -61,7 +62,7 @@ fn control_finds_nothing() {
     let dg = case("control", &[], 14);
     assert!(dg.winner.is_none(), "{}", report(&dg));
     assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
-    assert!(dg.whiteness_q < 37.6);
+    assert!(dg.whiteness_q < 37.6 && dg.input_q < 38.9, "{}", report(&dg));
 }
 
 /// `fit --add`: the hidden effect added and refitted at least halves the error and ends near the noise floor.

@@ -71,7 +71,8 @@ fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Exper
 fn assert_found(dg: &Diagnosis, name: &str, amplitude_tol: f64) {
     assert_eq!(dg.candidates[0].name, name, "{}", report(dg));
     let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(dg)));
-    assert!(w.delta_bic < -10.0, "{}", report(dg));
+    assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(dg));
+    assert!(dg.verdict.starts_with("missing effect"), "{}", report(dg));
     assert!((w.amplitude - 1.0).abs() < amplitude_tol, "{}", report(dg));
     assert!(w.nrmse_after <= 1.5 * NOISE, "{}", report(dg));
     let excess = |e: f64| (e * e - NOISE * NOISE).max(0.0).sqrt();
@@ -102,4 +103,5 @@ fn hidden_kingpin_friction_is_found_on_a_step_steer() {
 fn control_step_steer_finds_nothing() {
     let (dg, _) = case("control", &[], 43);
     assert!(dg.winner.is_none(), "{}", report(&dg));
+    assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
 }

@@ -1,5 +1,5 @@
-//! Which physical effect is missing? Orthogonalised Sensitivity Ranking (OSR) for suspension-bench experiments
-//! (research note `diagnosis.md` §0–§2; first working version, bench rig only).
+//! Which physical effect is missing? Orthogonalised Sensitivity Ranking (OSR) for suspension-bench and vehicle
+//! experiments (research note `diagnosis.md` §0–§2; problems in `bench_problem` and `vehicle_problem`).
 //!
 //! Algorithm (diagnosis.md §1, "Recommended algorithm"):
 //! 1. Baseline θ0 = spring rate `axle.<front|rear>.spring.rate` of the corner's axle and a scale on every
@@ -20,19 +20,24 @@
 //!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
 //!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
 //!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
-//!    lowest wins. If no candidate passes and the residual is white: "no missing
-//!    effect found"; if none passes and it is coloured: "residual not white but unexplained by the library".
+//!    lowest wins. If no candidate passes: "no missing effect found" when the residual is white and
+//!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
+//!
+//! 6. Held-out check: the baseline and the winner are refitted without every fourth of 40 blocks of each
+//!    channel; the winner is confirmed only when it lowers the SSE on those blocks (`holdout_ratio` < 1).
+//!    Input cross-correlation: N Σ_{τ=0}^{20} ρ²(r, Δu) of the baseline residual with the input's increments
+//!    against χ²₂₁(0.99) = 38.9; "no missing effect found" needs it inside and the residual white.
+//!
+//! Limits: one greedy step per call (a second round runs on the vehicle with the first effect added: candidates
+//! are the effects the vehicle lacks); no anti-alias filter or transient drop (step 1 of §1); no shape grid
+//! (bump-stop clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); σ and
+//! LM assume white noise (N_eff corrects LM only); the cross-correlation statistic's lags are not independent
+//! for a smooth input (a crude first-difference pre-whitening only).
 //!
 //! References: Chen, Billings & Luo, Int. J. Control 50(5) 1989 (ERR/FROLS); Ljung, *System Identification*,
 //! 2nd ed. 1999, §16.6 (residual whiteness, Ljung–Box); score/LM test = N·R² of the residual on the
 //! orthogonalised sensitivity; Kennedy & O'Hagan, JRSS-B 63 (2001) and Brynjarsdóttir & O'Hagan, Inverse
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
-//!
-//! Limits: one greedy step (no re-linearisation and second round); no anti-alias filter or transient drop
-//! (step 1 of §1); no held-out segment check; no input cross-correlation test; no shape grid (bump-stop
-//! clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); the ΔBIC
-//! acceptance (< −10) is reported, not enforced; σ and LM assume white noise (N_eff corrects LM only); only
-//! the three bench effects; bench force is the only channel (no per-channel σ weighting).
 use crate::analysis::bench_problem::Bench;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{VehicleProblem, VEHICLE_LIBRARY};
@@ -47,6 +52,8 @@ pub const LM_THRESHOLD: f64 = 10.8;
 pub const LB_THRESHOLD: f64 = 37.6;
 /// Ljung–Box lags.
 pub const LB_LAGS: usize = 20;
+/// χ²₂₁(0.99): threshold of the input cross-correlation test over lags 0..20.
+pub const XC_THRESHOLD: f64 = 38.9;
 
 /// One ranked candidate.
 #[derive(Debug, Clone, Serialize)]
@@ -73,6 +80,8 @@ pub struct Refit {
     pub nrmse_before: f64,
     pub nrmse_after: f64,
     pub delta_bic: f64,
+    /// SSE on the held-out samples with the effect, over the baseline's, both fitted without those samples.
+    pub holdout_ratio: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -82,6 +91,8 @@ pub struct Diagnosis {
     pub verdict: String,
     /// Ljung–Box Q(20) of the baseline residual.
     pub whiteness_q: f64,
+    /// Input cross-correlation statistic of the baseline residual (see `input_correlation`).
+    pub input_q: f64,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -159,14 +170,19 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
             let (bench, y, free) = Bench::from_experiment(exp, &[])?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force(x, effect);
             let score = |m: &[f64]| nrmse(&y, m);
-            osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score })
+            let holdout = held_out_blocks(y.len(), 1);
+            let input = bench.travel.clone();
+            osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments: 1 })
         }
         Rig::Vehicle => {
             let library = missing(&VEHICLE_LIBRARY);
             let p = VehicleProblem::from_experiment(exp)?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect, &[]);
             let score = |m: &[f64]| p.score(m);
-            osr(&Problem { file: &file, y: &p.y, base: &p.base, library: &library, model: &model, score: &score })
+            let segments = exp.spec.compare.len();
+            let holdout = held_out_blocks(p.y.len(), segments);
+            let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
+            osr(&Problem { file: &file, y: &p.y, base: &p.base, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
         }
     }
 }
@@ -189,6 +205,43 @@ pub struct Problem<'a> {
     pub library: &'a [Lib],
     pub model: &'a ModelFn<'a>,
     pub score: &'a dyn Fn(&[f64]) -> f64,
+    /// Samples held out of the confirming refit (true), for the held-out check.
+    pub holdout: &'a [bool],
+    /// The driving input (one record) and how many stacked channel segments y has, for the input
+    /// cross-correlation test.
+    pub input: &'a [f64],
+    pub segments: usize,
+}
+
+/// Held-out samples: every fourth of 40 blocks in each of `segments` equal stacked segments of `n` samples,
+/// so the held-out data sees every kind of excitation the record has (a single end segment would not).
+pub fn held_out_blocks(n: usize, segments: usize) -> Vec<bool> {
+    let len = (n / segments.max(1)).max(1);
+    let block = (len / 40).max(1);
+    (0..n).map(|k| ((k % len) / block) % 4 == 3).collect()
+}
+
+/// Input cross-correlation statistic N Σ_{τ=0}^{m} ρ_ru(τ)² of the residual against the input's increments
+/// (first differences: a crude pre-whitening, without which a slow input correlates with any slow residual),
+/// the largest over the stacked segments (≈ χ²_{m+1} for a residual independent of the input).
+pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> f64 {
+    let du: Vec<f64> = std::iter::once(0.0).chain(u.windows(2).map(|w| w[1] - w[0])).collect();
+    let u = du.as_slice();
+    let len = r.len() / segments.max(1);
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len().max(1) as f64;
+    let (um, n) = (mean(u), len.min(u.len()));
+    let uc: Vec<f64> = u[..n].iter().map(|v| v - um).collect();
+    let uu: f64 = uc.iter().map(|v| v * v).sum();
+    (0..segments.max(1))
+        .map(|s| {
+            let seg = &r[s * len..s * len + n];
+            let rm = mean(seg);
+            let rc: Vec<f64> = seg.iter().map(|v| v - rm).collect();
+            let rr: f64 = rc.iter().map(|v| v * v).sum();
+            let d = (rr * uu).sqrt().max(1e-300);
+            (0..=m.min(n.saturating_sub(1))).map(|tau| (tau..n).map(|k| rc[k] * uc[k - tau]).sum::<f64>() / d).map(|c| n as f64 * c * c).sum::<f64>()
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The orthogonalised sensitivity ranking of the module doc on a problem.
@@ -225,6 +278,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
 
     // Noise statistics of the residual.
     let whiteness_q = ljung_box(&r, LB_LAGS);
+    let input_q = input_correlation(&r, pb.input, pb.segments, LB_LAGS);
     let n_eff = effective_samples(&r);
 
     // 3–4. Candidate scores.
@@ -296,12 +350,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let nrmse_before = (pb.score)(&y0);
     let white = whiteness_q < LB_THRESHOLD;
     if !cands.iter().any(eligible) {
-        let verdict = if white {
+        let verdict = if white && input_q < XC_THRESHOLD {
             "no missing effect found".to_string()
-        } else {
+        } else if !white {
             format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
+        } else {
+            format!("residual correlated with the input (Q = {input_q:.1} > {XC_THRESHOLD}) but unexplained by the candidate library")
         };
-        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q });
+        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q });
     }
     let nb = free.len();
     let nf = n as f64;
@@ -322,7 +378,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + nf.ln();
         refits.push((
             k,
-            Refit { name: lib.name.to_string(), amplitude: refit.values[nb], std_dev: refit.std_dev[nb], nrmse_before, nrmse_after: (pb.score)(&y1), delta_bic },
+            Refit { name: lib.name.to_string(), amplitude: refit.values[nb], std_dev: refit.std_dev[nb], nrmse_before, nrmse_after: (pb.score)(&y1), delta_bic, holdout_ratio: f64::NAN },
         ));
     }
     for (k, r) in &refits {
@@ -334,13 +390,30 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     // Ranking: the refitted candidates by ΔBIC, then the others by ERR.
     let order: Vec<usize> = refits.iter().map(|(k, _)| *k).chain((0..cands.len()).filter(|k| !refits.iter().any(|(j, _)| j == k))).collect();
     let cands: Vec<Candidate> = order.into_iter().map(|k| cands[k].clone()).collect();
-    let winner = refits.into_iter().next().map(|(_, r)| r).expect("at least one refit");
-    let verdict = if winner.delta_bic < -10.0 {
+    let mut winner = refits.into_iter().next().map(|(_, r)| r).expect("at least one refit");
+    // Held-out check: baseline and winner refitted without the held-out samples; the effect must lower their SSE.
+    let train = |m: &[f64]| -> Vec<f64> { resid(m).into_iter().zip(pb.holdout).filter(|(_, h)| !**h).map(|(v, _)| v).collect() };
+    let held_sse = |m: &[f64]| -> f64 { resid(m).iter().zip(pb.holdout).filter(|(_, h)| **h).map(|(v, _)| v * v).sum() };
+    let lib = pb.library.iter().find(|l| l.name == winner.name).expect("library entry");
+    let base_tr = fit(free, &mut |x: &[f64]| model(x, None).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
+    let mut free1 = free.to_vec();
+    for (p, v) in free1.iter_mut().zip(&base_tr.values) {
+        p.start = *v;
+    }
+    free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), winner.amplitude.clamp(lib.min, lib.max), lib.min, lib.max));
+    let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m)))
+        .map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
+    let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
+    let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb]))).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
+    winner.holdout_ratio = h1 / h0.max(1e-300);
+    let verdict = if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
         format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev)
+    } else if winner.delta_bic < -10.0 {
+        format!("{} ranked first but does not hold on the held-out segment (SSE ratio {:.3})", winner.name, winner.holdout_ratio)
     } else {
         format!("{} ranked first but the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.name, winner.delta_bic)
     };
-    Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q })
+    Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q })
 }
 
 /// Plain-text report of a diagnosis.
@@ -363,10 +436,15 @@ pub fn report(d: &Diagnosis) -> String {
         d.whiteness_q,
         if d.whiteness_q < LB_THRESHOLD { "white, <" } else { "coloured, >=" }
     ));
+    s.push_str(&format!(
+        "input cross-correlation: Q = {:.1} ({} {XC_THRESHOLD})\n",
+        d.input_q,
+        if d.input_q < XC_THRESHOLD { "inside, <" } else { "outside, >=" }
+    ));
     if let Some(w) = &d.winner {
         s.push_str(&format!(
-            "refit {}: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}\n",
-            w.name, w.amplitude, w.std_dev, w.nrmse_before, w.nrmse_after, w.delta_bic
+            "refit {}: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}, held-out SSE ratio {:.3}\n",
+            w.name, w.amplitude, w.std_dev, w.nrmse_before, w.nrmse_after, w.delta_bic, w.holdout_ratio
         ));
     }
     s.push_str(&format!("verdict: {}\n", d.verdict));
