@@ -105,3 +105,8 @@ fn control_step_steer_finds_nothing() {
     assert!(dg.winner.is_none(), "{}", report(&dg));
     assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
 }
+
+#[test]
+fn hidden_steering_assist_is_found_on_a_step_steer() {
+    assert_found(&case("assist", &["effects.steering_assist.enabled=true"], 44).0, "steering_assist", 0.1);
+}

@@ -111,7 +111,7 @@ pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> 
     for (p, v) in free.iter_mut().zip(&retune.values) {
         p.start = *v;
     }
-    let start = if lib.signed { 0.0 } else { 1.0f64.clamp(lib.min, lib.max) };
+    let start = lib.start(if lib.signed { 0.0 } else { 1.0 });
     free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
     let n_fixed = free.len();
     for k in free_keys {

@@ -13,7 +13,8 @@
 //! 4. Guards: (a) sign: friction and stop amplitudes must be ≥ 0 (rejected otherwise); Δc may be either sign
 //!    (said in the flags); (b) κ < 0.1: "indistinguishable from re-tuning the base parameters"; (c) collinearity:
 //!    |cos(s̃_i, s̃_k)| > 0.9 with ERRs within 20 % of each other flags "ambiguous with k" and names the separating
-//!    excitation; (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ_r(τ)), the sum of the
+//!    excitation; (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ(τ)) of the residual
+//!    less the candidate's one-step share (r − α̂_j s̃_j: colour from the missing effect itself is not noise), the sum of the
 //!    residual autocorrelation over the first lags until it drops below 0.05. Whiteness: Ljung–Box Q(20) of the
 //!    residual against χ²₂₀(0.99) = 37.6.
 //! 5. Verdict: once a candidate passes every guard, each screened candidate (physical sign, excited, κ ≥ 0.1;
@@ -102,6 +103,14 @@ pub struct Lib {
     pub min: f64,
     pub max: f64,
     pub signed: bool,
+}
+
+impl Lib {
+    /// A start amplitude strictly inside the bounds (the bounded LM needs one).
+    pub fn start(&self, a: f64) -> f64 {
+        let span = self.max - self.min;
+        a.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span)
+    }
 }
 
 pub(crate) const LIBRARY: [Lib; 3] = [
@@ -297,6 +306,9 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
             let c = dot(&st, &r);
             ((stn2 / sn2).sqrt(), c * c / (stn2 * rnorm2), c / stn2)
         };
+        // N_eff from the residual with this candidate's share removed: a residual coloured by the missing effect
+        // itself must not count as coloured noise (it would hide the strongest candidates).
+        let n_eff = if amp != 0.0 { effective_samples(&r.iter().zip(&st).map(|(a, b)| a - amp * b).collect::<Vec<_>>()) } else { n_eff };
         let lm = n_eff * err;
         if !l.signed && amp < 0.0 {
             flags.push(format!("rejected: amplitude {amp:.3} < 0 is non-physical"));
@@ -369,7 +381,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
             p.start = *v;
         }
         let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
-        free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), start.clamp(lib.min, lib.max), lib.min, lib.max));
+        free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(start), lib.min, lib.max));
         let refit = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| resid(&m)))
             .map_err(|e| format!("{f}: diagnose: refit of {}: {e}", lib.name))?;
         let y1 = model(&refit.values[..nb], Some((lib.name, refit.values[nb]))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
@@ -400,7 +412,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     for (p, v) in free1.iter_mut().zip(&base_tr.values) {
         p.start = *v;
     }
-    free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), winner.amplitude.clamp(lib.min, lib.max), lib.min, lib.max));
+    free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(winner.amplitude), lib.min, lib.max));
     let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m)))
         .map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
     let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
