@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{ecf38dde-6ce1-33c5-ff2c-79aa206ea2f5}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{5a24854f-74ad-319d-5c11-ae120b20908d}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -862,358 +862,430 @@
     <ScalarVariable name="tire.FL.rolling_radius" valueReference="251" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="252" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="252" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="253" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="253" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="254" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="255" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="256" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="257" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.FL.travel" valueReference="258" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="259" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="254" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="260" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="255" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="261" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="256" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="262" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="257" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="263" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="258" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="264" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="259" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="265" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="260" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="266" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="261" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="267" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="262" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="268" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="263" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="269" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="264" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="270" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="265" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="271" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="266" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="272" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="267" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="273" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="268" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="274" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="269" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="275" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="270" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="276" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="271" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="277" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="272" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="278" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="273" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="279" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="274" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="280" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="275" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="281" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="276" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="282" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="277" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="283" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="278" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="284" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="279" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="285" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="280" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="286" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="281" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="287" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="282" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="288" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="283" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="289" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="290" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="291" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="292" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="293" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.FR.travel" valueReference="294" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="295" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="284" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="296" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="285" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="297" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="286" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="298" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="287" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="299" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="288" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="300" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="289" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="301" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="290" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="302" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="291" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="303" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="292" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="304" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="293" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="305" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="294" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="306" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="295" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="307" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="296" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="308" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="297" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="309" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="298" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="310" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="299" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="311" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="300" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="312" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="301" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="313" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="302" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="314" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="303" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="315" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="304" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="316" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="305" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="317" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="306" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="318" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="307" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="319" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="308" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="320" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="309" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="321" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="310" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="322" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="311" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="323" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="312" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="324" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="313" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="325" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="326" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="327" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="328" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="329" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.RL.travel" valueReference="330" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="331" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="314" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="332" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="315" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="333" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="316" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="334" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="317" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="335" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="318" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="336" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="319" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="337" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="320" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="338" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="321" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="339" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="322" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="340" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="323" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="341" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="324" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="342" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="325" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="343" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="326" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="344" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="327" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="345" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="328" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="346" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="329" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="347" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="330" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="348" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="331" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="349" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="332" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="350" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="333" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="351" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="334" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="352" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="335" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="353" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="336" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="354" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="337" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="355" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="338" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="356" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="339" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="357" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="340" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="358" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="341" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="359" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="342" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="360" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="343" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="361" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="362" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="363" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="364" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="365" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.RR.travel" valueReference="366" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="367" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="344" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="368" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="345" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="369" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="346" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="370" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="347" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="371" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="348" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="372" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="349" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="373" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="350" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="374" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="351" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="375" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="352" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="376" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="353" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="377" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="354" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="378" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="355" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="379" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="356" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="380" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="357" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="381" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="358" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="382" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="359" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="383" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="360" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="384" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="361" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="385" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="362" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="386" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="363" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="387" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="364" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="388" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="365" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="389" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="366" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="390" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="367" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="391" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="368" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="392" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="369" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="393" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1361,6 +1433,30 @@
       <Unknown index="368"/>
       <Unknown index="369"/>
       <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="229"/>
@@ -1505,6 +1601,30 @@
       <Unknown index="368"/>
       <Unknown index="369"/>
       <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

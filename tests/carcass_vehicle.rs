@@ -51,6 +51,9 @@ fn carcass_on_starts_in_equilibrium_and_keeps_the_static_loads() {
     let expect = (sim.model.design[0].static_load - ring.params.mass * 9.81) / ring.stiffness()[2];
     println!("FL ring deflection {:.4} mm, closed form {:.4} mm", 1e3 * dz, 1e3 * expect);
     assert!((dz / expect - 1.0).abs() < 0.01);
+    // And the output channel reports it.
+    let out = s1.get("tire.FL.carcass_dz");
+    assert!((out / expect - 1.0).abs() < 0.01, "tire.FL.carcass_dz = {out}, closed form {expect}");
 }
 
 #[test]

@@ -48,6 +48,14 @@ impl VehicleModel {
             out.put("tire", co, "inclination", "rad", "inclination angle to the road (ISO)", ct.slip.gamma);
             out.put("tire", co, "deflection", "m", "radial tyre deflection", ct.deflection);
             out.put("tire", co, "rolling_radius", "m", "effective rolling radius", ct.rolling_radius);
+            // Rigid-ring carcass: ring − rim deflection in carrier axes (0 with the rigid tyre), `tire::ring`.
+            let pose = self.rings[i].contact_pose(&std::array::from_fn(|k| x[ring(i, k)]));
+            out.put("tire", co, "carcass_dx", "m", "carcass (ring - rim) longitudinal deflection, carrier axes", pose.offset[0]);
+            out.put("tire", co, "carcass_dy", "m", "carcass lateral deflection, carrier axes", pose.offset[1]);
+            out.put("tire", co, "carcass_dz", "m", "carcass vertical deflection, carrier axes", pose.offset[2]);
+            out.put("tire", co, "carcass_rx", "rad", "carcass camber deflection", pose.rotation[0]);
+            out.put("tire", co, "carcass_ry", "rad", "carcass wind-up deflection", pose.rotation[1]);
+            out.put("tire", co, "carcass_rz", "rad", "carcass yaw deflection", pose.rotation[2]);
             out.put("susp", co, "travel", "m", "wheel travel relative to the body, jounce +", x[corner(i, TRAVEL)]);
             out.put("susp", co, "travel_rate", "m/s", "wheel travel rate, jounce +", x[corner(i, TRAVEL_RATE)]);
             out.put("susp", co, "spring_force", "N", "spring force at the wheel", ce.spring_force);
