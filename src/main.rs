@@ -61,6 +61,9 @@ enum Command {
         /// Output FMU file (a directory for --split or several corners).
         #[arg(long, default_value = "wheelload.fmu")]
         out: PathBuf,
+        /// Also write what was exported (paths, GUIDs, variable counts, the SSP) as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
     },
     /// Print the default vehicle file with every parameter documented.
     Params {
@@ -92,6 +95,9 @@ enum Command {
         /// steering_rig: vehicle speed for the assist's speed gain (m/s).
         #[arg(long, default_value_t = 10.0)]
         speed: f64,
+        /// Also write a JSON summary of the record (per channel: unit, min, max, mean).
+        #[arg(long)]
+        json: Option<PathBuf>,
         /// Output CSV.
         #[arg(long)]
         out: PathBuf,
@@ -200,7 +206,8 @@ fn main() -> ExitCode {
             sample_rate,
             progress: !quiet,
         }),
-        Command::Export { vehicle, set, road_from, subsystem, corner, split, out } => cli::export::run(&cli::export::Args {
+        Command::Export { vehicle, set, road_from, subsystem, corner, split, out, json } => cli::export::run(&cli::export::Args {
+            json: json.as_deref(),
             vehicle: vehicle.as_deref(),
             set: &set,
             road_from: road_from.as_deref(),
@@ -239,7 +246,8 @@ fn main() -> ExitCode {
             html: out.as_deref(),
             json: json.as_deref(),
         }),
-        Command::Rig { name, vehicle, set, corner, input, program, rack_stiffness, speed, out } => cli::rig::run(&cli::rig::Args {
+        Command::Rig { name, vehicle, set, corner, input, program, rack_stiffness, speed, json, out } => cli::rig::run(&cli::rig::Args {
+            json: json.as_deref(),
             rack_stiffness,
             speed,
             name: &name,

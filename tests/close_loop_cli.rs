@@ -72,3 +72,24 @@ fn bad_add_and_free_are_named_and_write_nothing() {
         assert!(!car.exists());
     }
 }
+
+#[test]
+fn export_and_rig_write_their_json() {
+    let d = scratch("json");
+    let (fmu, j) = (d.join("tire_FL.fmu"), d.join("export.json"));
+    let o = wheelload().args(["export", "--subsystem", "tire", "--corner", "FL", "--out"]).arg(&fmu).arg("--json").arg(&j).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    let guid = v["fmus"][0]["guid"].as_str().unwrap().to_string();
+    // The GUID reported is the one in the FMU's modelDescription.xml.
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let mut xml = String::new();
+    std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut xml).unwrap();
+    assert!(xml.contains(&format!("guid=\"{guid}\"")), "{guid}");
+    let (csv, j2) = (d.join("bench.csv"), d.join("rig.json"));
+    let o = wheelload().args(["rig", "suspension_bench", "--program", "triangle", "--out"]).arg(&csv).arg("--json").arg(&j2).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j2).unwrap()).unwrap();
+    let force = v["channels"].as_array().unwrap().iter().find(|c| c["name"] == "bench.force").expect("bench.force");
+    assert!(force["max"].as_f64().unwrap() > force["min"].as_f64().unwrap());
+}

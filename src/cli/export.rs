@@ -8,7 +8,7 @@ use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::maneuver;
 use crate::sim::subsystem::{split_members, Kind};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 pub struct Args<'a> {
     pub vehicle: Option<&'a Path>,
@@ -19,9 +19,19 @@ pub struct Args<'a> {
     pub corners: &'a [String],
     pub split: bool,
     pub out: &'a Path,
+    pub json: Option<&'a Path>,
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
+    let (fmus, ssp) = export(a)?;
+    let Some(j) = a.json else { return Ok(()) };
+    let list: Vec<_> = fmus.iter().map(|e| serde_json::json!({ "path": e.path, "guid": e.guid, "variables": e.n_variables })).collect();
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": list, "ssp": ssp })).map_err(|e| e.to_string())?;
+    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+/// Writes what the arguments ask for; returns the FMUs written and the SSP, if any.
+fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), String> {
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
     let road = match a.road_from {
         None => None,
@@ -32,14 +42,15 @@ pub fn run(a: &Args) -> Result<(), String> {
     };
     let binary = package::find_binary()?;
     if a.split {
-        return split(&vehicle, road.as_ref(), &binary, a.out);
+        let (fmus, ssp) = split(&vehicle, road.as_ref(), &binary, a.out)?;
+        return Ok((fmus, Some(ssp)));
     }
     let Some(kind) = a.subsystem else {
         let files = ResourceFiles::for_vehicle(&vehicle, road.as_ref())?;
         let desc = format!("{}: full-vehicle wheel-centre loads (wheelload)", vehicle.params.name);
         let e = package::write_fmu(&files, "wheelload", &desc, vehicle.params.solver.step, &binary, a.out)?;
         println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
-        return Ok(());
+        return Ok((vec![e], None));
     };
     let kind = Kind::parse(kind).ok_or_else(|| format!("--subsystem {kind}: one of tire, corner, steering, chassis"))?;
     let corners: Vec<Option<Corner>> = if !kind.per_corner() {
@@ -55,15 +66,17 @@ pub fn run(a: &Args) -> Result<(), String> {
     if corners.len() == 1 {
         let e = write_member(&vehicle, road.as_ref(), kind, corners[0], &binary, a.out)?;
         println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
-        return Ok(());
+        return Ok((vec![e], None));
     }
     std::fs::create_dir_all(a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let mut out = Vec::new();
     for c in corners {
         let path = a.out.join(format!("{}.fmu", kind.instance(c)));
         let e = write_member(&vehicle, road.as_ref(), kind, c, &binary, &path)?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+        out.push(e);
     }
-    Ok(())
+    Ok((out, None))
 }
 
 pub fn write_member(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>, binary: &Path, out: &Path) -> Result<package::Exported, String> {
@@ -74,7 +87,8 @@ pub fn write_member(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, c
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
-pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(), String> {
+pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), String> {
+    let mut exported = Vec::new();
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut components = Vec::new();
     for (kind, corner) in split_members() {
@@ -85,6 +99,7 @@ pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: 
         let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
         let (_, _, _, vars) = package::describe(&files, &name, "", 0.001)?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+        exported.push(e);
         components.push(ssp::Component { name, fmu, vars });
     }
     let outputs: Vec<String> = Corner::ALL
@@ -96,5 +111,5 @@ pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: 
     let out = dir.join("wheelload_split.ssp");
     ssp::write_ssp(&out, &ssd, &ssv, &components)?;
     println!("SSP written: {} ({} components)", out.display(), components.len());
-    Ok(())
+    Ok((exported, out))
 }

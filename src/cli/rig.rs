@@ -19,9 +19,31 @@ pub struct Args<'a> {
     pub rack_stiffness: f64,
     pub speed: f64,
     pub out: &'a Path,
+    /// Optional JSON summary of the record written: per channel name, unit, min, max, mean.
+    pub json: Option<&'a Path>,
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
+    simulate_rig(a)?;
+    let Some(j) = a.json else { return Ok(()) };
+    let rec = Record::read_csv(a.out).map_err(|e| e.to_string())?;
+    let channels: Vec<_> = rec
+        .names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| {
+            let c: Vec<f64> = rec.rows.iter().map(|r| r[i]).collect();
+            let (lo, hi) = c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(*v), h.max(*v)));
+            serde_json::json!({ "name": n, "unit": rec.units[i], "min": lo, "max": hi, "mean": c.iter().sum::<f64>() / c.len().max(1) as f64 })
+        })
+        .collect();
+    let dt = if rec.time.len() > 1 { rec.time[1] - rec.time[0] } else { 0.0 };
+    let v = serde_json::json!({ "rig": a.name, "file": a.out, "samples": rec.len(), "dt": dt, "channels": channels });
+    let text = serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?;
+    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+fn simulate_rig(a: &Args) -> Result<(), String> {
     if !(a.rack_stiffness.is_finite() && a.rack_stiffness >= 0.0) || !(a.speed.is_finite() && a.speed >= 0.0) {
         return Err(format!("--rack-stiffness {} / --speed {}: must be finite and not negative", a.rack_stiffness, a.speed));
     }
