@@ -96,11 +96,9 @@ pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: 
         let path = dir.join(format!("{name}.fmu"));
         let e = write_member(vehicle, road, kind, corner, binary, &path)?;
         let fmu = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
-        let (_, _, _, vars) = package::describe(&files, &name, "", 0.001)?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+        components.push(ssp::Component { name, fmu, vars: e.variables.clone() });
         exported.push(e);
-        components.push(ssp::Component { name, fmu, vars });
     }
     let outputs: Vec<String> = Corner::ALL
         .iter()

@@ -19,6 +19,7 @@ pub struct Exported {
     pub guid: String,
     pub n_variables: usize,
     pub model_description: String,
+    pub variables: Vec<Variable>,
 }
 
 /// The platform folder of this build, as FMI 2.0 names it.
@@ -74,23 +75,31 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
 pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binary: &Path, out: &Path) -> Result<Exported, String> {
     let (xml, guid, n, vars) = describe(files, name, description, step)?;
     let so = std::fs::read(binary).map_err(|e| format!("FMU binary {}: {e} (build it with `cargo build --release`)", binary.display()))?;
+    let suffix = if cfg!(target_os = "windows") { "dll" } else if cfg!(target_os = "macos") { "dylib" } else { "so" };
+    let mut entries: Vec<(String, &[u8])> = vec![
+        ("modelDescription.xml".into(), xml.as_bytes()),
+        (format!("binaries/{}/{MODEL_IDENTIFIER}.{suffix}", platform()), &so),
+    ];
+    entries.extend(files.0.iter().map(|(fname, bytes)| (format!("resources/{fname}"), bytes.as_slice())));
+    let doc = documentation(name, description, &guid, &vars, &files.kind());
+    entries.push(("documentation/index.html".into(), doc.as_bytes()));
+    write_zip_atomic(out, &entries)?;
+    Ok(Exported { path: out.to_path_buf(), guid, n_variables: n, model_description: xml, variables: vars })
+}
+
+/// Writes a zip of `entries` (path in the archive, bytes) to a temporary file beside `out` and renames it, so a
+/// failed write leaves no partial archive (FMUs and SSPs).
+pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("fmu"), std::process::id()));
+    let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("zip"), std::process::id()));
     let result = (|| -> Result<(), String> {
         let f = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
         let mut z = zip::ZipWriter::new(f);
         let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let mut add = |path: &str, bytes: &[u8]| -> Result<(), String> {
-            z.start_file(path, opt).map_err(|e| e.to_string())?;
-            z.write_all(bytes).map_err(|e| e.to_string())
-        };
-        add("modelDescription.xml", xml.as_bytes())?;
-        let suffix = if cfg!(target_os = "windows") { "dll" } else if cfg!(target_os = "macos") { "dylib" } else { "so" };
-        add(&format!("binaries/{}/{MODEL_IDENTIFIER}.{suffix}", platform()), &so)?;
-        for (fname, bytes) in &files.0 {
-            add(&format!("resources/{fname}"), bytes)?;
+        for (path, bytes) in entries {
+            z.start_file(path.as_str(), opt).map_err(|e| e.to_string())?;
+            z.write_all(bytes).map_err(|e| e.to_string())?;
         }
-        add("documentation/index.html", documentation(name, description, &guid, &vars, &files.kind()).as_bytes())?;
         z.finish().map_err(|e| e.to_string())?;
         Ok(())
     })();
@@ -98,8 +107,7 @@ pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64
         let _ = std::fs::remove_file(&tmp);
         return Err(e);
     }
-    std::fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(Exported { path: out.to_path_buf(), guid, n_variables: n, model_description: xml })
+    std::fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))
 }
 
 /// Where the FMU binary (the crate's cdylib) is: `$WHEELLOAD_FMU_BINARY`, else next to the running executable

@@ -7,10 +7,10 @@
 
 use crate::fmi::model::{Causality, VarType, Variable};
 use crate::fmu::model_description::{close, empty, open, W};
+use crate::fmu::package::write_zip_atomic;
 use crate::sim::subsystem::connections;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-use std::io::Write;
 use std::path::Path;
 
 const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
@@ -129,27 +129,8 @@ pub fn parameter_values(components: &[Component], overrides: &[(String, String, 
 
 /// Writes the .ssp (zip) atomically: SSD, parameter set and the FMUs.
 pub fn write_ssp(out: &Path, ssd: &str, ssv: &str, components: &[Component]) -> Result<(), String> {
-    let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("ssp"), std::process::id()));
-    let result = (|| -> Result<(), String> {
-        let f = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
-        let mut z = zip::ZipWriter::new(f);
-        let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let mut add = |path: &str, bytes: &[u8]| -> Result<(), String> {
-            z.start_file(path, opt).map_err(|e| e.to_string())?;
-            z.write_all(bytes).map_err(|e| e.to_string())
-        };
-        add("SystemStructure.ssd", ssd.as_bytes())?;
-        add(PARAMETERS, ssv.as_bytes())?;
-        for c in components {
-            add(&c.source(), &c.fmu)?;
-        }
-        z.finish().map_err(|e| e.to_string())?;
-        Ok(())
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    std::fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))
+    let sources: Vec<String> = components.iter().map(|c| c.source()).collect();
+    let mut entries: Vec<(String, &[u8])> = vec![("SystemStructure.ssd".into(), ssd.as_bytes()), (PARAMETERS.into(), ssv.as_bytes())];
+    entries.extend(sources.into_iter().zip(components).map(|(src, c)| (src, c.fmu.as_slice())));
+    write_zip_atomic(out, &entries)
 }

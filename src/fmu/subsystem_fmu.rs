@@ -8,7 +8,7 @@
 //! (e.g. the static loads that set the design ride height), so every FMU of a split is built from one file.
 
 use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
-use crate::fmu::vehicle_fmu::{flag_keys, nominal_for_unit, param_var};
+use crate::fmu::vehicle_fmu::{flag_keys, input_var, output_var, param_var};
 use crate::model::corner::Corner;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -58,37 +58,10 @@ impl SubsystemFmu {
             nominal: None,
         });
         let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0)?;
-        let mut inputs = Vec::new();
-        for p in sub.inputs() {
-            vars.push(Variable {
-                name: p.name.clone(),
-                causality: Causality::Input,
-                variability: Variability::Continuous,
-                var_type: VarType::Real,
-                unit: p.unit.to_string(),
-                description: p.description.clone(),
-                start: Some(p.start),
-                min: None,
-                max: None,
-                nominal: nominal_for_unit(p.unit),
-            });
-            inputs.push(p.start);
-        }
+        let inputs: Vec<f64> = sub.inputs().iter().map(|p| p.start).collect();
+        vars.extend(sub.inputs().iter().map(|p| input_var(&p.name, p.unit, &p.description, p.start)));
         let ports = sub.output_ports();
-        for p in &ports {
-            vars.push(Variable {
-                name: p.name.clone(),
-                causality: Causality::Output,
-                variability: Variability::Continuous,
-                var_type: VarType::Real,
-                unit: p.unit.clone(),
-                description: p.description.clone(),
-                start: None,
-                min: None,
-                max: None,
-                nominal: nominal_for_unit(&p.unit),
-            });
-        }
+        vars.extend(ports.iter().map(output_var));
         Ok(Self {
             kind,
             corner,

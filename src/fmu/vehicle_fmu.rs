@@ -109,26 +109,13 @@ impl VehicleFmu {
             ("driver.brake_torque", "N.m", "total brake torque at the wheels, >= 0"),
         ];
         for (name, unit, doc) in inputs {
-            vars.push(input_var(name, unit, doc));
+            vars.push(input_var(name, unit, doc, 0.0));
         }
         for c in Corner::ALL {
-            vars.push(input_var(&format!("road.{}.height", c.name()), "m", "road height under the wheel (external road only)"));
+            vars.push(input_var(&format!("road.{}.height", c.name()), "m", "road height under the wheel (external road only)", 0.0));
         }
         let ports = output_ports(&base)?;
-        for p in &ports {
-            vars.push(Variable {
-                name: p.name.clone(),
-                causality: Causality::Output,
-                variability: Variability::Continuous,
-                var_type: VarType::Real,
-                unit: p.unit.clone(),
-                description: p.description.clone(),
-                start: None,
-                min: None,
-                max: None,
-                nominal: nominal_for_unit(&p.unit),
-            });
-        }
+        vars.extend(ports.iter().map(output_var));
         Ok(Self {
             flat_keys: flat.iter().map(|f| f.key.clone()).collect(),
             param_values: flat.iter().map(|f| f.value).collect(),
@@ -220,7 +207,7 @@ impl VehicleFmu {
     }
 }
 
-pub(crate) fn input_var(name: &str, unit: &str, doc: &str) -> Variable {
+pub(crate) fn input_var(name: &str, unit: &str, doc: &str, start: f64) -> Variable {
     Variable {
         name: name.to_string(),
         causality: Causality::Input,
@@ -228,10 +215,26 @@ pub(crate) fn input_var(name: &str, unit: &str, doc: &str) -> Variable {
         var_type: VarType::Real,
         unit: unit.to_string(),
         description: doc.to_string(),
-        start: Some(0.0),
+        start: Some(start),
         min: None,
         max: None,
         nominal: nominal_for_unit(unit),
+    }
+}
+
+/// An output of the port table as an FMI variable.
+pub(crate) fn output_var(p: &Port) -> Variable {
+    Variable {
+        name: p.name.clone(),
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        var_type: VarType::Real,
+        unit: p.unit.clone(),
+        description: p.description.clone(),
+        start: None,
+        min: None,
+        max: None,
+        nominal: nominal_for_unit(&p.unit),
     }
 }
 
