@@ -13,9 +13,13 @@ use wheelload::sim::run::{run, RunOptions};
 fn main() {
     let mut base = Vehicle::default_car();
     // Arguments: an integration step (s) to benchmark instead of the default, `key=value` settings (e.g.
-    // `solver.order=4`), and/or `--all-effects` to switch every effect of the catalogue on.
+    // `solver.order=4`), `--all-effects` to switch every effect of the catalogue on, and built-in manoeuvre
+    // names to benchmark only those.
+    let mut only: Vec<String> = Vec::new();
     for arg in std::env::args().skip(1) {
-        if arg == "--all-effects" {
+        if maneuver::builtin().iter().any(|(n, _)| *n == arg) {
+            only.push(arg);
+        } else if arg == "--all-effects" {
             for e in wheelload::model::effects::catalogue() {
                 base.set(&format!("effects.{}.enabled=true", e.name)).expect("effect");
             }
@@ -38,9 +42,15 @@ fn main() {
         "{:<22} {:>9} {:>10} {:>12}   worst wheel-load change (RMS over range) against h/2 | h/4",
         "manoeuvre", "sim time", "wall", "x real time"
     );
+    let opt = RunOptions { sample_rate: Some(100.0), progress: false };
+    // One untimed run first: the first timed manoeuvre would otherwise pay for cold caches and page faults.
+    let (m, dir) = maneuver::load("ride_bump").unwrap();
+    run(&base, &m, &dir, &opt).expect("warm-up run");
     for (name, _) in maneuver::builtin() {
+        if !only.is_empty() && !only.iter().any(|o| o == name) {
+            continue;
+        }
         let (m, dir) = maneuver::load(name).unwrap();
-        let opt = RunOptions { sample_rate: Some(100.0), progress: false };
         // Best of three runs: the machine's other load only ever adds time.
         let mut wall = f64::INFINITY;
         let mut rec = None;

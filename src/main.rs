@@ -126,7 +126,8 @@ enum Command {
     /// Identify parameters from rig records (suspension_bench: static stage from slow triangle waves, then
     /// dynamic stage from sine sweeps); prints values with standard deviations, writes the updated vehicle.
     Fit {
-        /// Rig the records come from (suspension_bench, with --static/--dynamic), or an experiment TOML (with --add).
+        /// Rig the records come from (suspension_bench with --static/--dynamic, kc_rig with --input), or an
+        /// experiment TOML (with --add).
         rig: String,
         #[arg(long)]
         vehicle: Option<PathBuf>,
@@ -140,6 +141,13 @@ enum Command {
         /// Dynamic record(s) (sine sweeps), same columns.
         #[arg(long)]
         dynamic: Vec<PathBuf>,
+        /// kc_rig record: CSV with time, susp.<corner>.travel, optional tire.<corner>.Fx/Fy/Mz and any of
+        /// wheel.<corner>.toe/camber/lateral/longitudinal (as `wheelload rig kc_rig` writes).
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// kc_rig: fit the K&C curves only, without the K&C hysteresis effect.
+        #[arg(long)]
+        no_hysteresis: bool,
         /// Refit the experiment with this effect of the catalogue added (see `wheelload effects`).
         #[arg(long, value_name = "EFFECT")]
         add: Option<String>,
@@ -225,13 +233,15 @@ fn main() -> ExitCode {
         Command::Fit { rig, add: Some(effect), free, out, json, .. } => {
             cli::close_loop::fit_experiment(Path::new(&rig), &effect, &free, out.as_deref(), json.as_deref())
         }
-        Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, out, json, .. } => cli::fit::run(&cli::fit::Args {
+        Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, input, no_hysteresis, out, json, .. } => cli::fit::run(&cli::fit::Args {
             rig: &rig,
             vehicle: vehicle.as_deref(),
             set: &set,
             corner: &corner,
             quasi_static: &quasi_static,
             dynamic: &dynamic,
+            input: input.as_deref(),
+            hysteresis: !no_hysteresis,
             out: out.as_deref(),
             json: json.as_deref(),
         }),

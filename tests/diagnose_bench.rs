@@ -1,6 +1,6 @@
 //! `analysis::diagnose` (OSR, diagnosis.md §1) on suspension-bench experiments generated here (seeded): the
 //! "truth" is the default car with its FL spring rate 3 % off the baseline vehicle and one hidden effect
-//! switched on (strut friction, damper asymmetry, bump stop, or none), driven by a slow triangle to 70 mm
+//! switched on (strut friction, damper asymmetry, bump stop, top mount, or none), driven by a slow triangle to 70 mm
 //! (beyond the 60 mm jounce clearance) plus sweeps at 5 and 20 mm (0.5–8 Hz), dt = 2 ms, with white force
 //! noise σ = 1 % of the force range (NRMSE noise floor ≈ 0.01). The diagnosis must rank the hidden effect first
 //! and confirm it by refit; the control case must end with "no missing effect found".
@@ -13,9 +13,12 @@ const NOISE: f64 = 0.01;
 
 /// Writes the measurement and experiment into a temp dir and runs the diagnosis.
 fn case(name: &str, hidden: &[&str], seed: u64) -> Diagnosis {
+    case_with(name, BenchData { hidden, noise: NOISE, seed, ..BenchData::default() })
+}
+
+fn case_with(name: &str, data: BenchData) -> Diagnosis {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    let data = BenchData { hidden, noise: NOISE, seed, ..BenchData::default() };
     let p = data.write(&Vehicle::default_car(), &d).unwrap();
     let e = experiment::load(&p).unwrap();
     let dg = diagnose(&e).unwrap();
@@ -58,6 +61,16 @@ fn hidden_bump_stop_ranked_first() {
 }
 
 #[test]
+fn hidden_top_mount_ranked_first() {
+    // The mount shows at high frequency: sweeps to 25 Hz (to 8 Hz it is found as clearly, ΔBIC < -1e4, but its
+    // share of the error is then about the noise's, so the error cannot halve).
+    let data = BenchData { hidden: &["effects.top_mount.enabled=true"], noise: NOISE, seed: 15, sweep_to: 25.0, ..BenchData::default() };
+    let dg = case_with("top_mount", data);
+    let a = assert_found(&dg, "top_mount");
+    assert!((a - 1.0).abs() < 0.15, "amplitude {a}");
+}
+
+#[test]
 fn control_finds_nothing() {
     let dg = case("control", &[], 14);
     assert!(dg.winner.is_none(), "{}", report(&dg));
@@ -67,9 +80,11 @@ fn control_finds_nothing() {
 
 /// `fit --add`: the hidden effect added and refitted at least halves the error and ends near the noise floor.
 fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) -> wheelload::analysis::add_effect::AddedFit {
+    // The top mount needs the faster sweeps (see `hidden_top_mount_ranked_first`).
+    let sweep_to = if effect == "top_mount" { 25.0 } else { 8.0 };
     let d = std::env::temp_dir().join(format!("wheelload_addfit_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    let data = BenchData { hidden, noise: NOISE, seed, drift, ..BenchData::default() };
+    let data = BenchData { hidden, noise: NOISE, seed, drift, sweep_to, ..BenchData::default() };
     let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
     let a = wheelload::analysis::add_effect::fit_with_effect(&e, effect, &[]).unwrap();
     println!("== {name}\n{}", wheelload::analysis::add_effect::report(&a));
@@ -85,6 +100,8 @@ fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
     assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
     let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true"], "damper_asymmetry", 22, 0.0);
     assert!((a.values[2] - 600.0).abs() < 60.0, "Δc {}", a.values[2]);
+    let a = refit_case("top_mount", &["effects.top_mount.enabled=true"], "top_mount", 24, 0.0);
+    assert!((a.values[2] - 1.0).abs() < 0.15, "mount compliance scale {}", a.values[2]);
     let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, 0.0);
     assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
     // The spring mismatch is recovered too (3 % stiffer truth).

@@ -110,3 +110,25 @@ fn control_step_steer_finds_nothing() {
 fn hidden_steering_assist_is_found_on_a_step_steer() {
     assert_found(&case("assist", &["effects.steering_assist.enabled=true"], 44).0, "steering_assist", 0.1);
 }
+
+#[test]
+fn report_tells_the_vehicle_story_channel_by_channel() {
+    use wheelload::analysis::{add_effect, compare, report as page};
+    let (dg, e) = case("report", &["effects.kingpin_friction.enabled=true"], 41);
+    let a = add_effect::fit_with_effect(&e, "kingpin_friction", &[]).unwrap();
+    let html = page::html(&e, &compare::simulate(&e).unwrap(), &dg, Some(&a)).unwrap();
+    // Overlays of the compared channels (the first six), both metrics tables, the diagnosis and the refit.
+    for ch in &COMPARED[..6] {
+        assert!(html.contains(&format!("{ch}, whole record")), "no overlay of {ch}");
+    }
+    for part in ["Vehicle as given", "With the added effect (refitted)", "Which effect is missing", "kingpin_friction", "<svg"] {
+        assert!(html.contains(part), "report lacks '{part}'");
+    }
+    assert!(!html.contains("src=\"http") && !html.contains("href=\"http"), "the page loads nothing from the network");
+    // The channel the friction acts on most: the steering torque error falls with the fitted vehicle.
+    let before = compare::compare_records(&e, &compare::simulate(&e).unwrap()).unwrap();
+    let after = compare::compare_records(&e, &compare::simulate_vehicle(&e, &a.vehicle).unwrap()).unwrap();
+    let nrmse = |c: &compare::Comparison, n: &str| c.channels.iter().find(|ch| ch.metrics.channel == n).unwrap().metrics.nrmse;
+    println!("steer.sw_torque NRMSE {:.4} -> {:.4}", nrmse(&before, "steer.sw_torque"), nrmse(&after, "steer.sw_torque"));
+    assert!(nrmse(&after, "steer.sw_torque") < 0.5 * nrmse(&before, "steer.sw_torque"));
+}

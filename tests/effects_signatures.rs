@@ -89,6 +89,64 @@ fn asymmetric_damper_gives_the_closed_form_mean_force_under_a_symmetric_sine() {
     assert!((mean / expected - 1.0).abs() < 0.01);
 }
 
+/// Complex amplitude (phasor, e^{jωt} convention) of the ω component of `f` (whole cycles, sample k at
+/// t = (k0 + k) dt).
+fn phasor(f: &[f64], k0: usize, w: f64, dt: f64) -> (f64, f64) {
+    let n = f.len() as f64;
+    let (mut re, mut im) = (0.0, 0.0);
+    for (k, x) in f.iter().enumerate() {
+        let (s, c) = (w * (k0 + k) as f64 * dt).sin_cos();
+        re += 2.0 * x * c / n;
+        im -= 2.0 * x * s / n;
+    }
+    (re, im)
+}
+
+#[test]
+fn top_mount_gives_the_series_impedance_of_damper_and_mount() {
+    // Linear damper c_d in series with a Kelvin-Voigt mount (k_t, c_t): the wheel force of the damper path under
+    // z = A sin ωt is MR² Z A ω with Z = Z_d Z_t / (Z_d + Z_t), Z_d = c_d, Z_t = c_t + k_t/(jω).
+    let (cd, kt, ct) = (3000.0, 1.2e6, 300.0);
+    let linear_damper = |c: f64, sets: &[&str]| {
+        let mut v = vehicle_with(sets);
+        let d = &mut v.params.axle.front.damper;
+        d.force = d.velocity.iter().map(|v| c * v).collect();
+        VehicleModel::new(&v, SteeringInput::Angle).unwrap()
+    };
+    let mount = linear_damper(cd, &["effects.top_mount.enabled=true"]);
+    let no_damper = linear_damper(0.0, &[]);
+    let mr = wheelload::model::vehicle::VehicleParams::default().axle.front.damper.motion_ratio;
+    for (f, dt, tol) in [(2.0, 1e-4, 1e-3), (20.0, 1e-4, 0.005), (40.0, 1e-4, 0.01), (20.0, 1e-3, 0.04)] {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let per = (1.0 / f / dt).round() as usize;
+        let n = 20 * per;
+        let z: Vec<f64> = (0..n).map(|k| 0.005 * (w * k as f64 * dt).sin()).collect();
+        let fa = suspension_bench::run(&mount, Corner::FL, &z, dt);
+        let fs = suspension_bench::run(&no_damper, Corner::FL, &z, dt);
+        // Steady state: the last 10 cycles, the spring path removed.
+        let damper: Vec<f64> = fa.iter().zip(&fs).map(|(a, b)| a - b).skip(n - 10 * per).collect();
+        let (re, im) = phasor(&damper, n - 10 * per, w, dt);
+        // Closed form.
+        let (zt_re, zt_im) = (ct, -kt / w);
+        let (num_re, num_im) = (cd * zt_re, cd * zt_im);
+        let (den_re, den_im) = (cd + zt_re, zt_im);
+        let d2 = den_re * den_re + den_im * den_im;
+        let (z_re, z_im) = ((num_re * den_re + num_im * den_im) / d2, (num_im * den_re - num_re * den_im) / d2);
+        let g = mr * mr * 0.005 * w;
+        let (ex_re, ex_im) = (g * z_re, g * z_im);
+        let err = ((re - ex_re).powi(2) + (im - ex_im).powi(2)).sqrt() / (ex_re * ex_re + ex_im * ex_im).sqrt();
+        let rigid = g * cd;
+        println!(
+            "{f} Hz, dt {dt}: |F| {:.1} N (closed form {:.1}, rigid mount {rigid:.1}), phase {:.4} rad ({:.4}); error {err:.2e}",
+            (re * re + im * im).sqrt(),
+            (ex_re * ex_re + ex_im * ex_im).sqrt(),
+            im.atan2(re),
+            ex_im.atan2(ex_re)
+        );
+        assert!(err < tol, "{f} Hz at dt {dt}: relative phasor error {err:.3e}");
+    }
+}
+
 #[test]
 fn steering_assist_lowers_the_steering_torque_by_the_boost_ratio() {
     let speed = 80.0 / 3.6;
@@ -117,10 +175,7 @@ fn steering_assist_lowers_the_steering_torque_by_the_boost_ratio() {
 }
 
 fn all_effects_on() -> Vec<String> {
-    ["strut_friction", "bump_stop", "damper_asymmetry", "tire_relaxation", "kingpin_friction", "steering_assist", "kc_hysteresis", "carcass"]
-        .iter()
-        .map(|e| format!("effects.{e}.enabled=true"))
-        .collect()
+    wheelload::model::effects::catalogue().iter().map(|e| format!("effects.{}.enabled=true", e.name)).collect()
 }
 
 #[test]
@@ -131,6 +186,7 @@ fn amplitude_zero_is_exactly_the_model_without_the_effect() {
         ("strut_friction", "ride_bump"),
         ("bump_stop", "ride_bump"),
         ("damper_asymmetry", "ride_bump"),
+        ("top_mount", "ride_bump"),
         ("tire_relaxation", "iso7401_step"),
         ("kingpin_friction", "iso7401_step"),
         ("steering_assist", "iso7401_step"),

@@ -154,23 +154,7 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     Ok(out)
 }
 
-/// Central-difference rate of a uniformly sampled signal.
-pub fn rate(x: &[f64], dt: f64) -> Vec<f64> {
-    let n = x.len();
-    (0..n)
-        .map(|k| {
-            if n < 2 {
-                0.0
-            } else if k == 0 {
-                (x[1] - x[0]) / dt
-            } else if k == n - 1 {
-                (x[k] - x[k - 1]) / dt
-            } else {
-                (x[k + 1] - x[k - 1]) / (2.0 * dt)
-            }
-        })
-        .collect()
-}
+pub use crate::sim::rigs::rate;
 
 /// Turning points with hysteresis `h`: indices where the signal reverses after moving at least `h`.
 pub fn turning_points(x: &[f64], h: f64) -> Vec<usize> {

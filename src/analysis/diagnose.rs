@@ -8,7 +8,7 @@
 //! 2. Baseline Jacobian J0 = ∂ŷ/∂θ by forward differences; Q = orth(J0) (thin QR, nalgebra).
 //! 3. Candidates j (library of named bench effects, each off in the baseline): strut_friction (amplitude scales
 //!    the LuGre force, δ = 0.2), damper_asymmetry (Δc in N s/m, δ = 100), bump_stop (scale on the stop forces,
-//!    δ = 0.2). One simulation each: s_j = (ŷ(θ0, α_j = δ_j) − ŷ(θ0))/δ_j; s̃_j = s_j − Q(Qᵀs_j);
+//!    δ = 0.2), top_mount (scale on the mount's compliance, δ = 0.2). One simulation each: s_j = (ŷ(θ0, α_j = δ_j) − ŷ(θ0))/δ_j; s̃_j = s_j − Q(Qᵀs_j);
 //!    κ_j = ‖s̃_j‖/‖s_j‖; ERR_j = (s̃_jᵀr)²/(‖s̃_j‖²‖r‖²); one-step amplitude α̂_j = s̃_jᵀr/‖s̃_j‖².
 //! 4. Guards: (a) sign: friction and stop amplitudes must be ≥ 0 (rejected otherwise); Δc may be either sign
 //!    (said in the flags); (b) κ < 0.1: "indistinguishable from re-tuning the base parameters"; (c) collinearity:
@@ -113,10 +113,11 @@ impl Lib {
     }
 }
 
-pub(crate) const LIBRARY: [Lib; 3] = [
+pub(crate) const LIBRARY: [Lib; 4] = [
     Lib { name: "strut_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "damper_asymmetry", delta: 100.0, min: -1e4, max: 1e4, signed: true },
     Lib { name: "bump_stop", delta: 0.2, min: 0.0, max: 10.0, signed: false },
+    Lib { name: "top_mount", delta: 0.2, min: 0.0, max: 10.0, signed: false },
 ];
 
 /// The excitation that separates two candidates (for the collinearity flag).
@@ -126,6 +127,8 @@ fn separating(a: &str, b: &str) -> &'static str {
         "sweeps at several amplitudes and frequencies (friction is rate-independent, asymmetry grows with compression speed)"
     } else if has("strut_friction") && has("bump_stop") {
         "small-stroke cycles inside the jounce clearance (only friction acts there)"
+    } else if has("top_mount") {
+        "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)"
     } else {
         "slow strokes past the jounce clearance and fast strokes inside it"
     }

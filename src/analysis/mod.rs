@@ -5,11 +5,13 @@
 //! - [`bench_fit`]: identification of the suspension bearing characteristic from uniaxial bench records, static
 //!   parameters (spring rate, strut friction) first, then dynamic ones (damper scale, damper asymmetry).
 //! - [`fancher_fit`]: identification of Fancher hysteresis envelopes and β, one-shot and step by step.
+//! - [`kc_fit`]: a corner's K&C curves, compliances and K&C hysteresis from a kc_rig record, in one shot.
 pub mod bench_fit;
 pub mod bench_problem;
 pub mod add_effect;
 pub mod fancher_fit;
 pub mod fit;
+pub mod kc_fit;
 pub mod plot;
 pub mod rainflow;
 pub mod report;

@@ -1,12 +1,13 @@
 //! `wheelload report EXPERIMENT --out report.html`: one self-contained HTML page (inline SVG, no network)
-//! telling the story of a bench experiment: how well the vehicle as given matches (per-channel metrics,
-//! overlays, force–travel loops, where the residual sits over travel × rate, the worst windows and their
-//! events), which effect the diagnosis names, and the error before and after refitting with it.
+//! telling the story of a bench or vehicle experiment: how well the vehicle as given matches (per-channel
+//! metrics, overlays of every compared channel, force–travel loops on the bench, where the residual sits over
+//! the driving channel × its rate, the worst windows and their events), which effect the diagnosis names, and
+//! the error before and after refitting with it, per channel.
 
 use crate::analysis::add_effect::AddedFit;
-use crate::analysis::compare::{compare_records, Comparison, ResidualMap};
+use crate::analysis::compare::{compare_records, simulate_vehicle, Comparison, ResidualMap};
 use crate::analysis::diagnose::Diagnosis;
-use crate::analysis::experiment::Experiment;
+use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::plot;
 use crate::sim::record::Record;
 use std::fmt::Write;
@@ -78,21 +79,30 @@ fn with_channel(e: &Experiment, name: &str, y: &[f64]) -> Record {
     r
 }
 
+/// How many compared channels get their own overlays (the metrics tables list them all).
+const OVERLAID_CHANNELS: usize = 6;
+
 /// The page. `model_given` is the model as given on the measurement instants (`compare::simulate`).
 pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: Option<&AddedFit>) -> Result<String, String> {
     let given = compare_records(e, model_given)?;
-    let ch = "bench.force";
-    let meas = e.meas.channel(ch).ok_or("report: suspension-bench experiments (bench.force) only so far")?;
-    let drive = e.meas.channel(&e.spec.drive[0]).ok_or("report: no drive channel")?;
-    let model0 = model_given.channel(ch).ok_or("report: the model has no bench.force")?;
-    let after = match added {
-        Some(a) => Some(compare_records(e, &with_channel(e, ch, &a.model_after))?),
+    // The model after the refit, on the measurement instants: the bench force the refit computed (it holds the
+    // bench's force offset too), or the fitted vehicle driven through the manoeuvre again.
+    let model_after = match added {
+        Some(a) => Some(match e.spec.rig {
+            Rig::SuspensionBench => with_channel(e, "bench.force", &a.model_after),
+            Rig::Vehicle => simulate_vehicle(e, &a.vehicle)?,
+        }),
         None => None,
     };
+    let after = model_after.as_ref().map(|m| compare_records(e, m)).transpose()?;
     let mut s = String::from(
         "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}</style></head><body>",
     );
-    let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code>, {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
+    let what = match e.spec.rig {
+        Rig::SuspensionBench => "suspension bench".to_string(),
+        Rig::Vehicle => format!("vehicle test, manoeuvre {}", e.spec.maneuver.as_deref().unwrap_or("?")),
+    };
+    let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code> ({}), {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), esc(&what), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
     for n in &given.notes {
         let _ = write!(s, "<p>note: {}</p>", esc(n));
     }
@@ -100,10 +110,14 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     s.push_str("<h2>Summary</h2><p class=big>");
     let _ = write!(s, "Diagnosis: <b>{}</b>.<br>", esc(&diagnosis.verdict));
     if let Some(a) = added {
+        let of = match e.spec.rig {
+            Rig::SuspensionBench => "bench.force".to_string(),
+            Rig::Vehicle => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
+        };
         let _ = write!(
             s,
             "NRMSE of {}: vehicle as given {:.4} → base parameters re-tuned {:.4} → with <b>{}</b> added {:.4} ({:.1}× lower than re-tuned).",
-            ch,
+            esc(&of),
             a.nrmse_given,
             a.nrmse_retuned,
             esc(&a.effect),
@@ -116,41 +130,49 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     if let Some(c) = &after {
         s.push_str(&metrics_table("With the added effect (refitted)", c));
     }
-    // Overlays: the whole record, then the worst window of the vehicle as given.
+    // Overlays per compared channel: the whole record, then the channel's worst window of the vehicle as given.
     s.push_str("<h2>Where it fails</h2>");
     let t = &e.meas.time;
-    let mut series: Vec<(&str, Vec<f64>)> = vec![("measured", meas.clone()), ("model as given", model0.clone())];
-    if let Some(a) = added {
-        series.push(("with the added effect", a.model_after.clone()));
+    for (k, ch) in given.channels.iter().take(OVERLAID_CHANNELS).enumerate() {
+        let name = ch.metrics.channel.as_str();
+        let (Some(meas), Some(model0)) = (e.meas.channel(name), model_given.channel(name)) else { continue };
+        let unit = e.meas.names.iter().position(|n| n == name).map(|i| e.meas.units[i].clone()).unwrap_or_default();
+        let mut series: Vec<(&str, Vec<f64>)> = vec![("measured", meas), ("model as given", model0)];
+        if let Some(y) = model_after.as_ref().and_then(|m| m.channel(name)) {
+            series.push(("with the added effect", y));
+        }
+        let thin_series: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(y, 3000))).collect();
+        let refs: Vec<(&str, &[f64])> = thin_series.iter().map(|(n, y)| (*n, y.as_slice())).collect();
+        s.push_str(&plot::overlay(&format!("{name}, whole record"), &unit, &thin(t, 3000), &refs)?);
+        if let Some(w) = ch.worst_windows.first() {
+            let idx: Vec<usize> = (0..t.len()).filter(|&k| t[k] >= w.t_start && t[k] <= w.t_end).collect();
+            let tw: Vec<f64> = idx.iter().map(|&k| t[k]).collect();
+            let cut: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, idx.iter().map(|&k| y[k]).collect())).collect();
+            let refs: Vec<(&str, &[f64])> = cut.iter().map(|(n, y)| (*n, y.as_slice())).collect();
+            s.push_str(&plot::overlay(&format!("{name}, worst window {:.2}–{:.2} s (NRMSE {:.4})", w.t_start, w.t_end, w.nrmse), &unit, &tw, &refs)?);
+        }
+        if k == 0 && e.spec.rig == Rig::SuspensionBench {
+            // Loops over the slow triangle (the first quarter of the record).
+            let drive = e.meas.channel(&e.spec.drive[0]).ok_or("report: no drive channel")?;
+            let n4 = t.len() / 4;
+            let loop_curves: Vec<(&str, Vec<f64>, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(&drive[..n4], 3000), thin(&y[..n4], 3000))).collect();
+            let refs: Vec<(&str, &[f64], &[f64])> = loop_curves.iter().map(|(n, x, y)| (*n, x.as_slice(), y.as_slice())).collect();
+            s.push_str(&plot::xy("force against travel, first quarter of the record", "travel [m]", "force [N]", &refs)?);
+        }
     }
-    let thin_series: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(y, 3000))).collect();
-    let refs: Vec<(&str, &[f64])> = thin_series.iter().map(|(n, y)| (*n, y.as_slice())).collect();
-    s.push_str(&plot::overlay(&format!("{ch}, whole record"), "N", &thin(t, 3000), &refs)?);
-    if let Some(w) = given.channels.first().and_then(|c| c.worst_windows.first()) {
-        let idx: Vec<usize> = (0..t.len()).filter(|&k| t[k] >= w.t_start && t[k] <= w.t_end).collect();
-        let tw: Vec<f64> = idx.iter().map(|&k| t[k]).collect();
-        let cut: Vec<(&str, Vec<f64>)> = series.iter().map(|(n, y)| (*n, idx.iter().map(|&k| y[k]).collect())).collect();
-        let refs: Vec<(&str, &[f64])> = cut.iter().map(|(n, y)| (*n, y.as_slice())).collect();
-        s.push_str(&plot::overlay(&format!("{ch}, worst window {:.2}–{:.2} s (NRMSE {:.4})", w.t_start, w.t_end, w.nrmse), "N", &tw, &refs)?);
-    }
-    // Loops over the slow triangle (first quarter of the record) and over the whole record.
-    let n4 = t.len() / 4;
-    let loop_curves: Vec<(&str, Vec<f64>, Vec<f64>)> = series.iter().map(|(n, y)| (*n, thin(&drive[..n4], 3000), thin(&y[..n4], 3000))).collect();
-    let refs: Vec<(&str, &[f64], &[f64])> = loop_curves.iter().map(|(n, x, y)| (*n, x.as_slice(), y.as_slice())).collect();
-    s.push_str(&plot::xy("force against travel, first quarter of the record", "travel [m]", "force [N]", &refs)?);
     s.push_str("<h3>Worst windows of the vehicle as given, with their events</h3><ul>");
     for ch in &given.channels {
         for w in &ch.worst_windows {
             let evs: Vec<String> = w.events.iter().map(|ev| format!("{:.3} s {}", ev.t, esc(&ev.kind))).collect();
-            let _ = write!(s, "<li>{:.3}–{:.3} s: NRMSE {:.4}; {}</li>", w.t_start, w.t_end, w.nrmse, if evs.is_empty() { "no event".into() } else { evs.join(", ") });
+            let _ = write!(s, "<li>{}: {:.3}–{:.3} s: NRMSE {:.4}; {}</li>", esc(&ch.metrics.channel), w.t_start, w.t_end, w.nrmse, if evs.is_empty() { "no event".into() } else { evs.join(", ") });
         }
     }
     s.push_str("</ul>");
     if let Some(c) = given.channels.first() {
-        s.push_str(&map_table("Residual map, vehicle as given", &c.map));
+        s.push_str(&map_table(&format!("Residual map of {}, vehicle as given", c.metrics.channel), &c.map));
     }
     if let Some(c) = after.as_ref().and_then(|a| a.channels.first()) {
-        s.push_str(&map_table("Residual map, with the added effect", &c.map));
+        s.push_str(&map_table(&format!("Residual map of {}, with the added effect", c.metrics.channel), &c.map));
     }
     // The diagnosis.
     s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>κ</th><th>LM</th><th>flags</th></tr>");

@@ -1,7 +1,7 @@
 //! Bench measurements with a hidden effect, generated from the model with a seed (for the demo and the
 //! tests): the "truth" is a vehicle with its spring rate off by `spring_mismatch` and the `hidden` settings
 //! (effects switched on), driven on the suspension bench by a slow triangle to 70 mm (beyond the 60 mm jounce
-//! clearance) plus sine sweeps at 5 and 20 mm (0.5–8 Hz), with white force noise of `noise` × the force
+//! clearance) plus sine sweeps at 5 and 20 mm (0.5 Hz to `sweep_to`, 8 Hz by default), with white force noise of `noise` × the force
 //! range and a slow drift (a 0.05 Hz sine of `drift` × the range: sensor offset drift, unrelated to the
 //! suspension). Written as a measurement CSV and an experiment TOML, both plain files a user can open.
 
@@ -23,11 +23,13 @@ pub struct BenchData<'a> {
     pub dt: f64,
     /// Record length (s): the stroke program (≈ 50 s) is repeated or cut to it; None keeps it as it is.
     pub duration: Option<f64>,
+    /// Highest frequency of the sweeps (Hz).
+    pub sweep_to: f64,
 }
 
 impl Default for BenchData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], spring_mismatch: 0.03, noise: 0.01, drift: 0.0, seed: 1, dt: 2e-3, duration: None }
+        Self { hidden: &[], spring_mismatch: 0.03, noise: 0.01, drift: 0.0, seed: 1, dt: 2e-3, duration: None, sweep_to: 8.0 }
     }
 }
 
@@ -37,10 +39,10 @@ fn normal(rng: &mut impl Rng) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 
-/// The bench stroke program (m).
-pub fn travel(dt: f64) -> Vec<f64> {
+/// The bench stroke program (m): the triangle, then the sweeps from 0.5 Hz to `sweep_to`.
+pub fn travel(dt: f64, sweep_to: f64) -> Vec<f64> {
     let mut z = suspension_bench::triangle(0.07, 0.01, 1.0, dt);
-    z.extend(suspension_bench::sweeps(&[0.005, 0.02], 0.5, 8.0, 10.0, dt));
+    z.extend(suspension_bench::sweeps(&[0.005, 0.02], 0.5, sweep_to, 10.0, dt));
     z
 }
 
@@ -54,7 +56,7 @@ impl BenchData<'_> {
         for s in self.hidden {
             truth.set(s)?;
         }
-        let mut z = travel(self.dt);
+        let mut z = travel(self.dt, self.sweep_to);
         if let Some(d) = self.duration {
             let n = (d / self.dt).round() as usize + 1;
             z = z.iter().cycle().take(n).copied().collect();

@@ -1,8 +1,11 @@
 //! `wheelload fit suspension_bench`: identification of a corner's bearing characteristic from bench
 //! records, static parameters first (quasi-static triangle: spring rate, strut friction), then dynamic ones
 //! (sine sweeps: damper scale, damper asymmetry), as the thesis separates them; writes the updated vehicle.
+//! `wheelload fit kc_rig --input FILE`: the corner's K&C curves, compliances and K&C hysteresis in one shot
+//! (`analysis::kc_fit`).
 
 use crate::analysis::bench_fit::{fit_bench, BenchRecord, BenchRecords, Stage};
+use crate::analysis::kc_fit::{fit_kc, KcRecord};
 use crate::model::corner::Corner;
 use std::path::Path;
 
@@ -13,15 +16,54 @@ pub struct Args<'a> {
     pub corner: &'a str,
     pub quasi_static: &'a [std::path::PathBuf],
     pub dynamic: &'a [std::path::PathBuf],
+    pub input: Option<&'a Path>,
+    pub hysteresis: bool,
     pub out: Option<&'a Path>,
     pub json: Option<&'a Path>,
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
-    if a.rig != "suspension_bench" {
-        return Err(format!("fit: rig '{}' is not supported yet (suspension_bench)", a.rig));
-    }
     let corner = Corner::parse(a.corner).ok_or_else(|| format!("--corner {}: one of FL FR RL RR", a.corner))?;
+    match a.rig {
+        "suspension_bench" => bench(a, corner),
+        "kc_rig" => kc(a, corner),
+        other => Err(format!("fit: rig '{other}' is not supported (suspension_bench, kc_rig), nor is it an experiment file to use with --add")),
+    }
+}
+
+fn kc(a: &Args, corner: Corner) -> Result<(), String> {
+    let input = a.input.ok_or("fit kc_rig: give --input FILE.csv (a kc_rig record)")?;
+    let vehicle = super::load_vehicle(a.vehicle, a.set)?;
+    let record = KcRecord::from_csv(input, corner)?;
+    let t0 = std::time::Instant::now();
+    let fit = fit_kc(&vehicle, corner, &record, a.hysteresis)?;
+    println!("{}", fit.result);
+    println!("{:<28} {:>14} {:>14}", "channel", "RMS/range before", "after");
+    for (n, b, after) in &fit.channels {
+        println!("{n:<28} {b:>14.3e} {after:>14.3e}");
+    }
+    println!("fitted in {:.2} s", t0.elapsed().as_secs_f64());
+    if let Some(j) = a.json {
+        let r = &fit.result;
+        let channels: Vec<_> = fit.channels.iter().map(|(n, b, after)| serde_json::json!({"name": n, "rms_before": b, "rms_after": after})).collect();
+        let doc = serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination, "channels": channels});
+        let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
+        crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
+    }
+    write_vehicle(a.out, &fit.vehicle)
+}
+
+fn write_vehicle(out: Option<&Path>, vehicle: &crate::model::vehicle::Vehicle) -> Result<(), String> {
+    if let Some(out) = out {
+        let mut v = vehicle.clone();
+        let text = v.to_documented_toml();
+        crate::sim::record::write_atomic(out, text.as_bytes()).map_err(|e| e.to_string())?;
+        println!("updated vehicle file: {}", out.display());
+    }
+    Ok(())
+}
+
+fn bench(a: &Args, corner: Corner) -> Result<(), String> {
     if a.quasi_static.is_empty() && a.dynamic.is_empty() {
         return Err("give --static FILE.csv (slow triangle wave) and/or --dynamic FILE.csv (sine sweeps)".into());
     }
@@ -50,11 +92,5 @@ pub fn run(a: &Args) -> Result<(), String> {
         let text = serde_json::to_string_pretty(&serde_json::json!({ "stages": stages })).map_err(|e| e.to_string())?;
         crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
     }
-    if let Some(out) = a.out {
-        let mut v = fit.vehicle.clone();
-        let text = v.to_documented_toml();
-        crate::sim::record::write_atomic(out, text.as_bytes()).map_err(|e| e.to_string())?;
-        println!("updated vehicle file: {}", out.display());
-    }
-    Ok(())
+    write_vehicle(a.out, &fit.vehicle)
 }

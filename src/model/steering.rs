@@ -48,11 +48,18 @@ impl SteeringParams {
         1.0 / (self.steer_gain * self.pinion_radius)
     }
 
-    /// Kingpin moment from the contact-patch wrench (force and moment in the carrier frame at the contact centre).
-    pub fn kingpin_moment(&self, side: Side, f: [f64; 3], m: [f64; 3]) -> f64 {
+    /// Unit vector of the kingpin axis (carrier axes, pointing up) on `side`: tilted rearward by the caster and
+    /// inward by the kingpin inclination. Constant per vehicle; the model computes it once.
+    pub fn kingpin_axis(&self, side: Side) -> [f64; 3] {
         let (tc, tk) = (self.caster.tan(), self.kingpin_inclination.tan());
         let n = (1.0 + tc * tc + tk * tk).sqrt();
-        let e = [-tc / n, -side * tk / n, 1.0 / n];
+        [-tc / n, -side * tk / n, 1.0 / n]
+    }
+
+    /// Kingpin moment about `axis` (`kingpin_axis(side)`) from the contact-patch wrench (force and moment in the
+    /// carrier frame at the contact centre).
+    pub fn kingpin_moment(&self, axis: &[f64; 3], side: Side, f: [f64; 3], m: [f64; 3]) -> f64 {
+        let e = axis;
         // r = r_cp − r_kp: the contact centre seen from the kingpin ground point.
         let r = [-self.caster_trail, side * self.scrub_radius, 0.0];
         let rxf = [r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]];
@@ -81,7 +88,7 @@ mod tests {
     fn trail_times_lateral_force_is_the_kingpin_moment() {
         // Pure lateral force Fy at the contact centre, no caster/KPI: M_kp = −trail·Fy about z.
         let s = SteeringParams { caster: 0.0, kingpin_inclination: 0.0, ..Default::default() };
-        let m = s.kingpin_moment(1.0, [0.0, 1000.0, 0.0], [0.0; 3]);
+        let m = s.kingpin_moment(&s.kingpin_axis(1.0), 1.0, [0.0, 1000.0, 0.0], [0.0; 3]);
         assert!((m - (-s.caster_trail * 1000.0)).abs() < 1e-9);
     }
 }

@@ -33,6 +33,28 @@ impl Table1 {
         let (x0, x1, y0, y1) = (self.x[i], self.x[i + 1], self.y[i], self.y[i + 1]);
         y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     }
+
+    /// Whether the ordinates never fall (the table is a non-decreasing function).
+    pub fn is_non_decreasing(&self) -> bool {
+        self.y.windows(2).all(|w| w[1] >= w[0])
+    }
+
+    /// The x where y(x) + β·x = r, for a non-decreasing table and β > 0 (the left side then rises strictly, so
+    /// the root is unique). Exact: the segment is found from the breakpoints, then solved linearly (the end
+    /// segments extend with their slopes, as `eval` does).
+    pub fn solve_plus_linear(&self, beta: f64, r: f64) -> f64 {
+        let phi = |k: usize| self.y[k] + beta * self.x[k];
+        let n = self.x.len();
+        // First breakpoint above r: the root lies in the segment before it (left of the table: the first one,
+        // right of it: the last one).
+        let i = match (0..n).position(|k| phi(k) > r) {
+            Some(0) => 0,
+            Some(k) => k - 1,
+            None => n - 2,
+        };
+        let slope = (self.y[i + 1] - self.y[i]) / (self.x[i + 1] - self.x[i]);
+        self.x[i] + (r - phi(i)) / (slope + beta)
+    }
 }
 
 #[cfg(test)]
@@ -46,5 +68,17 @@ mod tests {
         assert_eq!(t.eval(5.0), 4.0);
         assert_eq!(t.eval(-1.0), -2.0);
         assert!(Table1::new(&[0.0, 0.0], &[1.0, 2.0]).is_err());
+    }
+
+    #[test]
+    fn solves_table_plus_line_on_every_segment_and_beyond() {
+        let t = Table1::new(&[-1.0, 0.0, 0.5, 2.0], &[-3.0, 0.0, 0.2, 0.2]).unwrap();
+        assert!(t.is_non_decreasing());
+        for x in [-2.5, -1.0, -0.3, 0.0, 0.25, 0.5, 1.2, 2.0, 4.0] {
+            let beta = 0.7;
+            let r = t.eval(x) + beta * x;
+            assert!((t.solve_plus_linear(beta, r) - x).abs() < 1e-12, "x = {x}");
+        }
+        assert!(!Table1::new(&[0.0, 1.0], &[1.0, 0.0]).unwrap().is_non_decreasing());
     }
 }

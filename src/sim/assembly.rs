@@ -105,6 +105,8 @@ pub struct CornerDesign {
     pub centre: Vector3<f64>,
     pub static_load: f64,
     pub static_deflection: f64,
+    /// Kingpin axis unit vector in carrier axes (`SteeringParams::kingpin_axis`).
+    pub kingpin_axis: [f64; 3],
 }
 
 /// Per-corner results of one evaluation (kept for outputs).
@@ -191,7 +193,13 @@ impl VehicleModel {
         let mut dampers = Vec::new();
         for c in Corner::ALL {
             springs.push(Spring::new(&axle(&p, c).spring)?);
-            dampers.push(Damper::new(&axle(&p, c).damper)?);
+            let axle_name = if c.is_front() { "front" } else { "rear" };
+            let damper = Damper::new(&axle(&p, c).damper).map_err(|e| format!("axle.{axle_name}.damper: {e}"))?;
+            if p.effects.top_mount() != 0.0 && !damper.table().is_non_decreasing() {
+                // The series solve of damper and mount needs a unique damper velocity for each force.
+                return Err(format!("effects.top_mount: axle.{axle_name}.damper.force must not fall as the velocity rises"));
+            }
+            dampers.push(damper);
         }
         let nominal_relaxation = mf.relaxation_lengths(mf.nominal_load(), 0.0);
         let bump_table = p.effects.bump_stop.stop.table()?;
@@ -263,7 +271,7 @@ impl VehicleModel {
             // Body axes have their origin at the sprung-mass CG, which sits cg_lateral left of the centreline.
             let y = c.side() * (0.5 * ax.track + r_l * camber_out.sin()) - b.cg_lateral;
             let z = -b.cg_height + r_l * camber_out.cos();
-            self.design[c.index()] = CornerDesign { centre: Vector3::new(x, y, z), static_load: load, static_deflection: defl };
+            self.design[c.index()] = CornerDesign { centre: Vector3::new(x, y, z), static_load: load, static_deflection: defl, kingpin_axis: self.p.steering.kingpin_axis(c.side()) };
             let spring = &mut self.springs[c.index()];
             spring.preload = sprung / spring.motion_ratio(0.0);
         }
@@ -527,15 +535,32 @@ impl VehicleModel {
     /// spring, damper and suspension effects at the wheel for travel z and rate ż (N, + pushes the wheel down).
     pub fn bench_force(&self, c: Corner, z: f64, zd: f64, st: &EffectState, h: f64) -> f64 {
         let i = c.index();
-        self.springs[i].wheel_force(z) + self.dampers[i].wheel_force(zd) + self.suspension_effects(i, z, zd, st, h)
+        self.springs[i].wheel_force(z) + self.damper_wheel_force(i, zd, st) + self.suspension_effects(i, z, zd, st, h)
     }
 
-    /// The bench's effect memory after a step ending at rate ż (the strut friction's bristle).
+    /// Damper force at the wheel (N, + pushes the wheel down): the F–v table at MR·ż, or through the top mount
+    /// (`effects::top_mount`) when that effect is on.
+    pub(crate) fn damper_wheel_force(&self, i: usize, zd: f64, st: &EffectState) -> f64 {
+        let damper = &self.dampers[i];
+        let a = self.p.effects.top_mount();
+        if a == 0.0 {
+            return damper.wheel_force(zd);
+        }
+        damper.motion_ratio() * self.p.effects.top_mount.mount.damper_force(damper, a, st.top_mount[i], zd)
+    }
+
+    /// A corner's suspension-effect memory after a step ending at rate ż (strut-friction bristle, top-mount
+    /// deflection); the bench, the corner subsystem and the full vehicle all advance it here.
     pub fn bench_update(&self, c: Corner, zd: f64, h: f64, st: &mut EffectState) {
         let e = &self.p.effects;
+        let i = c.index();
         if e.strut_friction() != 0.0 {
             let mr = axle(&self.p, c).damper.motion_ratio;
-            st.strut_bristle[c.index()] = e.strut_friction.lugre.bristle_after(st.strut_bristle[c.index()], mr * zd, h);
+            st.strut_bristle[i] = e.strut_friction.lugre.bristle_after(st.strut_bristle[i], mr * zd, h);
+        }
+        let a = e.top_mount();
+        if a != 0.0 {
+            st.top_mount[i] = e.top_mount.mount.deflection_after(&self.dampers[i], a, st.top_mount[i], zd, h);
         }
     }
 

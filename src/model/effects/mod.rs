@@ -15,12 +15,14 @@ pub mod bump_stop;
 pub mod fancher;
 pub mod friction;
 pub mod steering_assist;
+pub mod top_mount;
 
 use crate::model::tire::ring::{RingHysteresis, RingParams};
 use crate::params;
 use bump_stop::BumpStopParams;
 use friction::LuGreParams;
 use steering_assist::AssistParams;
+use top_mount::TopMountParams;
 
 params! {
     /// Strut and bushing dry friction (LuGre), per corner at the damper.
@@ -45,6 +47,15 @@ params! {
     pub struct DamperAsymmetry {
         enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
         amplitude: f64 = 600.0 => real("N s/m", -1e4, 1e4, "extra compression damping Δc at the damper, F = Δc·max(v, 0)"),
+    }
+}
+
+params! {
+    /// Top-mount bushing in series with the damper.
+    pub struct TopMount {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the mount's compliance (0 = rigid mount)"),
+        mount: TopMountParams = TopMountParams::default() => group("mount stiffness and damping, axial, damper path"),
     }
 }
 
@@ -102,6 +113,7 @@ params! {
         strut_friction: StrutFriction = StrutFriction::default() => group("strut friction: LuGre dry friction in strut and bushings (thesis ch. 4)"),
         bump_stop: BumpStop = BumpStop::default() => group("bump stop: jounce bumper with hysteresis and rebound stop (thesis ch. 4)"),
         damper_asymmetry: DamperAsymmetry = DamperAsymmetry::default() => group("damper asymmetry: extra compression damping (thesis ch. 4)"),
+        top_mount: TopMount = TopMount::default() => group("top mount: rubber bushing in series with the damper (thesis ch. 4)"),
         tire_relaxation: TireRelaxation = TireRelaxation::default() => group("tyre relaxation length varying with load (thesis ch. 3)"),
         kingpin_friction: KingpinFriction = KingpinFriction::default() => group("kingpin dry friction with stick (thesis ch. 2)"),
         steering_assist: SteeringAssist = SteeringAssist::default() => group("EPS power assist (thesis ch. 2)"),
@@ -120,6 +132,9 @@ impl EffectsParams {
     }
     pub fn damper_asymmetry(&self) -> f64 {
         if self.damper_asymmetry.enabled { self.damper_asymmetry.amplitude } else { 0.0 }
+    }
+    pub fn top_mount(&self) -> f64 {
+        if self.top_mount.enabled { self.top_mount.amplitude } else { 0.0 }
     }
     pub fn tire_relaxation(&self) -> f64 {
         if self.tire_relaxation.enabled { self.tire_relaxation.amplitude } else { 0.0 }
@@ -154,10 +169,12 @@ pub struct EffectState {
     pub kc_direction: [f64; 4],
     /// Rigid-ring carcass hysteresis memory per corner (Dahl states and reference deflections).
     pub ring: [RingHysteresis; 4],
+    /// Top-mount deflection per corner (m, along the damper, + compressed).
+    pub top_mount: [f64; 4],
 }
 
 impl EffectState {
-    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN;
+    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN + 4;
 
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v = self.strut_bristle.to_vec();
@@ -169,6 +186,7 @@ impl EffectState {
         for r in &self.ring {
             v.extend_from_slice(&r.to_array());
         }
+        v.extend_from_slice(&self.top_mount);
         v
     }
 
@@ -181,6 +199,7 @@ impl EffectState {
             kc_travel: [s[23], s[24], s[25], s[26]],
             kc_direction: [s[27], s[28], s[29], s[30]],
             ring: std::array::from_fn(|i| RingHysteresis::from_slice(&s[31 + 12 * i..43 + 12 * i]).unwrap_or_default()),
+            top_mount: std::array::from_fn(|i| s[Self::LEN - 4 + i]),
         })
     }
 }
@@ -237,6 +256,13 @@ pub fn catalogue() -> Vec<EffectInfo> {
             thesis: "ch. 4, damper characteristic",
             signature: "residual proportional to velocity in one half-plane only; non-zero mean force under a symmetric sine",
             rig: "suspension_bench (sine sweeps)",
+        },
+        EffectInfo {
+            name: "top_mount",
+            models: "Kelvin-Voigt rubber mount (k_t, c_t) in series with the damper: F_d(MR ż − ṡ) = k_t s + c_t ṡ",
+            thesis: "ch. 4, suspension bearing characteristic (top mount stiffness and damping)",
+            signature: "damper force too large and too early at high frequency, growing with frequency and damper force; nothing in quasi-static strokes",
+            rig: "suspension_bench (sine sweeps to high frequency)",
         },
         EffectInfo {
             name: "tire_relaxation",

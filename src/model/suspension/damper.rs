@@ -31,6 +31,15 @@ impl Damper {
         Ok(Self { motion_ratio: p.motion_ratio, table })
     }
 
+    pub fn motion_ratio(&self) -> f64 {
+        self.motion_ratio
+    }
+
+    /// The force–velocity table at the damper (N against m/s).
+    pub fn table(&self) -> &Table1 {
+        &self.table
+    }
+
     /// Generalised force on wheel travel for a travel rate ż (N), positive pushing the wheel down.
     pub fn wheel_force(&self, zdot: f64) -> f64 {
         self.motion_ratio * self.table.eval(self.motion_ratio * zdot)

@@ -7,7 +7,7 @@ use super::{axle, VehicleModel, GRAVITY};
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::tire::contact::{self, ContactResult, NormalForce, RoadSample, WheelKinematics};
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 /// The body's motion as a corner sees it: reference-point position (world), attitude (body → world), velocity
 /// and angular velocity (body axes).
@@ -99,9 +99,10 @@ impl VehicleModel {
         let e = Vector3::new(pose.d_offset[0], pose.d_offset[1], pose.d_offset[2]);
         let de = Vector3::new(pose.dd_offset[0], pose.dd_offset[1], pose.dd_offset[2]);
         let d_rot = Vector3::new(pose.d_rotation[0], pose.d_rotation[1], pose.d_rotation[2]);
-        // Carrier axes: toe/steer about body z, then inclination about the carrier x.
-        let carrier_b: Matrix3<f64> =
-            *(Rotation3::from_axis_angle(&Vector3::z_axis(), steer) * Rotation3::from_axis_angle(&Vector3::x_axis(), incl)).matrix();
+        // Carrier axes: toe/steer about body z, then inclination about the carrier x (Rz(steer) Rx(incl)).
+        let (ss, cs) = steer.sin_cos();
+        let (si, ci) = incl.sin_cos();
+        let carrier_b = Matrix3::new(cs, -ss * ci, ss * si, ss, cs * ci, -cs * si, 0.0, si, ci);
         let carrier_w = body.rot * carrier_b;
         let w_carrier_b = body.w + d_rot * zd + Vector3::new(0.0, 0.0, delta_rate);
         let vel_b = body.v + body.w.cross(&r) + e * zd;
@@ -152,7 +153,7 @@ impl VehicleModel {
         let m_carrier_b = moment_b + pose.carrier_b.column(1).into_owned() * drive;
 
         let spring_force = self.springs[i].wheel_force(z);
-        let damper_force = self.dampers[i].wheel_force(zd);
+        let damper_force = self.damper_wheel_force(i, zd, effects);
         let arb_force = ax.anti_roll_bar_rate * (z - z_partner);
         let effects_force = self.suspension_effects(i, z, zd, effects, h);
         let f_susp = spring_force + damper_force + arb_force + effects_force;
@@ -161,7 +162,7 @@ impl VehicleModel {
         // Kingpin moment from the contact wrench in contact axes (≈ carrier axes).
         let f_cp = [ct.forces.fx, ct.forces.fy, ct.fz];
         let m_cp = [ct.forces.mx, ct.forces.my, ct.forces.mz];
-        let kingpin_moment = if c.is_front() { self.p.steering.kingpin_moment(c.side(), f_cp, m_cp) } else { 0.0 };
+        let kingpin_moment = if c.is_front() { self.p.steering.kingpin_moment(&self.design[i].kingpin_axis, c.side(), f_cp, m_cp) } else { 0.0 };
         CornerLoads { spin_accel, force_b, moment_b, travel_force, spring_force, damper_force, arb_force, effects_force, kingpin_moment }
     }
 

@@ -8,23 +8,16 @@ use crate::model::effects::EffectState;
 use crate::sim::assembly::VehicleModel;
 
 /// Force at the wheel for each sample of a travel history sampled at `dt` (travel rate by central
-/// differences; the effects' memory advances sample by sample).
+/// differences; the effects' memory advances sample by sample with the rate at the end of each interval, as
+/// the vehicle advances it after each step).
 pub fn run(model: &VehicleModel, corner: Corner, travel: &[f64], dt: f64) -> Vec<f64> {
     let n = travel.len();
+    let rate = super::rate(travel, dt);
     let mut st = EffectState::default();
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
-        let zd = if n < 2 {
-            0.0
-        } else if k == 0 {
-            (travel[1] - travel[0]) / dt
-        } else if k == n - 1 {
-            (travel[k] - travel[k - 1]) / dt
-        } else {
-            (travel[k + 1] - travel[k - 1]) / (2.0 * dt)
-        };
-        out.push(model.bench_force(corner, travel[k], zd, &st, dt));
-        model.bench_update(corner, zd, dt, &mut st);
+        out.push(model.bench_force(corner, travel[k], rate[k], &st, dt));
+        model.bench_update(corner, rate[(k + 1).min(n - 1)], dt, &mut st);
     }
     out
 }

@@ -1,0 +1,80 @@
+//! Top mount: the rubber bushing between damper rod and body, in series with the damper (thesis ch. 4,
+//! suspension bearing characteristic; physics.md §3.1 strut).
+//!
+//! Model: a Kelvin–Voigt mount (stiffness k_t, damping c_t) carries the damper force F_d(v) of the F–v table.
+//! With s the mount deflection along the damper axis (+ compressed by a compression force) and ż the travel
+//! rate, the rod moves at the damper velocity v = MR_d·ż − ṡ, and the massless rod end balances
+//!     F_d(v) = k_t s + c_t ṡ.
+//! Solution, as the other effects with memory (s held over a step, updated once per step):
+//! - within a step, with s held, v solves F_d(v) + c_t v = k_t s + c_t MR_d ż (unique: F_d must not fall with v,
+//!   which `VehicleModel::new` checks when the effect is on;
+//!   `Table1::solve_plus_linear`), and the wheel feels MR_d·F_d(v);
+//! - after a step of h, backward Euler: v⁺ solves F_d(v⁺) + (c_t + k_t h) v⁺ = k_t s + (c_t + k_t h) MR_d ż⁺,
+//!   then s⁺ = s + h (MR_d ż⁺ − v⁺) (unconditionally stable at any step).
+//! Amplitude a scales the mount's compliance: k = k_t/a, c = c_t/a; a = 0 is the rigid mount, v = MR_d ż
+//! exactly, the model without the effect.
+//! Linear damper c_d, sine travel at ω: the series impedance Z = Z_d Z_t/(Z_d + Z_t) with Z_d = c_d and
+//! Z_t = c_t + k_t/(jω) (force per rod velocity), so the damper force falls and lags as ω grows
+//! (corner frequency k_t/(c_d + c_t)).
+//! Parameters: stiffness k_t (N/m, axial, damper path), damping c_t (N s/m). Typical: 0.5–3 kN/mm; c_t from a
+//! rubber loss factor of 0.1–0.3 at 10–20 Hz, a few hundred N s/m.
+//! Limits: linear rubber (no progressive end stops in the mount), the strut friction, damper asymmetry and
+//! bump stop act in parallel with the mount (at MR_d ż), not through it; the spring path is rigid.
+//! Residual signature: damper force too large and early at high frequency; error grows with frequency and with
+//! the damper force, ≈ F_d'(v)·Ḟ/k_t; zero in quasi-static strokes.
+
+use crate::model::suspension::damper::Damper;
+use crate::params;
+
+params! {
+    /// Top-mount bushing in series with the damper.
+    pub struct TopMountParams {
+        stiffness: f64 = 1.2e6 => real("N/m", 1e4, 1e9, "axial stiffness k_t of the damper-path mount (1.2 kN/mm)"),
+        damping: f64 = 300.0 => real("N s/m", 1.0, 1e5, "axial damping c_t of the mount (rubber loss)"),
+    }
+}
+
+impl TopMountParams {
+    /// Mount stiffness and damping at amplitude a > 0 (a scales the compliance).
+    fn scaled(&self, amplitude: f64) -> (f64, f64) {
+        (self.stiffness / amplitude, self.damping / amplitude)
+    }
+
+    /// Damper force at the damper (N) through the mount of deflection `s` (held) at travel rate ż.
+    pub fn damper_force(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64) -> f64 {
+        let (k, c) = self.scaled(amplitude);
+        let mr = damper.motion_ratio();
+        let v = damper.table().solve_plus_linear(c, k * s + c * mr * zdot);
+        damper.table().eval(v)
+    }
+
+    /// Mount deflection after a step of `h` ending at travel rate ż (backward Euler).
+    pub fn deflection_after(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64, h: f64) -> f64 {
+        let (k, c) = self.scaled(amplitude);
+        let mr = damper.motion_ratio();
+        let b = c + k * h;
+        let v = damper.table().solve_plus_linear(b, k * s + b * mr * zdot);
+        s + h * (mr * zdot - v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::suspension::damper::DamperParams;
+
+    #[test]
+    fn quasi_static_strokes_leave_the_damper_force_unchanged() {
+        // A slow ramp: the mount carries F_d with s = F_d/k, so the force equals the rigid-mount damper's.
+        let d = Damper::new(&DamperParams::default()).unwrap();
+        let tm = TopMountParams::default();
+        let (h, zd) = (1e-3, 0.05);
+        let mut s = 0.0;
+        for _ in 0..2000 {
+            s = tm.deflection_after(&d, 1.0, s, zd, h);
+        }
+        let rigid = d.table().eval(d.motion_ratio() * zd);
+        assert!((tm.damper_force(&d, 1.0, s, zd) - rigid).abs() < 1e-6 * rigid.abs());
+        assert!((s - rigid / tm.stiffness).abs() < 1e-9);
+    }
+}
