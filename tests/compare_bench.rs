@@ -113,8 +113,17 @@ fn baseline_without_friction_fails_at_reversals_and_friction_model_reaches_the_n
         }
     }
     assert!(pos > 5 && neg > 5);
+    // In frequency: the missing friction's square wave is locked to the travel, most of the residual power is
+    // coherent with it.
+    let sp = base.channels[0].spectrum.as_ref().unwrap();
+    println!("baseline residual: peak {:.2} Hz, coherence with travel {:?}", sp.peak_hz, sp.coherence[0]);
+    assert!(sp.coherence[0].coherent_share > sp.coherence[0].threshold, "{sp:?}");
 
     let fric = run(&d, "set = [\"effects.strut_friction.enabled=true\"]\n");
+    // With the friction the residual is the sensor noise: incoherent with the travel.
+    let sp = fric.channels[0].spectrum.as_ref().unwrap();
+    println!("with friction: coherence with travel {:?}", sp.coherence[0]);
+    assert!(sp.coherence[0].coherent_share < sp.coherence[0].threshold, "{sp:?}");
     let m = &fric.channels[0].metrics;
     let i = &m.iso18571;
     println!("with friction: NRMSE {:.4}, R {:.4} (Z {:.4} EP {:.4} EM {:.4} ES {:.4}), D ratio {:.4}, verdict {}", m.nrmse, i.rating, i.corridor, i.phase, i.magnitude, i.slope, m.damage_ratio, m.verdict);

@@ -15,6 +15,7 @@
 //! Limits: one map per compared channel, over the first drive channel only; no spectra, loops or attribution yet.
 use crate::analysis::experiment::{self, interp, Experiment, Rig};
 use crate::analysis::metrics::{channel_metrics, range, rms_diff, ChannelMetrics, MetricOptions};
+use crate::analysis::spectrum::{residual_spectrum, ResidualSpectrum};
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::maneuver::{self, SpeedSpec, SteeringMode, SteeringSpec, TableSpec, TorqueTableSpec};
 use crate::sim::record::{write_atomic, Record};
@@ -61,6 +62,8 @@ pub struct ChannelReport {
     pub metrics: ChannelMetrics,
     pub worst_windows: Vec<Window>,
     pub map: ResidualMap,
+    /// Residual spectrum in octave bands and its coherence with each drive channel (None: record too short).
+    pub spectrum: Option<ResidualSpectrum>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -309,6 +312,8 @@ pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, Str
             n.div_ceil(n.div_ceil(opt.iso.max_samples))
         ));
     }
+    let inputs: Vec<(String, Vec<f64>)> = e.spec.drive.iter().filter_map(|d| Some((d.clone(), e.meas.channel(d)?))).collect();
+    let input_refs: Vec<(&str, &[f64])> = inputs.iter().map(|(n, u)| (n.as_str(), u.as_slice())).collect();
     let mut channels = Vec::new();
     for c in &e.spec.compare {
         let meas = e.meas.channel(c).ok_or_else(|| format!("measurement has no channel '{c}'"))?;
@@ -321,6 +326,7 @@ pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, Str
         channels.push(ChannelReport {
             worst_windows: worst_windows(e, &meas, &sim, &all, TOP_WINDOWS),
             map: residual_map(&e.spec.drive[0], &drive, e.dt, &residual),
+            spectrum: residual_spectrum(&residual, &input_refs, e.dt),
             metrics,
         });
     }
@@ -368,6 +374,22 @@ pub fn report(c: &Comparison) -> String {
         for (i, row) in ch.map.mean.iter().enumerate() {
             let cells: Vec<String> = row.iter().map(|v| v.map(|x| format!("{x:9.3e}")).unwrap_or_else(|| format!("{:>9}", "."))).collect();
             let _ = writeln!(s, "    {:>10.3e} {}", ch.map.x_edges[i], cells.join(" "));
+        }
+        if let Some(sp) = &ch.spectrum {
+            let bands: Vec<String> = sp.bands.iter().map(|b| format!("{:.3}-{:.3} Hz {:.0} %", b.f_low, b.f_high, 100.0 * b.share)).collect();
+            let _ = writeln!(s, "  residual spectrum ({} Welch segments): peak at {:.3} Hz; power by octave: {}", sp.segments, sp.peak_hz, bands.join(", "));
+            for c in &sp.coherence {
+                let _ = writeln!(
+                    s,
+                    "  coherence with {}: peak γ² {:.3} at {:.3} Hz; {:.0} % of the residual power coherent (1 % level {:.3}){}",
+                    c.input,
+                    c.peak,
+                    c.peak_hz,
+                    100.0 * c.coherent_share,
+                    c.threshold,
+                    if c.coherent_share > c.threshold { ": the residual follows this input, a missing input-driven effect" } else { "" }
+                );
+            }
         }
     }
     s

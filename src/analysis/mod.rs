@@ -5,6 +5,7 @@
 //! - [`bench_fit`]: identification of the suspension bearing characteristic from uniaxial bench records, static
 //!   parameters (spring rate, strut friction) first, then dynamic ones (damper scale, damper asymmetry).
 //! - [`fancher_fit`]: identification of Fancher hysteresis envelopes and β, one-shot and step by step.
+//! - [`spectrum`]: Welch residual spectra and their coherence with the inputs (for `compare`).
 //! - [`kc_fit`]: a corner's K&C curves, compliances and K&C hysteresis from a kc_rig record, in one shot.
 pub mod bench_fit;
 pub mod bench_problem;
@@ -15,6 +16,7 @@ pub mod kc_fit;
 pub mod plot;
 pub mod rainflow;
 pub mod report;
+pub mod spectrum;
 pub mod study;
 pub mod vehicle_problem;
 pub mod synthetic;

@@ -79,6 +79,19 @@ fn with_channel(e: &Experiment, name: &str, y: &[f64]) -> Record {
     r
 }
 
+/// Per channel: where the residual's power sits and how much of it is coherent with each input, as given and
+/// with the added effect (a share above the 1 % level means the residual still follows that input).
+fn spectrum_table(given: &Comparison, after: Option<&Comparison>) -> String {
+    let mut s = String::from("<h3>Residual spectrum and coherence with the inputs</h3><table><tr><th>channel</th><th>model</th><th>peak [Hz]</th><th>coherent share of the residual power, per input (1 % level)</th></tr>");
+    let rows = given.channels.iter().map(|c| ("as given", c)).chain(after.into_iter().flat_map(|a| a.channels.iter().map(|c| ("with the effect", c))));
+    for (label, c) in rows {
+        let Some(sp) = &c.spectrum else { continue };
+        let co: Vec<String> = sp.coherence.iter().map(|i| format!("{}: {:.2} ({:.2})", esc(&i.input), i.coherent_share, i.threshold)).collect();
+        let _ = write!(s, "<tr><td>{}</td><td>{label}</td><td>{:.3}</td><td>{}</td></tr>", esc(&c.metrics.channel), sp.peak_hz, co.join("; "));
+    }
+    s + "</table>"
+}
+
 /// How many compared channels get their own overlays (the metrics tables list them all).
 const OVERLAID_CHANNELS: usize = 6;
 
@@ -174,6 +187,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     if let Some(c) = after.as_ref().and_then(|a| a.channels.first()) {
         s.push_str(&map_table(&format!("Residual map of {}, with the added effect", c.metrics.channel), &c.map));
     }
+    s.push_str(&spectrum_table(&given, after.as_ref()));
     // The diagnosis.
     s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>κ</th><th>LM</th><th>flags</th></tr>");
     for c in &diagnosis.candidates {
