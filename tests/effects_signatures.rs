@@ -174,6 +174,38 @@ fn steering_assist_lowers_the_steering_torque_by_the_boost_ratio() {
     assert!((ratio * (1.0 + boost) - 1.0).abs() < 1e-3);
 }
 
+#[test]
+fn steering_freeplay_gives_a_dead_band_of_its_width_then_the_series_stiffness() {
+    // Steering rig, slow triangle of the steering-wheel angle against a rack spring k_r: quasi-statically
+    // T = 0 for |θ| ≤ b/2, beyond it T = K_s (θ − b/2) with K_s = k_tb K/(k_tb + K), K = r_p² k_r.
+    use wheelload::sim::rigs::{steering_rig, suspension_bench};
+    let b = 0.02;
+    let v = vehicle_with(&["effects.steering_freeplay.enabled=true", &format!("effects.steering_freeplay.amplitude={b}")]);
+    let p = &v.params.steering;
+    let (k_r, dt) = (2.0e5, 1e-3);
+    let theta = suspension_bench::triangle(0.1, 0.01, 1.0, dt);
+    let out = steering_rig::run(&v, &theta, &[], k_r, 0.0, dt).unwrap();
+    let big_k = p.pinion_radius * p.pinion_radius * k_r;
+    let ks = p.torsion_bar_rate * big_k / (p.torsion_bar_rate + big_k);
+    // The first rise (0 → 0.1 rad): inside the band no torque, beyond it the line.
+    let rise = (0.1 / 0.01 / dt) as usize;
+    // Inside the band the rack stays at rest: exactly no torque. Beyond it a line of slope K_s through b/2; the
+    // take-up excites the rack's 17 Hz mode (effective mass with the kingpin inertias ~150 kg, ζ ≈ 0.02), which
+    // a least-squares line over the engaged part averages out.
+    let engaged: Vec<(f64, f64)> = (1..rise).map(|k| (theta[k], out.sw_torque[k])).filter(|(th, _)| *th > 0.5 * b + 0.01).collect();
+    assert!((1..rise).filter(|&k| theta[k] < 0.5 * b).all(|k| out.sw_torque[k] == 0.0));
+    let n = engaged.len() as f64;
+    let (mx, my) = (engaged.iter().map(|e| e.0).sum::<f64>() / n, engaged.iter().map(|e| e.1).sum::<f64>() / n);
+    let slope = engaged.iter().map(|(x, y)| (x - mx) * (y - my)).sum::<f64>() / engaged.iter().map(|(x, _)| (x - mx).powi(2)).sum::<f64>();
+    let intercept = mx - my / slope;
+    println!("slope {slope:.4} N.m/rad (closed form {ks:.4}), band edge {intercept:.5} rad (b/2 = {})", 0.5 * b);
+    assert!((slope / ks - 1.0).abs() < 0.01 && (intercept / (0.5 * b) - 1.0).abs() < 0.02);
+    // The same rig without the freeplay: no band.
+    let off = steering_rig::run(&vehicle_with(&[]), &theta, &[], k_r, 0.0, dt).unwrap();
+    let k = (0.4 * b / 0.01 / dt) as usize;
+    assert!(off.sw_torque[k] > 0.9 * ks * theta[k] && out.sw_torque[k] == 0.0);
+}
+
 fn all_effects_on() -> Vec<String> {
     wheelload::model::effects::catalogue().iter().map(|e| format!("effects.{}.enabled=true", e.name)).collect()
 }
@@ -190,6 +222,7 @@ fn amplitude_zero_is_exactly_the_model_without_the_effect() {
         ("tire_relaxation", "iso7401_step"),
         ("kingpin_friction", "iso7401_step"),
         ("steering_assist", "iso7401_step"),
+        ("steering_freeplay", "iso7401_step"),
         ("kc_hysteresis", "ride_bump"),
         ("carcass", "study_cleat"),
     ] {

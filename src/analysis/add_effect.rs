@@ -7,7 +7,7 @@
 use crate::analysis::bench_problem::Bench;
 use crate::analysis::diagnose::{Lib, LIBRARY};
 use crate::analysis::experiment::{Experiment, Rig};
-use crate::analysis::vehicle_problem::{VehicleProblem, VEHICLE_LIBRARY};
+use crate::analysis::vehicle_problem::{library, VehicleProblem};
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
 use crate::model::vehicle::Vehicle;
@@ -37,12 +37,14 @@ pub struct AddedFit {
     pub model_after: Vec<f64>,
 }
 
-/// Start value and bounds of a parameter by key (its table's physical bounds).
-fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
+/// Start value and bounds of a parameter by key (its table's physical bounds); the start is moved strictly
+/// inside the bounds, as the transformed LM needs.
+pub fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
     let mut p = v.params.clone();
     let flat = params::flatten(&mut p);
     let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
-    Ok(FreeParam::new(key, f.value, f.meta.min, f.meta.max))
+    let p = FreeParam::new(key, f.value, f.meta.min, f.meta.max);
+    Ok(FreeParam { start: p.inside(f.value), ..p })
 }
 
 /// ŷ or the vehicle for (θ, effect, extra keys).
@@ -76,14 +78,14 @@ fn setup<'a>(exp: &'a Experiment, effect: &str) -> Result<Setup<'a>, String> {
                 score: Box::new(move |m| nrmse(&y2, m)),
             }
         }
-        Rig::Vehicle => {
+        Rig::Vehicle | Rig::KcRig | Rig::TireRig => {
             let p = std::rc::Rc::new(VehicleProblem::from_experiment(exp)?);
             let (p1, p2, p3) = (p.clone(), p.clone(), p.clone());
             Setup {
                 base_vehicle: p.base_vehicle.clone(),
                 y: p.y.clone(),
                 base: p.base.clone(),
-                library: &VEHICLE_LIBRARY,
+                library: library(exp.spec.rig),
                 model: Box::new(move |x, e, extra| p1.response(x, e, extra)),
                 vehicle: Box::new(move |x, e, extra| p2.vehicle(x, e, extra)),
                 score: Box::new(move |m| p3.score(m)),
@@ -109,7 +111,7 @@ pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> 
 
     let mut free = s.base.clone();
     for (p, v) in free.iter_mut().zip(&retune.values) {
-        p.start = *v;
+        p.start = p.inside(*v);
     }
     let start = lib.start(if lib.signed { 0.0 } else { 1.0 });
     free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));

@@ -19,7 +19,9 @@ use crate::analysis::spectrum::{residual_spectrum, ResidualSpectrum};
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::maneuver::{self, SpeedSpec, SteeringMode, SteeringSpec, TableSpec, TorqueTableSpec};
 use crate::sim::record::{write_atomic, Record};
+use crate::sim::rigs::kc_rig::{self, KcInput};
 use crate::sim::rigs::suspension_bench;
+use crate::sim::rigs::tire_rig::{Pad, TireRig};
 use crate::sim::run::{run, RunOptions};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -79,11 +81,16 @@ pub struct Comparison {
 
 /// Model channels on the measurement instants, by name (drive and compare channels that the model has).
 pub fn simulate(e: &Experiment) -> Result<Record, String> {
+    simulate_with(e, &e.vehicle)
+}
+
+/// [`simulate`] for another vehicle (identification, the refitted vehicle of a report).
+pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, String> {
     let f = e.file.display();
     match e.spec.rig {
         Rig::SuspensionBench => {
             let corner = e.corner.ok_or("no corner")?;
-            let model = VehicleModel::new(&e.vehicle, SteeringInput::Angle)?;
+            let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
             let travel = e.meas.channel(&e.spec.drive[0]).ok_or("no drive channel")?;
             let force = suspension_bench::run(&model, corner, &travel, e.dt);
             for c in &e.spec.compare {
@@ -97,7 +104,39 @@ pub fn simulate(e: &Experiment) -> Result<Record, String> {
             }
             Ok(r)
         }
-        Rig::Vehicle => simulate_vehicle(e, &e.vehicle),
+        Rig::KcRig => {
+            let corner = e.corner.ok_or("no corner")?;
+            let c = corner.name();
+            let input = |q: &str| e.meas.channel(&format!("tire.{c}.{q}")).unwrap_or_else(|| vec![0.0; e.meas.len()]);
+            let travel = e.meas.channel(&e.spec.drive[0]).ok_or("no drive channel")?;
+            let (fx, fy, mz) = (input("Fx"), input("Fy"), input("Mz"));
+            let inputs: Vec<KcInput> = (0..travel.len()).map(|k| KcInput { travel: travel[k], fx: fx[k], fy: fy[k], mz: mz[k] }).collect();
+            let out = kc_rig::run(&vehicle.params, corner, &inputs);
+            let names = ["toe", "camber", "lateral", "longitudinal"].map(|q| format!("wheel.{c}.{q}"));
+            let refs: Vec<&str> = names.iter().map(|n| n.as_str()).collect();
+            let mut r = Record::new(&refs, &["rad", "rad", "m", "m"]);
+            for (k, t) in e.meas.time.iter().enumerate() {
+                let o = &out[k];
+                r.push(*t, &[o.toe, o.camber, o.lateral, o.longitudinal]);
+            }
+            Ok(r)
+        }
+        Rig::TireRig => {
+            let corner = e.corner.ok_or("no corner")?;
+            let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
+            let pad_of = |q: &str| e.meas.channel(&format!("pad.{q}")).unwrap_or_else(|| vec![0.0; e.meas.len()]);
+            let (z, x, y, yaw) = (pad_of("z"), pad_of("x"), pad_of("y"), pad_of("yaw"));
+            let pads: Vec<Pad> = (0..e.meas.len()).map(|k| Pad { z: z[k], x: x[k], y: y[k], yaw: yaw[k] }).collect();
+            let out = TireRig::new(&model, corner).run(&pads, e.dt);
+            let names = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", corner.name()));
+            let refs: Vec<&str> = names.iter().map(|n| n.as_str()).collect();
+            let mut r = Record::new(&refs, &["N", "N", "N", "N m", "N m", "N m"]);
+            for (k, t) in e.meas.time.iter().enumerate() {
+                r.push(*t, &out[k].wheel);
+            }
+            Ok(r)
+        }
+        Rig::Vehicle => simulate_vehicle(e, vehicle),
     }
 }
 

@@ -41,7 +41,7 @@
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
 use crate::analysis::bench_problem::Bench;
 use crate::analysis::experiment::{Experiment, Rig};
-use crate::analysis::vehicle_problem::{VehicleProblem, VEHICLE_LIBRARY};
+use crate::analysis::vehicle_problem::{library, VehicleProblem};
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
 use nalgebra::DMatrix;
@@ -186,8 +186,8 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
             let input = bench.travel.clone();
             osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments: 1 })
         }
-        Rig::Vehicle => {
-            let library = missing(&VEHICLE_LIBRARY);
+        Rig::Vehicle | Rig::KcRig | Rig::TireRig => {
+            let library = missing(library(exp.spec.rig));
             let p = VehicleProblem::from_experiment(exp)?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect, &[]);
             let score = |m: &[f64]| p.score(m);

@@ -38,6 +38,12 @@ use std::path::{Path, PathBuf};
 #[serde(rename_all = "snake_case")]
 pub enum Rig {
     SuspensionBench,
+    /// K&C rig (`sim::rigs::kc_rig`): drive `susp.<c>.travel` and optionally `tire.<c>.Fx/Fy/Mz`; compare any of
+    /// `wheel.<c>.toe/camber/lateral/longitudinal`.
+    KcRig,
+    /// Tyre rig (`sim::rigs::tire_rig`): drive any of `pad.z`, `pad.x`, `pad.y`, `pad.yaw`; compare any of
+    /// `wheel.<c>.Fx` … `wheel.<c>.Mz` (the wrench on the held rim).
+    TireRig,
     Vehicle,
 }
 
@@ -148,6 +154,32 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
             if spec.drive.len() != 1 {
                 return Err(format!("{f}: drive: the suspension bench takes exactly one travel channel"));
+            }
+            Some(c)
+        }
+        Rig::KcRig => {
+            let c = spec.corner.as_deref().ok_or_else(|| format!("{f}: corner: required for rig = \"kc_rig\""))?;
+            let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
+            let n = c.name();
+            let inputs = [format!("susp.{n}.travel"), format!("tire.{n}.Fx"), format!("tire.{n}.Fy"), format!("tire.{n}.Mz")];
+            if spec.drive.first() != Some(&inputs[0]) || spec.drive.iter().any(|d| !inputs.contains(d)) {
+                return Err(format!("{f}: drive: the kc_rig takes susp.{n}.travel first, then any of tire.{n}.Fx, .Fy, .Mz"));
+            }
+            let outputs = ["toe", "camber", "lateral", "longitudinal"].map(|q| format!("wheel.{n}.{q}"));
+            if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(c)) {
+                return Err(format!("{f}: compare: '{c}' is not a kc_rig output (wheel.{n}.toe, .camber, .lateral, .longitudinal)"));
+            }
+            Some(c)
+        }
+        Rig::TireRig => {
+            let c = spec.corner.as_deref().ok_or_else(|| format!("{f}: corner: required for rig = \"tire_rig\""))?;
+            let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
+            if let Some(d) = spec.drive.iter().find(|d| !["pad.z", "pad.x", "pad.y", "pad.yaw"].contains(&d.as_str())) {
+                return Err(format!("{f}: drive: '{d}' is not a tyre-rig input (pad.z, pad.x, pad.y, pad.yaw)"));
+            }
+            let outputs = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", c.name()));
+            if let Some(x) = spec.compare.iter().find(|x| !outputs.contains(x)) {
+                return Err(format!("{f}: compare: '{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name()));
             }
             Some(c)
         }

@@ -64,6 +64,11 @@ impl FreeParam {
     pub fn positive(name: impl Into<String>, start: f64) -> Self {
         Self::new(name, start, 0.0, f64::INFINITY)
     }
+    /// `x` moved strictly inside a finite box (by 0.1 % of its width), as a start must be.
+    pub fn inside(&self, x: f64) -> f64 {
+        let span = self.max - self.min;
+        if span.is_finite() { x.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span) } else { x }
+    }
 }
 
 /// The outcome of a fit: values and 1σ standard deviations in physical units, in the order of the parameters.
@@ -413,7 +418,19 @@ pub fn fit_with(
     if let Some(note) = rank_note {
         termination.push_str(&format!("; {note}"));
     }
-    let std_dev: Vec<f64> = (0..p).map(|i| cov[(i, i)].max(0.0).sqrt()).collect();
+    let mut std_dev: Vec<f64> = (0..p).map(|i| cov[(i, i)].max(0.0).sqrt()).collect();
+    // A parameter the residual does not depend on at all (e.g. a key the switched-on effect bypasses): the LM may
+    // have let it drift anywhere; put it back at its start (the residual is the same) with an unbounded σ.
+    let mut xf = xf;
+    let inert: Vec<usize> = (0..p).filter(|&c| jx.column(c).iter().all(|v| *v == 0.0)).collect();
+    for &c in &inert {
+        xf[c] = params[c].start;
+        std_dev[c] = f64::INFINITY;
+    }
+    if !inert.is_empty() {
+        let names: Vec<&str> = inert.iter().map(|&c| params[c].name.as_str()).collect();
+        termination.push_str(&format!("; no effect on the residual, left at the start (not identifiable): {}", names.join(", ")));
+    }
     let correlation = (0..p)
         .map(|i| (0..p).map(|k| if i == k && std_dev[i] > 0.0 { 1.0 } else { cov[(i, k)] / (std_dev[i] * std_dev[k]) }).collect())
         .collect();

@@ -18,10 +18,10 @@
 //! the final Jacobian (`analysis::fit`). Limits: the loop heights are constant along the travel (the effect's
 //! form), both axles share the hysteresis parameters, the pad radius of the rig is fixed (0.3 m).
 
+use crate::analysis::add_effect::free_by_key;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
-use crate::params;
 use crate::sim::record::Record;
 use crate::sim::rigs::kc_rig::{self, KcInput, KcOutput};
 use std::path::Path;
@@ -117,13 +117,22 @@ const COMPLIANCES: [(&str, usize, usize); 6] = [
     ("steer_per_aligning_torque", 2, 0),
 ];
 
+fn axle_of(corner: Corner) -> &'static str {
+    if corner.is_front() { "front" } else { "rear" }
+}
+
+/// The keys of the corner axle's curves that shape the measured channels (toe, camber, lateral, longitudinal).
+pub fn curve_keys(corner: Corner, measured: [bool; 4]) -> Vec<String> {
+    CURVES.iter().filter(|(_, ch)| measured[*ch]).map(|(q, _)| format!("axle.{}.kinematics.{q}", axle_of(corner))).collect()
+}
+
 /// The keys the record excites and measures (see the module doc).
 fn free_keys(r: &KcRecord, corner: Corner, hysteresis: bool) -> Vec<String> {
-    let a = if corner.is_front() { "front" } else { "rear" };
+    let a = axle_of(corner);
     let measured = |ch: usize| r.measured[ch].is_some();
     let mut keys = Vec::new();
     if r.range_of(|i| i.travel) > 1e-3 {
-        keys.extend(CURVES.iter().filter(|(_, ch)| measured(*ch)).map(|(q, _)| format!("axle.{a}.kinematics.{q}")));
+        keys.extend(curve_keys(corner, [0, 1, 2, 3].map(measured)));
         if hysteresis {
             keys.extend(LOOPS.iter().filter(|(_, ch)| measured(*ch)).map(|(q, _)| format!("effects.kc_hysteresis.{q}")));
             keys.push("effects.kc_hysteresis.beta".into());
@@ -148,17 +157,7 @@ pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: boo
     if keys.is_empty() {
         return Err("kc fit: the record excites nothing to fit (travel range under 1 mm and no pad forces)".into());
     }
-    let table = params::flatten(&mut start.params);
-    let free: Vec<FreeParam> = keys
-        .iter()
-        .map(|k| {
-            let p = table.iter().find(|p| &p.key == k).ok_or_else(|| format!("unknown parameter '{k}'"))?;
-            // Start strictly inside the bounds (the transformed LM needs it).
-            let span = p.meta.max - p.meta.min;
-            let s = p.value.clamp(p.meta.min + 1e-3 * span, p.meta.max - 1e-3 * span);
-            Ok(FreeParam::new(k.clone(), s, p.meta.min, p.meta.max))
-        })
-        .collect::<Result<_, String>>()?;
+    let free: Vec<FreeParam> = keys.iter().map(|k| free_by_key(&start, k)).collect::<Result<_, String>>()?;
     let ranges: Vec<Option<f64>> = record
         .measured
         .iter()

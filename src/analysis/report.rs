@@ -5,7 +5,7 @@
 //! the error before and after refitting with it, per channel.
 
 use crate::analysis::add_effect::AddedFit;
-use crate::analysis::compare::{compare_records, simulate_vehicle, Comparison, ResidualMap};
+use crate::analysis::compare::{compare_records, simulate_with, Comparison, ResidualMap};
 use crate::analysis::diagnose::Diagnosis;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::plot;
@@ -103,7 +103,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     let model_after = match added {
         Some(a) => Some(match e.spec.rig {
             Rig::SuspensionBench => with_channel(e, "bench.force", &a.model_after),
-            Rig::Vehicle => simulate_vehicle(e, &a.vehicle)?,
+            Rig::Vehicle | Rig::KcRig | Rig::TireRig => simulate_with(e, &a.vehicle)?,
         }),
         None => None,
     };
@@ -113,6 +113,8 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     );
     let what = match e.spec.rig {
         Rig::SuspensionBench => "suspension bench".to_string(),
+        Rig::KcRig => "K&C rig".to_string(),
+        Rig::TireRig => "tyre rig".to_string(),
         Rig::Vehicle => format!("vehicle test, manoeuvre {}", e.spec.maneuver.as_deref().unwrap_or("?")),
     };
     let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code> ({}), {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), esc(&what), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
@@ -125,7 +127,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     if let Some(a) = added {
         let of = match e.spec.rig {
             Rig::SuspensionBench => "bench.force".to_string(),
-            Rig::Vehicle => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
+            Rig::Vehicle | Rig::KcRig | Rig::TireRig => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
         };
         let _ = write!(
             s,

@@ -82,3 +82,126 @@ impl BenchData<'_> {
         Ok(p)
     }
 }
+
+/// K&C rig measurements of the FL corner with a hidden effect: the "truth" is `base` with its toe gradient off
+/// by `toe_gradient_mismatch` (relative) and the `hidden` settings, driven by bounce strokes with minor loops
+/// (±45 mm at 0.1 Hz plus ±15 mm at 0.37 Hz, 40 s at 200 Hz), white noise of `noise` × each channel's range on
+/// toe, camber, wheel-centre lateral and longitudinal position. Written as `meas.csv` and `exp.toml`.
+pub struct KcData<'a> {
+    pub hidden: &'a [&'a str],
+    pub toe_gradient_mismatch: f64,
+    pub noise: f64,
+    pub seed: u64,
+}
+
+impl Default for KcData<'_> {
+    fn default() -> Self {
+        Self { hidden: &[], toe_gradient_mismatch: 0.05, noise: 0.01, seed: 1 }
+    }
+}
+
+impl KcData<'_> {
+    /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+        use crate::sim::rigs::kc_rig::{self, KcInput};
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut truth = base.clone();
+        let g = base.params.axle.front.kinematics.toe_gradient * (1.0 + self.toe_gradient_mismatch);
+        truth.set(&format!("axle.front.kinematics.toe_gradient={g:?}"))?;
+        for s in self.hidden {
+            truth.set(s)?;
+        }
+        let dt = 0.005;
+        let tau = 2.0 * std::f64::consts::PI;
+        let inputs: Vec<KcInput> = (0..8000)
+            .map(|k| {
+                let t = k as f64 * dt;
+                KcInput { travel: 0.045 * (tau * 0.1 * t).sin() + 0.015 * (tau * 0.37 * t).sin(), ..Default::default() }
+            })
+            .collect();
+        let out = kc_rig::run(&truth.params, Corner::FL, &inputs);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut cols: Vec<Vec<f64>> = (0..4).map(|c| out.iter().map(|o| [o.toe, o.camber, o.lateral, o.longitudinal][c]).collect()).collect();
+        for c in &mut cols {
+            let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
+            c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+        }
+        let names = ["susp.FL.travel", "wheel.FL.toe", "wheel.FL.camber", "wheel.FL.lateral", "wheel.FL.longitudinal"];
+        let mut rec = Record::new(&names, &["m", "rad", "rad", "m", "m"]);
+        for (k, i) in inputs.iter().enumerate() {
+            rec.push(k as f64 * dt, &[i.travel, cols[0][k], cols[1][k], cols[2][k], cols[3][k]]);
+        }
+        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+        let p = dir.join("exp.toml");
+        let text = "# K&C rig experiment: FL corner, measured travel drives the rig, toe, camber and wheel-centre position compared.\n\
+                    rig = \"kc_rig\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\n\
+                    compare = [\"wheel.FL.toe\", \"wheel.FL.camber\", \"wheel.FL.lateral\", \"wheel.FL.longitudinal\"]\n";
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+        Ok(p)
+    }
+}
+
+/// Tyre-rig measurements of the FL tyre with a hidden effect: the truth is `base` with its vertical damping
+/// scale off by `damping_mismatch` (relative) and the `hidden` settings; the pad is pressed to the nominal load
+/// in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from 2 to 80 Hz in 8 s (through the ring's vertical
+/// mode), 1 kHz, white noise of `noise` × the range on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`.
+pub struct TireData<'a> {
+    pub hidden: &'a [&'a str],
+    pub damping_mismatch: f64,
+    pub sweep_amplitude: f64,
+    pub noise: f64,
+    pub seed: u64,
+}
+
+impl Default for TireData<'_> {
+    fn default() -> Self {
+        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, noise: 0.01, seed: 1 }
+    }
+}
+
+impl TireData<'_> {
+    /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+        use crate::sim::rigs::tire_rig::{Pad, TireRig};
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut truth = base.clone();
+        let scale = base.params.tire.vertical_damping_scale * (1.0 + self.damping_mismatch);
+        truth.set(&format!("tire.vertical_damping_scale={scale:?}"))?;
+        for s in self.hidden {
+            truth.set(s)?;
+        }
+        let model = VehicleModel::new(&truth, SteeringInput::Angle)?;
+        let rig = TireRig::new(&model, Corner::FL);
+        let dt = 1e-3;
+        let z0 = rig.nominal_load() / rig.vertical_stiffness();
+        let (f0, f1, sweep) = (2.0, 80.0, 8.0);
+        let pads: Vec<Pad> = (0..9500)
+            .map(|k| {
+                let t = k as f64 * dt;
+                let z = if t < 1.0 {
+                    z0 * t
+                } else if t < 1.5 {
+                    z0
+                } else {
+                    let s = t - 1.5;
+                    z0 + self.sweep_amplitude * (2.0 * std::f64::consts::PI * (f0 * s + 0.5 * (f1 - f0) / sweep * s * s)).sin()
+                };
+                Pad { z, ..Default::default() }
+            })
+            .collect();
+        let mut fz: Vec<f64> = rig.run(&pads, dt).iter().map(|s| s.wheel[2]).collect();
+        let range = fz.iter().cloned().fold(f64::MIN, f64::max) - fz.iter().cloned().fold(f64::MAX, f64::min);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        fz.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+        let mut rec = Record::new(&["pad.z", "wheel.FL.Fz"], &["m", "N"]);
+        for (k, (p, f)) in pads.iter().zip(&fz).enumerate() {
+            rec.push(k as f64 * dt, &[p.z, *f]);
+        }
+        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+        let p = dir.join("exp.toml");
+        let text = "# Tyre-rig experiment: FL tyre on the held rim, measured pad displacement drives the rig, Fz compared.\n\
+                    rig = \"tire_rig\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"pad.z\"]\ncompare = [\"wheel.FL.Fz\"]\n";
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+        Ok(p)
+    }
+}

@@ -1,14 +1,22 @@
-//! The vehicle-level identification problem of an experiment (`rig = "vehicle"`): the compared channels
-//! (yaw rate, lateral acceleration, wheel loads, ...) of the manoeuvre driven by the measured inputs, each
-//! scaled by its measured range and stacked, as a function of base parameters that a test engineer would
-//! re-tune first — the yaw inertia `body.izz` and the steer gain `steering.steer_gain` (the overall steering
-//! ratio) — and optionally one steering or tyre effect at an amplitude. The error measure is the RMS of the
-//! stacked range-normalised residual (the channels' NRMSE pooled). Used by `diagnose`.
+//! The multi-channel identification problem of an experiment: the compared channels, each scaled by its
+//! measured range and stacked, as a function of base parameters an engineer would re-tune first, and
+//! optionally one effect at an amplitude. The error measure is the RMS of the stacked range-normalised
+//! residual (the channels' NRMSE pooled). Used by `diagnose` and `fit --add`.
+//! - `rig = "vehicle"`: yaw rate, lateral acceleration, wheel loads, ... of the manoeuvre driven by the measured
+//!   inputs; base: the yaw inertia `body.izz` and the steer gain `steering.steer_gain` (overall steering ratio);
+//!   candidates: steering friction and assist, the load-dependent relaxation.
+//! - `rig = "kc_rig"`: toe, camber, wheel-centre lateral and longitudinal position against the travel (and
+//!   pad forces); base: the corner axle's K&C curves of the compared channels (`analysis::kc_fit`);
+//!   candidate: the K&C hysteresis.
+//! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the tyre's vertical damping
+//!   scale `tire.vertical_damping_scale` (the stiffness is the tyre file's); candidate: the rigid-ring carcass.
 
-use crate::analysis::compare::simulate_vehicle;
+use crate::analysis::add_effect::free_by_key;
+use crate::analysis::compare::simulate_with;
 use crate::analysis::diagnose::Lib;
-use crate::analysis::experiment::Experiment;
+use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
+use crate::analysis::kc_fit;
 use crate::model::vehicle::Vehicle;
 
 /// Candidates a manoeuvre record can reveal: steering friction and assist, the load-dependent relaxation.
@@ -18,7 +26,20 @@ pub const VEHICLE_LIBRARY: [Lib; 3] = [
     Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
 ];
 
-const BASE_KEYS: [&str; 2] = ["body.izz", "steering.steer_gain"];
+/// Candidates a K&C rig record can reveal.
+pub const KC_LIBRARY: [Lib; 1] = [Lib { name: "kc_hysteresis", delta: 0.2, min: 0.0, max: 10.0, signed: false }];
+
+/// Candidates a tyre-rig record can reveal (the amplitude is the free fraction of the ring, at most 1).
+pub const TIRE_LIBRARY: [Lib; 1] = [Lib { name: "carcass", delta: 0.2, min: 0.0, max: 1.0, signed: false }];
+
+/// The candidate library of a multi-channel rig.
+pub fn library(rig: Rig) -> &'static [Lib] {
+    match rig {
+        Rig::KcRig => &KC_LIBRARY,
+        Rig::TireRig => &TIRE_LIBRARY,
+        _ => &VEHICLE_LIBRARY,
+    }
+}
 
 pub struct VehicleProblem<'a> {
     exp: &'a Experiment,
@@ -44,10 +65,18 @@ impl<'a> VehicleProblem<'a> {
             y.extend(m.iter().map(|v| v / range));
         }
         let p = &exp.vehicle.params;
-        let base = vec![
-            FreeParam::new(BASE_KEYS[0], p.body.izz, 0.5 * p.body.izz, 2.0 * p.body.izz),
-            FreeParam::new(BASE_KEYS[1], p.steering.steer_gain, 0.5 * p.steering.steer_gain, 2.0 * p.steering.steer_gain),
-        ];
+        let base = match exp.spec.rig {
+            Rig::KcRig => {
+                let corner = exp.corner.ok_or_else(|| format!("{f}: no corner"))?;
+                let measured = ["toe", "camber", "lateral", "longitudinal"].map(|q| exp.spec.compare.contains(&format!("wheel.{}.{q}", corner.name())));
+                kc_fit::curve_keys(corner, measured).iter().map(|k| free_by_key(&base_vehicle, k)).collect::<Result<_, _>>()?
+            }
+            Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],
+            _ => vec![
+                FreeParam::new("body.izz", p.body.izz, 0.5 * p.body.izz, 2.0 * p.body.izz),
+                FreeParam::new("steering.steer_gain", p.steering.steer_gain, 0.5 * p.steering.steer_gain, 2.0 * p.steering.steer_gain),
+            ],
+        };
         Ok(Self { exp, base_vehicle, scales, y, base })
     }
 
@@ -57,8 +86,8 @@ impl<'a> VehicleProblem<'a> {
         for (k, x) in extra {
             v.set(&format!("{k}={x:?}"))?;
         }
-        for (k, x) in BASE_KEYS.iter().zip(theta) {
-            v.set(&format!("{k}={x:?}"))?;
+        for (k, x) in self.base.iter().zip(theta) {
+            v.set(&format!("{}={x:?}", k.name))?;
         }
         if let Some((name, a)) = effect {
             v.set(&format!("effects.{name}.enabled=true"))?;
@@ -70,7 +99,7 @@ impl<'a> VehicleProblem<'a> {
     /// Stacked, range-scaled model channels; None when the vehicle is invalid or the run fails.
     pub fn response(&self, theta: &[f64], effect: Option<(&str, f64)>, extra: &[(String, f64)]) -> Option<Vec<f64>> {
         let v = self.vehicle(theta, effect, extra).ok()?;
-        let rec = simulate_vehicle(self.exp, &v).ok()?;
+        let rec = simulate_with(self.exp, &v).ok()?;
         let mut out = Vec::with_capacity(self.y.len());
         for (c, s) in self.exp.spec.compare.iter().zip(&self.scales) {
             out.extend(rec.channel(c)?.iter().map(|v| v * s));

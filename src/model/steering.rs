@@ -10,7 +10,8 @@
 //!                   weight-jacking moment of Fz from KPI and caster is included through the same cross product)
 //! Road-wheel angles from the K&C steer curve (Ackermann): δ_L = g1 x_r + g2 x_r², δ_R = g1 x_r − g2 x_r², so the
 //! inner wheel steers more. Overall ratio at centre i_s = 1/(g1 r_p).
-//! Power assist, kingpin and rack friction and freeplay are effects (`steering_assist`, `kingpin_friction`).
+//! Power assist, kingpin friction and freeplay are effects (`steering_assist`, `kingpin_friction`,
+//! `steering_freeplay`).
 //! Limits: no rack end stops; kingpin axis fixed in the carrier (no caster/KPI change with travel).
 
 use crate::params;
@@ -66,10 +67,17 @@ impl SteeringParams {
         e[0] * (rxf[0] + m[0]) + e[1] * (rxf[1] + m[1]) + e[2] * (rxf[2] + m[2])
     }
 
-    /// Torsion-bar torque (= steering-wheel torque felt by the driver), Nm.
-    pub fn torsion_bar_torque(&self, sw_angle: f64, sw_rate: f64, rack: f64, rack_rate: f64) -> f64 {
+    /// Torsion-bar torque (= steering-wheel torque felt by the driver), Nm, with a total angular freeplay `lash`
+    /// (rad at the steering wheel, 0 = none; the `steering_freeplay` effect) in series with the bar: while the
+    /// twist θ_sw − x_r/r_p is inside ±lash/2 nothing is transmitted, beyond it the bar twists by the excess.
+    pub fn torsion_bar_torque(&self, sw_angle: f64, sw_rate: f64, rack: f64, rack_rate: f64, lash: f64) -> f64 {
         let r = self.pinion_radius;
-        self.torsion_bar_rate * (sw_angle - rack / r) + self.torsion_bar_damping * (sw_rate - rack_rate / r)
+        let twist = sw_angle - rack / r;
+        let half = 0.5 * lash;
+        if twist.abs() < half {
+            return 0.0;
+        }
+        self.torsion_bar_rate * (twist - half * twist.signum()) + self.torsion_bar_damping * (sw_rate - rack_rate / r)
     }
 }
 

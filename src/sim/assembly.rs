@@ -518,7 +518,7 @@ impl VehicleModel {
             SteeringInput::Angle => (steer_input, 0.0),
             SteeringInput::Torque => (sw_state, sw_rate_state),
         };
-        let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate);
+        let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());
         // Kingpin inertia of both front wheels reflected to the rack through the steer curve.
         let kingpin_inertia: f64 = [1.0, -1.0].iter().map(|&side| p.kingpin_inertia * p.wheel_angle(rack, side).1.powi(2)).sum();
         let m_eff = p.rack_mass + kingpin_inertia;
@@ -647,7 +647,7 @@ impl VehicleModel {
             }
         }
         if e.steering_assist() != 0.0 {
-            let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate);
+            let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());
             let target = e.steering_assist.eps.target(t_tb, speed.abs());
             st.assist_torque = e.steering_assist.eps.after_lag(st.assist_torque, target, h);
         }

@@ -86,6 +86,14 @@ params! {
 }
 
 params! {
+    /// Freeplay (lash) in the steering column and rack mesh.
+    pub struct SteeringFreeplay {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 0.017 => real("rad", 0.0, 0.5, "total angular freeplay at the steering wheel (1 deg; 0 = none)"),
+    }
+}
+
+params! {
     /// K&C hysteresis: Fancher loops of toe, camber and wheel-centre position against travel.
     pub struct KcHysteresis {
         enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
@@ -117,6 +125,7 @@ params! {
         tire_relaxation: TireRelaxation = TireRelaxation::default() => group("tyre relaxation length varying with load (thesis ch. 3)"),
         kingpin_friction: KingpinFriction = KingpinFriction::default() => group("kingpin dry friction with stick (thesis ch. 2)"),
         steering_assist: SteeringAssist = SteeringAssist::default() => group("EPS power assist (thesis ch. 2)"),
+        steering_freeplay: SteeringFreeplay = SteeringFreeplay::default() => group("steering freeplay: lash in series with the torsion bar (thesis ch. 2)"),
         kc_hysteresis: KcHysteresis = KcHysteresis::default() => group("K&C correction with Fancher hysteresis against travel (thesis ch. 5)"),
         carcass: Carcass = Carcass::default() => group("tyre carcass: rigid ring with nonlinear hysteretic carcass (thesis ch. 3)"),
     }
@@ -144,6 +153,9 @@ impl EffectsParams {
     }
     pub fn steering_assist(&self) -> f64 {
         if self.steering_assist.enabled { self.steering_assist.amplitude } else { 0.0 }
+    }
+    pub fn steering_freeplay(&self) -> f64 {
+        if self.steering_freeplay.enabled { self.steering_freeplay.amplitude } else { 0.0 }
     }
     pub fn kc_hysteresis(&self) -> f64 {
         if self.kc_hysteresis.enabled { self.kc_hysteresis.amplitude } else { 0.0 }
@@ -291,6 +303,13 @@ pub fn catalogue() -> Vec<EffectInfo> {
             thesis: "ch. 2, power assist",
             signature: "steering-wheel torque too high by the boost ratio beyond the dead band, more so at low speed",
             rig: "steering_rig (angle sweep at several speeds)",
+        },
+        EffectInfo {
+            name: "steering_freeplay",
+            models: "angular lash b in series with the torsion bar: T_tb = k_tb (Δθ − sgn(Δθ) b/2) + c_tb Δθ̇ for |Δθ| ≥ b/2, else 0",
+            thesis: "ch. 2, steering system (freeplay)",
+            signature: "flat zero-torque band of width b around each steering reversal in torque against angle; the rack lags the wheel by b/2",
+            rig: "steering_rig (slow angle sweep)",
         },
         EffectInfo {
             name: "carcass",

@@ -10,8 +10,8 @@
 //! * Contact deflections: ρ_c = p_z − e_z (vertical), u = p_x − e_x, v = p_y − e_y, ψ_c = p_ψ − e_ψ, so
 //!   carcass + contact deflection = pad displacement in every direction (identity of the rig's kinematics).
 //! * Normal force: a > 0: the ring's residual spring `contact_normal_force(ρ_c, ρ̇_c)` (c_rz from the tyre
-//!   file's C_z by the series rule, so the static total stays C_z); a = 0: the tyre file's F_z(ρ_c, ρ̇_c)
-//!   (VERTICAL_DAMPING unscaled).
+//!   file's C_z by the series rule, so the static total stays C_z); a = 0: the tyre file's F_z(ρ_c, ρ̇_c) with
+//!   its damping scaled by `tire.vertical_damping_scale`, as the vehicle's contact has it.
 //! * Tangential: at zero speed the MF slip forces are not meaningful; the deflection form of `contact.rs`
 //!   reduces to u̇ = −V_sx, v̇ = V_sy (no |V_x| decay), i.e. u, v are the pad's displacement relative to the
 //!   ring's contact point, computed here algebraically. Forces are the tyre's linearised slip springs:
@@ -59,6 +59,7 @@ pub struct TireRig<'a> {
     mf: &'a MagicFormula,
     ring: &'a Ring,
     sigma: (f64, f64),
+    damping_scale: f64,
 }
 
 struct Eval {
@@ -70,7 +71,8 @@ impl<'a> TireRig<'a> {
     pub fn new(model: &'a VehicleModel, c: Corner) -> Self {
         let mf = model.tire(c);
         let sigma = mf.relaxation_lengths(mf.nominal_load(), 0.0);
-        Self { mf, ring: model.ring(c), sigma: (sigma.0.max(0.01), sigma.1.max(0.01)) }
+        let damping_scale = model.p.tire.vertical_damping_scale;
+        Self { mf, ring: model.ring(c), sigma: (sigma.0.max(0.01), sigma.1.max(0.01)), damping_scale }
     }
 
     /// Nominal load FNOMIN of the tyre file (N).
@@ -93,7 +95,7 @@ impl<'a> TireRig<'a> {
         let fz = if a > 0.0 {
             self.ring.contact_normal_force(rho_c, rho_rate)
         } else if rho_c > 0.0 {
-            self.mf.vertical_force(rho_c, rho_rate).max(0.0)
+            self.mf.vertical_force(rho_c, rho_rate * self.damping_scale).max(0.0)
         } else {
             0.0
         };

@@ -1,0 +1,44 @@
+//! `diagnose` and `fit --add` on tyre-rig experiments generated here (seeded, `synthetic::TireData`): the
+//! truth is the default tyre with its vertical damping 20 % higher and, hidden, the rigid-ring carcass (or
+//! nothing); the pad is pressed to the nominal load and swept ±1 mm from 2 to 80 Hz through the ring's vertical
+//! mode; white noise of 1 % of the range on the wheel-centre Fz. The carcass must be named and confirmed, its
+//! refit must halve the error to the noise floor with the ring fraction near the truth (1); the control finds
+//! nothing.
+use wheelload::analysis::add_effect::fit_with_effect;
+use wheelload::analysis::diagnose::{diagnose, report};
+use wheelload::analysis::experiment;
+use wheelload::analysis::synthetic::TireData;
+use wheelload::model::vehicle::Vehicle;
+
+const NOISE: f64 = 0.01;
+
+fn load(name: &str, data: TireData) -> experiment::Experiment {
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_tire_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(&d);
+    e
+}
+
+#[test]
+fn hidden_carcass_is_found_on_a_vertical_sweep_and_its_refit_reaches_the_noise_floor() {
+    let e = load("carcass", TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 5, ..TireData::default() });
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    assert_eq!(dg.candidates[0].name, "carcass", "{}", report(&dg));
+    let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(&dg)));
+    assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(&dg));
+    let a = fit_with_effect(&e, "carcass", &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    assert!((a.values[1] - 1.0).abs() < 0.05, "ring fraction {}", a.values[1]);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+}
+
+#[test]
+fn control_tire_record_finds_no_missing_effect() {
+    let e = load("control", TireData { noise: NOISE, seed: 6, ..TireData::default() });
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    assert!(dg.winner.is_none(), "{}", report(&dg));
+    assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
+}
