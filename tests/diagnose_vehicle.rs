@@ -4,60 +4,19 @@
 //! compared on yaw rate, lateral acceleration, steering-wheel torque and front wheel loads; driven by the
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
 //! must end at the noise floor; with no hidden effect nothing is found.
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
+use wheelload::analysis::synthetic::VehicleData;
 use wheelload::model::vehicle::Vehicle;
-use wheelload::sim::maneuver;
-use wheelload::sim::record::Record;
-use wheelload::sim::run::{run, RunOptions};
 
-const COMPARED: [&str; 7] = ["body.yaw_rate", "body.ay", "steer.sw_torque", "wheel.FL.Fy", "wheel.FR.Fy", "wheel.FL.Fz", "wheel.FR.Fz"];
+const COMPARED: [&str; 7] = VehicleData::COMPARED;
 const NOISE: f64 = 0.01;
-const DRIVE: [&str; 3] = ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque"];
-
-fn normal(rng: &mut impl Rng) -> f64 {
-    let u1: f64 = rng.random::<f64>().max(1e-300);
-    let u2: f64 = rng.random();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-}
 
 fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_vehicle_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    let base = Vehicle::default_car();
-    let mut truth = base.clone();
-    truth.set(&format!("body.izz={:?}", base.params.body.izz * 1.05)).unwrap();
-    truth.set(&format!("steering.steer_gain={:?}", base.params.steering.steer_gain * 0.97)).unwrap();
-    for s in hidden {
-        truth.set(s).unwrap();
-    }
-    let (m, dir) = maneuver::load("iso7401_step").unwrap();
-    let rec = run(&truth, &m, &dir, &RunOptions { sample_rate: Some(200.0), progress: false }).unwrap();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let names: Vec<&str> = DRIVE.iter().chain(COMPARED.iter()).copied().collect();
-    let cols: Vec<Vec<f64>> = names
-        .iter()
-        .map(|n| {
-            let mut c = rec.channel(n).unwrap();
-            if COMPARED.contains(n) {
-                let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
-                c.iter_mut().for_each(|v| *v += NOISE * range * normal(&mut rng));
-            }
-            c
-        })
-        .collect();
-    let mut meas = Record::new(&names, &vec![""; names.len()]);
-    for (k, t) in rec.time.iter().enumerate() {
-        meas.push(*t, &cols.iter().map(|c| c[k]).collect::<Vec<_>>());
-    }
-    meas.write_csv(&d.join("meas.csv")).unwrap();
-    let list = |v: &[&str]| v.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ");
-    let p = d.join("exp.toml");
-    std::fs::write(&p, format!("rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [{}]\ncompare = [{}]\n", list(&DRIVE), list(&COMPARED))).unwrap();
-    let e = experiment::load(&p).unwrap();
+    let data = VehicleData { maneuver: "iso7401_step", hidden, noise: NOISE, seed };
+    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
     let t0 = std::time::Instant::now();
     let dg = diagnose(&e).unwrap();
     println!("== {name} ({:.1} s)\n{}", t0.elapsed().as_secs_f64(), report(&dg));

@@ -223,6 +223,7 @@ fn amplitude_zero_is_exactly_the_model_without_the_effect() {
         ("kingpin_friction", "iso7401_step"),
         ("steering_assist", "iso7401_step"),
         ("steering_freeplay", "iso7401_step"),
+        ("rack_friction", "iso7401_step"),
         ("kc_hysteresis", "ride_bump"),
         ("carcass", "study_cleat"),
     ] {

@@ -1,4 +1,4 @@
-//! Steering rig: kingpin friction gives a torque-angle loop of the closed-form width; the assist lowers the
+//! Steering rig: kingpin and rack friction give torque-angle loops of the closed-form widths; the assist lowers the
 //! steering-wheel torque by the boost ratio.
 
 use wheelload::model::vehicle::Vehicle;
@@ -32,6 +32,30 @@ fn kingpin_friction_loop_width_and_assist_ratio() {
     let g = lg.coulomb + (lg.stiction - lg.coulomb) * (-dk * dk).exp();
     let expected = 4.0 * st.steer_gain * st.pinion_radius * g;
     println!("loop width {width:.4} N.m, closed form {expected:.4} N.m");
+    assert!((width / expected - 1.0).abs() < 0.02, "{width} vs {expected}");
+
+    // Rack friction acts on the rack rate r_p θ̇ directly. Quasi-statically at θ = 0 the rack balance
+    // T/r_p = k x_r + F_f with x_r = −r_p T/k_tb gives T = F_f/(1/r_p + k r_p/k_tb), so the loop width is twice
+    // that. At 1 rad/s (rack at 8.5 mm/s, four Stribeck velocities) the friction is the Coulomb force; slower
+    // sweeps near the Stribeck velocity stick-slip against the torsion bar, as real racks do.
+    let fast_rate = 1.0;
+    let sw_fast = suspension_bench::triangle(amp, fast_rate, 2.0, dt);
+    let run_fast = |sets: &[&str]| {
+        let mut v = Vehicle::default_car();
+        for s in sets {
+            v.set(s).unwrap();
+        }
+        steering_rig::run(&v, &sw_fast, &[], k, 10.0, dt).unwrap()
+    };
+    let (base_fast, rack) = (run_fast(&[]), run_fast(&["effects.rack_friction.enabled=true"]));
+    let period = (4.0 * amp / fast_rate / dt) as usize;
+    let (k1, k2) = (period, period + period / 2);
+    let width = (rack.sw_torque[k1] - base_fast.sw_torque[k1]) - (rack.sw_torque[k2] - base_fast.sw_torque[k2]);
+    let lg = &p.effects.rack_friction.lugre;
+    let dk = st.pinion_radius * fast_rate / lg.stribeck_velocity;
+    let g = lg.coulomb + (lg.stiction - lg.coulomb) * (-dk * dk).exp();
+    let expected = 2.0 * g / (1.0 / st.pinion_radius + k * st.pinion_radius / st.torsion_bar_rate);
+    println!("rack friction loop width {width:.4} N.m, closed form {expected:.4} N.m");
     assert!((width / expected - 1.0).abs() < 0.02, "{width} vs {expected}");
 
     // Assist without dead band at constant speed: the driver's share of the rack load is 1/(1 + G k).

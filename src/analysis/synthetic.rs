@@ -205,3 +205,63 @@ impl TireData<'_> {
         Ok(p)
     }
 }
+
+/// A vehicle test with wheel-force transducers, generated: the truth is `base` with its yaw inertia 5 % higher,
+/// its steer gain 3 % lower and the `hidden` settings, driven through the built-in `maneuver`; the record holds
+/// the driver's steering-wheel angle and drive/brake torques (the drive channels) and `COMPARED` with white
+/// noise of `noise` × each channel's range, recorded every third 2 ms step (6 ms; 200 Hz requested, the nearest
+/// multiple of the step). Written as `meas.csv` and `exp.toml`.
+pub struct VehicleData<'a> {
+    pub maneuver: &'a str,
+    pub hidden: &'a [&'a str],
+    pub noise: f64,
+    pub seed: u64,
+}
+
+impl VehicleData<'_> {
+    /// Channels compared: yaw rate, lateral acceleration, steering-wheel torque, front lateral and vertical loads.
+    pub const COMPARED: [&'static str; 7] = ["body.yaw_rate", "body.ay", "steer.sw_torque", "wheel.FL.Fy", "wheel.FR.Fy", "wheel.FL.Fz", "wheel.FR.Fz"];
+    pub const DRIVE: [&'static str; 3] = ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque"];
+
+    /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+        use crate::sim::maneuver;
+        use crate::sim::run::{run, RunOptions};
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut truth = base.clone();
+        truth.set(&format!("body.izz={:?}", base.params.body.izz * 1.05))?;
+        truth.set(&format!("steering.steer_gain={:?}", base.params.steering.steer_gain * 0.97))?;
+        for s in self.hidden {
+            truth.set(s)?;
+        }
+        let (m, mdir) = maneuver::load(self.maneuver).map_err(|e| e.to_string())?;
+        let rec = run(&truth, &m, &mdir, &RunOptions { sample_rate: Some(200.0), progress: false })?;
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let names: Vec<&str> = Self::DRIVE.iter().chain(Self::COMPARED.iter()).copied().collect();
+        let mut cols = Vec::new();
+        for n in &names {
+            let mut c = rec.channel(n).ok_or_else(|| format!("the run has no channel {n}"))?;
+            if Self::COMPARED.contains(n) {
+                let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
+                c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+            }
+            cols.push(c);
+        }
+        let mut meas = Record::new(&names, &vec![""; names.len()]);
+        for (k, t) in rec.time.iter().enumerate() {
+            meas.push(*t, &cols.iter().map(|c| c[k]).collect::<Vec<_>>());
+        }
+        meas.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+        let list = |v: &[&str]| v.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ");
+        let p = dir.join("exp.toml");
+        let text = format!(
+            "# Vehicle test: the driver's inputs drive the model, yaw rate, a_y, steering torque and front wheel loads compared.\n\
+             rig = \"vehicle\"\nmaneuver = \"{}\"\nmeasurements = \"meas.csv\"\ndrive = [{}]\ncompare = [{}]\n",
+            self.maneuver,
+            list(&Self::DRIVE),
+            list(&Self::COMPARED)
+        );
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+        Ok(p)
+    }
+}

@@ -586,7 +586,8 @@ impl VehicleModel {
     }
 
     /// Steering effects: force on the rack (N, + steers left). Kingpin friction acts on each front wheel's
-    /// kingpin rate δ̇ = g ẋ_r and reaches the rack through the steer curve; the assist torque acts on the pinion.
+    /// kingpin rate δ̇ = g ẋ_r and reaches the rack through the steer curve; rack friction acts on the rack rate
+    /// itself; the assist torque acts on the pinion.
     fn steering_effects(&self, rack: f64, rack_rate: f64, st: &EffectState, h: f64) -> f64 {
         let e = &self.p.effects;
         let s = &self.p.steering;
@@ -597,6 +598,10 @@ impl VehicleModel {
                 let (_, g) = s.wheel_angle(rack, side);
                 f -= g * e.kingpin_friction.lugre.force(st.kingpin_bristle[k], g * rack_rate, h, a);
             }
+        }
+        let a = e.rack_friction();
+        if a != 0.0 {
+            f -= e.rack_friction.lugre.force(st.rack_bristle, rack_rate, h, a);
         }
         let a = e.steering_assist();
         if a != 0.0 {
@@ -645,6 +650,9 @@ impl VehicleModel {
                 let (_, g) = p.wheel_angle(rack, side);
                 st.kingpin_bristle[k] = e.kingpin_friction.lugre.bristle_after(st.kingpin_bristle[k], g * rack_rate, h);
             }
+        }
+        if e.rack_friction() != 0.0 {
+            st.rack_bristle = e.rack_friction.lugre.bristle_after(st.rack_bristle, rack_rate, h);
         }
         if e.steering_assist() != 0.0 {
             let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());

@@ -77,6 +77,15 @@ params! {
 }
 
 params! {
+    /// Rack dry friction (rack-and-pinion mesh, rack bushes and seals).
+    pub struct RackFriction {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the friction force"),
+        lugre: LuGreParams = LuGreParams { coulomb: 150.0, stiction: 200.0, stribeck_velocity: 0.002, presliding: 5e-5, viscous: 0.0 } => group("LuGre friction at the rack (force N, rate m/s, deflection m)"),
+    }
+}
+
+params! {
     /// Power steering assist.
     pub struct SteeringAssist {
         enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
@@ -124,6 +133,7 @@ params! {
         top_mount: TopMount = TopMount::default() => group("top mount: rubber bushing in series with the damper (thesis ch. 4)"),
         tire_relaxation: TireRelaxation = TireRelaxation::default() => group("tyre relaxation length varying with load (thesis ch. 3)"),
         kingpin_friction: KingpinFriction = KingpinFriction::default() => group("kingpin dry friction with stick (thesis ch. 2)"),
+        rack_friction: RackFriction = RackFriction::default() => group("rack dry friction with stick (thesis ch. 2)"),
         steering_assist: SteeringAssist = SteeringAssist::default() => group("EPS power assist (thesis ch. 2)"),
         steering_freeplay: SteeringFreeplay = SteeringFreeplay::default() => group("steering freeplay: lash in series with the torsion bar (thesis ch. 2)"),
         kc_hysteresis: KcHysteresis = KcHysteresis::default() => group("K&C correction with Fancher hysteresis against travel (thesis ch. 5)"),
@@ -150,6 +160,9 @@ impl EffectsParams {
     }
     pub fn kingpin_friction(&self) -> f64 {
         if self.kingpin_friction.enabled { self.kingpin_friction.amplitude } else { 0.0 }
+    }
+    pub fn rack_friction(&self) -> f64 {
+        if self.rack_friction.enabled { self.rack_friction.amplitude } else { 0.0 }
     }
     pub fn steering_assist(&self) -> f64 {
         if self.steering_assist.enabled { self.steering_assist.amplitude } else { 0.0 }
@@ -183,10 +196,12 @@ pub struct EffectState {
     pub ring: [RingHysteresis; 4],
     /// Top-mount deflection per corner (m, along the damper, + compressed).
     pub top_mount: [f64; 4],
+    /// LuGre bristle deflection of the rack friction (m).
+    pub rack_bristle: f64,
 }
 
 impl EffectState {
-    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN + 4;
+    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN + 4 + 1;
 
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v = self.strut_bristle.to_vec();
@@ -199,6 +214,7 @@ impl EffectState {
             v.extend_from_slice(&r.to_array());
         }
         v.extend_from_slice(&self.top_mount);
+        v.push(self.rack_bristle);
         v
     }
 
@@ -211,7 +227,8 @@ impl EffectState {
             kc_travel: [s[23], s[24], s[25], s[26]],
             kc_direction: [s[27], s[28], s[29], s[30]],
             ring: std::array::from_fn(|i| RingHysteresis::from_slice(&s[31 + 12 * i..43 + 12 * i]).unwrap_or_default()),
-            top_mount: std::array::from_fn(|i| s[Self::LEN - 4 + i]),
+            top_mount: std::array::from_fn(|i| s[Self::LEN - 5 + i]),
+            rack_bristle: s[Self::LEN - 1],
         })
     }
 }
@@ -288,6 +305,13 @@ pub fn catalogue() -> Vec<EffectInfo> {
             models: "dry friction with stick at each kingpin (LuGre in rotation), reacted through the steer curve at the rack",
             thesis: "ch. 2, kingpin dry friction",
             signature: "torque steps at steering-rate reversals; flat on-centre dead band; loop width 2Tf in torque-angle",
+            rig: "steering_rig (on-centre weave)",
+        },
+        EffectInfo {
+            name: "rack_friction",
+            models: "dry friction with stick at the rack (LuGre in translation): mesh, bushes and seals",
+            thesis: "ch. 2, rack dry friction",
+            signature: "steering-torque steps of 2 F_c r_p at steering reversals, independent of the steer curve; torque-angle loop of that width",
             rig: "steering_rig (on-centre weave)",
         },
         EffectInfo {
