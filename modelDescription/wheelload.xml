@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{bc252105-45e2-dee5-a481-c16cb9b3cc3c}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{e80644e5-13c8-51de-4cba-a41dee7fb853}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -466,875 +466,885 @@
     <ScalarVariable name="tire.low_speed_damping" valueReference="119" description="slip damping at standstill: force per slip velocity, fading to zero at low_speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Ns/m" min="0.0" max="100000.0" nominal="770.0" start="770.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.enabled" valueReference="120" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tire.enveloping.enabled" valueReference="120" description="feel the road through tandem elliptical cams instead of the point under the wheel centre" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.amplitude" valueReference="121" description="scale on the friction force (0 = no friction)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tire.enveloping.length" valueReference="121" description="cam half-length a_e over the unloaded radius (ELLIPS_LENGTH)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2.0" nominal="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.enveloping.height" valueReference="122" description="cam half-height b_e over the unloaded radius (ELLIPS_HEIGHT)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.1" max="2.0" nominal="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.enveloping.order" valueReference="123" description="cam contour exponent c_e (ELLIPS_ORDER)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1.0" max="10.0" nominal="1.8" start="1.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.enveloping.shift" valueReference="124" description="half cam spacing l_s over the static half contact length (ELLIPS_SHIFT)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="2.0" nominal="0.8" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.strut_friction.enabled" valueReference="125" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.strut_friction.amplitude" valueReference="126" description="scale on the friction force (0 = no friction)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.lugre.coulomb" valueReference="122" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.strut_friction.lugre.coulomb" valueReference="127" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="120.0" start="120.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.lugre.stiction" valueReference="123" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.strut_friction.lugre.stiction" valueReference="128" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="150.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.lugre.stribeck_velocity" valueReference="124" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.strut_friction.lugre.stribeck_velocity" valueReference="129" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.lugre.presliding" valueReference="125" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.strut_friction.lugre.presliding" valueReference="130" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="0.0002" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.strut_friction.lugre.viscous" valueReference="126" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.strut_friction.lugre.viscous" valueReference="131" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.enabled" valueReference="127" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.enabled" valueReference="132" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.amplitude" valueReference="128" description="scale on the stop forces (0 = no stops)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.amplitude" valueReference="133" description="scale on the stop forces (0 = no stops)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.jounce_clearance" valueReference="129" description="free wheel travel before the bumper touches" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.jounce_clearance" valueReference="134" description="free wheel travel before the bumper touches" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.06" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.compression[1]" valueReference="130" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.compression[1]" valueReference="135" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.compression[2]" valueReference="131" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.compression[2]" valueReference="136" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.compression[3]" valueReference="132" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.compression[3]" valueReference="137" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.compression[4]" valueReference="133" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.compression[4]" valueReference="138" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.015" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.compression[5]" valueReference="134" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.compression[5]" valueReference="139" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.025" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[1]" valueReference="135" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[1]" valueReference="140" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[2]" valueReference="136" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[2]" valueReference="141" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="500.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[3]" valueReference="137" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[3]" valueReference="142" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="1500.0" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[4]" valueReference="138" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[4]" valueReference="143" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="4000.0" start="4000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[5]" valueReference="139" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[5]" valueReference="144" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="10000.0" start="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.hysteresis" valueReference="140" description="half relative loop height η: loading ×(1+η), unloading ×(1−η)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.hysteresis" valueReference="145" description="half relative loop height η: loading ×(1+η), unloading ×(1−η)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="0.9" nominal="0.15" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.hysteresis_velocity" valueReference="141" description="compression rate over which the branch changes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.hysteresis_velocity" valueReference="146" description="compression rate over which the branch changes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0001" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.rebound_clearance" valueReference="142" description="free rebound travel before the rebound stop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.rebound_clearance" valueReference="147" description="free rebound travel before the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.08" start="0.08"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.rebound_rate" valueReference="143" description="rebound stop stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.rebound_rate" valueReference="148" description="rebound stop stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0.0" max="100000000.0" nominal="200000.0" start="200000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.damper_asymmetry.enabled" valueReference="144" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.damper_asymmetry.enabled" valueReference="149" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.damper_asymmetry.amplitude" valueReference="145" description="extra compression damping Δc at the damper, F = Δc·max(v, 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.damper_asymmetry.amplitude" valueReference="150" description="extra compression damping Δc at the damper, F = Δc·max(v, 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="-10000.0" max="10000.0" nominal="600.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.top_mount.enabled" valueReference="146" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.enabled" valueReference="151" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.top_mount.amplitude" valueReference="147" description="scale on the mount&apos;s compliance (0 = rigid mount)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.amplitude" valueReference="152" description="scale on the mount&apos;s compliance (0 = rigid mount)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.top_mount.mount.stiffness" valueReference="148" description="axial stiffness k_t of the damper-path mount (1.2 kN/mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.mount.stiffness" valueReference="153" description="axial stiffness k_t of the damper-path mount (1.2 kN/mm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="10000.0" max="1000000000.0" nominal="1200000.0" start="1200000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.top_mount.mount.damping" valueReference="149" description="axial damping c_t of the mount (rubber loss)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.mount.damping" valueReference="154" description="axial damping c_t of the mount (rubber loss)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="1.0" max="100000.0" nominal="300.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="150" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="155" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="151" description="blend from the nominal-load lengths (0) to the tyre file&apos;s load-dependent lengths (1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="156" description="blend from the nominal-load lengths (0) to the tyre file&apos;s load-dependent lengths (1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="152" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="157" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="153" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="158" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="154" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="159" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="155" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="160" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="4.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="156" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="161" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="157" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="162" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="158" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="163" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.enabled" valueReference="159" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.enabled" valueReference="164" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="160" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="165" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="161" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="166" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="150.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="162" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="167" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="200.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="163" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="168" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="164" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="169" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="5e-5" start="5e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="165" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="170" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.enabled" valueReference="166" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.enabled" valueReference="171" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="167" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="172" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="168" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="173" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="10.0" nominal="0.3" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="169" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="174" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="50.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="170" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="175" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="500.0" nominal="60.0" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="171" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="176" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="172" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="177" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="173" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="178" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.1" max="100.0" nominal="15.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="174" description="motor time constant τ (5–20 ms)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="179" description="motor time constant τ (5–20 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="175" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="180" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m s/rad" min="0.0" max="100.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="176" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="181" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="177" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="182" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.5" nominal="0.017" start="0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="178" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="183" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="179" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="184" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="180" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="185" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="181" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="186" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="182" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="187" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0008" start="0.0008"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="183" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="188" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="184" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="189" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.2" nominal="0.004" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.enabled" valueReference="185" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.enabled" valueReference="190" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.amplitude" valueReference="186" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.amplitude" valueReference="191" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.mass" valueReference="187" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.mass" valueReference="192" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.5" max="50.0" nominal="7.698" start="7.698"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="188" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="193" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.3519" start="0.3519"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="189" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="194" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.4889" start="0.4889"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="190" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="195" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="191" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="196" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="192" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="197" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="193" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="198" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="194" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="199" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="195" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="200" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="196" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="201" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="41.47" start="41.47"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="197" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="202" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="198" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="203" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="199" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="204" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="200" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="205" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="201" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="206" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="202" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="207" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="203" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="208" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="204" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="209" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="205" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="210" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="206" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="211" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="207" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="212" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="208" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="213" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="209" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="214" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="210" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="215" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="211" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="216" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="212" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="217" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="213" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="218" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="214" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="219" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="67.73" start="67.73"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="215" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="220" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.052" start="0.052"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="216" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="221" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="217" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="222" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="218" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="223" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="219" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="224" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="220" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="225" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="221" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="226" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="222" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="227" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="223" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="228" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="224" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="229" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="225" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="230" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="226" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="231" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="10000.0" max="100000000.0" nominal="264000.0" start="264000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="227" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="232" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="228" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="233" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="0.01" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="229" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="234" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
       <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="230" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.initial_speed" valueReference="235" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="231" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.steering_mode" valueReference="236" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="232" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.external_road" valueReference="237" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="233" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_angle" valueReference="238" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="234" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_torque" valueReference="239" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="235" description="total drive torque at the driven wheels" causality="input" variability="continuous">
+    <ScalarVariable name="driver.drive_torque" valueReference="240" description="total drive torque at the driven wheels" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="236" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+    <ScalarVariable name="driver.brake_torque" valueReference="241" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="237" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="242" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="238" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="243" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="239" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="244" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="240" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="245" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="241" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="246" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="242" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="247" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="243" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="248" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="244" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="249" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="245" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="250" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="246" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="251" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="247" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="252" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="248" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="253" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="249" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="254" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="250" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="255" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="251" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="256" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="252" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="257" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="253" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="258" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="254" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="259" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="255" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="260" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="256" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="261" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="257" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="262" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="258" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="263" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="259" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="264" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="260" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="265" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="261" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="266" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="262" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="267" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="263" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="268" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="264" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="269" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dx" valueReference="265" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="270" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dy" valueReference="266" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="271" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dz" valueReference="267" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="272" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rx" valueReference="268" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="273" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_ry" valueReference="269" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="274" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rz" valueReference="270" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="275" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="271" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="276" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="272" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="277" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="273" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="278" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="274" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="279" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="275" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="280" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="276" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="281" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="277" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="282" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="278" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="283" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="279" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="284" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="280" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="285" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="281" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="286" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="282" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="287" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="283" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="288" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="284" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="289" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="285" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="290" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="286" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="291" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="287" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="292" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="288" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="293" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="289" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="294" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="290" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="295" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="291" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="296" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="292" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="297" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="293" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="298" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="294" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="299" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="295" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="300" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="296" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="301" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="297" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="302" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="298" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="303" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="299" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="304" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="300" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="305" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dx" valueReference="301" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="306" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dy" valueReference="302" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="307" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dz" valueReference="303" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="308" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rx" valueReference="304" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="309" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_ry" valueReference="305" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="310" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rz" valueReference="306" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="311" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="307" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="312" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="308" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="313" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="309" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="314" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="310" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="315" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="311" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="316" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="312" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="317" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="313" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="318" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="314" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="319" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="315" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="320" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="316" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="321" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="317" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="322" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="318" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="323" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="319" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="324" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="320" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="325" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="321" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="326" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="322" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="327" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="323" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="328" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="324" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="329" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="325" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="330" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="326" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="331" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="327" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="332" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="328" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="333" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="329" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="334" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="330" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="335" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="331" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="336" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="332" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="337" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="333" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="338" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="334" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="339" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="335" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="340" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="336" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="341" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dx" valueReference="337" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="342" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dy" valueReference="338" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="343" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dz" valueReference="339" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="344" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rx" valueReference="340" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="345" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_ry" valueReference="341" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="346" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rz" valueReference="342" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="347" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="343" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="348" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="344" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="349" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="345" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="350" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="346" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="351" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="347" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="352" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="348" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="353" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="349" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="354" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="350" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="355" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="351" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="356" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="352" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="357" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="353" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="358" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="354" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="359" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="355" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="360" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="356" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="361" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="357" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="362" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="358" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="363" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="359" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="364" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="360" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="365" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="361" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="366" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="362" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="367" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="363" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="368" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="364" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="369" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="365" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="370" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="366" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="371" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="367" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="372" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="368" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="373" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="369" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="374" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="370" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="375" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="371" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="376" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="372" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="377" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dx" valueReference="373" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="378" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dy" valueReference="374" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="379" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dz" valueReference="375" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="380" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rx" valueReference="376" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="381" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_ry" valueReference="377" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="382" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rz" valueReference="378" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="383" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="379" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="384" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="380" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="385" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="381" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="386" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="382" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="387" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="383" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="388" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="384" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="389" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="385" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="390" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="386" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="391" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="387" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="392" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="388" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="393" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="389" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="394" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="390" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="395" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="391" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="396" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="392" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="397" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="393" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="398" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="394" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="399" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="395" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="400" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="396" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="401" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="397" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="402" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="398" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="403" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="399" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="404" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="400" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="405" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="401" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="406" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="402" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="407" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="403" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="408" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="404" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="409" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="405" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="410" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="406" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="411" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
       <Unknown index="247"/>
       <Unknown index="248"/>
       <Unknown index="249"/>
@@ -1496,13 +1506,13 @@
       <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
       <Unknown index="247"/>
       <Unknown index="248"/>
       <Unknown index="249"/>
@@ -1664,6 +1674,11 @@
       <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

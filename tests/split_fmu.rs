@@ -40,6 +40,10 @@ fn instantiate(path: &Path, name: &str, speed: f64) -> (&'static Fmi2Import, Ins
     inst.set_real(&[vr], &[speed]).unwrap();
     FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
     FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+    // The import is leaked (the instance borrows it for the whole test), so its TempDir is never dropped: remove
+    // the extracted archive now that the library is loaded and the resources are read, or every run leaves
+    // ~20 MB per FMU in the temp directory.
+    let _ = std::fs::remove_dir_all(fmi::traits::FmiImport::archive_path(import));
     (import, inst)
 }
 

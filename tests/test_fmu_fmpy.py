@@ -2,7 +2,6 @@
 native `wheelload simulate`, state save/restore, reset, two instances, and misuse."""
 import csv
 import os
-import shutil
 import subprocess
 import threading
 
@@ -36,7 +35,10 @@ def work(tmp_path_factory):
         rows = list(csv.reader(f))
     names = rows[0]
     data = np.array([[float(x) for x in r] for r in rows[1:]])
-    return {"dir": str(d), "fmu": fmu, "native": {n: data[:, i] for i, n in enumerate(names)}}
+    # Extracted once, under pytest's temporary directory (which pytest prunes): every slave loads from here, so no
+    # run leaves extracted FMUs behind in the system temp directory.
+    unzipped = extract(fmu, unzipdir=str(d / "unzipped"))
+    return {"dir": str(d), "fmu": fmu, "unzipped": unzipped, "native": {n: data[:, i] for i, n in enumerate(names)}}
 
 
 def test_validation_finds_no_problem(work):
@@ -44,13 +46,11 @@ def test_validation_finds_no_problem(work):
 
 
 def test_every_fmi2_cs_function_is_exported(work):
-    unzipped = extract(work["fmu"])
-    so = os.path.join(unzipped, "binaries", "linux64", "wheelload.so")
+    so = os.path.join(work["unzipped"], "binaries", "linux64", "wheelload.so")
     out = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout
     exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
     missing = [f for f in FMI2_CS_FUNCTIONS if f not in exported]
     assert not missing, missing
-    shutil.rmtree(unzipped, ignore_errors=True)
 
 
 def wheel_load_names(md):
@@ -79,7 +79,7 @@ def test_simulate_fmu_reproduces_the_native_run(work):
 
 
 def slave(work, name="inst"):
-    unzipped = extract(work["fmu"])
+    unzipped = work["unzipped"]
     md = read_model_description(unzipped)
     s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName=name)
@@ -166,7 +166,7 @@ def test_two_instances_on_two_threads_are_independent_and_identical(work):
 
 def test_misuse_gives_error_statuses_not_crashes(work):
     from fmpy.fmi1 import FMICallException
-    unzipped = extract(work["fmu"])
+    unzipped = work["unzipped"]
     md = read_model_description(unzipped)
     bad = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=unzipped,
                     modelIdentifier="wheelload", instanceName="bad")

@@ -78,7 +78,7 @@ fn setup<'a>(exp: &'a Experiment, effect: &str) -> Result<Setup<'a>, String> {
                 score: Box::new(move |m| nrmse(&y2, m)),
             }
         }
-        Rig::Vehicle | Rig::KcRig | Rig::TireRig => {
+        Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
             let p = std::rc::Rc::new(VehicleProblem::from_experiment(exp)?);
             let (p1, p2, p3) = (p.clone(), p.clone(), p.clone());
             Setup {
@@ -113,7 +113,10 @@ pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> 
     for (p, v) in free.iter_mut().zip(&retune.values) {
         p.start = p.inside(*v);
     }
-    let start = lib.start(if lib.signed { 0.0 } else { 1.0 });
+    // Unsigned effects start at their documented default amplitude (1 for the scales, the typical width for
+    // freeplay), signed ones at zero.
+    let typical = free_by_key(&Vehicle::default_car(), &format!("effects.{effect}.amplitude"))?.start;
+    let start = lib.start(if lib.signed { 0.0 } else { typical });
     free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
     let n_fixed = free.len();
     for k in free_keys {

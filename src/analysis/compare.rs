@@ -20,7 +20,7 @@ use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::maneuver::{self, SpeedSpec, SteeringMode, SteeringSpec, TableSpec, TorqueTableSpec};
 use crate::sim::record::{write_atomic, Record};
 use crate::sim::rigs::kc_rig::{self, KcInput};
-use crate::sim::rigs::suspension_bench;
+use crate::sim::rigs::{steering_rig, suspension_bench};
 use crate::sim::rigs::tire_rig::{Pad, TireRig};
 use crate::sim::run::{run, RunOptions};
 use serde::Serialize;
@@ -133,6 +133,16 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
             let mut r = Record::new(&refs, &["N", "N", "N", "N m", "N m", "N m"]);
             for (k, t) in e.meas.time.iter().enumerate() {
                 r.push(*t, &out[k].wheel);
+            }
+            Ok(r)
+        }
+        Rig::SteeringRig => {
+            let sw = e.meas.channel("steer.sw_angle").ok_or("no steer.sw_angle")?;
+            let load = e.meas.channel("steer.rack_load").unwrap_or_default();
+            let out = steering_rig::run(vehicle, &sw, &load, e.spec.rack_stiffness, e.spec.speed, e.dt)?;
+            let mut r = Record::new(&["steer.sw_torque", "steer.rack", "steer.assist_torque"], &["N.m", "m", "N.m"]);
+            for (k, t) in e.meas.time.iter().enumerate() {
+                r.push(*t, &[out.sw_torque[k], out.rack[k], out.assist_torque[k]]);
             }
             Ok(r)
         }

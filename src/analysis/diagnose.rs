@@ -127,6 +127,8 @@ fn separating(a: &str, b: &str) -> &'static str {
         "sweeps at several amplitudes and frequencies (friction is rate-independent, asymmetry grows with compression speed)"
     } else if has("strut_friction") && has("bump_stop") {
         "small-stroke cycles inside the jounce clearance (only friction acts there)"
+    } else if has("kingpin_friction") && has("rack_friction") {
+        "a measurement beyond the rack, a kingpin's rotation against the rack or the tie-rod forces (at the rack both are dry friction on its travel)"
     } else if has("top_mount") {
         "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)"
     } else {
@@ -186,7 +188,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
             let input = bench.travel.clone();
             osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments: 1 })
         }
-        Rig::Vehicle | Rig::KcRig | Rig::TireRig => {
+        Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
             let library = missing(library(exp.spec.rig));
             let p = VehicleProblem::from_experiment(exp)?;
             let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect, &[]);

@@ -44,6 +44,10 @@ pub enum Rig {
     /// Tyre rig (`sim::rigs::tire_rig`): drive any of `pad.z`, `pad.x`, `pad.y`, `pad.yaw`; compare any of
     /// `wheel.<c>.Fx` … `wheel.<c>.Mz` (the wrench on the held rim).
     TireRig,
+    /// Steering rig (`sim::rigs::steering_rig`): drive `steer.sw_angle` (and optionally `steer.rack_load`, N);
+    /// compare any of `steer.sw_torque`, `steer.rack`, `steer.assist_torque`; the rig's tyre stand-in
+    /// `rack_stiffness` (N/m) and the vehicle `speed` (m/s) are fields of the experiment.
+    SteeringRig,
     Vehicle,
 }
 
@@ -70,6 +74,12 @@ pub struct ExperimentSpec {
     pub maneuver: Option<String>,
     pub drive: Vec<String>,
     pub compare: Vec<String>,
+    /// steering_rig: stiffness of the tyre stand-in at the rack (N/m) and the vehicle speed (m/s), as
+    /// `wheelload rig steering_rig` takes them.
+    #[serde(default = "d_rack_stiffness")]
+    pub rack_stiffness: f64,
+    #[serde(default = "d_speed")]
+    pub speed: f64,
     #[serde(default = "d_basquin")]
     pub basquin_exponent: f64,
     #[serde(default = "d_gap")]
@@ -78,6 +88,12 @@ pub struct ExperimentSpec {
     pub channels: BTreeMap<String, ChannelMap>,
 }
 
+fn d_rack_stiffness() -> f64 {
+    30000.0
+}
+fn d_speed() -> f64 {
+    10.0
+}
 fn d_basquin() -> f64 {
     5.0
 }
@@ -182,6 +198,18 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
                 return Err(format!("{f}: compare: '{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name()));
             }
             Some(c)
+        }
+        Rig::SteeringRig => {
+            if spec.drive.first().map(String::as_str) != Some("steer.sw_angle") || spec.drive.iter().skip(1).any(|d| d != "steer.rack_load") {
+                return Err(format!("{f}: drive: the steering rig takes steer.sw_angle, then optionally steer.rack_load"));
+            }
+            if let Some(c) = spec.compare.iter().find(|c| !["steer.sw_torque", "steer.rack", "steer.assist_torque"].contains(&c.as_str())) {
+                return Err(format!("{f}: compare: '{c}' is not a steering-rig output (steer.sw_torque, steer.rack, steer.assist_torque)"));
+            }
+            if !(spec.rack_stiffness.is_finite() && spec.rack_stiffness >= 0.0) || !spec.speed.is_finite() {
+                return Err(format!("{f}: rack_stiffness must be ≥ 0 N/m and speed finite"));
+            }
+            None
         }
         Rig::Vehicle => {
             if spec.maneuver.is_none() {

@@ -103,7 +103,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     let model_after = match added {
         Some(a) => Some(match e.spec.rig {
             Rig::SuspensionBench => with_channel(e, "bench.force", &a.model_after),
-            Rig::Vehicle | Rig::KcRig | Rig::TireRig => simulate_with(e, &a.vehicle)?,
+            Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => simulate_with(e, &a.vehicle)?,
         }),
         None => None,
     };
@@ -115,6 +115,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         Rig::SuspensionBench => "suspension bench".to_string(),
         Rig::KcRig => "K&C rig".to_string(),
         Rig::TireRig => "tyre rig".to_string(),
+        Rig::SteeringRig => "steering rig".to_string(),
         Rig::Vehicle => format!("vehicle test, manoeuvre {}", e.spec.maneuver.as_deref().unwrap_or("?")),
     };
     let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code> ({}), {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), esc(&what), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
@@ -127,7 +128,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     if let Some(a) = added {
         let of = match e.spec.rig {
             Rig::SuspensionBench => "bench.force".to_string(),
-            Rig::Vehicle | Rig::KcRig | Rig::TireRig => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
+            Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
         };
         let _ = write!(
             s,

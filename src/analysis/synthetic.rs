@@ -265,3 +265,59 @@ impl VehicleData<'_> {
         Ok(p)
     }
 }
+
+/// Steering-rig measurements with a hidden effect: the truth is `base` with its torsion-bar rate off by
+/// `torsion_bar_mismatch` (relative) and the `hidden` settings; the steering wheel sweeps ±0.5 rad at 0.25 rad/s
+/// (one cycle), then weaves ±0.1 rad from 0.2 to 2 Hz in 20 s, against the rig's 30 kN/m rack spring at 10 m/s;
+/// 500 Hz, white noise of `noise` × the range on the steering-wheel torque and the rack travel.
+pub struct SteeringData<'a> {
+    pub hidden: &'a [&'a str],
+    pub torsion_bar_mismatch: f64,
+    pub noise: f64,
+    pub seed: u64,
+}
+
+impl Default for SteeringData<'_> {
+    fn default() -> Self {
+        Self { hidden: &[], torsion_bar_mismatch: 0.05, noise: 0.01, seed: 1 }
+    }
+}
+
+impl SteeringData<'_> {
+    /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+        use crate::sim::rigs::steering_rig;
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut truth = base.clone();
+        let k = base.params.steering.torsion_bar_rate * (1.0 + self.torsion_bar_mismatch);
+        truth.set(&format!("steering.torsion_bar_rate={k:?}"))?;
+        for s in self.hidden {
+            truth.set(s)?;
+        }
+        let dt = 2e-3;
+        let mut sw = suspension_bench::triangle(0.5, 0.25, 1.0, dt);
+        let (f0, f1, d) = (0.2, 2.0, 20.0);
+        sw.extend((0..(d / dt) as usize).map(|k| {
+            let t = k as f64 * dt;
+            0.1 * (2.0 * std::f64::consts::PI * (f0 * t + 0.5 * (f1 - f0) / d * t * t)).sin()
+        }));
+        let out = steering_rig::run(&truth, &sw, &[], 30000.0, 10.0, dt)?;
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut cols = [out.sw_torque, out.rack];
+        for c in &mut cols {
+            let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
+            c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+        }
+        let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack"], &["rad", "N.m", "m"]);
+        for (k, a) in sw.iter().enumerate() {
+            rec.push(k as f64 * dt, &[*a, cols[0][k], cols[1][k]]);
+        }
+        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+        let p = dir.join("exp.toml");
+        let text = "# Steering-rig experiment: the measured steering-wheel angle drives the rig, torque and rack travel compared.\n\
+                    rig = \"steering_rig\"\nmeasurements = \"meas.csv\"\nrack_stiffness = 30000.0\nspeed = 10.0\n\
+                    drive = [\"steer.sw_angle\"]\ncompare = [\"steer.sw_torque\", \"steer.rack\"]\n";
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+        Ok(p)
+    }
+}

@@ -8,6 +8,9 @@
 //! - `rig = "kc_rig"`: toe, camber, wheel-centre lateral and longitudinal position against the travel (and
 //!   pad forces); base: the corner axle's K&C curves of the compared channels (`analysis::kc_fit`);
 //!   candidate: the K&C hysteresis.
+//! - `rig = "steering_rig"`: steering-wheel torque and rack travel against the steering-wheel angle; base: the
+//!   torsion-bar rate `steering.torsion_bar_rate` and the rack damping `steering.rack_damping`; candidates:
+//!   kingpin and rack friction, the assist, freeplay.
 //! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the tyre's vertical damping
 //!   scale `tire.vertical_damping_scale` (the stiffness is the tyre file's); candidate: the rigid-ring carcass.
 
@@ -32,11 +35,20 @@ pub const KC_LIBRARY: [Lib; 1] = [Lib { name: "kc_hysteresis", delta: 0.2, min: 
 /// Candidates a tyre-rig record can reveal (the amplitude is the free fraction of the ring, at most 1).
 pub const TIRE_LIBRARY: [Lib; 1] = [Lib { name: "carcass", delta: 0.2, min: 0.0, max: 1.0, signed: false }];
 
+/// Candidates a steering-rig record can reveal (freeplay's amplitude is its width in rad).
+pub const STEERING_LIBRARY: [Lib; 4] = [
+    Lib { name: "kingpin_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
+    Lib { name: "rack_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
+    Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
+    Lib { name: "steering_freeplay", delta: 0.005, min: 0.0, max: 0.5, signed: false },
+];
+
 /// The candidate library of a multi-channel rig.
 pub fn library(rig: Rig) -> &'static [Lib] {
     match rig {
         Rig::KcRig => &KC_LIBRARY,
         Rig::TireRig => &TIRE_LIBRARY,
+        Rig::SteeringRig => &STEERING_LIBRARY,
         _ => &VEHICLE_LIBRARY,
     }
 }
@@ -72,6 +84,7 @@ impl<'a> VehicleProblem<'a> {
                 kc_fit::curve_keys(corner, measured).iter().map(|k| free_by_key(&base_vehicle, k)).collect::<Result<_, _>>()?
             }
             Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],
+            Rig::SteeringRig => vec![free_by_key(&base_vehicle, "steering.torsion_bar_rate")?, free_by_key(&base_vehicle, "steering.rack_damping")?],
             _ => vec![
                 FreeParam::new("body.izz", p.body.izz, 0.5 * p.body.izz, 2.0 * p.body.izz),
                 FreeParam::new("steering.steer_gain", p.steering.steer_gain, 0.5 * p.steering.steer_gain, 2.0 * p.steering.steer_gain),

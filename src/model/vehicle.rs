@@ -5,6 +5,7 @@
 //! default with its documentation. Unknown keys, wrong types and values outside their physical range are errors
 //! that name the file and the key.
 
+use crate::model::tire::enveloping::EnvelopingParams;
 use crate::model::body::BodyParams;
 use crate::model::driveline::DrivelineParams;
 use crate::model::effects::EffectsParams;
@@ -29,6 +30,7 @@ params! {
         vertical_damping_scale: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the tyre file's vertical damping"),
         low_speed: f64 = 1.0 => real("m/s", 0.05, 10.0, "speed below which slip damping is blended in (VXLOW idea of MF 6.1)"),
         low_speed_damping: f64 = 770.0 => real("Ns/m", 0.0, 1e5, "slip damping at standstill: force per slip velocity, fading to zero at low_speed"),
+        enveloping: EnvelopingParams = EnvelopingParams::default() => group("effective road: tandem elliptical cams (MF-Swift, physics.md §2.4)"),
     }
 }
 

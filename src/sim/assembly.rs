@@ -23,7 +23,8 @@ use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
 use crate::model::suspension::spring::Spring;
 use crate::model::suspension::AxleParams;
-use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample};
+use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample, WheelKinematics};
+use crate::model::tire::enveloping::Cams;
 use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, Wrench};
 use crate::model::tire::magic_formula::MagicFormula;
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -156,6 +157,8 @@ pub struct VehicleModel {
     bump_table: Table1,
     /// Rigid-ring carcass per corner (amplitude 0 unless the `carcass` effect is on).
     pub(crate) rings: [Ring; 4],
+    /// Enveloping cams per corner when `tire.enveloping` is on.
+    cams: [Option<Cams>; 4],
     /// Notes about unsupported parts of the tyre file.
     pub tire_notes: Vec<String>,
     /// The step integrated (s): `solver.step`, divided where a stiff effect needs it.
@@ -241,8 +244,14 @@ impl VehicleModel {
             design: [CornerDesign::default(); 4],
             steering_input,
             tire_notes: notes,
+            cams: [None; 4],
         };
         m.solve_design();
+        // The cams' spacing follows the static contact length, known once the design loads are.
+        let env = &m.p.tire.enveloping;
+        if env.enabled {
+            m.cams = std::array::from_fn(|i| Some(Cams::new(env, m.tires[i].unloaded_radius(), m.design[i].static_deflection)));
+        }
         Ok(m)
     }
 
@@ -363,8 +372,8 @@ impl VehicleModel {
                 kin.spin += pose.rate[1];
             }
             let road_sample = match inp.road_height {
-                Some(h) => RoadSample { height: h[i], grad: [0.0, 0.0] },
-                None => sample_road(road, kin.centre.x, kin.centre.y),
+                Some(h) => RoadSample { height: h[i], grad: [0.0, 0.0], tilt: [0.0, 0.0] },
+                None => self.road_under(i, road, &kin),
             };
             let u = x[corner(i, RELAX_U)];
             let vv = x[corner(i, RELAX_V)];
@@ -531,6 +540,18 @@ impl VehicleModel {
         (d, t_tb)
     }
 
+    /// The road as corner i's tyre feels it at the wheel kinematics `kin`: the point under the wheel centre, or
+    /// the effective road of the enveloping cams along the wheel's heading (`tire.enveloping`).
+    pub(crate) fn road_under(&self, i: usize, road: &dyn Road, kin: &WheelKinematics) -> RoadSample {
+        match &self.cams[i] {
+            None => sample_road(road, kin.centre.x, kin.centre.y),
+            Some(cams) => {
+                let heading = kin.axis_y.cross(&Vector3::z());
+                cams.effective(road, kin.centre.x, kin.centre.y, [heading.x, heading.y])
+            }
+        }
+    }
+
     /// Vertical force of one corner on a uniaxial bench (corner fixed at the body, anti-roll bar disconnected):
     /// spring, damper and suspension effects at the wheel for travel z and rate ż (N, + pushes the wheel down).
     pub fn bench_force(&self, c: Corner, z: f64, zd: f64, st: &EffectState, h: f64) -> f64 {
@@ -685,7 +706,7 @@ pub(crate) fn sample_road(road: &dyn Road, x: f64, y: f64) -> RoadSample {
     let h = road.height(x, y);
     let gx = (road.height(x + d, y) - road.height(x - d, y)) / (2.0 * d);
     let gy = (road.height(x, y + d) - road.height(x, y - d)) / (2.0 * d);
-    RoadSample { height: h, grad: [gx, gy] }
+    RoadSample { height: h, grad: [gx, gy], tilt: [0.0, 0.0] }
 }
 
 /// Static tyre deflection under a load, by bisection on the tyre's vertical characteristic.

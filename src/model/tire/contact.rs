@@ -25,7 +25,11 @@ use nalgebra::Vector3;
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RoadSample {
     pub height: f64,
+    /// Height gradient (∂h/∂x, ∂h/∂y), for the rate ḣ in the tyre damping.
     pub grad: [f64; 2],
+    /// Gradient the contact normal follows: zero for the point contact (normal = world z), the effective
+    /// road's slope with the enveloping cams (`tire::enveloping`).
+    pub tilt: [f64; 2],
 }
 
 /// Kinematic input of one wheel, world frame.
@@ -98,7 +102,7 @@ pub fn evaluate_with(
     v: f64,
     normal: NormalForce,
 ) -> ContactResult {
-    let n = Vector3::z();
+    let n = if road.tilt == [0.0, 0.0] { Vector3::z() } else { Vector3::new(-road.tilt[0], -road.tilt[1], 1.0).normalize() };
     let mut heading = w.axis_y.cross(&n);
     let hn = heading.norm();
     heading /= if hn > 1e-9 { hn } else { 1.0 };

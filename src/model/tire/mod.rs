@@ -12,11 +12,15 @@
 //! - [`contact`]: the transient contact-slip model (first-order relaxation of kappa and alpha,
 //!   physics.md §2.3) built on top of [`MagicFormula`].
 //!
+//! - [`enveloping`]: the optional effective road of tandem elliptical cams (MF-Swift, §2.4).
+//! - [`ring`]: the rigid-ring carcass (the `carcass` effect).
+//!
 //! The transfer of contact forces to the wheel centre (§2.5) belongs to the vehicle assembly.
-//! Limits: single-point contact, no turn slip, no rigid ring (MF-Swift), no rim bottoming; see
+//! Limits: single-point contact unless `tire.enveloping` is on, no turn slip, no rim bottoming; see
 //! [`magic_formula`] for the full list, which `MagicFormula::from_tir` also reports per file.
 
 pub mod contact;
+pub mod enveloping;
 pub mod magic_formula;
 pub mod ring;
 pub mod tir;

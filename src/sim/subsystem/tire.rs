@@ -16,7 +16,7 @@ use crate::model::road::Road;
 use crate::model::tire::contact::{ContactResult, RoadSample, WheelKinematics};
 use crate::ports::OutputSink;
 use crate::sim::assembly::corner::centre_wrench;
-use crate::sim::assembly::{layout, sample_road, VehicleModel};
+use crate::sim::assembly::{layout, VehicleModel};
 use nalgebra::Vector3;
 
 pub struct TireSubsystem {
@@ -68,7 +68,7 @@ impl TireSubsystem {
 
     fn contact(&self, x: &[f64], u: &[f64], tau: f64) -> (WheelKinematics, ContactResult) {
         let kin = self.kinematics(u, tau);
-        let mut road: RoadSample = sample_road(self.road.as_ref(), kin.centre.x, kin.centre.y);
+        let mut road: RoadSample = self.model.road_under(self.corner.index(), self.road.as_ref(), &kin);
         road.height += u[14];
         (kin, self.model.tyre_contact(self.corner.index(), &kin, &road, x[0], x[1]))
     }

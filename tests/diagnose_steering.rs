@@ -1,0 +1,67 @@
+//! `diagnose` and `fit --add` on steering-rig experiments generated here (seeded, `synthetic::SteeringData`):
+//! the truth is the default steering with its torsion bar 5 % stiffer and, hidden, rack friction or the assist
+//! (or nothing); a slow ±0.5 rad sweep and a 0.2–2 Hz on-centre weave against the rig's rack spring; white noise of
+//! 1 % of the range on steering-wheel torque and rack travel. The hidden effect must be named and confirmed and
+//! its refit must end at the noise floor; the control finds nothing.
+use wheelload::analysis::add_effect::fit_with_effect;
+use wheelload::analysis::diagnose::{diagnose, report};
+use wheelload::analysis::experiment;
+use wheelload::analysis::synthetic::SteeringData;
+use wheelload::model::vehicle::Vehicle;
+
+const NOISE: f64 = 0.01;
+
+fn load(name: &str, data: SteeringData) -> experiment::Experiment {
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_steering_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(&d);
+    e
+}
+
+fn found(name: &str, effect: &str, amplitude: f64, seed: u64) {
+    let hidden = [format!("effects.{effect}.enabled=true")];
+    let refs: Vec<&str> = hidden.iter().map(|s| s.as_str()).collect();
+    let e = load(name, SteeringData { hidden: &refs, noise: NOISE, seed, ..SteeringData::default() });
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    assert_eq!(dg.candidates[0].name, effect, "{}", report(&dg));
+    let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(&dg)));
+    assert!(w.name == effect && w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(&dg));
+    let a = fit_with_effect(&e, effect, &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    assert!((a.values[2] / amplitude - 1.0).abs() < 0.05, "{effect} amplitude {} (truth {amplitude})", a.values[2]);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    let k0 = Vehicle::default_car().params.steering.torsion_bar_rate;
+    assert!((a.values[0] / k0 - 1.05).abs() < 0.01, "torsion bar {}", a.values[0] / k0);
+}
+
+#[test]
+fn hidden_rack_friction_is_flagged_as_a_look_alike_of_kingpin_friction_and_refits_to_the_noise_floor() {
+    // At the rack the two frictions are the same force (the steer curve's Ackermann terms cancel over the two
+    // kingpins): the diagnosis must say so rather than pretend to know which; fitting either explains the data.
+    let e = load("rack", SteeringData { hidden: &["effects.rack_friction.enabled=true"], noise: NOISE, seed: 7, ..SteeringData::default() });
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    let first = &dg.candidates[0];
+    assert!(first.name == "rack_friction" || first.name == "kingpin_friction", "{}", report(&dg));
+    assert!(first.flags.iter().any(|f| f.starts_with("ambiguous with")), "{}", report(&dg));
+    let a = fit_with_effect(&e, "rack_friction", &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    assert!((a.values[2] - 1.0).abs() < 0.05, "amplitude {}", a.values[2]);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+}
+
+#[test]
+fn hidden_assist_is_found_on_the_rig() {
+    found("assist", "steering_assist", 1.0, 8);
+}
+
+#[test]
+fn control_steering_record_finds_no_missing_effect() {
+    let e = load("control", SteeringData { noise: NOISE, seed: 9, ..SteeringData::default() });
+    let dg = diagnose(&e).unwrap();
+    println!("{}", report(&dg));
+    assert!(dg.winner.is_none(), "{}", report(&dg));
+    assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
+}
