@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{e80644e5-13c8-51de-4cba-a41dee7fb853}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{72c2a9b6-a5d6-5947-5547-ade8c1819a51}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -676,680 +676,690 @@
     <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="189" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.2" nominal="0.004" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.enabled" valueReference="190" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_force_loop" valueReference="190" description="height of the toe loop against the lateral force towards the vehicle centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.kc_hysteresis.camber_force_loop" valueReference="191" description="height of the camber loop against the lateral force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.kc_hysteresis.lateral_force_loop" valueReference="192" description="height of the loop of wheel-centre lateral position against the lateral force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.05" nominal="0.0002" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_force_loop" valueReference="193" description="height of the loop of wheel-centre longitudinal position against the longitudinal force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.05" nominal="0.0003" start="0.0003"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.kc_hysteresis.beta_force" valueReference="194" description="Fancher transition in force: force change after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1.0" max="100000.0" nominal="300.0" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.carcass.enabled" valueReference="195" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.amplitude" valueReference="191" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.amplitude" valueReference="196" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.mass" valueReference="192" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.mass" valueReference="197" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.5" max="50.0" nominal="7.698" start="7.698"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="193" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="198" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.3519" start="0.3519"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="194" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="199" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.4889" start="0.4889"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="195" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="200" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="196" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="201" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="197" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="202" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="198" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="203" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="199" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="204" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="200" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="205" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="201" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="206" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="41.47" start="41.47"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="202" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="207" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="203" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="208" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="204" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="209" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="205" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="210" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="206" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="211" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="207" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="212" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="208" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="213" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="209" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="214" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="210" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="215" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="211" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="216" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="212" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="217" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="213" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="218" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="214" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="219" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="215" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="220" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="216" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="221" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="217" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="222" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="218" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="223" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="219" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="224" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="67.73" start="67.73"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="220" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="225" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.052" start="0.052"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="221" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="226" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="222" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="227" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="223" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="228" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="224" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="229" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="225" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="230" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="226" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="231" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="227" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="232" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="228" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="233" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="229" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="234" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="230" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="235" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="231" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="236" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="10000.0" max="100000000.0" nominal="264000.0" start="264000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="232" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="237" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="233" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="238" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="0.01" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="234" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="239" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
       <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="235" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.initial_speed" valueReference="240" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="236" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.steering_mode" valueReference="241" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="237" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.external_road" valueReference="242" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="238" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_angle" valueReference="243" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="239" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_torque" valueReference="244" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="240" description="total drive torque at the driven wheels" causality="input" variability="continuous">
+    <ScalarVariable name="driver.drive_torque" valueReference="245" description="total drive torque at the driven wheels" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="241" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+    <ScalarVariable name="driver.brake_torque" valueReference="246" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="242" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="247" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="243" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="248" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="244" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="249" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="245" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="250" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="246" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="251" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="247" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="252" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="248" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="253" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="249" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="254" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="250" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="255" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="251" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="256" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="252" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="257" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="253" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="258" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="254" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="259" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="255" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="260" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="256" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="261" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="257" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="262" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="258" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="263" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="259" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="264" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="260" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="265" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="261" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="266" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="262" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="267" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="263" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="268" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="264" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="269" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="265" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="270" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="266" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="271" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="267" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="272" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="268" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="273" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="269" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="274" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dx" valueReference="270" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="275" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dy" valueReference="271" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="276" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dz" valueReference="272" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="277" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rx" valueReference="273" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="278" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_ry" valueReference="274" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="279" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rz" valueReference="275" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="280" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="276" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="281" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="277" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="282" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="278" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="283" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="279" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="284" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="280" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="285" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="281" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="286" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="282" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="287" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="283" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="288" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="284" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="289" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="285" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="290" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="286" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="291" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="287" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="292" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="288" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="293" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="289" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="294" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="290" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="295" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="291" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="296" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="292" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="297" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="293" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="298" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="294" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="299" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="295" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="300" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="296" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="301" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="297" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="302" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="298" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="303" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="299" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="304" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="300" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="305" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="301" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="306" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="302" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="307" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="303" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="308" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="304" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="309" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="305" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="310" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dx" valueReference="306" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="311" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dy" valueReference="307" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="312" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dz" valueReference="308" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="313" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rx" valueReference="309" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="314" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_ry" valueReference="310" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="315" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rz" valueReference="311" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="316" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="312" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="317" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="313" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="318" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="314" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="319" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="315" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="320" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="316" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="321" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="317" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="322" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="318" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="323" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="319" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="324" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="320" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="325" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="321" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="326" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="322" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="327" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="323" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="328" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="324" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="329" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="325" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="330" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="326" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="331" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="327" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="332" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="328" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="333" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="329" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="334" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="330" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="335" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="331" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="336" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="332" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="337" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="333" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="338" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="334" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="339" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="335" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="340" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="336" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="341" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="337" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="342" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="338" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="343" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="339" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="344" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="340" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="345" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="341" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="346" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dx" valueReference="342" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="347" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dy" valueReference="343" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="348" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dz" valueReference="344" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="349" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rx" valueReference="345" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="350" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_ry" valueReference="346" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="351" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rz" valueReference="347" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="352" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="348" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="353" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="349" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="354" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="350" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="355" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="351" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="356" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="352" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="357" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="353" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="358" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="354" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="359" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="355" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="360" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="356" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="361" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="357" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="362" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="358" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="363" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="359" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="364" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="360" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="365" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="361" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="366" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="362" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="367" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="363" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="368" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="364" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="369" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="365" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="370" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="366" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="371" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="367" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="372" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="368" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="373" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="369" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="374" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="370" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="375" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="371" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="376" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="372" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="377" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="373" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="378" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="374" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="379" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="375" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="380" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="376" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="381" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="377" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="382" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dx" valueReference="378" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="383" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dy" valueReference="379" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="384" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dz" valueReference="380" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="385" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rx" valueReference="381" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="386" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_ry" valueReference="382" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="387" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rz" valueReference="383" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="388" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="384" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="389" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="385" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="390" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="386" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="391" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="387" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="392" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="388" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="393" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="389" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="394" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="390" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="395" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="391" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="396" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="392" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="397" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="393" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="398" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="394" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="399" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="395" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="400" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="396" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="401" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="397" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="402" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="398" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="403" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="399" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="404" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="400" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="405" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="401" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="406" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="402" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="407" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="403" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="408" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="404" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="409" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="405" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="410" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="406" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="411" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="407" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="412" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="408" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="413" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="409" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="414" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="410" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="415" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="411" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="416" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
       <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
@@ -1511,13 +1521,13 @@
       <Unknown index="410"/>
       <Unknown index="411"/>
       <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
       <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
@@ -1679,6 +1689,11 @@
       <Unknown index="410"/>
       <Unknown index="411"/>
       <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -281,6 +281,16 @@ fn kc_hysteresis_loop_has_the_set_height_and_returns_to_its_envelope_over_a_few_
     let (mut o2, mut d2) = ([0.0; 4], 1.0);
     k.update(0.5, &mut o2, 0.0, 1.0, &mut d2);
     assert!((o2[1] - 0.25 * k.camber_loop).abs() < 1e-12);
+    // Against force: a lateral-force ramp of 10 β_F puts toe, camber and lateral position on their upper
+    // envelopes (within e^-10); the longitudinal loop follows Fx only, so it stays at the midline.
+    let (mut of, mut df, mut f) = ([0.0; 4], [1.0, 1.0], [0.0, 0.0]);
+    for _ in 0..1000 {
+        let next = [f[0] + 0.01 * k.beta_force, 0.0];
+        k.update_force(1.0, &mut of, f, next, &mut df);
+        f = next;
+    }
+    assert!((of[0] - 0.5 * k.toe_force_loop).abs() < 1e-4 * k.toe_force_loop && (of[2] - 0.5 * k.lateral_force_loop).abs() < 1e-4 * k.lateral_force_loop);
+    assert_eq!(of[3], 0.0);
 }
 
 #[test]

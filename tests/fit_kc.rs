@@ -122,7 +122,7 @@ fn lateral_compliance_record_gives_the_compliances() {
     truth.set("axle.front.compliance.lateral_per_lateral_force=8e-7").unwrap();
     write_record(&truth, &t, &inp, 8, &d.join("kc.csv"));
     let rec = KcRecord::from_csv(&d.join("kc.csv"), Corner::FL).unwrap();
-    let fit = fit_kc(&Vehicle::default_car(), Corner::FL, &rec, true).unwrap();
+    let fit = fit_kc(&Vehicle::default_car(), Corner::FL, &rec, false).unwrap();
     println!("{}", fit.result);
     assert_eq!(fit.result.names.len(), 3, "only the lateral compliances are free: {:?}", fit.result.names);
     for k in ["toe_per_lateral_force", "camber_per_lateral_force", "lateral_per_lateral_force"] {
@@ -130,6 +130,39 @@ fn lateral_compliance_record_gives_the_compliances() {
         let (v, s) = (fit.result.value(&key).unwrap(), fit.result.std_of(&key).unwrap());
         let e = flat(&mut truth, &key);
         assert!((v - e).abs() < 4.0 * s && (v / e - 1.0).abs() < 0.02, "{k}: {v:e} ± {s:e}, truth {e:e}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn force_hysteresis_loops_come_back_from_a_compliance_record() {
+    // Lateral force triangles ±4 kN with minor loops at zero travel; the truth has the K&C hysteresis against
+    // force (toe loop 0.8 mrad, lateral 0.3 mm, β_F 400 N) besides its compliances.
+    let d = tmp("force_loops");
+    let tau = std::f64::consts::TAU;
+    let (t, mut inp) = inputs(|t| (0.0, 3000.0 * (tau * 0.05 * t).sin() + 1000.0 * (tau * 0.17 * t).sin(), 0.0));
+    inp.iter_mut().for_each(|i| i.travel = 0.0);
+    let mut truth = Vehicle::default_car();
+    for s in [
+        "effects.kc_hysteresis.enabled=true",
+        "effects.kc_hysteresis.toe_force_loop=0.0008",
+        "effects.kc_hysteresis.camber_force_loop=0.0004",
+        "effects.kc_hysteresis.lateral_force_loop=0.0003",
+        "effects.kc_hysteresis.beta_force=400",
+    ] {
+        truth.set(s).unwrap();
+    }
+    write_record(&truth, &t, &inp, 10, &d.join("kc.csv"));
+    let rec = KcRecord::from_csv(&d.join("kc.csv"), Corner::FL).unwrap();
+    let fit = fit_kc(&Vehicle::default_car(), Corner::FL, &rec, true).unwrap();
+    println!("{}", fit.result);
+    for (k, truth_value) in [("toe_force_loop", 0.0008), ("lateral_force_loop", 0.0003), ("beta_force", 400.0)] {
+        let key = format!("effects.kc_hysteresis.{k}");
+        let v = fit.result.value(&key).unwrap();
+        assert!((v / truth_value - 1.0).abs() < 0.05, "{k}: {v} (truth {truth_value})");
+    }
+    for (n, _, a) in &fit.channels {
+        assert!(*a < 1.2 * NOISE, "{n} ends at {a:.3e}");
     }
     let _ = std::fs::remove_dir_all(&d);
 }

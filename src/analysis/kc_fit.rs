@@ -9,6 +9,7 @@
 //!   midline of each channel) and, with `hysteresis`, `effects.kc_hysteresis.{toe,camber,lateral,
 //!   longitudinal}_loop` and `beta` (the envelopes' distance and the transition, physics.md §3.3) — the
 //!   thesis's one-shot fit of envelopes and β together, with β shared by the four channels as the effect has it;
+//!   pad forces varying, with `hysteresis`: the loops against force (`*_force_loop`, `beta_force`) likewise;
 //! - lateral force varying: `toe_per_lateral_force`, `camber_per_lateral_force`, `lateral_per_lateral_force`;
 //!   longitudinal force: `toe_per_longitudinal_force`, `longitudinal_per_longitudinal_force`; aligning
 //!   torque: `steer_per_aligning_torque` (`axle.<a>.compliance.*`).
@@ -107,6 +108,9 @@ const CURVES: [(&str, usize); 10] = [
 ];
 /// K&C hysteresis loop heights per channel (β is shared).
 const LOOPS: [(&str, usize); 4] = [("toe_loop", 0), ("camber_loop", 1), ("lateral_loop", 2), ("longitudinal_loop", 3)];
+/// K&C hysteresis loops against force, per exciting pad input (0 Fx, 1 Fy) and the channel each shapes.
+const FORCE_LOOPS: [(&str, usize, usize); 4] =
+    [("toe_force_loop", 1, 0), ("camber_force_loop", 1, 1), ("lateral_force_loop", 1, 2), ("longitudinal_force_loop", 0, 3)];
 /// Compliances per exciting pad input (0 Fx, 1 Fy, 2 Mz) with the channel each shapes.
 const COMPLIANCES: [(&str, usize, usize); 6] = [
     ("toe_per_lateral_force", 1, 0),
@@ -142,6 +146,15 @@ fn free_keys(r: &KcRecord, corner: Corner, hysteresis: bool) -> Vec<String> {
     keys.extend(
         COMPLIANCES.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("axle.{a}.compliance.{q}")),
     );
+    if hysteresis && (excited[0] || excited[1]) {
+        let before = keys.len();
+        keys.extend(
+            FORCE_LOOPS.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("effects.kc_hysteresis.{q}")),
+        );
+        if keys.len() > before {
+            keys.push("effects.kc_hysteresis.beta_force".into());
+        }
+    }
     keys
 }
 

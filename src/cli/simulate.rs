@@ -30,6 +30,14 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let (rec, info) = run::run_with_info(&vehicle, &m, &base, &RunOptions { sample_rate: a.sample_rate, progress: a.progress })?;
     let wall = t0.elapsed().as_secs_f64();
+    // Samples fall on integration steps: say so when that is not the rate asked for.
+    let requested = a.sample_rate.unwrap_or_else(|| m.sample_rate());
+    if rec.time.len() > 2 {
+        let actual = 1.0 / (rec.time[1] - rec.time[0]);
+        if (actual / requested - 1.0).abs() > 1e-6 {
+            eprintln!("note: recording at {actual:.4} Hz, the nearest whole number of integration steps to the {requested} Hz asked for");
+        }
+    }
     let metrics = metrics::compute(&m, &rec, &info).map_err(|e| e.to_string())?;
     rec.write_csv(a.out).map_err(|e| e.to_string())?;
     if let Some(j) = a.json {

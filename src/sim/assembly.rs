@@ -354,7 +354,7 @@ impl VehicleModel {
             let zd = x[corner(i, TRAVEL_RATE)];
             let spin = x[corner(i, SPIN)];
             let (delta, d_delta) = if c.is_front() { st.wheel_angle(rack, side) } else { (0.0, 0.0) };
-            let pose = self.corner_pose(i, &body_motion, z, zd, spin, delta, d_delta * rack_rate, &held[i], disc.effects.kc_offset[i]);
+            let pose = self.corner_pose(i, &body_motion, z, zd, spin, delta, d_delta * rack_rate, &held[i], disc.effects.kc_total(i));
             let mut kin = pose.kin;
             let carrier_w = pose.carrier_w;
             carrier_bs[i] = pose.carrier_b;
@@ -630,6 +630,21 @@ impl VehicleModel {
             f += a * (st.assist_torque - e.steering_assist.eps.active_damping * pinion_rate) / s.pinion_radius;
         }
         f
+    }
+
+    /// The K&C force hysteresis after a step that ended with the carrier-frame contact forces `held` (fx, fy, mz
+    /// per corner, as the compliance holds them).
+    pub fn update_kc_force(&self, held: &[[f64; 3]; 4], st: &mut EffectState) {
+        let e = &self.p.effects;
+        let a = e.kc_hysteresis();
+        if a == 0.0 {
+            return;
+        }
+        for (i, c) in Corner::ALL.into_iter().enumerate() {
+            let f = [-c.side() * held[i][1], held[i][0]];
+            e.kc_hysteresis.update_force(a, &mut st.kc_force_offset[i], st.kc_force[i], f, &mut st.kc_force_direction[i]);
+            st.kc_force[i] = f;
+        }
     }
 
     /// The effects' memory after a step that ended in state `x` (closed-form updates, see `model::effects`).

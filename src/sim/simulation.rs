@@ -68,6 +68,7 @@ impl Simulation {
         });
         self.disc.held = first_stage_forces;
         self.model.update_effects(&self.x, inp, h, &mut self.disc.effects);
+        self.model.update_kc_force(&self.disc.held, &mut self.disc.effects);
         self.t += h;
         // Keep the attitude quaternion unit length (explicit Runge–Kutta drifts slowly off the unit sphere).
         let q = &mut self.x[layout::QUAT..layout::QUAT + 4];

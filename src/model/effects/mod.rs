@@ -103,7 +103,7 @@ params! {
 }
 
 params! {
-    /// K&C hysteresis: Fancher loops of toe, camber and wheel-centre position against travel.
+    /// K&C hysteresis: Fancher loops of toe, camber and wheel-centre position against travel and force.
     pub struct KcHysteresis {
         enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
         amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the loop heights"),
@@ -112,6 +112,11 @@ params! {
         lateral_loop: f64 = 0.0008 => real("m", 0.0, 0.05, "height of the loop of wheel-centre lateral position against travel"),
         longitudinal_loop: f64 = 0.0010 => real("m", 0.0, 0.05, "height of the loop of wheel-centre longitudinal position against travel"),
         beta: f64 = 0.004 => real("m", 1e-5, 0.2, "Fancher transition length β: travel after a reversal to reach the other envelope within e^-1"),
+        toe_force_loop: f64 = 0.0005 => real("rad", 0.0, 0.05, "height of the toe loop against the lateral force towards the vehicle centre"),
+        camber_force_loop: f64 = 0.0005 => real("rad", 0.0, 0.05, "height of the camber loop against the lateral force"),
+        lateral_force_loop: f64 = 0.0002 => real("m", 0.0, 0.05, "height of the loop of wheel-centre lateral position against the lateral force"),
+        longitudinal_force_loop: f64 = 0.0003 => real("m", 0.0, 0.05, "height of the loop of wheel-centre longitudinal position against the longitudinal force"),
+        beta_force: f64 = 300.0 => real("N", 1.0, 1e5, "Fancher transition in force: force change after a reversal to reach the other envelope within e^-1"),
     }
 }
 
@@ -198,10 +203,20 @@ pub struct EffectState {
     pub top_mount: [f64; 4],
     /// LuGre bristle deflection of the rack friction (m).
     pub rack_bristle: f64,
+    /// K&C hysteresis against force per corner: offsets (toe, camber, lateral, longitudinal), the last lateral
+    /// (towards the centre) and longitudinal contact force (N) and their directions of change.
+    pub kc_force_offset: [[f64; 4]; 4],
+    pub kc_force: [[f64; 2]; 4],
+    pub kc_force_direction: [[f64; 2]; 4],
 }
 
 impl EffectState {
-    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN + 4 + 1;
+    /// K&C hysteresis offsets of corner i, against travel and against force together.
+    pub fn kc_total(&self, i: usize) -> [f64; 4] {
+        std::array::from_fn(|j| self.kc_offset[i][j] + self.kc_force_offset[i][j])
+    }
+
+    pub const LEN: usize = 7 + 16 + 8 + 4 * RingHysteresis::LEN + 4 + 1 + 32;
 
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v = self.strut_bristle.to_vec();
@@ -215,6 +230,9 @@ impl EffectState {
         }
         v.extend_from_slice(&self.top_mount);
         v.push(self.rack_bristle);
+        v.extend(self.kc_force_offset.iter().flatten());
+        v.extend(self.kc_force.iter().flatten());
+        v.extend(self.kc_force_direction.iter().flatten());
         v
     }
 
@@ -227,8 +245,11 @@ impl EffectState {
             kc_travel: [s[23], s[24], s[25], s[26]],
             kc_direction: [s[27], s[28], s[29], s[30]],
             ring: std::array::from_fn(|i| RingHysteresis::from_slice(&s[31 + 12 * i..43 + 12 * i]).unwrap_or_default()),
-            top_mount: std::array::from_fn(|i| s[Self::LEN - 5 + i]),
-            rack_bristle: s[Self::LEN - 1],
+            top_mount: std::array::from_fn(|i| s[Self::LEN - 37 + i]),
+            rack_bristle: s[Self::LEN - 33],
+            kc_force_offset: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 32 + 4 * i + j])),
+            kc_force: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 16 + 2 * i + j])),
+            kc_force_direction: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 8 + 2 * i + j])),
         })
     }
 }
@@ -241,16 +262,30 @@ impl KcHysteresis {
 
     /// Fancher update of one corner's offsets (from the midline, envelopes ±h/2) for travel z_old → z_new.
     pub fn update(&self, amplitude: f64, offsets: &mut [f64; 4], z_old: f64, z_new: f64, direction: &mut f64) {
-        let dz = z_new - z_old;
-        if dz == 0.0 {
-            return;
-        }
-        *direction = dz.signum();
-        let decay = (-dz.abs() / self.beta).exp();
-        for (o, h) in offsets.iter_mut().zip(self.heights(amplitude)) {
-            let env = 0.5 * h * *direction;
-            *o = env + (*o - env) * decay;
-        }
+        fancher_step(offsets, &self.heights(amplitude), self.beta, z_new - z_old, direction);
+    }
+
+    /// Fancher update of one corner's force-driven offsets for the carrier-frame contact forces (lateral towards
+    /// the vehicle centre, longitudinal) going from `f_old` to `f_new`: toe, camber and lateral position loop
+    /// against the lateral force, longitudinal position against the longitudinal force (transition `beta_force`).
+    pub fn update_force(&self, amplitude: f64, offsets: &mut [f64; 4], f_old: [f64; 2], f_new: [f64; 2], direction: &mut [f64; 2]) {
+        let lateral = [self.toe_force_loop, self.camber_force_loop, self.lateral_force_loop].map(|h| amplitude * h);
+        fancher_step(&mut offsets[..3], &lateral, self.beta_force, f_new[0] - f_old[0], &mut direction[0]);
+        fancher_step(&mut offsets[3..], &[amplitude * self.longitudinal_force_loop], self.beta_force, f_new[1] - f_old[1], &mut direction[1]);
+    }
+}
+
+/// One Fancher step (physics.md §3.3) of offsets from the midline, envelopes ±h/2, for an input change dx:
+/// o ← e + (o − e)·exp(−|dx|/β), e = ±h/2 by the direction of motion (kept through dx = 0).
+fn fancher_step(offsets: &mut [f64], heights: &[f64], beta: f64, dx: f64, direction: &mut f64) {
+    if dx == 0.0 {
+        return;
+    }
+    *direction = dx.signum();
+    let decay = (-dx.abs() / beta).exp();
+    for (o, h) in offsets.iter_mut().zip(heights) {
+        let env = 0.5 * h * *direction;
+        *o = env + (*o - env) * decay;
     }
 }
 
@@ -316,7 +351,7 @@ pub fn catalogue() -> Vec<EffectInfo> {
         },
         EffectInfo {
             name: "kc_hysteresis",
-            models: "Fancher loops of toe, camber and wheel-centre position against travel between upper and lower envelopes (midline = the K&C curve)",
+            models: "Fancher loops of toe, camber and wheel-centre position against travel and against the contact forces, between upper and lower envelopes (midline = the K&C curve and compliance)",
             thesis: "ch. 5, K&C correction model with hysteresis (Fancher formula, one-shot fit)",
             signature: "rate-independent loop of toe/camber against travel; after a reversal the error decays over a travel β (exponential, not a step)",
             rig: "kc_rig (bounce)",

@@ -37,13 +37,18 @@ pub fn run(p: &VehicleParams, c: Corner, inputs: &[KcInput]) -> Vec<KcOutput> {
         .iter()
         .map(|inp| {
             if a != 0.0 {
-                p.effects.kc_hysteresis.update(a, &mut st.kc_offset[i], st.kc_travel[i], inp.travel, &mut st.kc_direction[i]);
+                let k = &p.effects.kc_hysteresis;
+                k.update(a, &mut st.kc_offset[i], st.kc_travel[i], inp.travel, &mut st.kc_direction[i]);
                 st.kc_travel[i] = inp.travel;
+                // Lateral force towards the vehicle centre and longitudinal force, as the compliance takes them.
+                let f = [-side * inp.fy, inp.fx];
+                k.update_force(a, &mut st.kc_force_offset[i], st.kc_force[i], f, &mut st.kc_force_direction[i]);
+                st.kc_force[i] = f;
             }
             // Radius for the centre/contact conversion: unloaded radius is good enough on a pad rig.
             let pose = ax.kinematics.pose(inp.travel, side, 0.3);
             let mut comp = ax.compliance.deflection(inp.fx, inp.fy, inp.mz, side);
-            comp.add_offsets(st.kc_offset[i], side);
+            comp.add_offsets(st.kc_total(i), side);
             // Back from vehicle axes to the per-corner conventions (toe-in +, camber top-out +, outward +).
             KcOutput {
                 toe: -side * (pose.steer + comp.steer),
