@@ -83,3 +83,19 @@ fn carcass_on_stays_finite_on_every_manoeuvre_at_1ms() {
         }
     }
 }
+
+#[test]
+fn an_asymmetric_carcass_gives_mirror_image_loads_left_and_right_on_a_symmetric_road() {
+    // Ring data are a left wheel's; the right wheels carry the mirror image, so a straight run over a bump
+    // across both tracks loads FL and FR as mirror images (Fy, Mx, Mz change sign) even with asymmetric
+    // lateral and camber branches.
+    let v = vehicle_with(&[ON, "effects.carcass.ring.lateral.negative_ratio=2", "effects.carcass.ring.camber.negative_ratio=0.5"]);
+    let (m, dir) = maneuver::load("ride_bump").unwrap();
+    let rec = run(&v, &m, &dir, &RunOptions { sample_rate: Some(200.0), progress: false }).unwrap();
+    for (q, mirror) in [("Fy", -1.0), ("Mx", -1.0), ("Mz", -1.0), ("Fz", 1.0)] {
+        let (l, r) = (rec.channel(&format!("wheel.FL.{q}")).unwrap(), rec.channel(&format!("wheel.FR.{q}")).unwrap());
+        let range = l.iter().cloned().fold(f64::MIN, f64::max) - l.iter().cloned().fold(f64::MAX, f64::min);
+        let worst = l.iter().zip(&r).map(|(a, b)| (a - mirror * b).abs()).fold(0.0, f64::max);
+        assert!(range > 1.0 && worst <= 1e-9 * range, "{q}: FL and mirrored FR differ by {worst} (range {range})");
+    }
+}

@@ -223,7 +223,8 @@ impl VehicleModel {
                 }
             }
         }
-        let rings = [ring.clone(), ring.clone(), ring.clone(), ring];
+        // The ring's data are a left wheel's; right wheels get its mirror image.
+        let rings = Corner::ALL.map(|c| if c.side() > 0.0 { ring.clone() } else { ring.mirrored() });
         let mut m = Self {
             step,
             method,

@@ -148,6 +148,7 @@ params! {
 params! {
     /// Rigid-ring carcass (thesis ch. 3; MF-Swift ring, physics.md §2.4). Defaults: TNO 205/60R15 modal data
     /// used for the 205/55R16 C-segment tyre; nonlinear terms illustrative until identified on the K&C rig.
+    /// Signs are those of a left wheel (ISO axes, +y outward); right wheels get the mirror image (`mirrored`).
     pub struct RingParams {
         mass: f64 = 7.698 => real("kg", 0.5, 50.0, "ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)"),
         inertia_xz: f64 = 0.3519 => real("kg m2", 0.005, 10.0, "ring inertia about the carrier x and z axes I_bx = I_bz"),
@@ -369,6 +370,18 @@ impl Ring {
 
     pub fn amplitude(&self) -> f64 {
         self.amplitude
+    }
+
+    /// The ring of the mirror-image tyre (reflection y → −y, for the right wheels): lateral deflection and the
+    /// rotations about x (camber) and z (yaw) change sign, so their asymmetric branches swap; x, z and wind-up,
+    /// and the odd cubic and hysteresis terms, are unchanged.
+    pub fn mirrored(&self) -> Ring {
+        let mut m = self.clone();
+        for k in [1, 3, 5] {
+            let a = &mut m.axes[k];
+            (a.c_pos, a.c_neg) = (a.c_neg, a.c_pos);
+        }
+        m
     }
 
     /// True at amplitude 0: the rigid tyre (everything passes straight through).
@@ -604,6 +617,20 @@ mod tests {
             assert!(rel(total, r.total_vertical_stiffness()) < 1e-12, "a = {a}");
         }
         assert!(Ring::new(&p, 1.5).is_err());
+    }
+
+    #[test]
+    fn the_mirrored_ring_answers_a_mirrored_deflection_with_the_mirrored_force() {
+        let mut p = RingParams::default();
+        p.lateral.negative_ratio = 2.0;
+        p.yaw.negative_ratio = 0.5;
+        let left = Ring::new(&p, 1.0).unwrap();
+        let right = left.mirrored();
+        for (k, d) in [(1, 1e-3), (1, -1e-3), (5, 2e-3), (2, 1e-3)] {
+            let mirror = if k == 2 { 1.0 } else { -1.0 };
+            assert_eq!(right.axes[k].elastic(mirror * d), mirror * left.axes[k].elastic(d), "axis {k}, d {d}");
+        }
+        assert_eq!(right.mirrored().axes[1].c_neg, left.axes[1].c_neg);
     }
 
     #[test]
