@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{72c2a9b6-a5d6-5947-5547-ade8c1819a51}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{ddad6909-7315-61ab-ebfc-56e5dce74ca1}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -571,796 +571,798 @@
     <ScalarVariable name="effects.top_mount.mount.damping" valueReference="154" description="axial damping c_t of the mount (rubber loss)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="1.0" max="100000.0" nominal="300.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="155" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.mount.clearance" valueReference="155" description="total axial free play g of the damper path (worn bushing, loose mount): no force while |s| &lt; g/2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.02" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="156" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="156" description="blend from the nominal-load lengths (0) to the tyre file&apos;s load-dependent lengths (1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="157" description="blend from the nominal-load lengths (0) to the tyre file&apos;s load-dependent lengths (1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="157" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="158" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="158" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="159" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="159" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="160" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="160" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="161" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="4.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="161" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="162" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="162" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="163" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="163" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="164" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.enabled" valueReference="164" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.enabled" valueReference="165" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="165" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="166" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="166" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="167" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="150.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="167" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="168" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="200.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="168" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="169" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="169" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="170" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="5e-5" start="5e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="170" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="171" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.enabled" valueReference="171" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.enabled" valueReference="172" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="172" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="173" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="173" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="174" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="10.0" nominal="0.3" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="174" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="175" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="50.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="175" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="176" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="500.0" nominal="60.0" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="176" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="177" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="177" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="178" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="178" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="179" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.1" max="100.0" nominal="15.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="179" description="motor time constant τ (5–20 ms)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="180" description="motor time constant τ (5–20 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="180" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="181" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m s/rad" min="0.0" max="100.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="181" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="182" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="182" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="183" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.5" nominal="0.017" start="0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="183" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="184" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="184" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="185" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="185" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="186" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="186" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="187" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="187" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="188" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0008" start="0.0008"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="188" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="189" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="189" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="190" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.2" nominal="0.004" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.toe_force_loop" valueReference="190" description="height of the toe loop against the lateral force towards the vehicle centre" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_force_loop" valueReference="191" description="height of the toe loop against the lateral force towards the vehicle centre" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.camber_force_loop" valueReference="191" description="height of the camber loop against the lateral force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.camber_force_loop" valueReference="192" description="height of the camber loop against the lateral force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.lateral_force_loop" valueReference="192" description="height of the loop of wheel-centre lateral position against the lateral force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.lateral_force_loop" valueReference="193" description="height of the loop of wheel-centre lateral position against the lateral force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0002" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.longitudinal_force_loop" valueReference="193" description="height of the loop of wheel-centre longitudinal position against the longitudinal force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_force_loop" valueReference="194" description="height of the loop of wheel-centre longitudinal position against the longitudinal force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0003" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.beta_force" valueReference="194" description="Fancher transition in force: force change after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.beta_force" valueReference="195" description="Fancher transition in force: force change after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1.0" max="100000.0" nominal="300.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.enabled" valueReference="195" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.enabled" valueReference="196" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.amplitude" valueReference="196" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.amplitude" valueReference="197" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.mass" valueReference="197" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.mass" valueReference="198" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.5" max="50.0" nominal="7.698" start="7.698"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="198" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="199" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.3519" start="0.3519"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="199" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="200" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.4889" start="0.4889"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="200" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="201" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="201" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="202" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="202" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="203" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="203" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="204" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="204" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="205" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="205" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="206" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="206" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="207" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="41.47" start="41.47"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="207" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="208" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="208" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="209" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="209" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="210" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="210" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="211" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="211" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="212" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="212" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="213" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="213" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="214" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="214" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="215" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="215" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="216" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="216" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="217" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="217" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="218" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="218" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="219" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="219" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="220" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="220" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="221" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="221" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="222" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="222" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="223" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="223" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="224" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="224" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="225" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="67.73" start="67.73"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="225" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="226" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.052" start="0.052"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="226" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="227" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="227" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="228" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="228" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="229" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="229" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="230" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="230" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="231" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="231" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="232" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="232" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="233" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="233" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="234" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="234" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="235" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="235" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="236" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="236" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="237" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="10000.0" max="100000000.0" nominal="264000.0" start="264000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="237" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="238" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="238" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="239" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="0.01" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="239" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="240" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
       <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="240" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.initial_speed" valueReference="241" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="241" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.steering_mode" valueReference="242" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="242" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.external_road" valueReference="243" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="243" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_angle" valueReference="244" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="244" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_torque" valueReference="245" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="245" description="total drive torque at the driven wheels" causality="input" variability="continuous">
+    <ScalarVariable name="driver.drive_torque" valueReference="246" description="total drive torque at the driven wheels" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="246" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+    <ScalarVariable name="driver.brake_torque" valueReference="247" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="247" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="248" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="248" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="249" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="249" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="250" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="250" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="251" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="251" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="252" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="252" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="253" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="253" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="254" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="254" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="255" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="255" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="256" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="256" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="257" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="257" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="258" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="258" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="259" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="259" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="260" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="260" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="261" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="261" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="262" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="262" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="263" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="263" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="264" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="264" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="265" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="265" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="266" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="266" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="267" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="267" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="268" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="268" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="269" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="269" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="270" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="270" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="271" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="271" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="272" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="272" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="273" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="273" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="274" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="274" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="275" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dx" valueReference="275" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="276" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dy" valueReference="276" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="277" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dz" valueReference="277" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="278" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rx" valueReference="278" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="279" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_ry" valueReference="279" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="280" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rz" valueReference="280" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="281" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="281" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="282" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="282" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="283" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="283" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="284" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="284" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="285" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="285" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="286" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="286" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="287" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="287" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="288" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="288" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="289" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="289" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="290" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="290" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="291" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="291" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="292" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="292" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="293" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="293" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="294" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="294" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="295" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="295" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="296" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="296" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="297" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="297" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="298" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="298" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="299" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="299" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="300" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="300" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="301" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="301" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="302" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="302" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="303" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="303" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="304" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="304" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="305" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="305" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="306" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="306" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="307" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="307" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="308" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="308" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="309" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="309" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="310" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="310" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="311" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dx" valueReference="311" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="312" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dy" valueReference="312" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="313" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dz" valueReference="313" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="314" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rx" valueReference="314" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="315" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_ry" valueReference="315" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="316" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rz" valueReference="316" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="317" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="317" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="318" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="318" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="319" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="319" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="320" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="320" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="321" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="321" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="322" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="322" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="323" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="323" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="324" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="324" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="325" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="325" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="326" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="326" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="327" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="327" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="328" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="328" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="329" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="329" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="330" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="330" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="331" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="331" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="332" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="332" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="333" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="333" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="334" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="334" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="335" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="335" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="336" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="336" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="337" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="337" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="338" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="338" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="339" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="339" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="340" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="340" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="341" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="341" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="342" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="342" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="343" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="343" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="344" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="344" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="345" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="345" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="346" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="346" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="347" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dx" valueReference="347" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="348" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dy" valueReference="348" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="349" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dz" valueReference="349" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="350" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rx" valueReference="350" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="351" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_ry" valueReference="351" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="352" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rz" valueReference="352" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="353" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="353" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="354" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="354" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="355" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="355" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="356" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="356" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="357" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="357" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="358" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="358" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="359" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="359" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="360" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="360" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="361" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="361" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="362" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="362" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="363" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="363" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="364" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="364" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="365" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="365" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="366" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="366" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="367" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="367" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="368" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="368" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="369" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="369" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="370" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="370" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="371" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="371" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="372" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="372" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="373" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="373" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="374" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="374" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="375" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="375" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="376" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="376" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="377" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="377" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="378" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="378" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="379" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="379" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="380" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="380" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="381" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="381" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="382" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="382" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="383" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dx" valueReference="383" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="384" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dy" valueReference="384" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="385" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dz" valueReference="385" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="386" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rx" valueReference="386" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="387" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_ry" valueReference="387" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="388" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rz" valueReference="388" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="389" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="389" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="390" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="390" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="391" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="391" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="392" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="392" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="393" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="393" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="394" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="394" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="395" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="395" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="396" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="396" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="397" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="397" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="398" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="398" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="399" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="399" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="400" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="400" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="401" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="401" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="402" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="402" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="403" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="403" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="404" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="404" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="405" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="405" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="406" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="406" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="407" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="407" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="408" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="408" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="409" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="409" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="410" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="410" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="411" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="411" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="412" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="412" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="413" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="413" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="414" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="414" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="415" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="415" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="416" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="416" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="417" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
       <Unknown index="255"/>
@@ -1526,9 +1528,9 @@
       <Unknown index="415"/>
       <Unknown index="416"/>
       <Unknown index="417"/>
+      <Unknown index="418"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
       <Unknown index="255"/>
@@ -1694,6 +1696,7 @@
       <Unknown index="415"/>
       <Unknown index="416"/>
       <Unknown index="417"/>
+      <Unknown index="418"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

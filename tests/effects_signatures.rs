@@ -89,6 +89,41 @@ fn asymmetric_damper_gives_the_closed_form_mean_force_under_a_symmetric_sine() {
     assert!((mean / expected - 1.0).abs() < 0.01);
 }
 
+/// The bench model with a linear front damper F = c·v (its table points on that line) and `sets`.
+fn linear_damper(c: f64, sets: &[&str]) -> VehicleModel {
+    let mut v = vehicle_with(sets);
+    let d = &mut v.params.axle.front.damper;
+    d.force = d.velocity.iter().map(|v| c * v).collect();
+    VehicleModel::new(&v, SteeringInput::Angle).unwrap()
+}
+
+#[test]
+fn top_mount_clearance_opens_the_damper_path_for_g_over_mr_after_each_reversal() {
+    // A very stiff mount with 2 mm free play: after a stroke reversal the damper force stays zero for a wheel
+    // travel of g/MR, then returns to c_d MR² ż.
+    let (cd, g) = (3000.0, 0.002);
+    let sets = ["effects.top_mount.enabled=true", "effects.top_mount.mount.stiffness=1e9", "effects.top_mount.mount.clearance=0.002"];
+    let mount = linear_damper(cd, &sets);
+    let no_damper = linear_damper(0.0, &[]);
+    let mr = wheelload::model::vehicle::VehicleParams::default().axle.front.damper.motion_ratio;
+    let (amp, rate, dt) = (0.02, 0.05, 1e-4);
+    let z = suspension_bench::triangle(amp, rate, 2.0, dt);
+    let (fa, fs) = (suspension_bench::run(&mount, Corner::FL, &z, dt), suspension_bench::run(&no_damper, Corner::FL, &z, dt));
+    let damper: Vec<f64> = fa.iter().zip(&fs).map(|(a, b)| a - b).collect();
+    let steady = cd * mr * mr * rate;
+    // Second cycle's top reversal (travel 0 -> +A at 1/4 period): the open span until the force is back at half.
+    let period = (4.0 * amp / rate / dt) as usize;
+    let top = period + period / 4;
+    let opened = (top..top + period / 4).find(|&k| damper[k].abs() < 0.1 * steady).unwrap();
+    let back = (opened..top + period / 4).find(|&k| damper[k].abs() > 0.5 * steady).unwrap();
+    let open = z[top] - z[back];
+    assert!(opened - top < 10, "the gap opens at the reversal ({} samples late)", opened - top);
+    println!("open over {open:.5} m of travel after the reversal (g/MR = {:.5} m); steady force {steady:.1} N", g / mr);
+    assert!((open / (g / mr) - 1.0).abs() < 0.03, "open {open}");
+    assert!(damper[opened + 5..back - 5].iter().all(|f| f.abs() < 1e-6 * steady));
+    assert!((damper[back + 200] / -steady - 1.0).abs() < 0.01, "engaged force {}", damper[back + 200]);
+}
+
 /// Complex amplitude (phasor, e^{jωt} convention) of the ω component of `f` (whole cycles, sample k at
 /// t = (k0 + k) dt).
 fn phasor(f: &[f64], k0: usize, w: f64, dt: f64) -> (f64, f64) {
@@ -107,12 +142,6 @@ fn top_mount_gives_the_series_impedance_of_damper_and_mount() {
     // Linear damper c_d in series with a Kelvin-Voigt mount (k_t, c_t): the wheel force of the damper path under
     // z = A sin ωt is MR² Z A ω with Z = Z_d Z_t / (Z_d + Z_t), Z_d = c_d, Z_t = c_t + k_t/(jω).
     let (cd, kt, ct) = (3000.0, 1.2e6, 300.0);
-    let linear_damper = |c: f64, sets: &[&str]| {
-        let mut v = vehicle_with(sets);
-        let d = &mut v.params.axle.front.damper;
-        d.force = d.velocity.iter().map(|v| c * v).collect();
-        VehicleModel::new(&v, SteeringInput::Angle).unwrap()
-    };
     let mount = linear_damper(cd, &["effects.top_mount.enabled=true"]);
     let no_damper = linear_damper(0.0, &[]);
     let mr = wheelload::model::vehicle::VehicleParams::default().axle.front.damper.motion_ratio;

@@ -11,6 +11,10 @@
 //!   `Table1::solve_plus_linear`), and the wheel feels MR_d·F_d(v);
 //! - after a step of h, backward Euler: v⁺ solves F_d(v⁺) + (c_t + k_t h) v⁺ = k_t s + (c_t + k_t h) MR_d ż⁺,
 //!   then s⁺ = s + h (MR_d ż⁺ − v⁺) (unconditionally stable at any step).
+//! Clearance g (free play in the damper path): the mount is reached only beyond |s| ≥ g/2 and then deflects by
+//! s_e = s − sgn(s) g/2; inside the gap nothing is transmitted (F = 0, the rod does not move in the tube: v = the
+//! damper velocity of zero force, and s follows MR_d ż), so after each stroke reversal the damper force stays zero
+//! for a wheel travel of g/MR_d.
 //! Amplitude a scales the mount's compliance: k = k_t/a, c = c_t/a; a = 0 is the rigid mount, v = MR_d ż
 //! exactly, the model without the effect.
 //! Linear damper c_d, sine travel at ω: the series impedance Z = Z_d Z_t/(Z_d + Z_t) with Z_d = c_d and
@@ -31,6 +35,7 @@ params! {
     pub struct TopMountParams {
         stiffness: f64 = 1.2e6 => real("N/m", 1e4, 1e9, "axial stiffness k_t of the damper-path mount (1.2 kN/mm)"),
         damping: f64 = 300.0 => real("N s/m", 1.0, 1e5, "axial damping c_t of the mount (rubber loss)"),
+        clearance: f64 = 0.0 => real("m", 0.0, 0.02, "total axial free play g of the damper path (worn bushing, loose mount): no force while |s| < g/2"),
     }
 }
 
@@ -40,20 +45,32 @@ impl TopMountParams {
         (self.stiffness / amplitude, self.damping / amplitude)
     }
 
+    /// Mount deflection beyond the clearance (None inside the gap).
+    fn engaged(&self, s: f64) -> Option<f64> {
+        let half = 0.5 * self.clearance;
+        (s.abs() >= half).then(|| s - half * s.signum())
+    }
+
     /// Damper force at the damper (N) through the mount of deflection `s` (held) at travel rate ż.
     pub fn damper_force(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64) -> f64 {
+        let Some(se) = self.engaged(s) else { return 0.0 };
         let (k, c) = self.scaled(amplitude);
         let mr = damper.motion_ratio();
-        let v = damper.table().solve_plus_linear(c, k * s + c * mr * zdot);
+        let v = damper.table().solve_plus_linear(c, k * se + c * mr * zdot);
         damper.table().eval(v)
     }
 
-    /// Mount deflection after a step of `h` ending at travel rate ż (backward Euler).
+    /// Mount deflection after a step of `h` ending at travel rate ż (backward Euler; inside the gap the rod rests
+    /// in the tube at the damper's zero-force velocity).
     pub fn deflection_after(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64, h: f64) -> f64 {
-        let (k, c) = self.scaled(amplitude);
         let mr = damper.motion_ratio();
+        let Some(se) = self.engaged(s) else {
+            let v0 = damper.table().solve_plus_linear(1e-9, 0.0);
+            return s + h * (mr * zdot - v0);
+        };
+        let (k, c) = self.scaled(amplitude);
         let b = c + k * h;
-        let v = damper.table().solve_plus_linear(b, k * s + b * mr * zdot);
+        let v = damper.table().solve_plus_linear(b, k * se + b * mr * zdot);
         s + h * (mr * zdot - v)
     }
 }
