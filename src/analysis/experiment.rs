@@ -2,11 +2,12 @@
 //! drive the model and which are compared, and how non-canonical CSV columns and units map to canonical SI names.
 //!
 //! ```toml
-//! rig = "suspension_bench"          # or "vehicle"
+//! rig = "suspension_bench"          # or "kc_rig", "tire_rig", "steering_rig", "vehicle"
 //! vehicle = "car.toml"              # optional: the embedded default car
 //! set = ["effects.strut_friction.enabled=true"]   # optional `--set` overrides on the vehicle
 //! measurements = "meas.csv"         # CSV with a `time` column (Record format)
-//! corner = "FL"                     # suspension_bench only
+//! corner = "FL"                     # suspension_bench, kc_rig, tire_rig
+//! rack_stiffness = 30000.0          # steering_rig only (N/m, the tyres' stand-in at the rack); speed = 10.0 (m/s)
 //! maneuver = "iso8608_road"         # vehicle only: built-in name or file (relative to this file)
 //! drive = ["susp.FL.travel"]        # bench: exactly one travel channel; vehicle: see below
 //! compare = ["bench.force"]
@@ -20,6 +21,10 @@
 //! drive channels replace its inputs: `driver.sw_angle` (rad) or `driver.sw_torque` (N.m) become a `table`
 //! steering input, `driver.drive_torque` + `driver.brake_torque` (both, N.m) an `open` speed input. The duration
 //! is cut to the measurement's. The bench's force channel is `bench.force` (N).
+//! Rig channels (drive → compare): kc_rig `susp.<c>.travel` [+ `tire.<c>.Fx/Fy/Mz`] → any of
+//! `wheel.<c>.toe/camber/lateral/longitudinal`; tire_rig any of `pad.z/x/y/yaw` → any of `wheel.<c>.Fx … Mz`;
+//! steering_rig `steer.sw_angle` [+ `steer.rack_load`] → any of `steer.sw_torque/rack/assist_torque` (the
+//! column names `wheelload rig NAME` writes, so a rig's own output is an experiment's measurement as it is).
 //!
 //! Data checks: missing column (error naming it and the file), non-finite or non-increasing time (error), NaN
 //! gaps up to `max_gap` samples interior to the record are interpolated linearly (note), longer or at the ends
