@@ -21,7 +21,7 @@ use crate::sim::maneuver::{self, SpeedSpec, SteeringMode, SteeringSpec, TableSpe
 use crate::sim::record::{write_atomic, Record};
 use crate::sim::rigs::kc_rig::{self, KcInput};
 use crate::sim::rigs::{steering_rig, suspension_bench};
-use crate::sim::rigs::tire_rig::{Pad, TireRig};
+use crate::sim::rigs::tire_rig::{self, Pad, TireRig};
 use crate::sim::run::{run, RunOptions};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -112,12 +112,11 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
             let (fx, fy, mz) = (input("Fx"), input("Fy"), input("Mz"));
             let inputs: Vec<KcInput> = (0..travel.len()).map(|k| KcInput { travel: travel[k], fx: fx[k], fy: fy[k], mz: mz[k] }).collect();
             let out = kc_rig::run(&vehicle.params, corner, &inputs);
-            let names = ["toe", "camber", "lateral", "longitudinal"].map(|q| format!("wheel.{c}.{q}"));
+            let names = kc_rig::OUTPUTS.map(|q| format!("wheel.{c}.{q}"));
             let refs: Vec<&str> = names.iter().map(|n| n.as_str()).collect();
             let mut r = Record::new(&refs, &["rad", "rad", "m", "m"]);
             for (k, t) in e.meas.time.iter().enumerate() {
-                let o = &out[k];
-                r.push(*t, &[o.toe, o.camber, o.lateral, o.longitudinal]);
+                r.push(*t, &out[k].values());
             }
             Ok(r)
         }
@@ -128,7 +127,7 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
             let (z, x, y, yaw) = (pad_of("z"), pad_of("x"), pad_of("y"), pad_of("yaw"));
             let pads: Vec<Pad> = (0..e.meas.len()).map(|k| Pad { z: z[k], x: x[k], y: y[k], yaw: yaw[k] }).collect();
             let out = TireRig::new(&model, corner).run(&pads, e.dt);
-            let names = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", corner.name()));
+            let names = tire_rig::WRENCH.map(|q| format!("wheel.{}.{q}", corner.name()));
             let refs: Vec<&str> = names.iter().map(|n| n.as_str()).collect();
             let mut r = Record::new(&refs, &["N", "N", "N", "N m", "N m", "N m"]);
             for (k, t) in e.meas.time.iter().enumerate() {

@@ -186,7 +186,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             if spec.drive.first() != Some(&inputs[0]) || spec.drive.iter().any(|d| !inputs.contains(d)) {
                 return Err(format!("{f}: drive: the kc_rig takes susp.{n}.travel first, then any of tire.{n}.Fx, .Fy, .Mz"));
             }
-            let outputs = ["toe", "camber", "lateral", "longitudinal"].map(|q| format!("wheel.{n}.{q}"));
+            let outputs = crate::sim::rigs::kc_rig::OUTPUTS.map(|q| format!("wheel.{n}.{q}"));
             if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(c)) {
                 return Err(format!("{f}: compare: '{c}' is not a kc_rig output (wheel.{n}.toe, .camber, .lateral, .longitudinal)"));
             }
@@ -198,7 +198,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             if let Some(d) = spec.drive.iter().find(|d| !["pad.z", "pad.x", "pad.y", "pad.yaw"].contains(&d.as_str())) {
                 return Err(format!("{f}: drive: '{d}' is not a tyre-rig input (pad.z, pad.x, pad.y, pad.yaw)"));
             }
-            let outputs = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", c.name()));
+            let outputs = crate::sim::rigs::tire_rig::WRENCH.map(|q| format!("wheel.{}.{q}", c.name()));
             if let Some(x) = spec.compare.iter().find(|x| !outputs.contains(x)) {
                 return Err(format!("{f}: compare: '{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name()));
             }

@@ -27,11 +27,11 @@ use crate::sim::record::Record;
 use crate::sim::rigs::kc_rig::{self, KcInput, KcOutput};
 use std::path::Path;
 
-/// Output channels of the rig, in the order of `KcOutput`'s fields.
-const CHANNELS: [&str; 4] = ["toe", "camber", "lateral", "longitudinal"];
+/// Output channels of the rig, in `KcOutput::values` order.
+const CHANNELS: [&str; 4] = kc_rig::OUTPUTS;
 
 fn output(o: &KcOutput, k: usize) -> f64 {
-    [o.toe, o.camber, o.lateral, o.longitudinal][k]
+    o.values()[k]
 }
 
 /// A kc_rig record of one corner: inputs per sample and the measured outputs (None: not measured).

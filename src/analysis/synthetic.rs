@@ -5,6 +5,7 @@
 //! range and a slow drift (a 0.05 Hz sine of `drift` × the range: sensor offset drift, unrelated to the
 //! suspension). Written as a measurement CSV and an experiment TOML, both plain files a user can open.
 
+use crate::analysis::metrics::range;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{SteeringInput, VehicleModel};
@@ -33,6 +34,33 @@ impl Default for BenchData<'_> {
     }
 }
 
+/// The truth of a generated record: `base` with the `mismatch` values set, then the `hidden` settings.
+fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Vehicle, String> {
+    let mut v = base.clone();
+    for (k, x) in mismatch {
+        v.set(&format!("{k}={x:?}"))?;
+    }
+    for s in hidden {
+        v.set(s)?;
+    }
+    Ok(v)
+}
+
+/// White noise of `level` × the channel's range, added in place.
+fn add_noise(c: &mut [f64], level: f64, rng: &mut impl Rng) {
+    let r = range(c);
+    c.iter_mut().for_each(|v| *v += level * r * normal(rng));
+}
+
+/// Writes the record as `dir/meas.csv` and the experiment `text` as `dir/exp.toml`; returns the latter.
+fn write_files(dir: &Path, rec: &Record, text: &str) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+    let p = dir.join("exp.toml");
+    std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+    Ok(p)
+}
+
 fn normal(rng: &mut impl Rng) -> f64 {
     let u1: f64 = rng.random::<f64>().max(1e-300);
     let u2: f64 = rng.random();
@@ -49,13 +77,8 @@ pub fn travel(dt: f64, sweep_to: f64) -> Vec<f64> {
 impl BenchData<'_> {
     /// Writes `meas.csv` and `exp.toml` (FL corner of `base`) into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut truth = base.clone();
         let k = base.params.axle.front.spring.rate * (1.0 + self.spring_mismatch);
-        truth.set(&format!("axle.front.spring.rate={k:?}"))?;
-        for s in self.hidden {
-            truth.set(s)?;
-        }
+        let truth = truth(base, &[("axle.front.spring.rate", k)], self.hidden)?;
         let mut z = travel(self.dt, self.sweep_to);
         if let Some(d) = self.duration {
             let n = (d / self.dt).round() as usize + 1;
@@ -74,12 +97,9 @@ impl BenchData<'_> {
         for (i, (zi, fi)) in z.iter().zip(&f).enumerate() {
             rec.push(i as f64 * self.dt, &[*zi, *fi]);
         }
-        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
-        let p = dir.join("exp.toml");
         let text = "# Suspension-bench experiment: FL corner, measured travel drives the model, bench force compared.\n\
                     rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n";
-        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-        Ok(p)
+        write_files(dir, &rec, &text)
     }
 }
 
@@ -104,13 +124,8 @@ impl KcData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::kc_rig::{self, KcInput};
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut truth = base.clone();
         let g = base.params.axle.front.kinematics.toe_gradient * (1.0 + self.toe_gradient_mismatch);
-        truth.set(&format!("axle.front.kinematics.toe_gradient={g:?}"))?;
-        for s in self.hidden {
-            truth.set(s)?;
-        }
+        let truth = truth(base, &[("axle.front.kinematics.toe_gradient", g)], self.hidden)?;
         let dt = 0.005;
         let tau = 2.0 * std::f64::consts::PI;
         let inputs: Vec<KcInput> = (0..8000)
@@ -123,21 +138,17 @@ impl KcData<'_> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut cols: Vec<Vec<f64>> = (0..4).map(|c| out.iter().map(|o| [o.toe, o.camber, o.lateral, o.longitudinal][c]).collect()).collect();
         for c in &mut cols {
-            let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
-            c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+            add_noise(c, self.noise, &mut rng);
         }
         let names = ["susp.FL.travel", "wheel.FL.toe", "wheel.FL.camber", "wheel.FL.lateral", "wheel.FL.longitudinal"];
         let mut rec = Record::new(&names, &["m", "rad", "rad", "m", "m"]);
         for (k, i) in inputs.iter().enumerate() {
             rec.push(k as f64 * dt, &[i.travel, cols[0][k], cols[1][k], cols[2][k], cols[3][k]]);
         }
-        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
-        let p = dir.join("exp.toml");
         let text = "# K&C rig experiment: FL corner, measured travel drives the rig, toe, camber and wheel-centre position compared.\n\
                     rig = \"kc_rig\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\n\
                     compare = [\"wheel.FL.toe\", \"wheel.FL.camber\", \"wheel.FL.lateral\", \"wheel.FL.longitudinal\"]\n";
-        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-        Ok(p)
+        write_files(dir, &rec, &text)
     }
 }
 
@@ -163,13 +174,8 @@ impl TireData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::tire_rig::{Pad, TireRig};
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut truth = base.clone();
         let scale = base.params.tire.vertical_damping_scale * (1.0 + self.damping_mismatch);
-        truth.set(&format!("tire.vertical_damping_scale={scale:?}"))?;
-        for s in self.hidden {
-            truth.set(s)?;
-        }
+        let truth = truth(base, &[("tire.vertical_damping_scale", scale)], self.hidden)?;
         let model = VehicleModel::new(&truth, SteeringInput::Angle)?;
         let rig = TireRig::new(&model, Corner::FL);
         let dt = 1e-3;
@@ -190,19 +196,14 @@ impl TireData<'_> {
             })
             .collect();
         let mut fz: Vec<f64> = rig.run(&pads, dt).iter().map(|s| s.wheel[2]).collect();
-        let range = fz.iter().cloned().fold(f64::MIN, f64::max) - fz.iter().cloned().fold(f64::MAX, f64::min);
-        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        fz.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+        add_noise(&mut fz, self.noise, &mut ChaCha8Rng::seed_from_u64(self.seed));
         let mut rec = Record::new(&["pad.z", "wheel.FL.Fz"], &["m", "N"]);
         for (k, (p, f)) in pads.iter().zip(&fz).enumerate() {
             rec.push(k as f64 * dt, &[p.z, *f]);
         }
-        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
-        let p = dir.join("exp.toml");
         let text = "# Tyre-rig experiment: FL tyre on the held rim, measured pad displacement drives the rig, Fz compared.\n\
                     rig = \"tire_rig\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"pad.z\"]\ncompare = [\"wheel.FL.Fz\"]\n";
-        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-        Ok(p)
+        write_files(dir, &rec, &text)
     }
 }
 
@@ -227,13 +228,8 @@ impl VehicleData<'_> {
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::maneuver;
         use crate::sim::run::{run, RunOptions};
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut truth = base.clone();
-        truth.set(&format!("body.izz={:?}", base.params.body.izz * 1.05))?;
-        truth.set(&format!("steering.steer_gain={:?}", base.params.steering.steer_gain * 0.97))?;
-        for s in self.hidden {
-            truth.set(s)?;
-        }
+        let p = &base.params;
+        let truth = truth(base, &[("body.izz", p.body.izz * 1.05), ("steering.steer_gain", p.steering.steer_gain * 0.97)], self.hidden)?;
         let (m, mdir) = maneuver::load(self.maneuver).map_err(|e| e.to_string())?;
         let rec = run(&truth, &m, &mdir, &RunOptions { sample_rate: Some(200.0), progress: false })?;
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
@@ -242,8 +238,7 @@ impl VehicleData<'_> {
         for n in &names {
             let mut c = rec.channel(n).ok_or_else(|| format!("the run has no channel {n}"))?;
             if Self::COMPARED.contains(n) {
-                let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
-                c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+                add_noise(&mut c, self.noise, &mut rng);
             }
             cols.push(c);
         }
@@ -251,9 +246,7 @@ impl VehicleData<'_> {
         for (k, t) in rec.time.iter().enumerate() {
             meas.push(*t, &cols.iter().map(|c| c[k]).collect::<Vec<_>>());
         }
-        meas.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
         let list = |v: &[&str]| v.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ");
-        let p = dir.join("exp.toml");
         let text = format!(
             "# Vehicle test: the driver's inputs drive the model, yaw rate, a_y, steering torque and front wheel loads compared.\n\
              rig = \"vehicle\"\nmaneuver = \"{}\"\nmeasurements = \"meas.csv\"\ndrive = [{}]\ncompare = [{}]\n",
@@ -261,8 +254,7 @@ impl VehicleData<'_> {
             list(&Self::DRIVE),
             list(&Self::COMPARED)
         );
-        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-        Ok(p)
+        write_files(dir, &meas, &text)
     }
 }
 
@@ -287,13 +279,8 @@ impl SteeringData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::steering_rig;
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut truth = base.clone();
         let k = base.params.steering.torsion_bar_rate * (1.0 + self.torsion_bar_mismatch);
-        truth.set(&format!("steering.torsion_bar_rate={k:?}"))?;
-        for s in self.hidden {
-            truth.set(s)?;
-        }
+        let truth = truth(base, &[("steering.torsion_bar_rate", k)], self.hidden)?;
         let dt = 2e-3;
         let mut sw = suspension_bench::triangle(0.5, 0.25, 1.0, dt);
         let (f0, f1, d) = (0.2, 2.0, 20.0);
@@ -305,19 +292,15 @@ impl SteeringData<'_> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut cols = [out.sw_torque, out.rack];
         for c in &mut cols {
-            let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
-            c.iter_mut().for_each(|v| *v += self.noise * range * normal(&mut rng));
+            add_noise(c, self.noise, &mut rng);
         }
         let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack"], &["rad", "N.m", "m"]);
         for (k, a) in sw.iter().enumerate() {
             rec.push(k as f64 * dt, &[*a, cols[0][k], cols[1][k]]);
         }
-        rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
-        let p = dir.join("exp.toml");
         let text = "# Steering-rig experiment: the measured steering-wheel angle drives the rig, torque and rack travel compared.\n\
                     rig = \"steering_rig\"\nmeasurements = \"meas.csv\"\nrack_stiffness = 30000.0\nspeed = 10.0\n\
                     drive = [\"steer.sw_angle\"]\ncompare = [\"steer.sw_torque\", \"steer.rack\"]\n";
-        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-        Ok(p)
+        write_files(dir, &rec, &text)
     }
 }

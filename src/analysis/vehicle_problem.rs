@@ -80,7 +80,7 @@ impl<'a> VehicleProblem<'a> {
         let base = match exp.spec.rig {
             Rig::KcRig => {
                 let corner = exp.corner.ok_or_else(|| format!("{f}: no corner"))?;
-                let measured = ["toe", "camber", "lateral", "longitudinal"].map(|q| exp.spec.compare.contains(&format!("wheel.{}.{q}", corner.name())));
+                let measured = crate::sim::rigs::kc_rig::OUTPUTS.map(|q| exp.spec.compare.contains(&format!("wheel.{}.{q}", corner.name())));
                 kc_fit::curve_keys(corner, measured).iter().map(|k| free_by_key(&base_vehicle, k)).collect::<Result<_, _>>()?
             }
             Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],

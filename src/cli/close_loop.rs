@@ -11,7 +11,8 @@ use crate::model::vehicle::Vehicle;
 use crate::sim::record::write_atomic;
 use std::path::Path;
 
-fn write_json(path: Option<&Path>, value: &serde_json::Value) -> Result<(), String> {
+/// Writes `value` as pretty JSON atomically when a path is given (every command's `--json`).
+pub(super) fn write_json(path: Option<&Path>, value: &serde_json::Value) -> Result<(), String> {
     if let Some(p) = path {
         let text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
         write_atomic(p, text.as_bytes()).map_err(|e| e.to_string())?;

@@ -44,13 +44,17 @@ fn kc(a: &Args, corner: Corner) -> Result<(), String> {
     }
     println!("fitted in {:.2} s", t0.elapsed().as_secs_f64());
     if let Some(j) = a.json {
-        let r = &fit.result;
         let channels: Vec<_> = fit.channels.iter().map(|(n, b, after)| serde_json::json!({"name": n, "rms_before": b, "rms_after": after})).collect();
-        let doc = serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination, "channels": channels});
-        let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
-        crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
+        let mut doc = fit_json(&fit.result);
+        doc["channels"] = serde_json::json!(channels);
+        super::close_loop::write_json(Some(j), &doc)?;
     }
     write_vehicle(a.out, &fit.vehicle)
+}
+
+/// The JSON fields of one LM fit (README "JSON fields": fit).
+fn fit_json(r: &crate::analysis::fit::FitResult) -> serde_json::Value {
+    serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination})
 }
 
 fn write_vehicle(out: Option<&Path>, vehicle: &crate::model::vehicle::Vehicle) -> Result<(), String> {
@@ -84,13 +88,8 @@ fn bench(a: &Args, corner: Corner) -> Result<(), String> {
     }
     println!("fitted in {:.2} s", t0.elapsed().as_secs_f64());
     if let Some(j) = a.json {
-        let stages: Vec<_> = fit
-            .stages
-            .iter()
-            .map(|r| serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination}))
-            .collect();
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "stages": stages })).map_err(|e| e.to_string())?;
-        crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
+        let stages: Vec<_> = fit.stages.iter().map(fit_json).collect();
+        super::close_loop::write_json(Some(j), &serde_json::json!({ "stages": stages }))?;
     }
     write_vehicle(a.out, &fit.vehicle)
 }

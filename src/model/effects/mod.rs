@@ -236,20 +236,44 @@ impl EffectState {
         v
     }
 
+    /// The inverse of `to_vec` (None for a slice of another length).
     pub fn from_slice(s: &[f64]) -> Option<Self> {
-        (s.len() == Self::LEN).then(|| Self {
-            strut_bristle: [s[0], s[1], s[2], s[3]],
-            kingpin_bristle: [s[4], s[5]],
-            assist_torque: s[6],
-            kc_offset: std::array::from_fn(|i| std::array::from_fn(|j| s[7 + 4 * i + j])),
-            kc_travel: [s[23], s[24], s[25], s[26]],
-            kc_direction: [s[27], s[28], s[29], s[30]],
-            ring: std::array::from_fn(|i| RingHysteresis::from_slice(&s[31 + 12 * i..43 + 12 * i]).unwrap_or_default()),
-            top_mount: std::array::from_fn(|i| s[Self::LEN - 37 + i]),
-            rack_bristle: s[Self::LEN - 33],
-            kc_force_offset: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 32 + 4 * i + j])),
-            kc_force: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 16 + 2 * i + j])),
-            kc_force_direction: std::array::from_fn(|i| std::array::from_fn(|j| s[Self::LEN - 8 + 2 * i + j])),
+        if s.len() != Self::LEN {
+            return None;
+        }
+        // Read the fields in `to_vec`'s order.
+        let mut at = 0;
+        let mut take = |n: usize| {
+            at += n;
+            &s[at - n..at]
+        };
+        let arr = |v: &[f64]| -> [f64; 4] { std::array::from_fn(|j| v[j]) };
+        let pair = |v: &[f64]| -> [f64; 2] { [v[0], v[1]] };
+        let strut_bristle = arr(take(4));
+        let kingpin_bristle = pair(take(2));
+        let assist_torque = take(1)[0];
+        let kc_offset = std::array::from_fn(|_| arr(take(4)));
+        let kc_travel = arr(take(4));
+        let kc_direction = arr(take(4));
+        let ring = std::array::from_fn(|_| RingHysteresis::from_slice(take(RingHysteresis::LEN)).unwrap_or_default());
+        let top_mount = arr(take(4));
+        let rack_bristle = take(1)[0];
+        let kc_force_offset = std::array::from_fn(|_| arr(take(4)));
+        let kc_force = std::array::from_fn(|_| pair(take(2)));
+        let kc_force_direction = std::array::from_fn(|_| pair(take(2)));
+        Some(Self {
+            strut_bristle,
+            kingpin_bristle,
+            assist_torque,
+            kc_offset,
+            kc_travel,
+            kc_direction,
+            ring,
+            top_mount,
+            rack_bristle,
+            kc_force_offset,
+            kc_force,
+            kc_force_direction,
         })
     }
 }
@@ -378,4 +402,17 @@ pub fn catalogue() -> Vec<EffectInfo> {
             rig: "tire_rig",
         },
     ]
+}
+
+#[cfg(test)]
+mod state_tests {
+    use super::EffectState;
+
+    #[test]
+    fn effect_state_round_trips_through_its_flat_form() {
+        let v: Vec<f64> = (0..EffectState::LEN).map(|k| k as f64 * 0.5 - 3.0).collect();
+        let s = EffectState::from_slice(&v).unwrap();
+        assert_eq!(s.to_vec(), v);
+        assert!(EffectState::from_slice(&v[1..]).is_none());
+    }
 }

@@ -26,6 +26,16 @@ pub struct KcOutput {
     pub longitudinal: f64,
 }
 
+/// Names of the rig's outputs, in `KcOutput::values` order (channel `wheel.<corner>.<name>`).
+pub const OUTPUTS: [&str; 4] = ["toe", "camber", "lateral", "longitudinal"];
+
+impl KcOutput {
+    /// (toe, camber, lateral, longitudinal), the order of `OUTPUTS`.
+    pub fn values(&self) -> [f64; 4] {
+        [self.toe, self.camber, self.lateral, self.longitudinal]
+    }
+}
+
 /// Runs the rig on corner `c` along a time history of inputs.
 pub fn run(p: &VehicleParams, c: Corner, inputs: &[KcInput]) -> Vec<KcOutput> {
     let ax = if c.is_front() { &p.axle.front } else { &p.axle.rear };

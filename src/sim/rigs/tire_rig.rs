@@ -32,6 +32,9 @@ use crate::model::tire::ring::{RimMotion, Ring, RingHysteresis, Wrench};
 use crate::sim::assembly::VehicleModel;
 use crate::sim::integrator::ExplicitRk;
 
+/// Names of the wheel-centre wrench components, in `TireRigSample::wheel` order (channel `wheel.<corner>.<name>`).
+pub const WRENCH: [&str; 6] = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
+
 /// Pad displacement: z (+ into the tyre), x, y (m), rotation about z (rad).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Pad {
