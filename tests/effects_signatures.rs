@@ -281,9 +281,10 @@ fn amplitude_zero_is_exactly_the_model_without_the_effect() {
         ("rack_friction", "iso7401_step"),
         ("kc_hysteresis", "ride_bump"),
         ("carcass", "study_cleat"),
+        ("force_transfer", "braking"),
     ] {
         let (m, base) = maneuver::load(man).unwrap();
-        let off = run(&vehicle_with(&[]), &m, &base, &opt).unwrap();
+        let off = run(&vehicle_with(&[&format!("effects.{e}.enabled=false")]), &m, &base, &opt).unwrap();
         let sets = [format!("effects.{e}.enabled=true"), format!("effects.{e}.amplitude=0")];
         let refs: Vec<&str> = sets.iter().map(|s| s.as_str()).collect();
         let zero = run(&vehicle_with(&refs), &m, &base, &opt).unwrap();

@@ -4,7 +4,7 @@
 //! residual (the channels' NRMSE pooled). Used by `diagnose` and `fit --add`.
 //! - `rig = "vehicle"`: yaw rate, lateral acceleration, wheel loads, ... of the manoeuvre driven by the measured
 //!   inputs; base: the yaw inertia `body.izz` and the steer gain `steering.steer_gain` (overall steering ratio);
-//!   candidates: steering friction and assist, the load-dependent relaxation.
+//!   candidates: steering friction and assist, the load-dependent relaxation, the force transfer.
 //! - `rig = "kc_rig"`: toe, camber, wheel-centre lateral and longitudinal position against the travel (and
 //!   pad forces); base: the corner axle's K&C curves of the compared channels (`analysis::kc_fit`);
 //!   candidate: the K&C hysteresis.
@@ -22,11 +22,13 @@ use crate::analysis::fit::FreeParam;
 use crate::analysis::kc_fit;
 use crate::model::vehicle::Vehicle;
 
-/// Candidates a manoeuvre record can reveal: steering friction and assist, the load-dependent relaxation.
-pub const VEHICLE_LIBRARY: [Lib; 3] = [
+/// Candidates a manoeuvre record can reveal: steering friction and assist, the load-dependent relaxation, and
+/// the force transfer through the links (a candidate only for a vehicle file that switched it off).
+pub const VEHICLE_LIBRARY: [Lib; 4] = [
     Lib { name: "kingpin_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "tire_relaxation", delta: 0.2, min: 0.0, max: 5.0, signed: false },
     Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
+    Lib { name: "force_transfer", delta: 0.2, min: 0.0, max: 2.0, signed: false },
 ];
 
 /// Candidates a K&C rig record can reveal.

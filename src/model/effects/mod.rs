@@ -130,6 +130,17 @@ params! {
 }
 
 params! {
+    /// Force transfer through the guiding mechanism (two-force rods), varying with travel, with the anti-dive /
+    /// anti-squat split: the virtual-work coupling of the horizontal tyre forces and the tyre moments into the
+    /// wheel travel (`model::suspension` module doc, physics.md §4.3). On by default: it is part of the thesis's
+    /// core model; switching it off gives a model whose links carry the horizontal forces horizontally.
+    pub struct ForceTransfer {
+        enabled: bool = true => flag("", 0.0, 1.0, "switch the effect on (on by default: part of the core model)"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 2.0, "scale on the rod angles tan θ = ∂y_cp/∂z, tan φ = ∂x_cp/∂z (1 = the K&C curves' slopes; 0 = roll and pitch centres at the ground: no jacking, anti-dive or anti-squat)"),
+    }
+}
+
+params! {
     /// The effect catalogue's parameters.
     pub struct EffectsParams {
         strut_friction: StrutFriction = StrutFriction::default() => group("strut friction: LuGre dry friction in strut and bushings (thesis ch. 4)"),
@@ -143,6 +154,7 @@ params! {
         steering_freeplay: SteeringFreeplay = SteeringFreeplay::default() => group("steering freeplay: lash in series with the torsion bar (thesis ch. 2)"),
         kc_hysteresis: KcHysteresis = KcHysteresis::default() => group("K&C correction with Fancher hysteresis against travel (thesis ch. 5)"),
         carcass: Carcass = Carcass::default() => group("tyre carcass: rigid ring with nonlinear hysteretic carcass (thesis ch. 3)"),
+        force_transfer: ForceTransfer = ForceTransfer::default() => group("force transfer through the guiding mechanism: jacking, anti-dive, anti-squat, varying with travel (thesis ch. 2)"),
     }
 }
 
@@ -180,6 +192,9 @@ impl EffectsParams {
     }
     pub fn carcass(&self) -> f64 {
         if self.carcass.enabled { self.carcass.amplitude } else { 0.0 }
+    }
+    pub fn force_transfer(&self) -> f64 {
+        if self.force_transfer.enabled { self.force_transfer.amplitude } else { 0.0 }
     }
 }
 
@@ -400,6 +415,13 @@ pub fn catalogue() -> Vec<EffectInfo> {
             thesis: "ch. 3, pneumatic tyre model considering the nonlinear characteristic of the carcass",
             signature: "peak wheel-load error on short obstacles; resonance near 40–80 Hz in the wheel-load spectrum; load-unload loop",
             rig: "tire_rig",
+        },
+        EffectInfo {
+            name: "force_transfer",
+            models: "two-force-rod transfer of the tyre wrench into the travel by virtual work, Q_z = F_z + a (F_x ∂x_cp/∂z + F_y ∂y_cp/∂z + M_tyre·∂θ/∂z), slopes re-evaluated at every travel; brake force at the contact patch (anti-dive, anti-lift), inboard drive at the wheel centre (anti-squat)",
+            thesis: "ch. 2, suspension guiding-mechanism model (roll-centre theory)",
+            signature: "spring-path force off by F_y tan θ in cornering (jacking: body heave growing with a_y) and by F_x tan φ in braking and traction (dive and squat too large by the anti-dive / anti-squat share); nothing at constant speed straight ahead",
+            rig: "vehicle braking and steady cornering (pitch, heave); kc_rig lateral and longitudinal force compliance",
         },
     ]
 }

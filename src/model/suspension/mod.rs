@@ -9,6 +9,12 @@
 //! at the contact patch for outboard brakes; anti-squat at the wheel centre for inboard drive). Everything
 //! else goes straight into the body. This is exact for small motions about the current travel, and the
 //! slopes are re-evaluated at every travel, so the transfer varies with travel as the curves do.
+//! The `force_transfer` effect (on by default) scales all but the vertical part, Q_z = F_z ∂z_cp/∂z +
+//! a·(F_x ∂x_cp/∂z + F_y ∂y_cp/∂z + M_cp·∂θ/∂z) − F_susp (M_cp the tyre's own moments at the patch, and the
+//! spinning parts' reaction): a = 1 is the virtual-work transfer above; a = 0 has the links carry the horizontal forces
+//! horizontally (roll and pitch centres at the ground: no jacking, anti-dive or anti-squat, all load transfer
+//! through the springs). Limit: the wheel still moves along the measured curves, so at a ≠ 1 the tyre's power
+//! on the travel is not the power the travel receives; a ≠ 1 is for diagnosis and effect studies, not a design.
 //!
 //! Parameters are per axle and mirrored left/right.
 

@@ -157,7 +157,14 @@ impl VehicleModel {
         let arb_force = ax.anti_roll_bar_rate * (z - z_partner);
         let effects_force = self.suspension_effects(i, z, zd, effects, h);
         let f_susp = spring_force + damper_force + arb_force + effects_force;
-        let travel_force = force_b.dot(&pose.e) + m_carrier_b.dot(&pose.d_rot) - f_susp;
+        // Virtual work of the tyre wrench on the travel (`model::suspension`): F·e + M·∂θ/∂z. Its vertical part is
+        // the vertical force on the contact patch's vertical motion; the rest (horizontal forces on the patch's
+        // horizontal motion, the tyre's own moments on the carrier rotation) goes through the rods and is scaled
+        // by the force_transfer effect.
+        let total = force_b.dot(&pose.e) + m_carrier_b.dot(&pose.d_rot);
+        let lever_b = body.rot.transpose() * (ct.point - pose.kin.centre);
+        let vertical = force_b.z * (pose.e + pose.d_rot.cross(&lever_b)).z;
+        let travel_force = vertical + self.p.effects.force_transfer() * (total - vertical) - f_susp;
 
         // Kingpin moment from the contact wrench in contact axes (≈ carrier axes).
         let f_cp = [ct.forces.fx, ct.forces.fy, ct.fz];
