@@ -9,6 +9,16 @@ use wheelload::model::vehicle::Vehicle;
 /// Sensor noise of the generated records, as a share of each channel's range.
 pub const NOISE: f64 = 0.01;
 
+/// The NRMSE floor of a generated record: its noise and its drift (`synthetic::DRIFT`, half a sine cycle of
+/// amplitude D over the record: mean square D²/2).
+pub const FLOOR: f64 = 0.010_606_601_717_798_213; // √(NOISE² + DRIFT²/2)
+
+#[test]
+fn the_floor_is_the_noise_and_drift_of_the_generators() {
+    let d = wheelload::analysis::synthetic::DRIFT;
+    assert!((FLOOR - (NOISE * NOISE + d * d / 2.0).sqrt()).abs() < 1e-15);
+}
+
 /// The experiment a generator (`synthetic::*Data::write`) writes for the default car, loaded; its scratch
 /// directory is removed again.
 pub fn generated(name: &str, write: impl FnOnce(&Vehicle, &Path) -> Result<PathBuf, String>) -> Experiment {

@@ -1,12 +1,14 @@
 //! `analysis::diagnose` (OSR, diagnosis.md §1) on suspension-bench experiments generated here (seeded): the
-//! "truth" is the default car with its FL spring rate 3 % off the baseline vehicle and one hidden effect
-//! switched on (strut friction, damper asymmetry, bump stop, top mount, or none), driven by a slow triangle to 70 mm
-//! (beyond the 60 mm jounce clearance) plus sweeps at 5 and 20 mm (0.5–8 Hz), dt = 2 ms, with white force
-//! noise σ = 1 % of the force range (NRMSE noise floor ≈ 0.01). The diagnosis must rank the hidden effect first
-//! and confirm it by refit; the control case must end with "no missing effect found".
+//! "truth" is the default car with its FL spring rate 3 % and its damper forces 5 % off the baseline vehicle and
+//! one hidden effect switched on (strut friction, damper asymmetry, bump stop, top mount, or none), driven by a
+//! slow triangle to 70 mm (beyond the 60 mm jounce clearance) plus sweeps at 5 and 20 mm (0.5–8 Hz), dt = 2 ms,
+//! with white force noise σ = 1 % of the force range and a slow sensor drift of 0.5 % of it (`synthetic::DRIFT`;
+//! NRMSE floor ≈ 0.0106). The diagnosis must rank the hidden effect first and confirm it by refit, `fit --add`
+//! must at least halve the error and end within 1.5x the floor; the control case must end with "no missing
+//! effect found".
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
-use wheelload::analysis::synthetic::BenchData;
+use wheelload::analysis::synthetic::{BenchData, DRIFT};
 use wheelload::model::vehicle::Vehicle;
 
 const NOISE: f64 = 0.01;
@@ -33,9 +35,9 @@ fn assert_found(dg: &Diagnosis, name: &str) -> f64 {
     let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(dg)));
     assert_eq!(w.name, name);
     assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(dg));
-    assert!(dg.input_q > 38.9, "the missing effect leaves the residual correlated with the input\n{}", report(dg));
+    assert!(dg.input_q > dg.input_threshold, "the missing effect leaves the residual correlated with the input\n{}", report(dg));
     assert!(w.nrmse_after <= 0.5 * w.nrmse_before, "{}", report(dg));
-    assert!(w.nrmse_after <= 1.5 * NOISE, "{}", report(dg));
+    assert!(w.nrmse_after <= 1.5 * (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt(), "{}", report(dg));
     w.amplitude
 }
 
@@ -75,7 +77,7 @@ fn control_finds_nothing() {
     let dg = case("control", &[], 14);
     assert!(dg.winner.is_none(), "{}", report(&dg));
     assert_eq!(dg.verdict, "no missing effect found", "{}", report(&dg));
-    assert!(dg.whiteness_q < 37.6 && dg.input_q < 38.9, "{}", report(&dg));
+    assert!(dg.whiteness_q < 37.6 && dg.input_q < dg.input_threshold, "{}", report(&dg));
 }
 
 /// `fit --add`: the hidden effect added and refitted at least halves the error and ends near the noise floor.
@@ -96,30 +98,35 @@ fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) 
 
 #[test]
 fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
-    let a = refit_case("friction", &["effects.strut_friction.enabled=true"], "strut_friction", 21, 0.0);
+    let a = refit_case("friction", &["effects.strut_friction.enabled=true"], "strut_friction", 21, DRIFT);
     assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
-    let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true"], "damper_asymmetry", 22, 0.0);
+    let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true"], "damper_asymmetry", 22, DRIFT);
     assert!((a.values[2] - 600.0).abs() < 60.0, "Δc {}", a.values[2]);
-    let a = refit_case("top_mount", &["effects.top_mount.enabled=true"], "top_mount", 24, 0.0);
+    let a = refit_case("top_mount", &["effects.top_mount.enabled=true"], "top_mount", 24, DRIFT);
     assert!((a.values[2] - 1.0).abs() < 0.15, "mount compliance scale {}", a.values[2]);
-    let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, 0.0);
+    let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, DRIFT);
     assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
-    // The spring mismatch is recovered too (3 % stiffer truth).
+    // Both base mismatches are recovered on the way (3 % stiffer spring, 5 % stronger damper).
     let k0 = Vehicle::default_car().params.axle.front.spring.rate;
     assert!((a.values[0] / k0 - 1.03).abs() < 0.01, "spring {}", a.values[0] / k0);
+    assert!((a.values[1] - 1.05).abs() < 0.01, "damper scale {}", a.values[1]);
 }
 
 #[test]
-fn a_slow_sensor_drift_does_not_hide_the_friction() {
-    let drift = 0.005; // 0.5 % of the force range at 0.05 Hz
+fn a_drift_twice_the_noise_neither_hides_the_friction_nor_fakes_an_effect() {
+    let drift = 0.02; // 2 % of the force range over the record
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_drift_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     let data = BenchData { hidden: &["effects.strut_friction.enabled=true"], noise: NOISE, seed: 31, drift, ..BenchData::default() };
     let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
     let dg = diagnose(&e).unwrap();
     println!("{}", report(&dg));
-    assert_eq!(dg.candidates[0].name, "strut_friction", "{}", report(&dg));
-    refit_case("friction_drift", &["effects.strut_friction.enabled=true"], "strut_friction", 31, drift);
+    let w = dg.winner.as_ref().expect("a winner");
+    assert!(dg.candidates[0].name == "strut_friction" && w.name == "strut_friction", "{}", report(&dg));
+    // The refit ends at the floor of noise and drift (the error figures are of the raw residual).
+    assert!(w.nrmse_after <= 1.5 * (NOISE * NOISE + drift * drift / 2.0).sqrt(), "{}", report(&dg));
+    let control = case_with("control_drift", BenchData { noise: NOISE, seed: 32, drift, ..BenchData::default() });
+    assert_eq!(control.verdict, "no missing effect found", "{}", report(&control));
 }
 
 #[test]

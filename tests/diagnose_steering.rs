@@ -22,7 +22,7 @@ fn found(name: &str, effect: &str, amplitude: f64, seed: u64) {
     let a = fit_with_effect(&e, effect, &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
     assert!((a.values[2] / amplitude - 1.0).abs() < 0.05, "{effect} amplitude {} (truth {amplitude})", a.values[2]);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     let k0 = Vehicle::default_car().params.steering.torsion_bar_rate;
     assert!((a.values[0] / k0 - 1.05).abs() < 0.01, "torsion bar {}", a.values[0] / k0);
 }
@@ -40,7 +40,7 @@ fn hidden_rack_friction_is_flagged_as_a_look_alike_of_kingpin_friction_and_refit
     let a = fit_with_effect(&e, "rack_friction", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
     assert!((a.values[2] - 1.0).abs() < 0.05, "amplitude {}", a.values[2]);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
 #[test]

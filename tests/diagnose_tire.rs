@@ -26,7 +26,7 @@ fn hidden_carcass_is_found_on_a_vertical_sweep_and_its_refit_reaches_the_noise_f
     let a = fit_with_effect(&e, "carcass", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
     assert!((a.values[1] - 1.0).abs() < 0.05, "ring fraction {}", a.values[1]);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
 #[test]
@@ -43,7 +43,7 @@ fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_hal
     let a = fit_with_effect(&e, "tire_relaxation", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
     assert!((a.values[1] - 1.0).abs() < 0.05, "relaxation exponent {}", a.values[1]);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
 #[test]
@@ -73,7 +73,7 @@ fn fit_free_identifies_the_rings_vertical_mode_from_the_sweep() {
     let (z, sz) = value(&keys[1]);
     assert!((f - 82.0).abs() < 0.005 * 82.0 && (f - 82.0).abs() < 4.0 * sf.max(1e-6), "frequency {f} ± {sf}");
     assert!((z - 0.06).abs() < 0.05 * 0.06, "damping ratio {z} ± {sz}");
-    assert!(a.nrmse_after <= 1.5 * NOISE, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     // Without a key to free there is nothing to identify: a clear error, not a silent no-op.
     let err = wheelload::analysis::add_effect::fit_free(&e, &[]).unwrap_err();
     assert!(err.contains("--free"), "{err}");

@@ -1,16 +1,21 @@
 //! `diagnose` at vehicle level: an ISO 7401 step-steer record generated here (seeded) from a "truth" with the
 //! yaw inertia 5 % higher and the steer gain 3 % lower than the baseline vehicle and one hidden effect (the
-//! load-dependent relaxation length, or kingpin dry friction), white noise of 1 % of each channel's range,
+//! load-dependent relaxation length, or kingpin dry friction), white noise of 1 % of each channel's range and a slow
+//! sensor drift of 0.5 % of it,
 //! compared on yaw rate, lateral acceleration, steering-wheel torque and front wheel loads; driven by the
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
 //! must end at the noise floor; with no hidden effect nothing is found.
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
-use wheelload::analysis::synthetic::VehicleData;
+use wheelload::analysis::synthetic::{VehicleData, DRIFT};
 use wheelload::model::vehicle::Vehicle;
 
 const COMPARED: [&str; 7] = VehicleData::COMPARED;
 const NOISE: f64 = 0.01;
+/// The NRMSE floor of the records: noise and drift (half a sine cycle of amplitude DRIFT: mean square DRIFT²/2).
+fn floor() -> f64 {
+    (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt()
+}
 
 fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
     case_on(name, "iso7401_step", hidden, seed)
@@ -19,7 +24,7 @@ fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Exper
 fn case_on(name: &str, maneuver: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_vehicle_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    let data = VehicleData { maneuver, hidden, noise: NOISE, seed };
+    let data = VehicleData { maneuver, hidden, noise: NOISE, drift: DRIFT, seed };
     let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
     let t0 = std::time::Instant::now();
     let dg = diagnose(&e).unwrap();
@@ -29,7 +34,7 @@ fn case_on(name: &str, maneuver: &str, hidden: &[&str], seed: u64) -> (Diagnosis
 }
 
 /// Ranked first, confirmed (ΔBIC < −10), amplitude close to the truth (1), error at the noise floor; and the
-/// model error proper — the RMS in excess of the 1 % noise, √(NRMSE² − 0.01²) — at least halved. (NRMSE itself
+/// model error proper — the RMS in excess of the noise and drift, √(NRMSE² − floor²) — at least halved. (NRMSE itself
 /// cannot halve when the effect moves the channels by less than the noise does, as the relaxation here.)
 fn assert_found(dg: &Diagnosis, name: &str, amplitude_tol: f64) {
     assert_eq!(dg.candidates[0].name, name, "{}", report(dg));
@@ -37,8 +42,8 @@ fn assert_found(dg: &Diagnosis, name: &str, amplitude_tol: f64) {
     assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(dg));
     assert!(dg.verdict.starts_with("missing effect"), "{}", report(dg));
     assert!((w.amplitude - 1.0).abs() < amplitude_tol, "{}", report(dg));
-    assert!(w.nrmse_after <= 1.5 * NOISE, "{}", report(dg));
-    let excess = |e: f64| (e * e - NOISE * NOISE).max(0.0).sqrt();
+    assert!(w.nrmse_after <= 1.5 * floor(), "{}", report(dg));
+    let excess = |e: f64| (e * e - floor() * floor()).max(0.0).sqrt();
     assert!(excess(w.nrmse_after) <= 0.5 * excess(w.nrmse_before), "{}", report(dg));
     println!("model error in excess of the noise: {:.4} -> {:.4}", excess(w.nrmse_before), excess(w.nrmse_after));
 }
@@ -67,7 +72,7 @@ fn hidden_kingpin_friction_is_found_on_a_step_steer() {
     let p = Vehicle::default_car().params;
     assert!((a.values[0] / p.body.izz - 1.05).abs() < 0.03, "izz {}", a.values[0] / p.body.izz);
     assert!((a.values[1] / p.steering.steer_gain - 0.97).abs() < 0.01, "gain {}", a.values[1] / p.steering.steer_gain);
-    assert!((a.values[2] - 1.0).abs() < 0.1 && a.nrmse_after <= 1.5 * NOISE);
+    assert!((a.values[2] - 1.0).abs() < 0.1 && a.nrmse_after <= 1.5 * floor());
 }
 
 #[test]

@@ -6,6 +6,7 @@
 
 use crate::analysis::bench_problem::Bench;
 use crate::analysis::diagnose::{Lib, LIBRARY};
+use crate::analysis::drift;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
 use crate::analysis::fit::{fit, FreeParam};
@@ -60,6 +61,8 @@ struct Setup<'a> {
     model: Eval<'a, Option<Vec<f64>>>,
     vehicle: Eval<'a, Result<Vehicle, String>>,
     score: Box<dyn Fn(&[f64]) -> f64 + 'a>,
+    /// Channel segments stacked in y (for the drift nuisance).
+    segments: usize,
 }
 
 fn setup<'a>(exp: &'a Experiment, effect: Option<&str>) -> Result<Setup<'a>, String> {
@@ -78,6 +81,7 @@ fn setup<'a>(exp: &'a Experiment, effect: Option<&str>) -> Result<Setup<'a>, Str
                 model: Box::new(move |x, e, extra| b1.force_with(x, e, extra)),
                 vehicle: Box::new(move |x, e, extra| b2.vehicle(x, e, extra)),
                 score: Box::new(move |m| nrmse(&y2, m)),
+                segments: 1,
             }
         }
         Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
@@ -91,6 +95,7 @@ fn setup<'a>(exp: &'a Experiment, effect: Option<&str>) -> Result<Setup<'a>, Str
                 model: Box::new(move |x, e, extra| p1.response(x, e, extra)),
                 vehicle: Box::new(move |x, e, extra| p2.vehicle(x, e, extra)),
                 score: Box::new(move |m| p3.score(m)),
+                segments: exp.spec.compare.len(),
             }
         }
     })
@@ -114,7 +119,10 @@ fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result
     let f = exp.file.display();
     let s = setup(exp, effect)?;
     let y = &s.y;
-    let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
+    // The slow sensor drift of each channel is estimated with the parameters (`analysis::drift`, as `diagnose`
+    // does): a drifting sensor must not bias them. The NRMSE figures are of the raw residual.
+    let drift = drift::nuisance(y, &|x: &[f64]| (s.model)(x, None, &[]), &s.base, s.segments).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
     let nb = s.base.len();
     let theta_given: Vec<f64> = s.base.iter().map(|p| p.start).collect();
     let given = (s.model)(&theta_given, None, &[]).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
@@ -143,8 +151,22 @@ fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result
     let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };
     let added = |x: &[f64]| effect.map(|e| (e, x[nb]));
     let what = effect.map_or("the freed parameters".to_string(), |e| format!("{e} added"));
-    let r = fit(&free, &mut |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x)).map(|m| resid(&m)))
-        .map_err(|e| format!("{f}: refit with {what}: {e}"))?;
+    // Two starts for the base parameters: where the re-tune left them and where the vehicle file has them. The
+    // re-tune bent them to mimic the missing effect (a softer torsion bar for a lash), and for an effect as far
+    // from linear as a freeplay the refit from there can stop in a local minimum; the lower error wins.
+    let mut from_given = free.clone();
+    for (p, v) in from_given.iter_mut().zip(&theta_given) {
+        p.start = p.inside(*v);
+    }
+    let mut best: Option<crate::analysis::fit::FitResult> = None;
+    for start in [&free, &from_given] {
+        let r = fit(start, &mut |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x)).map(|m| resid(&m)))
+            .map_err(|e| format!("{f}: refit with {what}: {e}"))?;
+        if best.as_ref().is_none_or(|b| r.rms_after < b.rms_after) {
+            best = Some(r);
+        }
+    }
+    let r = best.expect("two starts");
     let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
     let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {

@@ -24,27 +24,39 @@
 //!    lowest wins. If no candidate passes: "no missing effect found" when the residual is white and
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
+//! Every residual above has the slow sensor drift of each channel removed (Legendre polynomials of degree 0..=3
+//! per channel, less what the base parameters span at their start; `analysis::drift`), estimated with the base
+//! parameters in every fit, and Q spans the drift basis too: a record the model explains but whose sensors
+//! wandered still reads as white, the drift does not bias the re-tune, and a candidate gets no credit for it.
+//! The NRMSE figures are of the raw residual (drift included), as `compare` and `fit` give them. The drift is
+//! removed only on channels whose own signal the drift shapes do not mimic (`DriftBasis::for_record`; a step
+//! steer's channels keep it, or a missing effect's slow error would go with it); the noise tests (whiteness,
+//! N_eff, input cross-correlation) remove the slow shapes on every channel. Limit: a slow model error nothing
+//! in the library explains then reads as noise, not as "residual not white".
+//!
 //! 6. Held-out check: the baseline and the winner are refitted without every fourth of 40 blocks of each
 //!    channel; the winner is confirmed only when it lowers the SSE on those blocks (`holdout_ratio` < 1).
-//!    Input cross-correlation: N Σ_{τ=0}^{20} ρ²(r, Δu) of the baseline residual with the input's increments
-//!    against χ²₂₁(0.99) = 38.9; "no missing effect found" needs it inside and the residual white.
+//!    Input cross-correlation: N r̂ᵀR̂⁺r̂/σ̂² of the baseline residual with the input over lags 0..20 (Ljung §16.6,
+//!    `input_correlation`) against χ²_d at 1 − 0.01/channels; "no missing effect found" needs it inside and the
+//!    residual white.
 //!
 //! Limits: one greedy step per call (a second round runs on the vehicle with the first effect added: candidates
 //! are the effects the vehicle lacks); no anti-alias filter or transient drop (step 1 of §1); no shape grid
 //! (bump-stop clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); σ and
-//! LM assume white noise (N_eff corrects LM only); the cross-correlation statistic's lags are not independent
-//! for a smooth input (a crude first-difference pre-whitening only).
+//! LM assume white noise (N_eff corrects LM only).
 //!
 //! References: Chen, Billings & Luo, Int. J. Control 50(5) 1989 (ERR/FROLS); Ljung, *System Identification*,
 //! 2nd ed. 1999, §16.6 (residual whiteness, Ljung–Box); score/LM test = N·R² of the residual on the
 //! orthogonalised sensitivity; Kennedy & O'Hagan, JRSS-B 63 (2001) and Brynjarsdóttir & O'Hagan, Inverse
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
 use crate::analysis::bench_problem::Bench;
+use crate::analysis::drift;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::metrics::nrmse;
 use nalgebra::DMatrix;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
 use serde::Serialize;
 
 /// χ²₁(0.999): threshold of the LM (score) test.
@@ -53,8 +65,6 @@ pub const LM_THRESHOLD: f64 = 10.8;
 pub const LB_THRESHOLD: f64 = 37.6;
 /// Ljung–Box lags.
 pub const LB_LAGS: usize = 20;
-/// χ²₂₁(0.99): threshold of the input cross-correlation test over lags 0..20.
-pub const XC_THRESHOLD: f64 = 38.9;
 
 /// One ranked candidate.
 #[derive(Debug, Clone, Serialize)]
@@ -92,8 +102,10 @@ pub struct Diagnosis {
     pub verdict: String,
     /// Ljung–Box Q(20) of the baseline residual.
     pub whiteness_q: f64,
-    /// Input cross-correlation statistic of the baseline residual (see `input_correlation`).
+    /// Input cross-correlation statistic of the baseline residual and its threshold (see `input_correlation`).
     pub input_q: f64,
+    pub input_threshold: f64,
+    pub input_dof: usize,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -235,27 +247,50 @@ pub fn held_out_blocks(n: usize, segments: usize) -> Vec<bool> {
     (0..n).map(|k| ((k % len) / block) % 4 == 3).collect()
 }
 
-/// Input cross-correlation statistic N Σ_{τ=0}^{m} ρ_ru(τ)² of the residual against the input's increments
-/// (first differences: a crude pre-whitening, without which a slow input correlates with any slow residual),
-/// the largest over the stacked segments (≈ χ²_{m+1} for a residual independent of the input).
-pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> f64 {
-    let du: Vec<f64> = std::iter::once(0.0).chain(u.windows(2).map(|w| w[1] - w[0])).collect();
-    let u = du.as_slice();
-    let len = r.len() / segments.max(1);
-    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len().max(1) as f64;
-    let (um, n) = (mean(u), len.min(u.len()));
-    let uc: Vec<f64> = u[..n].iter().map(|v| v - um).collect();
-    let uu: f64 = uc.iter().map(|v| v * v).sum();
-    (0..segments.max(1))
+/// The input cross-correlation test of a residual (Ljung, *System Identification*, 2nd ed. 1999, §16.6): per
+/// stacked channel segment, ζ = N r̂ᵀ R̂⁺ r̂ / σ̂² with r̂(τ) = (1/N) Σ_k r_k u_{k−τ} for τ = 0..m, R̂ the Toeplitz
+/// autocovariance matrix of the (centred) input over the same lags and σ̂² the residual variance; ζ ≈ χ²_d for a
+/// white residual independent of the input, whatever the input's colour (R̂⁺ whitens it). A smooth input
+/// makes R̂ nearly singular: its eigen-directions below 1e-8 of the largest carry no information and are dropped,
+/// d is the rank kept. The test is the largest ζ over the segments against χ²_d at 1 − 0.01/segments
+/// (Bonferroni: 1 % false alarms for the whole record, not per channel).
+#[derive(Debug, Clone, Copy)]
+pub struct InputCorrelation {
+    pub q: f64,
+    pub threshold: f64,
+    /// Degrees of freedom d (input directions kept).
+    pub dof: usize,
+}
+
+pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> InputCorrelation {
+    let segments = segments.max(1);
+    let len = r.len() / segments;
+    let n = len.min(u.len());
+    let centred = |x: &[f64]| -> Vec<f64> {
+        let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
+        x.iter().map(|v| v - mean).collect()
+    };
+    let uc = centred(&u[..n]);
+    let lags = m.min(n.saturating_sub(1)) + 1;
+    let cov = |a: &[f64], b: &[f64], tau: usize| (tau..n).map(|k| a[k] * b[k - tau]).sum::<f64>() / n as f64;
+    let ru = DMatrix::from_fn(lags, lags, |i, j| cov(&uc, &uc, i.abs_diff(j)));
+    let eig = ru.symmetric_eigen();
+    let top = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
+    let kept: Vec<usize> = (0..lags).filter(|&i| eig.eigenvalues[i] > 1e-8 * top).collect();
+    let dof = kept.len().max(1) as f64;
+    let q = (0..segments)
         .map(|s| {
-            let seg = &r[s * len..s * len + n];
-            let rm = mean(seg);
-            let rc: Vec<f64> = seg.iter().map(|v| v - rm).collect();
-            let rr: f64 = rc.iter().map(|v| v * v).sum();
-            let d = (rr * uu).sqrt().max(1e-300);
-            (0..=m.min(n.saturating_sub(1))).map(|tau| (tau..n).map(|k| rc[k] * uc[k - tau]).sum::<f64>() / d).map(|c| n as f64 * c * c).sum::<f64>()
+            let rc = centred(&r[s * len..s * len + n]);
+            let var = cov(&rc, &rc, 0);
+            if !(var > 0.0) {
+                return 0.0;
+            }
+            let rhat = nalgebra::DVector::from_fn(lags, |tau, _| cov(&rc, &uc, tau));
+            kept.iter().map(|&i| eig.eigenvectors.column(i).dot(&rhat).powi(2) / eig.eigenvalues[i]).sum::<f64>() * n as f64 / var
         })
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    let threshold = ChiSquared::new(dof).map(|c| c.inverse_cdf(1.0 - 0.01 / segments as f64)).unwrap_or(f64::INFINITY);
+    InputCorrelation { q, threshold, dof: kept.len() }
 }
 
 /// The orthogonalised sensitivity ranking of the module doc on a problem.
@@ -263,8 +298,12 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let f = pb.file;
     let (y, free) = (pb.y, pb.base);
     let n = y.len();
-    let resid = |m: &[f64]| -> Vec<f64> { y.iter().zip(m).map(|(a, b)| a - b).collect() };
     let model = pb.model;
+    let base_model = |x: &[f64]| model(x, None);
+    // The slow sensor drift of each channel (`analysis::drift`), less what the base parameters make at their
+    // start, is a nuisance estimated with them: every residual below has it removed.
+    let drift = drift::nuisance(y, &base_model, free, pb.segments).ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
+    let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
 
     // 1. Baseline re-tune.
     let base_fit = fit(free, &mut |x: &[f64]| model(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
@@ -274,18 +313,11 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let sse0 = dot(&r, &r);
     let rnorm2 = sse0.max(1e-300);
 
-    // 2. Baseline Jacobian and its orthonormal basis.
-    let mut jcols = Vec::new();
-    for i in 0..theta0.len() {
-        // Forward difference, backward at the upper bound (a parameter the re-tune drove there).
-        let h = 1e-4 * theta0[i].abs().max(1e-6);
-        let h = if theta0[i] + h > free[i].max { -h } else { h };
-        let mut th = theta0.clone();
-        th[i] += h;
-        let yi = model(&th, None).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
-        jcols.push(nalgebra::DVector::from_iterator(n, yi.iter().zip(&y0).map(|(a, b)| (a - b) / h)));
-    }
-    let q = DMatrix::from_columns(&jcols).qr().q();
+    // 2. Baseline Jacobian and its orthonormal basis, with the drift basis (a candidate's share of the drift is
+    // not its signature).
+    let mut jcols = drift::forward_jacobian(&base_model, &theta0, free, &y0).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
+    jcols.extend(drift.columns());
+    let q = drift::orthonormal(&jcols, n);
     let project_out = |s: &[f64]| -> Vec<f64> {
         let sv = nalgebra::DVector::from_column_slice(s);
         let c = q.transpose() * &sv;
@@ -293,9 +325,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     };
 
     // Noise statistics of the residual.
-    let whiteness_q = ljung_box(&r, LB_LAGS);
-    let input_q = input_correlation(&r, pb.input, pb.segments, LB_LAGS);
-    let n_eff = effective_samples(&r);
+    // The noise tests see the residual without any slow shape (the full drift basis on every channel, separable
+    // or not): a slow residual may be drift, and is not counted against whiteness; the candidates' scores keep
+    // the slow part of their signatures where the channel's drift cannot be told from its response.
+    let slow = drift::DriftBasis::new(n, pb.segments, drift::DRIFT_DEGREE);
+    let r_noise = slow.remove(&r);
+    let whiteness_q = ljung_box(&r_noise, LB_LAGS);
+    let InputCorrelation { q: input_q, threshold: input_threshold, dof: input_dof } = input_correlation(&r_noise, pb.input, pb.segments, LB_LAGS);
+    let n_eff = effective_samples(&r_noise);
 
     // 3–4. Candidate scores.
     let mut cands = Vec::new();
@@ -315,7 +352,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         };
         // N_eff from the residual with this candidate's share removed: a residual coloured by the missing effect
         // itself must not count as coloured noise (it would hide the strongest candidates).
-        let n_eff = if amp != 0.0 { effective_samples(&r.iter().zip(&st).map(|(a, b)| a - amp * b).collect::<Vec<_>>()) } else { n_eff };
+        let n_eff = if amp != 0.0 { effective_samples(&slow.remove(&r.iter().zip(&st).map(|(a, b)| a - amp * b).collect::<Vec<_>>())) } else { n_eff };
         let lm = n_eff * err;
         if !l.signed && amp < 0.0 {
             flags.push(format!("rejected: amplitude {amp:.3} < 0 is non-physical"));
@@ -369,14 +406,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let nrmse_before = (pb.score)(&y0);
     let white = whiteness_q < LB_THRESHOLD;
     if !cands.iter().any(eligible) {
-        let verdict = if white && input_q < XC_THRESHOLD {
+        let verdict = if white && input_q < input_threshold {
             "no missing effect found".to_string()
         } else if !white {
             format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
         } else {
-            format!("residual correlated with the input (Q = {input_q:.1} > {XC_THRESHOLD}) but unexplained by the candidate library")
+            format!("residual correlated with the input (Q = {input_q:.1} > {input_threshold:.1}) but unexplained by the candidate library")
         };
-        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q });
+        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof });
     }
     let nb = free.len();
     let nf = n as f64;
@@ -432,7 +469,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     } else {
         format!("{} ranked first but the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.name, winner.delta_bic)
     };
-    Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q })
+    Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof })
 }
 
 /// Plain-text report of a diagnosis.
@@ -456,9 +493,11 @@ pub fn report(d: &Diagnosis) -> String {
         if d.whiteness_q < LB_THRESHOLD { "white, <" } else { "coloured, >=" }
     ));
     s.push_str(&format!(
-        "input cross-correlation: Q = {:.1} ({} {XC_THRESHOLD})\n",
+        "input cross-correlation: Q = {:.1} ({} {:.1}, χ² with {} degrees of freedom)\n",
         d.input_q,
-        if d.input_q < XC_THRESHOLD { "inside, <" } else { "outside, >=" }
+        if d.input_q < d.input_threshold { "inside, <" } else { "outside, >=" },
+        d.input_threshold,
+        d.input_dof
     ));
     if let Some(w) = &d.winner {
         s.push_str(&format!(

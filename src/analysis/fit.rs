@@ -64,10 +64,16 @@ impl FreeParam {
     pub fn positive(name: impl Into<String>, start: f64) -> Self {
         Self::new(name, start, 0.0, f64::INFINITY)
     }
-    /// `x` moved strictly inside a finite box (by 0.1 % of its width), as a start must be.
+    /// `x` as a start must be, strictly inside a finite box: kept where it is more than 1e-6 of the box's width
+    /// inside (a wide physical bound must not move a start: 600 N s/m in [0, 1e6] stays 600), else moved 0.1 % of
+    /// the width inside (a start on a bound, where the transformed LM cannot leave).
     pub fn inside(&self, x: f64) -> f64 {
         let span = self.max - self.min;
-        if span.is_finite() { x.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span) } else { x }
+        if !span.is_finite() || (x > self.min + 1e-6 * span && x < self.max - 1e-6 * span) {
+            x
+        } else {
+            x.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span)
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 //!   parameters (spring rate, strut friction) first, then dynamic ones (damper scale, damper asymmetry).
 //! - [`fancher_fit`]: identification of Fancher hysteresis envelopes and β, one-shot and step by step.
 //! - [`spectrum`]: Welch residual spectra and their coherence with the inputs (for `compare`).
+//! - [`drift`]: slow sensor drift as a nuisance of the diagnosis.
 //! - [`kc_fit`]: a corner's K&C curves, compliances and K&C hysteresis from a kc_rig record, in one shot.
 pub mod bench_fit;
 pub mod bench_problem;
@@ -22,6 +23,7 @@ pub mod vehicle_problem;
 pub mod synthetic;
 pub mod compare;
 pub mod diagnose;
+pub mod drift;
 pub mod experiment;
 pub mod iso18571;
 pub mod metrics;

@@ -1,9 +1,13 @@
-//! Bench measurements with a hidden effect, generated from the model with a seed (for the demo and the
-//! tests): the "truth" is a vehicle with its spring rate off by `spring_mismatch` and the `hidden` settings
-//! (effects switched on), driven on the suspension bench by a slow triangle to 70 mm (beyond the 60 mm jounce
-//! clearance) plus sine sweeps at 5 and 20 mm (0.5 Hz to `sweep_to`, 8 Hz by default), with white force noise of `noise` × the force
-//! range and a slow drift (a 0.05 Hz sine of `drift` × the range: sensor offset drift, unrelated to the
-//! suspension). Written as a measurement CSV and an experiment TOML, both plain files a user can open.
+//! Measurements with hidden effects, generated from the model with a seed (for the demo and the tests), for
+//! every rig and for vehicle manoeuvres: the "truth" is the base vehicle with two base parameters a few per
+//! cent off (the ones the identification re-tunes first) and the `hidden` settings (effects switched on); each
+//! compared channel gets white noise of `noise` × its range and a slow sensor drift of amplitude `drift` × its
+//! range ([`add_noise_and_drift`]: half a cycle of a sine over the record, seeded phase — an offset wandering
+//! with temperature, unrelated to the vehicle). Written as a measurement CSV and an experiment TOML, both
+//! plain files a user can open.
+//!
+//! Suspension bench ([`BenchData`]): spring rate and damper forces off, a slow triangle to 70 mm (beyond the
+//! 60 mm jounce clearance) plus sine sweeps at 5 and 20 mm (0.5 Hz to `sweep_to`, 8 Hz by default).
 
 use crate::analysis::metrics::range;
 use crate::model::corner::Corner;
@@ -18,6 +22,8 @@ use std::path::{Path, PathBuf};
 pub struct BenchData<'a> {
     pub hidden: &'a [&'a str],
     pub spring_mismatch: f64,
+    /// Relative error of every force of the damper table.
+    pub damper_mismatch: f64,
     pub noise: f64,
     pub drift: f64,
     pub seed: u64,
@@ -30,7 +36,7 @@ pub struct BenchData<'a> {
 
 impl Default for BenchData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], spring_mismatch: 0.03, noise: 0.01, drift: 0.0, seed: 1, dt: 2e-3, duration: None, sweep_to: 8.0 }
+        Self { hidden: &[], spring_mismatch: 0.03, damper_mismatch: 0.05, noise: 0.01, drift: DRIFT, seed: 1, dt: 2e-3, duration: None, sweep_to: 8.0 }
     }
 }
 
@@ -46,10 +52,18 @@ fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Ve
     Ok(v)
 }
 
-/// White noise of `level` × the channel's range, added in place.
-fn add_noise(c: &mut [f64], level: f64, rng: &mut impl Rng) {
+/// Default sensor drift of the generated records, as a share of each channel's range.
+pub const DRIFT: f64 = 0.005;
+
+/// White noise of `noise` × the channel's range and a slow drift of `drift` × the range, added in place: half a
+/// cycle of a sine over the record, drift·range·sin(π k/n + φ), with a seeded phase φ.
+pub fn add_noise_and_drift(c: &mut [f64], noise: f64, drift: f64, rng: &mut impl Rng) {
     let r = range(c);
-    c.iter_mut().for_each(|v| *v += level * r * normal(rng));
+    let n = c.len().max(1) as f64;
+    let phase = 2.0 * std::f64::consts::PI * rng.random::<f64>();
+    for (k, v) in c.iter_mut().enumerate() {
+        *v += r * (noise * normal(rng) + drift * (std::f64::consts::PI * k as f64 / n + phase).sin());
+    }
 }
 
 /// Writes the record as `dir/meas.csv` and the experiment `text` as `dir/exp.toml`; returns the latter.
@@ -77,8 +91,11 @@ pub fn travel(dt: f64, sweep_to: f64) -> Vec<f64> {
 impl BenchData<'_> {
     /// Writes `meas.csv` and `exp.toml` (FL corner of `base`) into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
-        let k = base.params.axle.front.spring.rate * (1.0 + self.spring_mismatch);
-        let truth = truth(base, &[("axle.front.spring.rate", k)], self.hidden)?;
+        let front = &base.params.axle.front;
+        let mut mismatch = vec![("axle.front.spring.rate".to_string(), front.spring.rate * (1.0 + self.spring_mismatch))];
+        mismatch.extend(front.damper.force.iter().enumerate().map(|(j, f)| (format!("axle.front.damper.force[{}]", j + 1), f * (1.0 + self.damper_mismatch))));
+        let mismatch: Vec<(&str, f64)> = mismatch.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        let truth = truth(base, &mismatch, self.hidden)?;
         let mut z = travel(self.dt, self.sweep_to);
         if let Some(d) = self.duration {
             let n = (d / self.dt).round() as usize + 1;
@@ -86,13 +103,7 @@ impl BenchData<'_> {
         }
         let model = VehicleModel::new(&truth, SteeringInput::Angle)?;
         let mut f = suspension_bench::run(&model, Corner::FL, &z, self.dt);
-        let lo = f.iter().cloned().fold(f64::INFINITY, f64::min);
-        let hi = f.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        for (i, v) in f.iter_mut().enumerate() {
-            let t = i as f64 * self.dt;
-            *v += (hi - lo) * (self.noise * normal(&mut rng) + self.drift * (2.0 * std::f64::consts::PI * 0.05 * t).sin());
-        }
+        add_noise_and_drift(&mut f, self.noise, self.drift, &mut ChaCha8Rng::seed_from_u64(self.seed));
         let mut rec = Record::new(&["susp.FL.travel", "bench.force"], &["m", "N"]);
         for (i, (zi, fi)) in z.iter().zip(&f).enumerate() {
             rec.push(i as f64 * self.dt, &[*zi, *fi]);
@@ -103,20 +114,22 @@ impl BenchData<'_> {
     }
 }
 
-/// K&C rig measurements of the FL corner with a hidden effect: the "truth" is `base` with its toe gradient off
-/// by `toe_gradient_mismatch` (relative) and the `hidden` settings, driven by bounce strokes with minor loops
-/// (±45 mm at 0.1 Hz plus ±15 mm at 0.37 Hz, 40 s at 200 Hz), white noise of `noise` × each channel's range on
-/// toe, camber, wheel-centre lateral and longitudinal position. Written as `meas.csv` and `exp.toml`.
+/// K&C rig measurements of the FL corner with a hidden effect: the "truth" is `base` with its toe and camber
+/// gradients off by `toe_gradient_mismatch` and `camber_gradient_mismatch` (relative) and the `hidden` settings,
+/// driven by bounce strokes with minor loops (±45 mm at 0.1 Hz plus ±15 mm at 0.37 Hz, 40 s at 200 Hz), noise
+/// and drift on toe, camber, wheel-centre lateral and longitudinal position. Written as `meas.csv` and `exp.toml`.
 pub struct KcData<'a> {
     pub hidden: &'a [&'a str],
     pub toe_gradient_mismatch: f64,
+    pub camber_gradient_mismatch: f64,
     pub noise: f64,
+    pub drift: f64,
     pub seed: u64,
 }
 
 impl Default for KcData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], toe_gradient_mismatch: 0.05, noise: 0.01, seed: 1 }
+        Self { hidden: &[], toe_gradient_mismatch: 0.05, camber_gradient_mismatch: -0.04, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -124,8 +137,12 @@ impl KcData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::kc_rig::{self, KcInput};
-        let g = base.params.axle.front.kinematics.toe_gradient * (1.0 + self.toe_gradient_mismatch);
-        let truth = truth(base, &[("axle.front.kinematics.toe_gradient", g)], self.hidden)?;
+        let k = &base.params.axle.front.kinematics;
+        let mismatch = [
+            ("axle.front.kinematics.toe_gradient", k.toe_gradient * (1.0 + self.toe_gradient_mismatch)),
+            ("axle.front.kinematics.camber_gradient", k.camber_gradient * (1.0 + self.camber_gradient_mismatch)),
+        ];
+        let truth = truth(base, &mismatch, self.hidden)?;
         let dt = 0.005;
         let tau = 2.0 * std::f64::consts::PI;
         let inputs: Vec<KcInput> = (0..8000)
@@ -138,7 +155,7 @@ impl KcData<'_> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut cols: Vec<Vec<f64>> = (0..4).map(|c| out.iter().map(|o| [o.toe, o.camber, o.lateral, o.longitudinal][c]).collect()).collect();
         for c in &mut cols {
-            add_noise(c, self.noise, &mut rng);
+            add_noise_and_drift(c, self.noise, self.drift, &mut rng);
         }
         let names = ["susp.FL.travel", "wheel.FL.toe", "wheel.FL.camber", "wheel.FL.lateral", "wheel.FL.longitudinal"];
         let mut rec = Record::new(&names, &["m", "rad", "rad", "m", "m"]);
@@ -155,18 +172,21 @@ impl KcData<'_> {
 /// Tyre-rig measurements of the FL tyre with a hidden effect: the truth is `base` with its vertical damping
 /// scale off by `damping_mismatch` (relative) and the `hidden` settings; the pad is pressed to the nominal load
 /// in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from 2 to 80 Hz in 8 s (through the ring's vertical
-/// mode), 1 kHz, white noise of `noise` × the range on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`.
+/// mode), 1 kHz, noise and drift on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`. One base parameter
+/// only is off: the tyre rig's identification re-tunes only the vertical damping (the stiffness is the tyre
+/// file's).
 pub struct TireData<'a> {
     pub hidden: &'a [&'a str],
     pub damping_mismatch: f64,
     pub sweep_amplitude: f64,
     pub noise: f64,
+    pub drift: f64,
     pub seed: u64,
 }
 
 impl Default for TireData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, noise: 0.01, seed: 1 }
+        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -201,7 +221,7 @@ impl TireData<'_> {
             })
             .collect();
         let mut fz: Vec<f64> = rig.run(&pads, dt).iter().map(|s| s.wheel[2]).collect();
-        add_noise(&mut fz, self.noise, &mut ChaCha8Rng::seed_from_u64(self.seed));
+        add_noise_and_drift(&mut fz, self.noise, self.drift, &mut ChaCha8Rng::seed_from_u64(self.seed));
         let mut rec = Record::new(&["pad.z", "wheel.FL.Fz"], &["m", "N"]);
         for (k, (p, f)) in pads.iter().zip(&fz).enumerate() {
             rec.push(k as f64 * dt, &[p.z, *f]);
@@ -215,18 +235,19 @@ impl TireData<'_> {
 /// Flat-track measurements of the FL tyre with a hidden effect: the truth is `base` with the `hidden` settings
 /// (and the vertical damping off by `damping_mismatch`, as [`TireData`]), rolling at `belt_speed` (m/s) through
 /// the rig's `cornering` program (slip-angle steps at 0.5, 1 and 1.5 FNOMIN), 1 kHz, white noise of `noise` ×
-/// the range on the wheel-centre Fy, Fz and Mz. Written as `meas.csv`, `exp.toml`.
+/// the range (and drift) on the wheel-centre Fy, Fz and Mz. Written as `meas.csv`, `exp.toml`.
 pub struct FlatTrackData<'a> {
     pub hidden: &'a [&'a str],
     pub damping_mismatch: f64,
     pub belt_speed: f64,
     pub noise: f64,
+    pub drift: f64,
     pub seed: u64,
 }
 
 impl Default for FlatTrackData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, belt_speed: 3.0, noise: 0.01, seed: 1 }
+        Self { hidden: &[], damping_mismatch: 0.2, belt_speed: 3.0, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -242,7 +263,7 @@ impl FlatTrackData<'_> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut cols: [Vec<f64>; 3] = [1, 2, 5].map(|q| out.iter().map(|s| s.wheel[q]).collect());
         for c in &mut cols {
-            add_noise(c, self.noise, &mut rng);
+            add_noise_and_drift(c, self.noise, self.drift, &mut rng);
         }
         let mut rec = Record::new(&["pad.z", "pad.yaw", "wheel.FL.Fy", "wheel.FL.Fz", "wheel.FL.Mz"], &["m", "rad", "N", "N", "N.m"]);
         for (k, p) in pads.iter().enumerate() {
@@ -261,12 +282,13 @@ impl FlatTrackData<'_> {
 /// A vehicle test with wheel-force transducers, generated: the truth is `base` with its yaw inertia 5 % higher,
 /// its steer gain 3 % lower and the `hidden` settings, driven through the built-in `maneuver`; the record holds
 /// the driver's steering-wheel angle and drive/brake torques (the drive channels) and `COMPARED` with white
-/// noise of `noise` × each channel's range, recorded at 200 Hz (every second 2.5 ms step). Written as `meas.csv`
-/// and `exp.toml`.
+/// noise of `noise` × each channel's range and a drift of `drift` × it, recorded at 200 Hz (every second 2.5 ms
+/// step). Written as `meas.csv` and `exp.toml`.
 pub struct VehicleData<'a> {
     pub maneuver: &'a str,
     pub hidden: &'a [&'a str],
     pub noise: f64,
+    pub drift: f64,
     pub seed: u64,
 }
 
@@ -289,7 +311,7 @@ impl VehicleData<'_> {
         for n in &names {
             let mut c = rec.channel(n).ok_or_else(|| format!("the run has no channel {n}"))?;
             if Self::COMPARED.contains(n) {
-                add_noise(&mut c, self.noise, &mut rng);
+                add_noise_and_drift(&mut c, self.noise, self.drift, &mut rng);
             }
             cols.push(c);
         }
@@ -309,20 +331,23 @@ impl VehicleData<'_> {
     }
 }
 
-/// Steering-rig measurements with a hidden effect: the truth is `base` with its torsion-bar rate off by
-/// `torsion_bar_mismatch` (relative) and the `hidden` settings; the steering wheel sweeps ±0.5 rad at 0.25 rad/s
-/// (one cycle), then weaves ±0.1 rad from 0.2 to 2 Hz in 20 s, against the rig's 30 kN/m rack spring at 10 m/s;
-/// 500 Hz, white noise of `noise` × the range on the steering-wheel torque and the rack travel.
+/// Steering-rig measurements with a hidden effect: the truth is `base` with its torsion-bar rate and rack
+/// damping off by `torsion_bar_mismatch` and `rack_damping_mismatch` (relative) and the `hidden` settings; the
+/// steering wheel sweeps ±0.5 rad at 0.25 rad/s (one cycle), then weaves ±0.15 rad from 0.2 to 2 Hz in 20 s,
+/// against the rig's 30 kN/m rack spring at 10 m/s; 500 Hz, noise and drift on the steering-wheel torque and
+/// the rack travel.
 pub struct SteeringData<'a> {
     pub hidden: &'a [&'a str],
     pub torsion_bar_mismatch: f64,
+    pub rack_damping_mismatch: f64,
     pub noise: f64,
+    pub drift: f64,
     pub seed: u64,
 }
 
 impl Default for SteeringData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], torsion_bar_mismatch: 0.05, noise: 0.01, seed: 1 }
+        Self { hidden: &[], torsion_bar_mismatch: 0.05, rack_damping_mismatch: 0.1, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -330,20 +355,24 @@ impl SteeringData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::steering_rig;
-        let k = base.params.steering.torsion_bar_rate * (1.0 + self.torsion_bar_mismatch);
-        let truth = truth(base, &[("steering.torsion_bar_rate", k)], self.hidden)?;
+        let s = &base.params.steering;
+        let mismatch = [
+            ("steering.torsion_bar_rate", s.torsion_bar_rate * (1.0 + self.torsion_bar_mismatch)),
+            ("steering.rack_damping", s.rack_damping * (1.0 + self.rack_damping_mismatch)),
+        ];
+        let truth = truth(base, &mismatch, self.hidden)?;
         let dt = 2e-3;
         let mut sw = suspension_bench::triangle(0.5, 0.25, 1.0, dt);
         let (f0, f1, d) = (0.2, 2.0, 20.0);
         sw.extend((0..(d / dt) as usize).map(|k| {
             let t = k as f64 * dt;
-            0.1 * (2.0 * std::f64::consts::PI * (f0 * t + 0.5 * (f1 - f0) / d * t * t)).sin()
+            0.15 * (2.0 * std::f64::consts::PI * (f0 * t + 0.5 * (f1 - f0) / d * t * t)).sin()
         }));
         let out = steering_rig::run(&truth, &sw, &[], 30000.0, 10.0, dt)?;
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut cols = [out.sw_torque, out.rack];
         for c in &mut cols {
-            add_noise(c, self.noise, &mut rng);
+            add_noise_and_drift(c, self.noise, self.drift, &mut rng);
         }
         let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack"], &["rad", "N.m", "m"]);
         for (k, a) in sw.iter().enumerate() {

@@ -1,0 +1,178 @@
+//! Slow sensor drift as a nuisance of the diagnosis: an offset that wanders slowly over the record (thermal
+//! drift of a load cell or a transducer's zero, unrelated to the vehicle) colours the residual and would fail
+//! the whiteness test of a record the model explains. The diagnosis therefore removes from each compared
+//! channel's residual its projection on Legendre polynomials of degree 0..=`DRIFT_DEGREE` over the record (offset,
+//! trend and two slower shapes), less what the base parameters' sensitivities span (an offset of toe is a static
+//! toe: left to that parameter, which would otherwise have no effect on the fit and wander), and orthogonalises
+//! the candidates' sensitivities against the same basis. The nuisance is estimated jointly with the base
+//! parameters (variable projection: minimising ‖P⊥(y − ŷ(θ))‖ is minimising ‖y − ŷ(θ) − B c‖ over θ and the
+//! drift coefficients c), so a drift does not bias the re-tune either.
+//! Limits: drift faster than about one cycle per record is not removed (it stays in the residual and the
+//! verdict says the residual is not white); a physical effect whose whole signature is a slow offset (the mean
+//! force of a damper asymmetry) loses that part of its signature, not its shape within each cycle.
+
+use crate::analysis::fit::FreeParam;
+use nalgebra::{DMatrix, DVector};
+
+/// Highest degree of the drift polynomials per channel.
+pub const DRIFT_DEGREE: usize = 3;
+
+/// Orthonormal basis of the drift nuisance over a stacked record of `segments` equal channel segments.
+pub struct DriftBasis {
+    q: DMatrix<f64>,
+}
+
+impl DriftBasis {
+    /// Legendre polynomials P_0..P_degree on each segment (zero outside it), orthonormalised.
+    pub fn new(n: usize, segments: usize, degree: usize) -> Self {
+        let segments = segments.max(1);
+        let cols: Vec<DVector<f64>> = (0..segments).flat_map(|s| segment_polynomials(n, segments, s, degree)).collect();
+        Self { q: orthonormal(&cols, n) }
+    }
+
+    /// As `new`, for the measured record `y`, but only on the channels whose own signal the drift shapes do not
+    /// mimic: where the polynomials of degree 1.. explain more than `SEPARABLE` (3/4) of a channel's variance (a step
+    /// steer's yaw rate is itself a slow step), a drift there cannot be told from the response, and removing it
+    /// would take the model error with it; such channels keep their drift (the whiteness test then says so).
+    pub fn for_record(y: &[f64], segments: usize, degree: usize) -> Self {
+        let n = y.len();
+        let segments = segments.max(1);
+        let cols: Vec<DVector<f64>> = (0..segments)
+            .filter(|&s| {
+                let slow = orthonormal(&segment_polynomials(n, segments, s, degree)[1..], n);
+                let len = n / segments;
+                let seg = &y[s * len..(s + 1) * len];
+                let mean = seg.iter().sum::<f64>() / len.max(1) as f64;
+                let centred = DVector::from_fn(n, |k, _| if k >= s * len && k < (s + 1) * len { y[k] - mean } else { 0.0 });
+                let explained = (slow.transpose() * &centred).norm_squared();
+                explained <= SEPARABLE * centred.norm_squared()
+            })
+            .flat_map(|s| segment_polynomials(n, segments, s, degree))
+            .collect();
+        Self { q: orthonormal(&cols, n) }
+    }
+
+    /// The part of the basis orthogonal to the orthonormal columns of `q` (the base parameters' sensitivities):
+    /// a drift shape a base parameter makes (an offset of toe is a static toe) is left to that parameter, so the
+    /// fit stays identifiable; directions with less than 1e-6 of their norm left are dropped.
+    pub fn orthogonal_to(&self, q: &DMatrix<f64>) -> Self {
+        let cols: Vec<DVector<f64>> = self
+            .columns()
+            .map(|b| {
+                let c = q.transpose() * &b;
+                b - q * c
+            })
+            .filter(|b| b.norm() > 1e-6)
+            .collect();
+        Self { q: orthonormal(&cols, self.q.nrows()) }
+    }
+
+    /// The basis vectors (orthonormal).
+    pub fn columns(&self) -> impl Iterator<Item = DVector<f64>> + '_ {
+        self.q.column_iter().map(|c| c.into_owned())
+    }
+
+    /// `r` less its projection on the drift basis.
+    pub fn remove(&self, r: &[f64]) -> Vec<f64> {
+        let v = DVector::from_column_slice(r);
+        let c = self.q.transpose() * &v;
+        (v - &self.q * c).iter().copied().collect()
+    }
+}
+
+/// The drift nuisance of a stacked `measured` record of `segments` channels for a model ŷ(θ) with parameters
+/// `free`: the drift basis of its separable channels (`for_record`) less what the parameters' sensitivities span
+/// at their start values. None when the model fails.
+pub fn nuisance(measured: &[f64], model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, free: &[FreeParam], segments: usize) -> Option<DriftBasis> {
+    let start: Vec<f64> = free.iter().map(|p| p.start).collect();
+    let y = model(&start)?;
+    let j = forward_jacobian(model, &start, free, &y)?;
+    Some(DriftBasis::for_record(measured, segments, DRIFT_DEGREE).orthogonal_to(&orthonormal(&j, y.len())))
+}
+
+/// ∂ŷ/∂θ at θ (ŷ(θ) = `y_at`) by forward differences of 1e-4 relative, backward where that would cross the
+/// upper bound (a parameter a fit drove there).
+pub fn forward_jacobian(model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, theta: &[f64], free: &[FreeParam], y_at: &[f64]) -> Option<Vec<DVector<f64>>> {
+    (0..theta.len())
+        .map(|i| {
+            let h = 1e-4 * theta[i].abs().max(1e-6);
+            let h = if theta[i] + h > free[i].max { -h } else { h };
+            let mut th = theta.to_vec();
+            th[i] += h;
+            let yi = model(&th)?;
+            Some(DVector::from_iterator(y_at.len(), yi.iter().zip(y_at).map(|(a, b)| (a - b) / h)))
+        })
+        .collect()
+}
+
+/// An orthonormal basis (thin QR) of the columns, n rows.
+pub fn orthonormal(cols: &[DVector<f64>], n: usize) -> DMatrix<f64> {
+    if cols.is_empty() {
+        DMatrix::zeros(n, 0)
+    } else {
+        DMatrix::from_columns(cols).qr().q()
+    }
+}
+
+/// Largest share of a channel's variance the drift shapes (degree ≥ 1) may explain for its drift to be removed.
+/// Measured on the generated records: bench force 0.31–0.34 (the triangle), steering rig ≤ 0.22, K&C ≤ 0.12,
+/// flat-track lateral force 0.6–0.7, its load steps 0.94, every channel of a 10 s step steer 0.83–0.87.
+pub const SEPARABLE: f64 = 0.75;
+
+/// Legendre polynomials P_0..=P_degree over segment `s` of `segments` equal segments of n samples (0 outside).
+fn segment_polynomials(n: usize, segments: usize, s: usize, degree: usize) -> Vec<DVector<f64>> {
+    let len = n / segments;
+    (0..=degree)
+        .map(|d| {
+            DVector::from_fn(n, |k, _| {
+                if len < 2 || k < s * len || k >= (s + 1) * len {
+                    return 0.0;
+                }
+                legendre(d, 2.0 * (k - s * len) as f64 / (len - 1) as f64 - 1.0)
+            })
+        })
+        .collect()
+}
+
+/// Legendre polynomial P_d(x) by Bonnet's recursion.
+fn legendre(d: usize, x: f64) -> f64 {
+    let (mut p0, mut p1) = (1.0, x);
+    if d == 0 {
+        return p0;
+    }
+    for k in 1..d {
+        let p2 = ((2 * k + 1) as f64 * x * p1 - k as f64 * p0) / (k + 1) as f64;
+        p0 = p1;
+        p1 = p2;
+    }
+    p1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cubic_drift_is_removed_and_white_noise_is_kept() {
+        let n = 2000;
+        let basis = DriftBasis::new(2 * n, 2, DRIFT_DEGREE);
+        // Two channels: a cubic offset on each (different), plus an alternating "noise" orthogonal to low orders.
+        let r: Vec<f64> = (0..2 * n)
+            .map(|k| {
+                let x = (k % n) as f64 / n as f64;
+                let drift = if k < n { 0.3 + 2.0 * x - x * x * x } else { -1.0 + 0.5 * x * x };
+                drift + if k % 2 == 0 { 0.01 } else { -0.01 }
+            })
+            .collect();
+        let kept = basis.remove(&r);
+        let rms = (kept.iter().map(|v| v * v).sum::<f64>() / kept.len() as f64).sqrt();
+        assert!((rms - 0.01).abs() < 1e-4, "rms {rms}");
+        // A channel that is itself slow (a ramp) keeps its drift; a fast one (a 20-cycle sine) gets the basis.
+        let y: Vec<f64> = (0..2 * n).map(|k| if k < n { k as f64 / n as f64 } else { (0.0314 * (k - n) as f64 * 2.0).sin() }).collect();
+        let only_fast = DriftBasis::for_record(&y, 2, DRIFT_DEGREE);
+        assert_eq!(only_fast.columns().count(), DRIFT_DEGREE + 1);
+        assert!(only_fast.columns().all(|c| c.rows(0, n).norm() < 1e-12));
+        // P_3 by the recursion: (5x³ − 3x)/2.
+        assert!((legendre(3, 0.7) - (5.0 * 0.343 - 2.1) / 2.0).abs() < 1e-12);
+    }
+}
