@@ -78,3 +78,25 @@ fn fit_free_identifies_the_rings_vertical_mode_from_the_sweep() {
     let err = wheelload::analysis::add_effect::fit_free(&e, &[]).unwrap_err();
     assert!(err.contains("--free"), "{err}");
 }
+
+#[test]
+fn hidden_carcass_hysteresis_is_found_on_a_vehicle_whose_carcass_lacks_it() {
+    // Truth: the ring carcass with its Dahl loops; the experiment's vehicle has the ring without them. The loops
+    // act on the ring's deflection, which the residual spring in series keeps to 13 % of the pad's at low
+    // frequency (a 0.3–1.5 Hz load-unload leaves them below the noise); the sweep through the ring's vertical
+    // mode, 50–110 Hz, makes the ring move.
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_carcass_hysteresis_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let file = TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 14, sweep_from: 50.0, sweep_to: 110.0, ..TireData::default() }.write(&Vehicle::default_car(), &d).unwrap();
+    let mut text = std::fs::read_to_string(&file).unwrap();
+    text.push_str("set = [\"effects.carcass.enabled=true\", \"effects.carcass_hysteresis.enabled=false\"]\n");
+    std::fs::write(&file, text).unwrap();
+    let e = experiment::load(&file).unwrap();
+    let dg = assert_named(&e, "carcass_hysteresis");
+    let a = wheelload::analysis::add_effect::fit_with_effect(&e, "carcass_hysteresis", &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    let _ = std::fs::remove_dir_all(&d);
+    let w = dg.winner.unwrap();
+    assert!((w.amplitude - 1.0).abs() < 0.05 && (a.values[1] - 1.0).abs() < 0.05, "loop scale {} / {}", w.amplitude, a.values[1]);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+}

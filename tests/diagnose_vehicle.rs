@@ -108,3 +108,24 @@ fn report_tells_the_vehicle_story_channel_by_channel() {
     println!("steer.sw_torque NRMSE {:.4} -> {:.4}", nrmse(&before, "steer.sw_torque"), nrmse(&after, "steer.sw_torque"));
     assert!(nrmse(&after, "steer.sw_torque") < 0.5 * nrmse(&before, "steer.sw_torque"));
 }
+
+#[test]
+fn hidden_kingpin_friction_on_an_on_centre_weave_halves_the_steering_torque_error() {
+    // The weave reverses the steering every second: the friction's share of the steering torque is far above
+    // the noise there, while the pooled error stays near it (yaw rate, a_y and wheel loads hardly feel it).
+    let (dg, e) = case_on("kingpin_weave", "study_weave", &["effects.kingpin_friction.enabled=true"], 42);
+    assert_found(&dg, "kingpin_friction", 0.05);
+    let a = wheelload::analysis::add_effect::fit_with_effect(&e, "kingpin_friction", &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    let y = wheelload::analysis::vehicle_problem::VehicleProblem::from_experiment(&e).unwrap().y;
+    let n = y.len() / COMPARED.len();
+    // Per channel: RMS of the range-scaled residual over the channel's segment (its NRMSE).
+    let nrmse = |m: &[f64], k: usize| ((k * n..(k + 1) * n).map(|i| (y[i] - m[i]).powi(2)).sum::<f64>() / n as f64).sqrt();
+    for (k, c) in COMPARED.iter().enumerate() {
+        println!("{c:<16} NRMSE {:.4} -> {:.4}", nrmse(&a.model_before, k), nrmse(&a.model_after, k));
+    }
+    let k = COMPARED.iter().position(|c| *c == "steer.sw_torque").unwrap();
+    let (before, after) = (nrmse(&a.model_before, k), nrmse(&a.model_after, k));
+    assert!(after <= 0.5 * before && after <= 1.5 * floor(), "steering torque NRMSE {before:.4} -> {after:.4}");
+    assert!((a.values[2] - 1.0).abs() < 0.05, "friction amplitude {}", a.values[2]);
+}

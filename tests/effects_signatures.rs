@@ -282,14 +282,17 @@ fn amplitude_zero_is_exactly_the_model_without_the_effect() {
         ("kc_hysteresis", "ride_bump"),
         ("carcass", "study_cleat"),
         ("force_transfer", "braking"),
+        ("carcass_hysteresis", "study_cleat"),
     ] {
         let (m, base) = maneuver::load(man).unwrap();
-        let off = run(&vehicle_with(&[&format!("effects.{e}.enabled=false")]), &m, &base, &opt).unwrap();
-        let sets = [format!("effects.{e}.enabled=true"), format!("effects.{e}.amplitude=0")];
-        let refs: Vec<&str> = sets.iter().map(|s| s.as_str()).collect();
-        let zero = run(&vehicle_with(&refs), &m, &base, &opt).unwrap();
+        // The carcass hysteresis acts only on the ring carcass.
+        let needs = if e == "carcass_hysteresis" { vec!["effects.carcass.enabled=true".to_string()] } else { vec![] };
+        let with = |sets: &[String]| -> Vec<String> { needs.iter().chain(sets).cloned().collect() };
+        let refs_of = |v: &[String]| -> wheelload::model::vehicle::Vehicle { vehicle_with(&v.iter().map(|s| s.as_str()).collect::<Vec<_>>()) };
+        let off = run(&refs_of(&with(&[format!("effects.{e}.enabled=false")])), &m, &base, &opt).unwrap();
+        let zero = run(&refs_of(&with(&[format!("effects.{e}.enabled=true"), format!("effects.{e}.amplitude=0")])), &m, &base, &opt).unwrap();
         assert!(zero.rows == off.rows, "{e} at amplitude 0 differs from the model without it");
-        let on = run(&vehicle_with(&refs[..1]), &m, &base, &opt).unwrap();
+        let on = run(&refs_of(&with(&[format!("effects.{e}.enabled=true")])), &m, &base, &opt).unwrap();
         assert!(on.rows != off.rows, "{e} switched on changes nothing on {man}");
     }
 }

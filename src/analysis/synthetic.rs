@@ -171,14 +171,17 @@ impl KcData<'_> {
 
 /// Tyre-rig measurements of the FL tyre with a hidden effect: the truth is `base` with its vertical damping
 /// scale off by `damping_mismatch` (relative) and the `hidden` settings; the pad is pressed to the nominal load
-/// in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from 2 to 80 Hz in 8 s (through the ring's vertical
-/// mode), 1 kHz, noise and drift on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`. One base parameter
+/// in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from `sweep_from` to `sweep_to` in 8 s (2 to 80 Hz by
+/// default: through the ring's vertical mode), 1 kHz, noise and drift on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`. One base parameter
 /// only is off: the tyre rig's identification re-tunes only the vertical damping (the stiffness is the tyre
 /// file's).
 pub struct TireData<'a> {
     pub hidden: &'a [&'a str],
     pub damping_mismatch: f64,
     pub sweep_amplitude: f64,
+    /// Start and end frequency of the sweep (Hz).
+    pub sweep_from: f64,
+    pub sweep_to: f64,
     pub noise: f64,
     pub drift: f64,
     pub seed: u64,
@@ -186,7 +189,7 @@ pub struct TireData<'a> {
 
 impl Default for TireData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, noise: 0.01, drift: DRIFT, seed: 1 }
+        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, sweep_from: 2.0, sweep_to: 80.0, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -205,7 +208,7 @@ impl TireData<'_> {
         let rig = TireRig::new(&model, Corner::FL);
         let dt = 1e-3;
         let z0 = rig.nominal_load() / rig.vertical_stiffness();
-        let (f0, f1, sweep) = (2.0, 80.0, 8.0);
+        let (f0, f1, sweep) = (self.sweep_from, self.sweep_to, 8.0);
         let pads: Vec<Pad> = (0..9500)
             .map(|k| {
                 let t = k as f64 * dt;

@@ -35,9 +35,11 @@ pub const VEHICLE_LIBRARY: [Lib; 4] = [
 pub const KC_LIBRARY: [Lib; 1] = [Lib { name: "kc_hysteresis", delta: 0.2, min: 0.0, max: 10.0, signed: false }];
 
 /// Candidates a tyre-rig record can reveal (the carcass's amplitude is the free fraction of the ring, at most 1;
-/// the load-dependent relaxation shows on the flat-track).
-pub const TIRE_LIBRARY: [Lib; 2] = [
+/// its hysteresis is a candidate for a vehicle whose carcass is on without it; the load-dependent relaxation shows
+/// on the flat-track).
+pub const TIRE_LIBRARY: [Lib; 3] = [
     Lib { name: "carcass", delta: 0.2, min: 0.0, max: 1.0, signed: false },
+    Lib { name: "carcass_hysteresis", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "tire_relaxation", delta: 0.2, min: 0.0, max: 5.0, signed: false },
 ];
 

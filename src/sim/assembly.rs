@@ -251,7 +251,7 @@ impl VehicleModel {
         let nominal_relaxation = mf.relaxation_lengths(mf.nominal_load(), 0.0);
         let bump_table = p.effects.bump_stop.stop.table()?;
         let a_ring = p.effects.carcass();
-        let mut ring_p = p.effects.carcass.ring.clone();
+        let mut ring_p = p.effects.carcass.ring.with_hysteresis_scaled(p.effects.carcass_hysteresis());
         if a_ring != 0.0 {
             ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| format!("effects.carcass.ring: {e}"))?;
         }

@@ -130,6 +130,15 @@ params! {
 }
 
 params! {
+    /// The rate-independent (Dahl) hysteresis of the ring carcass, as an effect of its own so its absence can be
+    /// diagnosed; acts only where the `carcass` effect is on. On by default: the ring's data include it.
+    pub struct CarcassHysteresis {
+        enabled: bool = true => flag("", 0.0, 1.0, "switch the effect on (on by default; no effect without the carcass)"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the ring's Dahl hysteresis forces and moments in all six directions (0 = elastic and viscous carcass only)"),
+    }
+}
+
+params! {
     /// Force transfer through the guiding mechanism (two-force rods), varying with travel, with the anti-dive /
     /// anti-squat split: the virtual-work coupling of the horizontal tyre forces and the tyre moments into the
     /// wheel travel (`model::suspension` module doc, physics.md §4.3). On by default: it is part of the thesis's
@@ -154,6 +163,7 @@ params! {
         steering_freeplay: SteeringFreeplay = SteeringFreeplay::default() => group("steering freeplay: lash in series with the torsion bar (thesis ch. 2)"),
         kc_hysteresis: KcHysteresis = KcHysteresis::default() => group("K&C correction with Fancher hysteresis against travel (thesis ch. 5)"),
         carcass: Carcass = Carcass::default() => group("tyre carcass: rigid ring with nonlinear hysteretic carcass (thesis ch. 3)"),
+        carcass_hysteresis: CarcassHysteresis = CarcassHysteresis::default() => group("carcass hysteresis: the ring's Dahl loops in six directions (thesis ch. 3)"),
         force_transfer: ForceTransfer = ForceTransfer::default() => group("force transfer through the guiding mechanism: jacking, anti-dive, anti-squat, varying with travel (thesis ch. 2)"),
     }
 }
@@ -192,6 +202,9 @@ impl EffectsParams {
     }
     pub fn carcass(&self) -> f64 {
         if self.carcass.enabled { self.carcass.amplitude } else { 0.0 }
+    }
+    pub fn carcass_hysteresis(&self) -> f64 {
+        if self.carcass_hysteresis.enabled { self.carcass_hysteresis.amplitude } else { 0.0 }
     }
     pub fn force_transfer(&self) -> f64 {
         if self.force_transfer.enabled { self.force_transfer.amplitude } else { 0.0 }
@@ -415,6 +428,13 @@ pub fn catalogue() -> Vec<EffectInfo> {
             thesis: "ch. 3, pneumatic tyre model considering the nonlinear characteristic of the carcass",
             signature: "peak wheel-load error on short obstacles; resonance near 40–80 Hz in the wheel-load spectrum; load-unload loop",
             rig: "tire_rig",
+        },
+        EffectInfo {
+            name: "carcass_hysteresis",
+            models: "Dahl hysteresis of the ring carcass in all six directions, F_h = a·Fh·z, dz/dd = (1 − z sgn ḋ)/δh: a load-unload loop of width 2 a Fh independent of rate (with the carcass on)",
+            thesis: "ch. 3, nonlinear hysteretic carcass",
+            signature: "wheel-load error in phase with the deflection rate's sign, not its size: the same loop width at every frequency of a sweep (viscous damping's grows with frequency)",
+            rig: "tire_rig (vertical sweep, load-unload)",
         },
         EffectInfo {
             name: "force_transfer",

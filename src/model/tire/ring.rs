@@ -175,6 +175,19 @@ impl RingParams {
         w * w * self.mass
     }
 
+    /// The same ring with every Dahl hysteresis force and moment scaled by `a` (the `carcass_hysteresis`
+    /// effect: 0 leaves the elastic and viscous carcass without its rate-independent loops).
+    pub fn with_hysteresis_scaled(&self, a: f64) -> Self {
+        let mut r = self.clone();
+        for t in [&mut r.longitudinal, &mut r.lateral, &mut r.vertical] {
+            t.hysteresis_force *= a;
+        }
+        for q in [&mut r.camber, &mut r.windup, &mut r.yaw] {
+            q.hysteresis_force *= a;
+        }
+        r
+    }
+
     /// The residual stiffness c_rz that makes the series total equal `total` (N/m, e.g. a tyre file's vertical
     /// stiffness): 1/c_rz = 1/total − 1/c_bz. Error when the carcass is not stiffer than the total.
     pub fn residual_for_total(&self, total: f64) -> Result<f64, String> {
