@@ -29,6 +29,11 @@ pub fn generated(name: &str, write: impl FnOnce(&Vehicle, &Path) -> Result<PathB
     e
 }
 
+/// The fitted value of `key` in a refit.
+pub fn fitted(a: &wheelload::analysis::add_effect::AddedFit, key: &str) -> f64 {
+    a.names.iter().position(|n| n == key).map(|i| a.values[i]).unwrap_or_else(|| panic!("{key} not in the refit"))
+}
+
 /// Diagnoses `e` and checks that `effect` ranks first and is confirmed by its refit (ΔBIC < −10, lower SSE on
 /// the held-out blocks).
 pub fn assert_named(e: &Experiment, effect: &str) -> Diagnosis {

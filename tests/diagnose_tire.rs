@@ -25,7 +25,10 @@ fn hidden_carcass_is_found_on_a_vertical_sweep_and_its_refit_reaches_the_noise_f
     assert_named(&e, "carcass");
     let a = fit_with_effect(&e, "carcass", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
-    assert!((a.values[1] - 1.0).abs() < 0.05, "ring fraction {}", a.values[1]);
+    let ring = fitted(&a, "effects.carcass.amplitude");
+    assert!((ring - 1.0).abs() < 0.05, "ring fraction {ring}");
+    // Both base mismatches come back (stiffness +4 %, damping +20 %).
+    assert!((fitted(&a, "tire.vertical_stiffness_scale") - 1.04).abs() < 0.005, "stiffness scale {}", fitted(&a, "tire.vertical_stiffness_scale"));
     assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
@@ -42,7 +45,8 @@ fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_hal
     assert_named(&e, "tire_relaxation");
     let a = fit_with_effect(&e, "tire_relaxation", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
-    assert!((a.values[1] - 1.0).abs() < 0.05, "relaxation exponent {}", a.values[1]);
+    let exponent = fitted(&a, "effects.tire_relaxation.amplitude");
+    assert!((exponent - 1.0).abs() < 0.05, "relaxation exponent {exponent}");
     assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
@@ -97,6 +101,7 @@ fn hidden_carcass_hysteresis_is_found_on_a_vehicle_whose_carcass_lacks_it() {
     println!("{}", wheelload::analysis::add_effect::report(&a));
     let _ = std::fs::remove_dir_all(&d);
     let w = dg.winner.unwrap();
-    assert!((w.amplitude - 1.0).abs() < 0.05 && (a.values[1] - 1.0).abs() < 0.05, "loop scale {} / {}", w.amplitude, a.values[1]);
+    let scale = fitted(&a, "effects.carcass_hysteresis.amplitude");
+    assert!((w.amplitude - 1.0).abs() < 0.05 && (scale - 1.0).abs() < 0.05, "loop scale {} / {scale}", w.amplitude);
     assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }

@@ -21,7 +21,8 @@
 //!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
 //!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
 //!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
-//!    lowest wins. If no candidate passes: "no missing effect found" when the residual is white and
+//!    lowest wins. If no candidate passes, or the best is not confirmed (ΔBIC ≥ −10 or the held-out check of
+//!    step 6 fails; its flags say which): "no missing effect found" when the residual is white and
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
 //! Every residual above has the slow sensor drift of each channel removed (Legendre polynomials of degree 0..=3
@@ -404,15 +405,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
 
     // 5. Confirm by refit: every screened candidate once one passes all guards; the lowest ΔBIC wins.
     let nrmse_before = (pb.score)(&y0);
-    let white = whiteness_q < LB_THRESHOLD;
     if !cands.iter().any(eligible) {
-        let verdict = if white && input_q < input_threshold {
-            "no missing effect found".to_string()
-        } else if !white {
-            format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
-        } else {
-            format!("residual correlated with the input (Q = {input_q:.1} > {input_threshold:.1}) but unexplained by the candidate library")
-        };
+        let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
         return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof });
     }
     let nb = free.len();
@@ -454,7 +448,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let base_tr = fit(free, &mut |x: &[f64]| model(x, None).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
     let mut free1 = free.to_vec();
     for (p, v) in free1.iter_mut().zip(&base_tr.values) {
-        p.start = *v;
+        p.start = p.inside(*v);
     }
     free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(winner.amplitude), lib.min, lib.max));
     let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m)))
@@ -462,14 +456,30 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
     let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb]))).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
     winner.holdout_ratio = h1 / h0.max(1e-300);
-    let verdict = if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
-        format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev)
-    } else if winner.delta_bic < -10.0 {
-        format!("{} ranked first but does not hold on the held-out segment (SSE ratio {:.3})", winner.name, winner.holdout_ratio)
+    if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
+        let verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
+        return Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof });
+    }
+    // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.
+    let mut cands = cands;
+    cands[0].flags.push(if winner.delta_bic < -10.0 {
+        format!("not confirmed: does not hold on the held-out segment (SSE ratio {:.3})", winner.holdout_ratio)
     } else {
-        format!("{} ranked first but the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.name, winner.delta_bic)
-    };
-    Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof })
+        format!("not confirmed: the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.delta_bic)
+    });
+    let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
+    Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof })
+}
+
+/// The verdict when no candidate is confirmed: what the residual looks like.
+fn noise_verdict(whiteness_q: f64, input_q: f64, input_threshold: f64) -> String {
+    if whiteness_q < LB_THRESHOLD && input_q < input_threshold {
+        "no missing effect found".to_string()
+    } else if whiteness_q >= LB_THRESHOLD {
+        format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
+    } else {
+        format!("residual correlated with the input (Q = {input_q:.1} > {input_threshold:.1}) but unexplained by the candidate library")
+    }
 }
 
 /// Plain-text report of a diagnosis.

@@ -169,15 +169,15 @@ impl KcData<'_> {
     }
 }
 
-/// Tyre-rig measurements of the FL tyre with a hidden effect: the truth is `base` with its vertical damping
-/// scale off by `damping_mismatch` (relative) and the `hidden` settings; the pad is pressed to the nominal load
-/// in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from `sweep_from` to `sweep_to` in 8 s (2 to 80 Hz by
-/// default: through the ring's vertical mode), 1 kHz, noise and drift on the wheel-centre Fz. Written as `meas.csv`, `exp.toml`. One base parameter
-/// only is off: the tyre rig's identification re-tunes only the vertical damping (the stiffness is the tyre
-/// file's).
+/// Tyre-rig measurements of the FL tyre with a hidden effect: the truth is `base` with its vertical stiffness and
+/// damping scales off by `stiffness_mismatch` and `damping_mismatch` (relative) and the `hidden` settings; the pad
+/// is pressed to the nominal load in 1 s, held 0.5 s, then swept ±`sweep_amplitude` from `sweep_from` to
+/// `sweep_to` in 8 s (2 to 80 Hz by default: through the ring's vertical mode), 1 kHz, noise and drift on the
+/// wheel-centre Fz. Written as `meas.csv`, `exp.toml`.
 pub struct TireData<'a> {
     pub hidden: &'a [&'a str],
     pub damping_mismatch: f64,
+    pub stiffness_mismatch: f64,
     pub sweep_amplitude: f64,
     /// Start and end frequency of the sweep (Hz).
     pub sweep_from: f64,
@@ -189,22 +189,23 @@ pub struct TireData<'a> {
 
 impl Default for TireData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, sweep_amplitude: 0.001, sweep_from: 2.0, sweep_to: 80.0, noise: 0.01, drift: DRIFT, seed: 1 }
+        Self { hidden: &[], damping_mismatch: 0.2, stiffness_mismatch: 0.04, sweep_amplitude: 0.001, sweep_from: 2.0, sweep_to: 80.0, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
-/// The model of a generated tyre record's truth: `base` with its vertical damping scale off by `mismatch`
-/// (relative) and the `hidden` settings.
-fn tire_truth(base: &Vehicle, mismatch: f64, hidden: &[&str]) -> Result<VehicleModel, String> {
-    let scale = base.params.tire.vertical_damping_scale * (1.0 + mismatch);
-    VehicleModel::new(&truth(base, &[("tire.vertical_damping_scale", scale)], hidden)?, SteeringInput::Angle)
+/// The model of a generated tyre record's truth: `base` with its vertical damping and stiffness scales off by
+/// `damping` and `stiffness` (relative) and the `hidden` settings.
+fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> Result<VehicleModel, String> {
+    let t = &base.params.tire;
+    let mismatch = [("tire.vertical_damping_scale", t.vertical_damping_scale * (1.0 + damping)), ("tire.vertical_stiffness_scale", t.vertical_stiffness_scale * (1.0 + stiffness))];
+    VehicleModel::new(&truth(base, &mismatch, hidden)?, SteeringInput::Angle)
 }
 
 impl TireData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::tire_rig::{Pad, TireRig};
-        let model = tire_truth(base, self.damping_mismatch, self.hidden)?;
+        let model = tire_truth(base, self.damping_mismatch, self.stiffness_mismatch, self.hidden)?;
         let rig = TireRig::new(&model, Corner::FL);
         let dt = 1e-3;
         let z0 = rig.nominal_load() / rig.vertical_stiffness();
@@ -236,12 +237,13 @@ impl TireData<'_> {
 }
 
 /// Flat-track measurements of the FL tyre with a hidden effect: the truth is `base` with the `hidden` settings
-/// (and the vertical damping off by `damping_mismatch`, as [`TireData`]), rolling at `belt_speed` (m/s) through
+/// (and the vertical stiffness and damping off, as [`TireData`]), rolling at `belt_speed` (m/s) through
 /// the rig's `cornering` program (slip-angle steps at 0.5, 1 and 1.5 FNOMIN), 1 kHz, white noise of `noise` ×
 /// the range (and drift) on the wheel-centre Fy, Fz and Mz. Written as `meas.csv`, `exp.toml`.
 pub struct FlatTrackData<'a> {
     pub hidden: &'a [&'a str],
     pub damping_mismatch: f64,
+    pub stiffness_mismatch: f64,
     pub belt_speed: f64,
     pub noise: f64,
     pub drift: f64,
@@ -250,7 +252,7 @@ pub struct FlatTrackData<'a> {
 
 impl Default for FlatTrackData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, belt_speed: 3.0, noise: 0.01, drift: DRIFT, seed: 1 }
+        Self { hidden: &[], damping_mismatch: 0.2, stiffness_mismatch: 0.04, belt_speed: 3.0, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -258,7 +260,7 @@ impl FlatTrackData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
     pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
         use crate::sim::rigs::tire_rig::TireRig;
-        let model = tire_truth(base, self.damping_mismatch, self.hidden)?;
+        let model = tire_truth(base, self.damping_mismatch, self.stiffness_mismatch, self.hidden)?;
         let rig = TireRig::new(&model, Corner::FL).rolling(self.belt_speed);
         let dt = 1e-3;
         let pads = rig.program("cornering", dt)?;

@@ -11,8 +11,9 @@
 //! - `rig = "steering_rig"`: steering-wheel torque and rack travel against the steering-wheel angle; base: the
 //!   torsion-bar rate `steering.torsion_bar_rate` and the rack damping `steering.rack_damping`; candidates:
 //!   kingpin and rack friction, the assist, freeplay.
-//! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the tyre's vertical damping
-//!   scale `tire.vertical_damping_scale` (the stiffness is the tyre file's); candidate: the rigid-ring carcass.
+//! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the scales on the tyre file's
+//!   vertical stiffness and damping `tire.vertical_stiffness_scale`, `tire.vertical_damping_scale`; candidates:
+//!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track).
 
 use crate::analysis::add_effect::free_by_key;
 use crate::analysis::compare::simulate_with;
@@ -93,7 +94,7 @@ impl<'a> VehicleProblem<'a> {
                 let measured = crate::sim::rigs::kc_rig::OUTPUTS.map(|q| exp.spec.compare.contains(&format!("wheel.{}.{q}", corner.name())));
                 kc_fit::curve_keys(corner, measured).iter().map(|k| free_by_key(&base_vehicle, k)).collect::<Result<_, _>>()?
             }
-            Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],
+            Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_stiffness_scale")?, free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],
             Rig::SteeringRig => vec![free_by_key(&base_vehicle, "steering.torsion_bar_rate")?, free_by_key(&base_vehicle, "steering.rack_damping")?],
             _ => vec![
                 FreeParam::new("body.izz", p.body.izz, 0.5 * p.body.izz, 2.0 * p.body.izz),

@@ -28,6 +28,7 @@ params! {
         file: String = "default_tire.tir".to_string() => text("", 0.0, 0.0, "MF-Tyre/PAC2002 property file (.tir), relative to the vehicle file; the same tyre on all four corners, mirrored for the side"),
         rolling_radius_ratio: f64 = 1.0 => real("-", 0.5, 1.5, "scale on the effective rolling radius of the tyre file (calibration)"),
         vertical_damping_scale: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the tyre file's vertical damping"),
+        vertical_stiffness_scale: f64 = 1.0 => real("-", 0.3, 3.0, "scale on the tyre file's vertical stiffness (on its LCZ; calibration, e.g. a rig tyre at another pressure than the file's)"),
         low_speed: f64 = 1.0 => real("m/s", 0.05, 10.0, "speed below which slip damping is blended in (VXLOW idea of MF 6.1)"),
         low_speed_damping: f64 = 770.0 => real("Ns/m", 0.0, 1e5, "slip damping at standstill: force per slip velocity, fading to zero at low_speed"),
         enveloping: EnvelopingParams = EnvelopingParams::default() => group("effective road: tandem elliptical cams (MF-Swift, physics.md §2.4)"),

@@ -230,6 +230,7 @@ impl VehicleModel {
     pub fn new(v: &Vehicle, steering_input: SteeringInput) -> Result<Self, String> {
         let p = v.params.clone();
         let (mf, notes) = MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map_err(|e| e.to_string())?;
+        let mf = if p.tire.vertical_stiffness_scale != 1.0 { mf.with_vertical_stiffness_scaled(p.tire.vertical_stiffness_scale) } else { mf };
         let left_file = matches!(mf.tyre_side(), crate::model::tire::magic_formula::Side::Left);
         let mirrored = mf.mirrored();
         let tires = Corner::ALL.map(|c| if (c.side() > 0.0) == left_file { mf.clone() } else { mirrored.clone() });

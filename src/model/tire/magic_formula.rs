@@ -1454,6 +1454,14 @@ impl MagicFormula {
         (self.c.p, self.c.p0)
     }
 
+    /// The same tyre with its vertical stiffness scaled by `scale` (on LCZ, the file's own scaling factor of
+    /// the vertical stiffness: the elastic force, the static deflection and the stiffness all follow).
+    pub fn with_vertical_stiffness_scaled(&self, scale: f64) -> MagicFormula {
+        let mut c = self.c.clone();
+        c.LCZ *= scale;
+        MagicFormula::build(c, self.version, self.side, self.source.clone(), self.deflection_curve.clone(), self.relax_x, self.relax_y)
+    }
+
     /// The same tyre at another inflation pressure (Pa); the pressure terms need a nominal pressure in
     /// the file (otherwise it is set to `p` and dpi stays 0).
     pub fn with_inflation_pressure(&self, p: f64) -> MagicFormula {
