@@ -155,6 +155,10 @@ enum Command {
         /// Further parameters to free in the refit, by key (repeatable).
         #[arg(long = "free", value_name = "KEY")]
         free: Vec<String>,
+        /// Experiment fits: the static parameters first on the record's quasi-static part, then the dynamic
+        /// ones on all of it (the suspension bench's own fit is staged by its --static/--dynamic records).
+        #[arg(long)]
+        staged: bool,
         /// Write the vehicle file with the fitted parameters.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -231,12 +235,13 @@ fn main() -> ExitCode {
         Command::Compare { experiment, json } => {
             wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}"))
         }
-        Command::Fit { rig, add: Some(effect), free, out, json, .. } => {
-            cli::close_loop::fit_experiment(Path::new(&rig), Some(&effect), &free, out.as_deref(), json.as_deref())
+        Command::Fit { rig, add: Some(effect), free, staged, out, json, .. } => {
+            cli::close_loop::fit_experiment(Path::new(&rig), Some(&effect), &free, staged, out.as_deref(), json.as_deref())
         }
-        Command::Fit { rig, add: None, free, out, json, .. } if Path::new(&rig).is_file() => {
-            cli::close_loop::fit_experiment(Path::new(&rig), None, &free, out.as_deref(), json.as_deref())
+        Command::Fit { rig, add: None, free, staged, out, json, .. } if Path::new(&rig).is_file() => {
+            cli::close_loop::fit_experiment(Path::new(&rig), None, &free, staged, out.as_deref(), json.as_deref())
         }
+        Command::Fit { staged: true, rig, .. } => Err(format!("fit {rig}: --staged is for experiment files (the suspension bench fit is staged by its --static and --dynamic records)")),
         Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, input, no_hysteresis, out, json, .. } => cli::fit::run(&cli::fit::Args {
             rig: &rig,
             vehicle: vehicle.as_deref(),

@@ -81,6 +81,9 @@ fn bad_flags_are_errors() {
     let dir = scratch("man");
     let o = wheelload().args(["simulate", "--maneuver", "no_such_maneuver", "--out"]).arg(dir.join("o.csv")).output().unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("no_such_maneuver"));
+    // --staged belongs to experiment fits; the bench's own fit is staged by its records.
+    let o = wheelload().args(["fit", "suspension_bench", "--staged", "--static", "x.csv"]).output().unwrap();
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--staged is for experiment files"));
 }
 
 #[test]

@@ -9,7 +9,8 @@ use crate::analysis::diagnose::{Lib, LIBRARY};
 use crate::analysis::drift;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
-use crate::analysis::fit::{fit, FreeParam};
+use crate::analysis::fit::{fit, FitResult, FreeParam};
+use crate::analysis::staging;
 use crate::analysis::metrics::nrmse;
 use crate::model::vehicle::Vehicle;
 use crate::params;
@@ -29,6 +30,10 @@ pub struct AddedFit {
     pub nrmse_retuned: f64,
     pub nrmse_after: f64,
     pub termination: String,
+    /// `--staged`: the keys fitted first on the quasi-static samples (their share of the record), the others
+    /// after on the whole record; empty for a one-stage fit.
+    pub static_keys: Vec<String>,
+    pub quasi_static_share: f64,
     #[serde(skip)]
     pub vehicle: Vehicle,
     /// The model before (re-tuned, no effect) and after (with the effect), for reports: the bench force (N), or
@@ -115,7 +120,21 @@ pub fn fit_free(exp: &Experiment, free_keys: &[String]) -> Result<AddedFit, Stri
     refit(exp, None, free_keys)
 }
 
+/// `fit EXPERIMENT --staged`: as `fit_with_effect` / `fit_free`, but the static parameters first on the
+/// record's quasi-static part, then the dynamic ones on the whole record with the static ones held
+/// (`analysis::staging`).
+pub fn fit_staged(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, String> {
+    if effect.is_none() && free_keys.is_empty() {
+        return Err(format!("{}: fit: name the parameters to identify with --free KEY (or add an effect with --add EFFECT)", exp.file.display()));
+    }
+    refit_with(exp, effect, free_keys, true)
+}
+
 fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, String> {
+    refit_with(exp, effect, free_keys, false)
+}
+
+fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], staged: bool) -> Result<AddedFit, String> {
     let f = exp.file.display();
     let s = setup(exp, effect)?;
     let y = &s.y;
@@ -158,15 +177,26 @@ fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result
     for (p, v) in from_given.iter_mut().zip(&theta_given) {
         p.start = p.inside(*v);
     }
-    let mut best: Option<crate::analysis::fit::FitResult> = None;
-    for start in [&free, &from_given] {
-        let r = fit(start, &mut |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x)).map(|m| resid(&m)))
-            .map_err(|e| format!("{f}: refit with {what}: {e}"))?;
-        if best.as_ref().is_none_or(|b| r.rms_after < b.rms_after) {
-            best = Some(r);
+    let full = |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x));
+    let (r, static_keys, quasi_static_share) = if staged {
+        let mut best: Option<(FitResult, Vec<String>, f64)> = None;
+        for start in [&free, &from_given] {
+            let r = fit_in_stages(exp, start, &full, &resid, s.segments).map_err(|e| format!("{f}: staged refit with {what}: {e}"))?;
+            if best.as_ref().is_none_or(|b| r.0.rms_after < b.0.rms_after) {
+                best = Some(r);
+            }
         }
-    }
-    let r = best.expect("two starts");
+        best.expect("two starts")
+    } else {
+        let mut best: Option<FitResult> = None;
+        for start in [&free, &from_given] {
+            let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
+            if best.as_ref().is_none_or(|b| r.rms_after < b.rms_after) {
+                best = Some(r);
+            }
+        }
+        (best.expect("two starts"), Vec::new(), 0.0)
+    };
     let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
     let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {
@@ -178,10 +208,79 @@ fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result
         nrmse_retuned: (s.score)(&before),
         nrmse_after: (s.score)(&after),
         termination: r.termination.clone(),
+        static_keys,
+        quasi_static_share,
         vehicle,
         model_before: before,
         model_after: after,
     })
+}
+
+/// The two stages of `fit_staged`: the static parameters on the quasi-static samples (the others at their
+/// starts), then the dynamic ones on every sample (the static ones held). Returns the combined result (σ of each
+/// parameter from its own stage), the static keys and the quasi-static share of the record.
+fn fit_in_stages(
+    exp: &Experiment,
+    free: &[FreeParam],
+    model: &dyn Fn(&[f64]) -> Option<Vec<f64>>,
+    resid: &dyn Fn(&[f64]) -> Vec<f64>,
+    segments: usize,
+) -> Result<(FitResult, Vec<String>, f64), String> {
+    let inputs: Vec<Vec<f64>> = exp.spec.drive.iter().filter_map(|d| exp.meas.channel(d)).collect();
+    let mask = staging::quasi_static_mask(&inputs);
+    let share = mask.iter().filter(|q| **q).count() as f64 / mask.len().max(1) as f64;
+    if !(0.05..=0.95).contains(&share) {
+        return Err(format!("the record has {:.0} % quasi-static samples (inputs below 20 % of their peak rate); a staged fit needs both parts", 100.0 * share));
+    }
+    let start: Vec<f64> = free.iter().map(|p| p.start).collect();
+    let y0 = model(&start).ok_or("the start does not run")?;
+    let jac = crate::analysis::drift::forward_jacobian(model, &start, free, &y0).ok_or("the sensitivities at the start do not run")?;
+    if jac.first().is_some_and(|c| c.len() != mask.len() * segments.max(1)) {
+        return Err("the compared channels and the drive channels have different lengths".into());
+    }
+    let is_static: Vec<bool> = jac.iter().map(|c| staging::is_static(c.as_slice(), &mask)).collect();
+    let n_t = mask.len();
+    // One stage over the parameters `which`, the others fixed at `at`, on the samples `keep`.
+    let stage = |which: &[usize], at: &[f64], keep: &dyn Fn(usize) -> bool| -> Result<Option<FitResult>, String> {
+        if which.is_empty() {
+            return Ok(None);
+        }
+        let sub: Vec<FreeParam> = which.iter().map(|&i| FreeParam { start: free[i].inside(at[i]), ..free[i].clone() }).collect();
+        let r = fit(&sub, &mut |x: &[f64]| {
+            let mut full = at.to_vec();
+            for (k, &i) in which.iter().enumerate() {
+                full[i] = x[k];
+            }
+            model(&full).map(|m| resid(&m).into_iter().enumerate().filter(|(k, _)| keep(*k)).map(|(_, v)| v).collect())
+        })?;
+        Ok(Some(r))
+    };
+    let statics: Vec<usize> = (0..free.len()).filter(|&i| is_static[i]).collect();
+    let dynamics: Vec<usize> = (0..free.len()).filter(|&i| !is_static[i]).collect();
+    let mut values = start.clone();
+    let mut std_dev = vec![f64::NAN; free.len()];
+    let mut termination = Vec::new();
+    for (which, keep) in [(&statics, &(|k: usize| mask[k % n_t]) as &dyn Fn(usize) -> bool), (&dynamics, &|_| true)] {
+        if let Some(r) = stage(which, &values, keep)? {
+            for (k, &i) in which.iter().enumerate() {
+                values[i] = r.values[k];
+                std_dev[i] = r.std_dev[k];
+            }
+            termination.push(r.termination);
+        }
+    }
+    let r_all = resid(&model(&values).ok_or("the staged result does not run")?);
+    let rms = |r: &[f64]| (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt();
+    let result = FitResult {
+        names: free.iter().map(|p| p.name.clone()).collect(),
+        values,
+        std_dev,
+        rms_before: rms(&resid(&y0)),
+        rms_after: rms(&r_all),
+        termination: termination.join("; then "),
+        ..FitResult::default()
+    };
+    Ok((result, statics.iter().map(|&i| free[i].name.clone()).collect(), share))
 }
 
 /// Plain-text report.
@@ -189,7 +288,11 @@ pub fn report(a: &AddedFit) -> String {
     let with = if a.effect.is_empty() { "the freed parameters".to_string() } else { a.effect.clone() };
     let mut s = if a.effect.is_empty() { "refit of the base and the freed parameters:\n".to_string() } else { format!("refit with {} added:\n", a.effect) };
     for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
-        s.push_str(&format!("  {n:<40} {v:>14.6} ± {sd:.3e}\n"));
+        let stage = if a.static_keys.is_empty() { "" } else if a.static_keys.contains(n) { "  (static)" } else { "  (dynamic)" };
+        s.push_str(&format!("  {n:<40} {v:>14.6} ± {sd:.3e}{stage}\n"));
+    }
+    if !a.static_keys.is_empty() {
+        s.push_str(&format!("staged: static parameters on the quasi-static {:.0} % of the record, then the dynamic ones on all of it\n", 100.0 * a.quasi_static_share));
     }
     s.push_str(&format!(
         "NRMSE: vehicle as given {:.4}, base parameters re-tuned {:.4}, with {} {:.4} ({:.1}x lower)\n",

@@ -78,7 +78,7 @@ impl FreeParam {
 }
 
 /// The outcome of a fit: values and 1σ standard deviations in physical units, in the order of the parameters.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct FitResult {
     pub names: Vec<String>,
     pub values: Vec<f64>,

@@ -18,6 +18,7 @@ pub mod plot;
 pub mod rainflow;
 pub mod report;
 pub mod spectrum;
+pub mod staging;
 pub mod study;
 pub mod vehicle_problem;
 pub mod synthetic;

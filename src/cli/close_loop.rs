@@ -20,11 +20,12 @@ pub(super) fn write_json(path: Option<&Path>, value: &serde_json::Value) -> Resu
     Ok(())
 }
 
-/// `wheelload fit EXPERIMENT [--add EFFECT] [--free KEY ...] [--out vehicle.toml] [--json FILE]` (without
-/// `--add`, at least one `--free`).
-pub fn fit_experiment(path: &Path, effect: Option<&str>, free: &[String], out: Option<&Path>, json: Option<&Path>) -> Result<(), String> {
+/// `wheelload fit EXPERIMENT [--add EFFECT] [--free KEY ...] [--staged] [--out vehicle.toml] [--json FILE]`
+/// (without `--add`, at least one `--free`).
+pub fn fit_experiment(path: &Path, effect: Option<&str>, free: &[String], staged: bool, out: Option<&Path>, json: Option<&Path>) -> Result<(), String> {
     let e = experiment::load(path)?;
     let a = match effect {
+        _ if staged => add_effect::fit_staged(&e, effect, free)?,
         Some(effect) => add_effect::fit_with_effect(&e, effect, free)?,
         None => add_effect::fit_free(&e, free)?,
     };
