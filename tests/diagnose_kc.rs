@@ -1,7 +1,7 @@
 //! `diagnose` and `fit --add` on K&C rig experiments generated here (seeded, `synthetic::KcData`): the truth is
-//! the default car with its front toe gradient 5 % off and, hidden, the K&C Fancher hysteresis (or nothing),
-//! bounce strokes with minor loops, white noise of 1 % of each channel's range on toe, camber, wheel-centre
-//! lateral and longitudinal position. The hysteresis must be named and confirmed, its refit must at least halve
+//! the default car with its front toe gradient 5 % and camber gradient −4 % off and, hidden, the K&C Fancher
+//! hysteresis (or nothing), bounce strokes with minor loops, white noise of 1 % and a slow drift of 0.5 % of each
+//! channel's range on toe, camber, wheel-centre lateral and longitudinal position. The hysteresis must be named and confirmed, its refit must at least halve
 //! the error and end at the noise floor with the loop scale near the truth (1); the control finds nothing.
 mod common_diagnosis;
 use common_diagnosis::*;

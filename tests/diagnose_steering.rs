@@ -1,8 +1,9 @@
 //! `diagnose` and `fit --add` on steering-rig experiments generated here (seeded, `synthetic::SteeringData`):
-//! the truth is the default steering with its torsion bar 5 % stiffer and, hidden, rack friction, the assist or
-//! 1 deg of freeplay (or nothing); a slow ±0.5 rad sweep and a 0.2–2 Hz on-centre weave against the rig's rack spring; white noise of
-//! 1 % of the range on steering-wheel torque and rack travel. The hidden effect must be named and confirmed and
-//! its refit must end at the noise floor; the control finds nothing.
+//! the truth is the default steering with its torsion bar 5 % stiffer, its rack damping 10 % higher and, hidden,
+//! rack friction, the assist or 1 deg of freeplay (or nothing); a slow ±0.5 rad sweep and a ±0.15 rad 0.2–2 Hz
+//! weave against the rig's rack spring; white noise of 1 % and a slow drift of 0.5 % of the range on
+//! steering-wheel torque and rack travel. The hidden effect must be named and confirmed and its refit must at
+//! least halve the error and end within 1.5x the floor of noise and drift; the control finds nothing.
 mod common_diagnosis;
 use common_diagnosis::*;
 use wheelload::analysis::add_effect::fit_with_effect;

@@ -1,7 +1,8 @@
 //! `diagnose` and `fit --add` on tyre-rig experiments generated here (seeded, `synthetic::TireData`): the
-//! truth is the default tyre with its vertical damping 20 % higher and, hidden, the rigid-ring carcass (or
-//! nothing); the pad is pressed to the nominal load and swept ±1 mm from 2 to 80 Hz through the ring's vertical
-//! mode; white noise of 1 % of the range on the wheel-centre Fz. The carcass must be named and confirmed, its
+//! truth is the default tyre with its vertical stiffness 4 % and damping 20 % higher and, hidden, the rigid-ring
+//! carcass, its hysteresis (on a vehicle whose ring lacks it) or nothing; the pad is pressed to the nominal load
+//! and swept ±1 mm from 2 to 80 Hz through the ring's vertical mode; white noise of 1 % and a slow drift of 0.5 %
+//! of the range on the wheel-centre Fz. On the flat-track, the load-dependent relaxation. The carcass must be named and confirmed, its
 //! refit must halve the error to the noise floor with the ring fraction near the truth (1); the control finds
 //! nothing.
 mod common_diagnosis;
