@@ -129,3 +129,21 @@ fn hidden_kingpin_friction_on_an_on_centre_weave_halves_the_steering_torque_erro
     assert!(after <= 0.5 * before && after <= 1.5 * floor(), "steering torque NRMSE {before:.4} -> {after:.4}");
     assert!((a.values[2] - 1.0).abs() < 0.05, "friction amplitude {}", a.values[2]);
 }
+
+#[test]
+fn missing_force_transfer_is_found_on_a_step_steer() {
+    // The truth's links carry the tyre forces into the travel (jacking, anti-dive); the experiment's vehicle
+    // file has them off (roll and pitch centres at the ground).
+    let d = std::env::temp_dir().join(format!("wheelload_diagnose_vehicle_force_transfer_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let file = VehicleData { maneuver: "iso7401_step", hidden: &[], noise: NOISE, drift: DRIFT, seed: 45 }.write(&Vehicle::default_car(), &d).unwrap();
+    let mut text = std::fs::read_to_string(&file).unwrap();
+    text.push_str("set = [\"effects.force_transfer.enabled=false\"]\n");
+    std::fs::write(&file, text).unwrap();
+    let dg = diagnose(&experiment::load(&file).unwrap()).unwrap();
+    println!("{}", report(&dg));
+    let _ = std::fs::remove_dir_all(&d);
+    assert_found(&dg, "force_transfer", 0.06);
+    let w = dg.winner.as_ref().unwrap();
+    assert!(w.nrmse_after <= 0.5 * w.nrmse_before, "{}", report(&dg));
+}
