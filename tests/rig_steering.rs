@@ -72,3 +72,34 @@ fn kingpin_friction_loop_width_and_assist_ratio() {
     println!("driver share {share:.4}, boost curve {:.4}", 1.0 / (1.0 + gain * e.boost_gain));
     assert!((share * (1.0 + gain * e.boost_gain) - 1.0).abs() < 1e-3);
 }
+
+#[test]
+fn the_tie_rods_carry_the_kingpin_friction_and_not_the_rack_friction() {
+    // A slow sweep (0.25 rad/s at the wheel): beyond each reversal's transition the friction slides at its
+    // Coulomb level, the tie rods carry the load −k x plus both kingpins' friction through the steer curve,
+    // Σ g T_c (g = dδ/dx_r), and nothing of the rack's own friction.
+    let dt = 1e-3;
+    let sw = suspension_bench::triangle(0.5, 0.25, 2.0, dt);
+    let k = 30000.0;
+    let run = |sets: &[&str]| {
+        let mut v = Vehicle::default_car();
+        for s in sets {
+            v.set(s).unwrap();
+        }
+        (steering_rig::run(&v, &sw, &[], k, 10.0, dt).unwrap(), v)
+    };
+    // Mid-stroke of the first rise (steering left, rack moving +): 1 s into the sweep.
+    let at = (1.0 / dt) as usize;
+    let (rack, _) = run(&["effects.rack_friction.enabled=true"]);
+    let beyond_load = |o: &steering_rig::SteeringRigOutput| o.tie_rod_force[at] + k * o.rack[at];
+    // What is left is the kingpins' inertia on the rack's small accelerations: a few per cent of the rack's
+    // 150 N friction, which would be all of it if the tie rods carried it.
+    assert!(beyond_load(&rack).abs() < 0.03 * 150.0, "rack friction in the tie rods: {} N", beyond_load(&rack));
+    let (kingpin, v) = run(&["effects.kingpin_friction.enabled=true"]);
+    let s = &v.params.steering;
+    let x = kingpin.rack[at];
+    let expected = -[1.0, -1.0].iter().map(|&side| s.wheel_angle(x, side).1).sum::<f64>() * v.params.effects.kingpin_friction.lugre.coulomb;
+    let got = beyond_load(&kingpin);
+    println!("kingpin friction in the tie rods {got:.2} N, closed form {expected:.2} N");
+    assert!((got - expected).abs() < 0.03 * expected.abs(), "{got} vs {expected}");
+}

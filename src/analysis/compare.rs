@@ -139,9 +139,9 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
             let sw = e.meas.channel("steer.sw_angle").ok_or("no steer.sw_angle")?;
             let load = e.meas.channel("steer.rack_load").unwrap_or_default();
             let out = steering_rig::run(vehicle, &sw, &load, e.spec.rack_stiffness, e.spec.speed.unwrap_or(steering_rig::DEFAULT_SPEED), e.dt)?;
-            let mut r = Record::new(&["steer.sw_torque", "steer.rack", "steer.assist_torque"], &["N.m", "m", "N.m"]);
+            let mut r = Record::new(&steering_rig::OUTPUTS.map(|o| o.0), &steering_rig::OUTPUTS.map(|o| o.1));
             for (k, t) in e.meas.time.iter().enumerate() {
-                r.push(*t, &[out.sw_torque[k], out.rack[k], out.assist_torque[k]]);
+                r.push(*t, &out.row(k));
             }
             Ok(r)
         }

@@ -141,7 +141,7 @@ fn separating(a: &str, b: &str) -> &'static str {
     } else if has("strut_friction") && has("bump_stop") {
         "small-stroke cycles inside the jounce clearance (only friction acts there)"
     } else if has("kingpin_friction") && has("rack_friction") {
-        "a measurement beyond the rack, a kingpin's rotation against the rack or the tie-rod forces (at the rack both are dry friction on its travel)"
+        "the tie-rod force (steer.tie_rod_force on the steering rig: it carries the kingpins' friction, not the rack's) or a kingpin's rotation against the rack (at the rack both are dry friction on its travel)"
     } else if has("top_mount") {
         "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)"
     } else {

@@ -24,7 +24,7 @@
 //! is cut to the measurement's. The bench's force channel is `bench.force` (N).
 //! Rig channels (drive → compare): kc_rig `susp.<c>.travel` [+ `tire.<c>.Fx/Fy/Mz`] → any of
 //! `wheel.<c>.toe/camber/lateral/longitudinal`; tire_rig any of `pad.z/x/y/yaw` → any of `wheel.<c>.Fx … Mz`;
-//! steering_rig `steer.sw_angle` [+ `steer.rack_load`] → any of `steer.sw_torque/rack/assist_torque` (the
+//! steering_rig `steer.sw_angle` [+ `steer.rack_load`] → any of `steer.sw_torque/rack/assist_torque/tie_rod_force` (the
 //! column names `wheelload rig NAME` writes, so a rig's own output is an experiment's measurement as it is).
 //!
 //! Data checks: missing column (error naming it and the file), non-finite or non-increasing time (error), NaN
@@ -211,8 +211,9 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             if spec.drive.first().map(String::as_str) != Some("steer.sw_angle") || spec.drive.iter().skip(1).any(|d| d != "steer.rack_load") {
                 return Err(format!("{f}: drive: the steering rig takes steer.sw_angle, then optionally steer.rack_load"));
             }
-            if let Some(c) = spec.compare.iter().find(|c| !["steer.sw_torque", "steer.rack", "steer.assist_torque"].contains(&c.as_str())) {
-                return Err(format!("{f}: compare: '{c}' is not a steering-rig output (steer.sw_torque, steer.rack, steer.assist_torque)"));
+            let outputs = crate::sim::rigs::steering_rig::OUTPUTS.map(|o| o.0);
+            if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(&c.as_str())) {
+                return Err(format!("{f}: compare: '{c}' is not a steering-rig output ({})", outputs.join(", ")));
             }
             if !(spec.rack_stiffness.is_finite() && spec.rack_stiffness >= 0.0) || spec.speed.is_some_and(|v| !v.is_finite()) {
                 return Err(format!("{f}: rack_stiffness must be ≥ 0 N/m and speed finite"));

@@ -339,8 +339,8 @@ impl VehicleData<'_> {
 /// Steering-rig measurements with a hidden effect: the truth is `base` with its torsion-bar rate and rack
 /// damping off by `torsion_bar_mismatch` and `rack_damping_mismatch` (relative) and the `hidden` settings; the
 /// steering wheel sweeps ±0.5 rad at 0.25 rad/s (one cycle), then weaves ±0.15 rad from 0.2 to 2 Hz in 20 s,
-/// against the rig's 30 kN/m rack spring at 10 m/s; 500 Hz, noise and drift on the steering-wheel torque and
-/// the rack travel.
+/// against the rig's 30 kN/m rack spring at 10 m/s; 500 Hz, noise and drift on the steering-wheel torque, the
+/// rack travel and the tie-rod force.
 pub struct SteeringData<'a> {
     pub hidden: &'a [&'a str],
     pub torsion_bar_mismatch: f64,
@@ -375,17 +375,17 @@ impl SteeringData<'_> {
         }));
         let out = steering_rig::run(&truth, &sw, &[], 30000.0, 10.0, dt)?;
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        let mut cols = [out.sw_torque, out.rack];
+        let mut cols = [out.sw_torque, out.rack, out.tie_rod_force];
         for c in &mut cols {
             add_noise_and_drift(c, self.noise, self.drift, &mut rng);
         }
-        let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack"], &["rad", "N.m", "m"]);
+        let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack", "steer.tie_rod_force"], &["rad", "N.m", "m", "N"]);
         for (k, a) in sw.iter().enumerate() {
-            rec.push(k as f64 * dt, &[*a, cols[0][k], cols[1][k]]);
+            rec.push(k as f64 * dt, &[*a, cols[0][k], cols[1][k], cols[2][k]]);
         }
-        let text = "# Steering-rig experiment: the measured steering-wheel angle drives the rig, torque and rack travel compared.\n\
+        let text = "# Steering-rig experiment: the measured steering-wheel angle drives the rig, torque, rack travel and tie-rod force compared.\n\
                     rig = \"steering_rig\"\nmeasurements = \"meas.csv\"\nrack_stiffness = 30000.0\nspeed = 10.0\n\
-                    drive = [\"steer.sw_angle\"]\ncompare = [\"steer.sw_torque\", \"steer.rack\"]\n";
+                    drive = [\"steer.sw_angle\"]\ncompare = [\"steer.sw_torque\", \"steer.rack\", \"steer.tie_rod_force\"]\n";
         write_files(dir, &rec, text)
     }
 }

@@ -146,9 +146,12 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             };
             let step = if time.len() > 1 { time[1] - time[0] } else { dt };
             let out = steering_rig::run(&vehicle, &sw, &force, a.rack_stiffness, a.speed.unwrap_or(steering_rig::DEFAULT_SPEED), step)?;
-            let mut rec = Record::new(&["steer.sw_angle", "steer.sw_torque", "steer.rack", "steer.assist_torque"], &["rad", "N.m", "m", "N.m"]);
+            let names: Vec<&str> = std::iter::once("steer.sw_angle").chain(steering_rig::OUTPUTS.map(|o| o.0)).collect();
+            let units: Vec<&str> = std::iter::once("rad").chain(steering_rig::OUTPUTS.map(|o| o.1)).collect();
+            let mut rec = Record::new(&names, &units);
             for k in 0..time.len() {
-                rec.push(time[k], &[sw[k], out.sw_torque[k], out.rack[k], out.assist_torque[k]]);
+                let row: Vec<f64> = std::iter::once(sw[k]).chain(out.row(k)).collect();
+                rec.push(time[k], &row);
             }
             rec.write_csv(a.out).map_err(|e| e.to_string())?;
             println!("steering_rig: {} samples -> {}", time.len(), a.out.display());

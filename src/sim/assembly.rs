@@ -581,9 +581,7 @@ impl VehicleModel {
             SteeringInput::Torque => (sw_state, sw_rate_state),
         };
         let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());
-        // Kingpin inertia of both front wheels reflected to the rack through the steer curve.
-        let kingpin_inertia: f64 = [1.0, -1.0].iter().map(|&side| p.kingpin_inertia * p.wheel_angle(rack, side).1.powi(2)).sum();
-        let m_eff = p.rack_mass + kingpin_inertia;
+        let m_eff = p.rack_mass + self.kingpin_inertia_at_rack(rack);
         let effects_rack = self.steering_effects(rack, rack_rate, st, h);
         let rack_acc = (t_tb / p.pinion_radius + tyre_rack_force + effects_rack - p.rack_damping * rack_rate) / m_eff;
         let d = match self.steering_input {
@@ -665,14 +663,7 @@ impl VehicleModel {
     fn steering_effects(&self, rack: f64, rack_rate: f64, st: &EffectState, h: f64) -> f64 {
         let e = &self.p.effects;
         let s = &self.p.steering;
-        let mut f = 0.0;
-        let a = e.kingpin_friction();
-        if a != 0.0 {
-            for (k, side) in [1.0, -1.0].into_iter().enumerate() {
-                let (_, g) = s.wheel_angle(rack, side);
-                f -= g * e.kingpin_friction.lugre.force(st.kingpin_bristle[k], g * rack_rate, h, a);
-            }
-        }
+        let mut f = self.kingpin_friction_at_rack(rack, rack_rate, st, h);
         let a = e.rack_friction();
         if a != 0.0 {
             f -= e.rack_friction.lugre.force(st.rack_bristle, rack_rate, h, a);
@@ -683,6 +674,30 @@ impl VehicleModel {
             f += a * (st.assist_torque - e.steering_assist.eps.active_damping * pinion_rate) / s.pinion_radius;
         }
         f
+    }
+
+    /// Both kingpins' friction reflected to the rack through the steer curve (N, + steers left): it reaches the
+    /// rack through the tie rods, where the rack friction does not.
+    pub fn kingpin_friction_at_rack(&self, rack: f64, rack_rate: f64, st: &EffectState, h: f64) -> f64 {
+        let e = &self.p.effects;
+        let a = e.kingpin_friction();
+        if a == 0.0 {
+            return 0.0;
+        }
+        [1.0, -1.0]
+            .into_iter()
+            .enumerate()
+            .map(|(k, side)| {
+                let (_, g) = self.p.steering.wheel_angle(rack, side);
+                -g * e.kingpin_friction.lugre.force(st.kingpin_bristle[k], g * rack_rate, h, a)
+            })
+            .sum()
+    }
+
+    /// Kingpin inertia of both front wheels reflected to the rack through the steer curve (kg).
+    pub fn kingpin_inertia_at_rack(&self, rack: f64) -> f64 {
+        let p = &self.p.steering;
+        [1.0, -1.0].iter().map(|&side| p.kingpin_inertia * p.wheel_angle(rack, side).1.powi(2)).sum()
     }
 
     /// The K&C force hysteresis after a step that ended with the carrier-frame contact forces `held` (fx, fy, mz

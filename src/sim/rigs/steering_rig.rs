@@ -1,8 +1,10 @@
 //! Steering rig (physics.md §5): the steering system alone on a test stand. The steering-wheel angle follows a
 //! prescribed history; the rack works against a load that stands in for the tyres, a linear spring at the
 //! rack F = −k·x_r (the steering stiffness of the tyres at the vehicle speed) plus an optional prescribed
-//! force. Outputs: steering-wheel (torsion-bar) torque, rack travel, assist torque. The rack dynamics and the
-//! steering effects are the vehicle's own (`VehicleModel::steering_derivatives`, `update_effects`).
+//! force. Outputs: steering-wheel (torsion-bar) torque, rack travel, assist torque and the tie-rod force (the
+//! force the wheels put on the rack: the load, the kingpins' friction and inertia — not the rack's own friction,
+//! which is how a rig tells the two frictions apart). The rack dynamics and the steering effects are the
+//! vehicle's own (`VehicleModel::steering_derivatives`, `update_effects`).
 
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{layout, Inputs, SteeringInput, VehicleModel};
@@ -12,10 +14,23 @@ use crate::model::effects::EffectState;
 /// Vehicle speed (m/s, for the assist's speed gain) of a steering rig record that gives none.
 pub const DEFAULT_SPEED: f64 = 10.0;
 
+/// The rig's output channels and their units, as `wheelload rig steering_rig` writes them and experiments
+/// compare them (in the order of [`SteeringRigOutput::row`]).
+pub const OUTPUTS: [(&str, &str); 4] = [("steer.sw_torque", "N.m"), ("steer.rack", "m"), ("steer.assist_torque", "N.m"), ("steer.tie_rod_force", "N")];
+
 pub struct SteeringRigOutput {
     pub sw_torque: Vec<f64>,
     pub rack: Vec<f64>,
     pub assist_torque: Vec<f64>,
+    /// Sum of both tie rods' force on the rack (N, + steers left).
+    pub tie_rod_force: Vec<f64>,
+}
+
+impl SteeringRigOutput {
+    /// Sample k of the `OUTPUTS` channels.
+    pub fn row(&self, k: usize) -> [f64; 4] {
+        [self.sw_torque[k], self.rack[k], self.assist_torque[k], self.tie_rod_force[k]]
+    }
 }
 
 /// Runs the rig: `sw_angle` and `rack_force` sampled at `dt`; `rack_stiffness` (N/m) and the vehicle
@@ -27,7 +42,7 @@ pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffne
     let mut st = EffectState::default();
     let mut rk = ExplicitRk::rk4(4);
     let mut s = [0.0; 4];
-    let mut out = SteeringRigOutput { sw_torque: Vec::new(), rack: Vec::new(), assist_torque: Vec::new() };
+    let mut out = SteeringRigOutput { sw_torque: Vec::new(), rack: Vec::new(), assist_torque: Vec::new(), tie_rod_force: Vec::new() };
     let a = vehicle.params.effects.steering_assist();
     for k in 0..sw_angle.len() {
         let (sw, f_ext) = (sw_angle[k], rack_force.get(k).copied().unwrap_or(0.0));
@@ -35,8 +50,10 @@ pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffne
         // torsion-bar damping sees the steering-wheel rate.
         let sw_next = sw_angle.get(k + 1).copied().unwrap_or(sw);
         let sw_rate = (sw_next - sw) / dt;
-        let (_, t_tb) = model.steering_derivatives(s, (sw, sw_rate), f_ext - rack_stiffness * s[0], &st, dt);
+        let load = f_ext - rack_stiffness * s[0];
+        let (d, t_tb) = model.steering_derivatives(s, (sw, sw_rate), load, &st, dt);
         out.sw_torque.push(t_tb);
+        out.tie_rod_force.push(load + model.kingpin_friction_at_rack(s[0], s[1], &st, dt) - model.kingpin_inertia_at_rack(s[0]) * d[1]);
         out.rack.push(s[0]);
         out.assist_torque.push(a * st.assist_torque);
         let stc = st;
