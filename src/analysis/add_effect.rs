@@ -3,6 +3,9 @@
 //! `diagnose` re-tunes them), the effect's
 //! amplitude and any further parameters by key, by the bounded Levenberg–Marquardt of `analysis::fit` with
 //! standard deviations from the final Jacobian — and give the error before and after and the updated vehicle.
+//! The slow sensor drift is a nuisance estimated with the parameters (`analysis::drift`); the refit runs from the
+//! re-tuned and from the vehicle file's base values and keeps the lower error; `fit_staged` separates static from
+//! dynamic parameters (`analysis::staging`).
 
 use crate::analysis::bench_problem::Bench;
 use crate::analysis::diagnose::{Lib, LIBRARY};
@@ -178,25 +181,22 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         p.start = p.inside(*v);
     }
     let full = |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x));
-    let (r, static_keys, quasi_static_share) = if staged {
-        let mut best: Option<(FitResult, Vec<String>, f64)> = None;
-        for start in [&free, &from_given] {
-            let r = fit_in_stages(exp, start, &full, &resid, s.segments).map_err(|e| format!("{f}: staged refit with {what}: {e}"))?;
-            if best.as_ref().is_none_or(|b| r.0.rms_after < b.0.rms_after) {
-                best = Some(r);
-            }
-        }
-        best.expect("two starts")
-    } else {
-        let mut best: Option<FitResult> = None;
-        for start in [&free, &from_given] {
+    let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), String> {
+        if staged {
+            fit_in_stages(exp, start, &full, &resid, s.segments).map_err(|e| format!("{f}: staged refit with {what}: {e}"))
+        } else {
             let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
-            if best.as_ref().is_none_or(|b| r.rms_after < b.rms_after) {
-                best = Some(r);
-            }
+            Ok((r, Vec::new(), 0.0))
         }
-        (best.expect("two starts"), Vec::new(), 0.0)
     };
+    let mut best: Option<(FitResult, Vec<String>, f64)> = None;
+    for start in [&free, &from_given] {
+        let r = run(start)?;
+        if best.as_ref().is_none_or(|b| r.0.rms_after < b.0.rms_after) {
+            best = Some(r);
+        }
+    }
+    let (r, static_keys, quasi_static_share) = best.expect("two starts");
     let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
     let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {
@@ -230,7 +230,7 @@ fn fit_in_stages(
     let mask = staging::quasi_static_mask(&inputs);
     let share = mask.iter().filter(|q| **q).count() as f64 / mask.len().max(1) as f64;
     if !(0.05..=0.95).contains(&share) {
-        return Err(format!("the record has {:.0} % quasi-static samples (inputs below 20 % of their peak rate); a staged fit needs both parts", 100.0 * share));
+        return Err(format!("the record has {:.0} % quasi-static samples (inputs' acceleration below 20 % of its peak for runs of 2 % of the record); a staged fit needs both parts", 100.0 * share));
     }
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
     let y0 = model(&start).ok_or("the start does not run")?;
