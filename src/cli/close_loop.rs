@@ -66,7 +66,7 @@ pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&
 }
 
 /// `wheelload demo [--out DIR] [--json FILE]`: exports the default FMU, then on a bench record generated
-/// with a hidden strut friction (plus a 3 % stiffer spring, 1 % noise and a slow drift) runs compare,
+/// with a hidden strut friction (plus a 3 % stiffer spring, 5 % stronger damper, 1 % noise and a slow drift) runs compare,
 /// diagnose, the refit with the named effect and the report, printing the figures.
 pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
