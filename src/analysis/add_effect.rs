@@ -234,7 +234,7 @@ fn fit_in_stages(
     }
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
     let y0 = model(&start).ok_or("the start does not run")?;
-    let jac = crate::analysis::drift::forward_jacobian(model, &start, free, &y0).ok_or("the sensitivities at the start do not run")?;
+    let jac = crate::analysis::fit::forward_jacobian(model, &start, free, &y0).ok_or("the sensitivities at the start do not run")?;
     if jac.first().is_some_and(|c| c.len() != mask.len() * segments.max(1)) {
         return Err("the compared channels and the drive channels have different lengths".into());
     }

@@ -316,7 +316,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
 
     // 2. Baseline Jacobian and its orthonormal basis, with the drift basis (a candidate's share of the drift is
     // not its signature).
-    let mut jcols = drift::forward_jacobian(&base_model, &theta0, free, &y0).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
+    let mut jcols = crate::analysis::fit::forward_jacobian(&base_model, &theta0, free, &y0).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
     jcols.extend(drift.columns());
     let q = drift::orthonormal(&jcols, n);
     let project_out = |s: &[f64]| -> Vec<f64> {

@@ -11,7 +11,7 @@
 //! verdict says the residual is not white); a physical effect whose whole signature is a slow offset (the mean
 //! force of a damper asymmetry) loses that part of its signature, not its shape within each cycle.
 
-use crate::analysis::fit::FreeParam;
+use crate::analysis::fit::{forward_jacobian, FreeParam};
 use nalgebra::{DMatrix, DVector};
 
 /// Highest degree of the drift polynomials per channel.
@@ -88,21 +88,6 @@ pub fn nuisance(measured: &[f64], model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, fr
     let y = model(&start)?;
     let j = forward_jacobian(model, &start, free, &y)?;
     Some(DriftBasis::for_record(measured, segments, DRIFT_DEGREE).orthogonal_to(&orthonormal(&j, y.len())))
-}
-
-/// ∂ŷ/∂θ at θ (ŷ(θ) = `y_at`) by forward differences of 1e-4 relative, backward where that would cross the
-/// upper bound (a parameter a fit drove there).
-pub fn forward_jacobian(model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, theta: &[f64], free: &[FreeParam], y_at: &[f64]) -> Option<Vec<DVector<f64>>> {
-    (0..theta.len())
-        .map(|i| {
-            let h = 1e-4 * theta[i].abs().max(1e-6);
-            let h = if theta[i] + h > free[i].max { -h } else { h };
-            let mut th = theta.to_vec();
-            th[i] += h;
-            let yi = model(&th)?;
-            Some(DVector::from_iterator(y_at.len(), yi.iter().zip(y_at).map(|(a, b)| (a - b) / h)))
-        })
-        .collect()
 }
 
 /// An orthonormal basis (thin QR) of the columns, n rows.

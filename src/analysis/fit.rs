@@ -486,3 +486,18 @@ pub(crate) fn covariance(j: &DMatrix<f64>, sigma2: f64) -> (DMatrix<f64>, Option
     let note = (rank < p).then(|| format!("JᵀJ has rank {rank} < {p}: some parameters are not identifiable (pseudo-inverse)"));
     (inv, note)
 }
+
+/// ∂ŷ/∂θ at θ (ŷ(θ) = `y_at`) by forward differences of 1e-4 relative, backward where that would cross the
+/// upper bound (a parameter a fit drove there).
+pub fn forward_jacobian(model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, theta: &[f64], free: &[FreeParam], y_at: &[f64]) -> Option<Vec<DVector<f64>>> {
+    (0..theta.len())
+        .map(|i| {
+            let h = 1e-4 * theta[i].abs().max(1e-6);
+            let h = if theta[i] + h > free[i].max { -h } else { h };
+            let mut th = theta.to_vec();
+            th[i] += h;
+            let yi = model(&th)?;
+            Some(DVector::from_iterator(y_at.len(), yi.iter().zip(y_at).map(|(a, b)| (a - b) / h)))
+        })
+        .collect()
+}
