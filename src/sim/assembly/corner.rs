@@ -161,10 +161,17 @@ impl VehicleModel {
         // the vertical force on the contact patch's vertical motion; the rest (horizontal forces on the patch's
         // horizontal motion, the tyre's own moments on the carrier rotation) goes through the rods and is scaled
         // by the force_transfer effect.
+        // At the default amplitude 1 the split is not needed (this runs in every evaluation of every corner).
         let total = force_b.dot(&pose.e) + m_carrier_b.dot(&pose.d_rot);
-        let lever_b = body.rot.transpose() * (ct.point - pose.kin.centre);
-        let vertical = force_b.z * (pose.e + pose.d_rot.cross(&lever_b)).z;
-        let travel_force = vertical + self.p.effects.force_transfer() * (total - vertical) - f_susp;
+        let a = self.p.effects.force_transfer();
+        let transferred = if a == 1.0 {
+            total
+        } else {
+            let lever_b = body.rot.transpose() * (ct.point - pose.kin.centre);
+            let vertical = force_b.z * (pose.e + pose.d_rot.cross(&lever_b)).z;
+            vertical + a * (total - vertical)
+        };
+        let travel_force = transferred - f_susp;
 
         // Kingpin moment from the contact wrench in contact axes (≈ carrier axes).
         let f_cp = [ct.forces.fx, ct.forces.fy, ct.fz];
