@@ -40,10 +40,13 @@ fn hidden_rack_friction_is_told_from_kingpin_friction_by_the_tie_rod_force() {
     println!("{}", wheelload::analysis::add_effect::report(&a));
     let amplitude = fitted(&a, "effects.rack_friction.amplitude");
     assert!((amplitude - 1.0).abs() < 0.05, "amplitude {amplitude}");
-    // Known shortfall: from either start the LM stops in a local minimum with the rack damping about 3x its
-    // truth (the truth's error is the floor, 0.0104; the refit's 0.018): the error falls 4.9x, not to 1.5x the
-    // floor.
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 2.0 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    // The slow sweep's stick-slip makes the error a plateau a few per cent off the torsion-bar rate (from the
+    // vehicle file's values alone the LM stopped with the rack damping at 3x its truth); from the start scan's
+    // best point both mismatches come back: torsion bar +5 %, rack damping +10 %.
+    let s = Vehicle::default_car().params.steering;
+    let (k, c) = (fitted(&a, "steering.torsion_bar_rate") / s.torsion_bar_rate, fitted(&a, "steering.rack_damping") / s.rack_damping);
+    assert!((k - 1.05).abs() < 0.01 && (c - 1.10).abs() < 0.03, "torsion bar {k}, rack damping {c}");
 }
 
 #[test]

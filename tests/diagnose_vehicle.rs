@@ -1,6 +1,6 @@
 //! `diagnose` at vehicle level: an ISO 7401 step-steer record generated here (seeded) from a "truth" with the
 //! yaw inertia 5 % higher and the steer gain 3 % lower than the baseline vehicle and one hidden effect (the
-//! load-dependent relaxation length, or kingpin dry friction), white noise of 1 % of each channel's range and a slow
+//! load-dependent relaxation length, rack or kingpin dry friction, the assist), white noise of 1 % of each channel's range and a slow
 //! sensor drift of 0.5 % of it,
 //! compared on yaw rate, lateral acceleration, steering-wheel torque and front wheel loads; driven by the
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
@@ -61,10 +61,50 @@ fn hidden_load_dependent_relaxation_is_found_on_a_lane_change_within_three_perce
     assert_found(&dg, "tire_relaxation", 0.03);
 }
 
+/// Per channel of `COMPARED`: the RMS of the range-scaled residual over the channel's segment (its NRMSE).
+fn channel_nrmse(e: &experiment::Experiment, model: &[f64]) -> Vec<f64> {
+    let y = wheelload::analysis::vehicle_problem::VehicleProblem::from_experiment(e).unwrap().y;
+    let n = y.len() / COMPARED.len();
+    (0..COMPARED.len()).map(|k| ((k * n..(k + 1) * n).map(|i| (y[i] - model[i]).powi(2)).sum::<f64>() / n as f64).sqrt()).collect()
+}
+
 #[test]
-fn hidden_kingpin_friction_is_found_on_a_step_steer() {
+fn hidden_rack_friction_on_a_step_steer_is_found_and_its_fit_halves_the_error_on_every_channel() {
+    // The rack's dry friction (150 N sliding, 200 N break-away) holds the rack while the driver ramps the wheel
+    // in: the column twists more, the road wheels lag and stop short of where the baseline puts them, and yaw
+    // rate, a_y and the wheel loads follow. The re-tuned steer gain takes the mean deficit, not the lag.
+    let (dg, e) = case("rack", &["effects.rack_friction.enabled=true"], 42);
+    assert_found(&dg, "rack_friction", 0.1);
+    // At vehicle level the kingpins' friction acts on the same rack travel: the refits end at the same error,
+    // and the diagnosis says so and names the rig measurement that separates them.
+    let w = dg.winner.as_ref().unwrap();
+    assert_eq!(w.look_alikes, ["kingpin_friction"], "{}", report(&dg));
+    assert!(dg.verdict.contains("kingpin_friction") && dg.candidates[0].flags.iter().any(|f| f.contains("tie-rod force")), "{}", report(&dg));
+    // `fit --add rack_friction`: the pooled NRMSE at least halves (from the re-tuned baseline) and every channel
+    // ends at the floor with its model error (in excess of the noise) at least halved.
+    let a = wheelload::analysis::add_effect::fit_with_effect(&e, "rack_friction", &[]).unwrap();
+    println!("{}", wheelload::analysis::add_effect::report(&a));
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{}", wheelload::analysis::add_effect::report(&a));
+    assert!((a.values[2] - 1.0).abs() < 0.1, "friction amplitude {}", a.values[2]);
+    let excess = |e: f64| (e * e - floor() * floor()).max(0.0).sqrt();
+    let (before, after) = (channel_nrmse(&e, &a.model_before), channel_nrmse(&e, &a.model_after));
+    for (k, c) in COMPARED.iter().enumerate() {
+        println!("{c:<16} NRMSE {:.4} -> {:.4}", before[k], after[k]);
+        assert!(after[k] <= 1.5 * floor() && excess(after[k]) <= 0.5 * excess(before[k]), "{c}: NRMSE {:.4} -> {:.4}", before[k], after[k]);
+    }
+}
+
+#[test]
+fn hidden_kingpin_friction_on_a_step_steer_is_named_with_its_look_alike_the_rack_friction() {
+    // Driven by the steering-wheel angle, the vehicle feels a steering friction only through the rack's travel:
+    // kingpin and rack friction are told apart on the steering rig (tie-rod force), not here. Both rank on top,
+    // the verdict names both, and `fit --add kingpin_friction` then recovers the truth.
     let (dg, e) = case("kingpin", &["effects.kingpin_friction.enabled=true"], 42);
-    assert_found(&dg, "kingpin_friction", 0.1);
+    let top: Vec<&str> = dg.candidates[..2].iter().map(|c| c.name.as_str()).collect();
+    assert!(top.contains(&"kingpin_friction") && top.contains(&"rack_friction"), "{}", report(&dg));
+    let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(&dg)));
+    let other = if w.name == "kingpin_friction" { "rack_friction" } else { "kingpin_friction" };
+    assert!(w.look_alikes.iter().any(|l| l == other) && dg.verdict.contains(other), "{}", report(&dg));
     // `fit --add kingpin_friction` at vehicle level recovers the base mismatches too (izz +5 %, gain −3 %).
     let t0 = std::time::Instant::now();
     let a = wheelload::analysis::add_effect::fit_with_effect(&e, "kingpin_friction", &[]).unwrap();
@@ -117,15 +157,12 @@ fn hidden_kingpin_friction_on_an_on_centre_weave_halves_the_steering_torque_erro
     assert_found(&dg, "kingpin_friction", 0.05);
     let a = wheelload::analysis::add_effect::fit_with_effect(&e, "kingpin_friction", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
-    let y = wheelload::analysis::vehicle_problem::VehicleProblem::from_experiment(&e).unwrap().y;
-    let n = y.len() / COMPARED.len();
-    // Per channel: RMS of the range-scaled residual over the channel's segment (its NRMSE).
-    let nrmse = |m: &[f64], k: usize| ((k * n..(k + 1) * n).map(|i| (y[i] - m[i]).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let (before, after) = (channel_nrmse(&e, &a.model_before), channel_nrmse(&e, &a.model_after));
     for (k, c) in COMPARED.iter().enumerate() {
-        println!("{c:<16} NRMSE {:.4} -> {:.4}", nrmse(&a.model_before, k), nrmse(&a.model_after, k));
+        println!("{c:<16} NRMSE {:.4} -> {:.4}", before[k], after[k]);
     }
     let k = COMPARED.iter().position(|c| *c == "steer.sw_torque").unwrap();
-    let (before, after) = (nrmse(&a.model_before, k), nrmse(&a.model_after, k));
+    let (before, after) = (before[k], after[k]);
     assert!(after <= 0.5 * before && after <= 1.5 * floor(), "steering torque NRMSE {before:.4} -> {after:.4}");
     assert!((a.values[2] - 1.0).abs() < 0.05, "friction amplitude {}", a.values[2]);
 }

@@ -4,7 +4,8 @@
 //! amplitude and any further parameters by key, by the bounded Levenberg–Marquardt of `analysis::fit` with
 //! standard deviations from the final Jacobian — and give the error before and after and the updated vehicle.
 //! The slow sensor drift is a nuisance estimated with the parameters (`analysis::drift`); the refit runs from the
-//! re-tuned and from the vehicle file's base values and keeps the lower error; `fit_staged` separates static from
+//! re-tuned and from the vehicle file's base values (for a dry friction or lash also from the best point of a
+//! ±10 % scan of each base parameter about them) and keeps the lowest error; `fit_staged` separates static from
 //! dynamic parameters (`analysis::staging`).
 
 use crate::analysis::bench_problem::Bench;
@@ -175,7 +176,8 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     let what = effect.map_or("the freed parameters".to_string(), |e| format!("{e} added"));
     // Two starts for the base parameters: where the re-tune left them and where the vehicle file has them. The
     // re-tune bent them to mimic the missing effect (a softer torsion bar for a lash), and for an effect as far
-    // from linear as a freeplay the refit from there can stop in a local minimum; the lower error wins.
+    // from linear as a freeplay the refit from there can stop in a local minimum; the lower error wins (one
+    // start when they coincide).
     let mut from_given = free.clone();
     for (p, v) in from_given.iter_mut().zip(&theta_given) {
         p.start = p.inside(*v);
@@ -189,14 +191,22 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
             Ok((r, Vec::new(), 0.0))
         }
     };
+    let mut starts = vec![free.clone()];
+    if from_given.iter().zip(&free).any(|(a, b)| a.start != b.start) {
+        starts.push(from_given.clone());
+    }
+    if effect.is_some_and(stick_slip) {
+        let rms = |x: &[f64]| full(x).map(|m| resid(&m)).map(|r| (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt());
+        starts.extend(scanned_start(&from_given, nb, &rms));
+    }
     let mut best: Option<(FitResult, Vec<String>, f64)> = None;
-    for start in [&free, &from_given] {
+    for start in &starts {
         let r = run(start)?;
         if best.as_ref().is_none_or(|b| r.0.rms_after < b.0.rms_after) {
             best = Some(r);
         }
     }
-    let (r, static_keys, quasi_static_share) = best.expect("two starts");
+    let (r, static_keys, quasi_static_share) = best.expect("at least two starts");
     let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
     let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {
@@ -214,6 +224,38 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         model_before: before,
         model_after: after,
     })
+}
+
+/// Effects whose response is not smooth in the parameters: dry friction sticks and slips, a lash opens and
+/// closes. On a slow sweep the stick-slip cycle's timing follows the compliance in series with the friction
+/// (the torsion bar on the steering rig), and a few per cent off it the misplaced cycles make the error a
+/// plateau: measured on the steering rig with rack friction, the error is flat at 2.4x the floor for the
+/// torsion bar 2–5 % soft and halves within 2 % of the truth, where the LM from the vehicle file's values sees no
+/// slope and stops in a far minimum (rack damping 3x its truth).
+fn stick_slip(effect: &str) -> bool {
+    effect.ends_with("_friction") || effect == "steering_freeplay"
+}
+
+/// Relative offsets of the start scan: ±10 % (a vehicle file within a few per cent of the truth) in 2 % steps,
+/// finer than the plateaus' basins.
+const SCAN_OFFSETS: [f64; 10] = [-0.10, -0.08, -0.06, -0.04, -0.02, 0.02, 0.04, 0.06, 0.08, 0.10];
+
+/// A further start for a stick-slip effect: each of the first `nb` (base) parameters scanned alone over
+/// `SCAN_OFFSETS` about `start` (the others held), the lowest error kept; None when no scanned point beats the
+/// start. One simulation per point (10 per base parameter).
+fn scanned_start(start: &[FreeParam], nb: usize, rms: &dyn Fn(&[f64]) -> Option<f64>) -> Option<Vec<FreeParam>> {
+    let x0: Vec<f64> = start.iter().map(|p| p.start).collect();
+    let mut best = (rms(&x0)?, x0.clone());
+    for i in 0..nb {
+        for off in SCAN_OFFSETS {
+            let mut x = x0.clone();
+            x[i] = start[i].inside(x0[i] * (1.0 + off));
+            if let Some(e) = rms(&x).filter(|e| *e < best.0) {
+                best = (e, x);
+            }
+        }
+    }
+    (best.1 != x0).then(|| start.iter().zip(&best.1).map(|(p, x)| FreeParam { start: *x, ..p.clone() }).collect())
 }
 
 /// The two stages of `fit_staged`: the static parameters on the quasi-static samples (the others at their

@@ -21,7 +21,9 @@
 //!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
 //!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
 //!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
-//!    lowest wins. If no candidate passes, or the best is not confirmed (ΔBIC ≥ −10 or the held-out check of
+//!    lowest wins; a runner-up that also pays for itself and whose ΔBIC is within 10 of the winner's, counted
+//!    with the effective samples of the winner's residual, is its look-alike (flagged on both, named in the
+//!    verdict: the record cannot tell them apart). If no candidate passes, or the best is not confirmed (ΔBIC ≥ −10 or the held-out check of
 //!    step 6 fails; its flags say which): "no missing effect found" when the residual is white and
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
@@ -94,6 +96,9 @@ pub struct Refit {
     pub delta_bic: f64,
     /// SSE on the held-out samples with the effect, over the baseline's, both fitted without those samples.
     pub holdout_ratio: f64,
+    /// Refitted candidates the record cannot tell from this one: their fit is worse by less than the evidence
+    /// threshold, 10, in ΔBIC counted with the effective samples of this refit's residual.
+    pub look_alikes: Vec<String>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -411,7 +416,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     }
     let nb = free.len();
     let nf = n as f64;
-    let mut refits: Vec<(usize, Refit)> = Vec::new();
+    let mut refits: Vec<(usize, Refit, f64)> = Vec::new();
     for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
         let lib = pb.library.iter().find(|l| l.name == c.name).expect("library entry");
         let mut free1 = free.to_vec();
@@ -426,21 +431,49 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         let r1 = resid(&y1);
         let sse1 = dot(&r1, &r1).max(1e-300);
         let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + nf.ln();
-        refits.push((
-            k,
-            Refit { name: lib.name.to_string(), amplitude: refit.values[nb], std_dev: refit.std_dev[nb], nrmse_before, nrmse_after: (pb.score)(&y1), delta_bic, holdout_ratio: f64::NAN },
-        ));
+        let refit = Refit {
+            name: lib.name.to_string(),
+            amplitude: refit.values[nb],
+            std_dev: refit.std_dev[nb],
+            nrmse_before,
+            nrmse_after: (pb.score)(&y1),
+            delta_bic,
+            holdout_ratio: f64::NAN,
+            look_alikes: Vec::new(),
+        };
+        refits.push((k, refit, effective_samples(&r1)));
     }
-    for (k, r) in &refits {
+    for (k, r, _) in &refits {
         let c = &mut cands[*k];
         c.flags.retain(|s| !s.starts_with("rejected: LM"));
         c.flags.push(format!("refit: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}", r.amplitude, r.std_dev, r.nrmse_before, r.nrmse_after, r.delta_bic));
     }
     refits.sort_by(|a, b| a.1.delta_bic.total_cmp(&b.1.delta_bic));
+    // Look-alikes after the refit: the one-step scores of two dry frictions can differ fourfold while their
+    // refits end at the same error (the linearisation of a friction is rough). Among the runner-ups that pay
+    // for themselves (ΔBIC < −10 against the baseline), the best is told from one only when its ΔBIC is lower
+    // by 10 counted with the effective samples of its residual: the colour of that residual (drift left in,
+    // model error below the noise) makes its N samples worth fewer, and two look-alike refits differ by far
+    // less than either differs from the baseline (where the held-out check guards the raw-N ΔBIC).
+    let (best_dbic, best_neff) = (refits[0].1.delta_bic, refits[0].2);
+    let look_alikes: Vec<(usize, String, f64)> = refits[1..]
+        .iter()
+        .filter(|(_, r, _)| r.delta_bic < -10.0)
+        .map(|(k, r, _)| (*k, r.name.clone(), (r.delta_bic - best_dbic) * best_neff / nf))
+        .filter(|(_, _, evidence)| *evidence < 10.0)
+        .collect();
+    let best = refits[0].0;
+    for (k, name, evidence) in &look_alikes {
+        let sep = separating(&cands[best].name, name);
+        let best_name = cands[best].name.clone();
+        cands[best].flags.push(format!("ambiguous after refit with {name} (evidence {evidence:.1} < 10); separate by {sep}"));
+        cands[*k].flags.push(format!("ambiguous after refit with {best_name} (evidence {evidence:.1} < 10); separate by {sep}"));
+    }
+    refits[0].1.look_alikes = look_alikes.into_iter().map(|(_, name, _)| name).collect();
     // Ranking: the refitted candidates by ΔBIC, then the others by ERR.
-    let order: Vec<usize> = refits.iter().map(|(k, _)| *k).chain((0..cands.len()).filter(|k| !refits.iter().any(|(j, _)| j == k))).collect();
+    let order: Vec<usize> = refits.iter().map(|(k, _, _)| *k).chain((0..cands.len()).filter(|k| !refits.iter().any(|(j, _, _)| j == k))).collect();
     let cands: Vec<Candidate> = order.into_iter().map(|k| cands[k].clone()).collect();
-    let mut winner = refits.into_iter().next().map(|(_, r)| r).expect("at least one refit");
+    let mut winner = refits.into_iter().next().map(|(_, r, _)| r).expect("at least one refit");
     // Held-out check: baseline and winner refitted without the held-out samples; the effect must lower their SSE.
     let train = |m: &[f64]| -> Vec<f64> { resid(m).into_iter().zip(pb.holdout).filter(|(_, h)| !**h).map(|(v, _)| v).collect() };
     let held_sse = |m: &[f64]| -> f64 { resid(m).iter().zip(pb.holdout).filter(|(_, h)| **h).map(|(v, _)| v * v).sum() };
@@ -457,7 +490,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb]))).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
     winner.holdout_ratio = h1 / h0.max(1e-300);
     if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
-        let verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
+        let mut verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
+        if !winner.look_alikes.is_empty() {
+            verdict.push_str(&format!(", or its look-alike {} (this record cannot tell them apart)", winner.look_alikes.join(" or ")));
+        }
         return Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof });
     }
     // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.

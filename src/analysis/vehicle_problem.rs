@@ -25,8 +25,9 @@ use crate::model::vehicle::Vehicle;
 
 /// Candidates a manoeuvre record can reveal: steering friction and assist, the load-dependent relaxation, and
 /// the force transfer through the links (a candidate only for a vehicle file that switched it off).
-pub const VEHICLE_LIBRARY: [Lib; 4] = [
+pub const VEHICLE_LIBRARY: [Lib; 5] = [
     Lib { name: "kingpin_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
+    Lib { name: "rack_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "tire_relaxation", delta: 0.2, min: 0.0, max: 5.0, signed: false },
     Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
     Lib { name: "force_transfer", delta: 0.2, min: 0.0, max: 2.0, signed: false },
