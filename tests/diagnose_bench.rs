@@ -165,5 +165,11 @@ fn two_hidden_effects_are_found_one_after_the_other() {
     let third = diagnose(&experiment::load(&exp2).unwrap()).unwrap();
     println!("== round 3\n{}", report(&third));
     assert!(third.winner.is_none(), "{}", report(&third));
+    // Round 2 re-tuned the first round's amplitude with the second effect added: both at the truth, and the
+    // residual is noise.
+    for (name, x) in fit2.names.iter().zip(&fit2.values).filter(|(n, _)| n.starts_with("effects.")) {
+        assert!((x - 1.0).abs() < 0.02, "{name} {x}");
+    }
+    assert_eq!(third.verdict, "no missing effect found", "{}", report(&third));
     let _ = std::fs::remove_dir_all(&d);
 }

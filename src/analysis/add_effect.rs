@@ -9,7 +9,7 @@
 //! dynamic parameters (`analysis::staging`).
 
 use crate::analysis::bench_problem::Bench;
-use crate::analysis::diagnose::{Lib, LIBRARY};
+use crate::analysis::diagnose::{added_effect_keys, Lib, LIBRARY};
 use crate::analysis::drift;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
@@ -167,8 +167,17 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         let start = lib.start(if lib.signed { 0.0 } else { typical });
         free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
     }
+    // With an effect added, those an earlier round added re-tune too (`diagnose::added_effect_keys`).
+    let mut free_keys = free_keys.to_vec();
+    if let Some(effect) = effect {
+        for k in added_effect_keys(&s.base_vehicle, s.library) {
+            if !free_keys.contains(&k) && k != format!("effects.{effect}.amplitude") {
+                free_keys.push(k);
+            }
+        }
+    }
     let n_fixed = free.len();
-    for k in free_keys {
+    for k in &free_keys {
         free.push(free_by_key(&s.base_vehicle, k)?);
     }
     let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };

@@ -44,7 +44,7 @@
 //!    residual white.
 //!
 //! Limits: one greedy step per call (a second round runs on the vehicle with the first effect added: candidates
-//! are the effects the vehicle lacks); no anti-alias filter or transient drop (step 1 of §1); no shape grid
+//! are the effects the vehicle lacks, and the amplitudes earlier rounds added re-tune with the base parameters); no anti-alias filter or transient drop (step 1 of §1); no shape grid
 //! (bump-stop clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); σ and
 //! LM assume white noise (N_eff corrects LM only).
 //!
@@ -195,12 +195,24 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     let file = exp.file.display().to_string();
     // Candidates are the library's effects the vehicle does not have yet; those it has stay in the baseline
     // (a second round after `fit --add` looks for the next effect).
+    // Their amplitudes re-tune with the base parameters when an earlier round added them (`added_effect_keys`).
     let missing = |lib: &[Lib]| -> Vec<Lib> { lib.iter().filter(|l| !effect_enabled(&exp.vehicle, l.name)).copied().collect() };
+    let added = added_effect_keys(&exp.vehicle, rig_library(exp.spec.rig));
+    let with_added = |free: &[FreeParam]| -> Result<Vec<FreeParam>, String> {
+        let mut all = free.to_vec();
+        for k in &added {
+            all.push(crate::analysis::add_effect::free_by_key(&exp.vehicle, k)?);
+        }
+        Ok(all)
+    };
+    let extra = |x: &[f64], nb: usize| -> Vec<(String, f64)> { added.iter().cloned().zip(x[nb..].iter().copied()).collect() };
     match exp.spec.rig {
         Rig::SuspensionBench => {
             let library = missing(&LIBRARY);
             let (bench, y, free) = Bench::from_experiment(exp, &[])?;
-            let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force(x, effect);
+            let nb = free.len();
+            let free = with_added(&free)?;
+            let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force_with(&x[..nb], effect, &extra(x, nb));
             let score = |m: &[f64]| nrmse(&y, m);
             let holdout = held_out_blocks(y.len(), 1);
             let input = bench.travel.clone();
@@ -209,14 +221,34 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
         Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
             let library = missing(library(exp.spec.rig));
             let p = VehicleProblem::from_experiment(exp)?;
-            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(x, effect, &[]);
+            let nb = p.base.len();
+            let free = with_added(&p.base)?;
+            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(&x[..nb], effect, &extra(x, nb));
             let score = |m: &[f64]| p.score(m);
             let segments = exp.spec.compare.len();
             let holdout = held_out_blocks(p.y.len(), segments);
             let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
-            osr(&Problem { file: &file, y: &p.y, base: &p.base, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
+            osr(&Problem { file: &file, y: &p.y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
         }
     }
+}
+
+/// The candidate library of a rig (the bench's, or the multi-channel rigs' of `vehicle_problem`).
+pub fn rig_library(rig: Rig) -> &'static [Lib] {
+    if rig == Rig::SuspensionBench { &LIBRARY } else { library(rig) }
+}
+
+/// `effects.<name>.amplitude` of the library's effects this vehicle has on and the default car has off: an
+/// earlier `fit --add` added them, fitted on a record on which the next missing effect was still missing, so
+/// their amplitudes carry its share. They re-tune with the base parameters in the next `diagnose` and in the
+/// next `fit --add` (FROLS re-estimates every selected term at each step; held at the first round's value, a
+/// bump stop fitted while the friction was missing kept 6 % too much and the third round read "not white").
+pub fn added_effect_keys(v: &crate::model::vehicle::Vehicle, lib: &[Lib]) -> Vec<String> {
+    let default = crate::model::vehicle::Vehicle::default_car();
+    lib.iter()
+        .filter(|l| effect_enabled(v, l.name) && !effect_enabled(&default, l.name))
+        .map(|l| format!("effects.{}.amplitude", l.name))
+        .collect()
 }
 
 /// True when `effects.<name>.enabled` is set in the vehicle.
