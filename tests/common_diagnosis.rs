@@ -9,8 +9,8 @@ use wheelload::model::vehicle::Vehicle;
 /// Sensor noise of the generated records, as a share of each channel's range.
 pub const NOISE: f64 = 0.01;
 
-/// The NRMSE floor of a generated record: its noise and its drift (`synthetic::DRIFT`, half a sine cycle of
-/// amplitude D over the record: mean square D²/2).
+/// The NRMSE floor of a generated record: its noise and its drift (`synthetic::DRIFT`, a sine of amplitude D and
+/// half to one cycle over the record: mean square D²/2 within a third, the floor within 1 %).
 pub const FLOOR: f64 = 0.010_606_601_717_798_213; // √(NOISE² + DRIFT²/2)
 
 #[test]

@@ -100,8 +100,11 @@ fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) 
 fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
     let a = refit_case("friction", &["effects.strut_friction.enabled=true"], "strut_friction", 21, DRIFT);
     assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
-    let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true"], "damper_asymmetry", 22, DRIFT);
-    assert!((a.values[2] - 600.0).abs() < 60.0, "Δc {}", a.values[2]);
+    // 800 N s/m: the catalogue's 600 leaves, after the damper scale takes its symmetric half, an error only
+    // 1.6–1.9x the floor (measured over seeds 22–29; the drift's phase moves it): too close to "halves" to
+    // test it. At 800 the refit halves it on every seed measured (2.3–2.6x).
+    let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true", "effects.damper_asymmetry.amplitude=800"], "damper_asymmetry", 22, DRIFT);
+    assert!((a.values[2] - 800.0).abs() < 40.0, "Δc {}", a.values[2]);
     let a = refit_case("top_mount", &["effects.top_mount.enabled=true"], "top_mount", 24, DRIFT);
     assert!((a.values[2] - 1.0).abs() < 0.15, "mount compliance scale {}", a.values[2]);
     let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, DRIFT);

@@ -12,7 +12,7 @@ use wheelload::model::vehicle::Vehicle;
 
 const COMPARED: [&str; 7] = VehicleData::COMPARED;
 const NOISE: f64 = 0.01;
-/// The NRMSE floor of the records: noise and drift (half a sine cycle of amplitude DRIFT: mean square DRIFT²/2).
+/// The NRMSE floor of the records: noise and drift (a sine of amplitude DRIFT: mean square about DRIFT²/2).
 fn floor() -> f64 {
     (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt()
 }

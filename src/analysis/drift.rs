@@ -2,7 +2,7 @@
 //! drift of a load cell or a transducer's zero, unrelated to the vehicle) colours the residual and would fail
 //! the whiteness test of a record the model explains. The diagnosis therefore removes from each compared
 //! channel's residual its projection on Legendre polynomials of degree 0..=`DRIFT_DEGREE` over the record (offset,
-//! trend and two slower shapes), less what the base parameters' sensitivities span (an offset of toe is a static
+//! trend and two slower shapes), less the shapes the base parameters make themselves (an offset of toe is a static
 //! toe: left to that parameter, which would otherwise have no effect on the fit and wander), and orthogonalises
 //! the candidates' sensitivities against the same basis. The nuisance is estimated jointly with the base
 //! parameters (variable projection: minimising ‖P⊥(y − ŷ(θ))‖ is minimising ‖y − ŷ(θ) − B c‖ over θ and the
@@ -52,19 +52,28 @@ impl DriftBasis {
         Self { q: orthonormal(&cols, n) }
     }
 
-    /// The part of the basis orthogonal to the orthonormal columns of `q` (the base parameters' sensitivities):
-    /// a drift shape a base parameter makes (an offset of toe is a static toe) is left to that parameter, so the
-    /// fit stays identifiable; directions with less than 1e-6 of their norm left are dropped.
+    /// The basis less the drift shapes the orthonormal columns of `q` (the base parameters' sensitivities) make
+    /// themselves: a direction of the basis whose angle to span(q) is below `COLLINEAR` (an offset of toe is a
+    /// static toe) is left to the parameters, so the fit stays identifiable; every other direction stays whole.
+    /// (Removing each column's whole projection on span(q) instead leaves the part of a real drift that merely
+    /// resembles a sensitivity to that parameter: a drift of one cycle over a bench record moved the spring rate
+    /// by up to 1.4 % that way, for a 0.1 % scatter without drift.)
     pub fn orthogonal_to(&self, q: &DMatrix<f64>) -> Self {
-        let cols: Vec<DVector<f64>> = self
-            .columns()
-            .map(|b| {
-                let c = q.transpose() * &b;
-                b - q * c
-            })
-            .filter(|b| b.norm() > 1e-6)
+        if q.ncols() == 0 || self.q.ncols() == 0 {
+            return Self { q: self.q.clone() };
+        }
+        // Principal angles between span(basis) and span(q): with M = basisᵀq, the eigenvalues of MMᵀ are their
+        // squared cosines and its eigenvectors a full orthonormal set of principal directions within the basis.
+        let m = self.q.transpose() * q;
+        let eig = (&m * m.transpose()).symmetric_eigen();
+        let kept: Vec<DVector<f64>> = eig
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .filter(|(_, c2)| **c2 <= COLLINEAR * COLLINEAR)
+            .map(|(i, _)| &self.q * eig.eigenvectors.column(i))
             .collect();
-        Self { q: orthonormal(&cols, self.q.nrows()) }
+        Self { q: if kept.is_empty() { DMatrix::zeros(self.q.nrows(), 0) } else { DMatrix::from_columns(&kept) } }
     }
 
     /// The basis vectors (orthonormal).
@@ -98,6 +107,9 @@ pub fn orthonormal(cols: &[DVector<f64>], n: usize) -> DMatrix<f64> {
         DMatrix::from_columns(cols).qr().q()
     }
 }
+
+/// Cosine of the angle below which a drift direction counts as made by the base parameters (8°).
+pub const COLLINEAR: f64 = 0.99;
 
 /// Largest share of a channel's variance the drift shapes (degree ≥ 1) may explain for its drift to be removed.
 /// Measured on the generated records: bench force 0.31–0.34 (the triangle), steering rig ≤ 0.22, K&C ≤ 0.12,

@@ -2,8 +2,8 @@
 //! every rig and for vehicle manoeuvres: the "truth" is the base vehicle with two base parameters a few per
 //! cent off (the ones the identification re-tunes first) and the `hidden` settings (effects switched on); each
 //! compared channel gets white noise of `noise` × its range and a slow sensor drift of amplitude `drift` × its
-//! range ([`add_noise_and_drift`]: half a cycle of a sine over the record, seeded phase — an offset wandering
-//! with temperature, unrelated to the vehicle). Written as a measurement CSV and an experiment TOML, both
+//! range ([`add_noise_and_drift`]: a sine of half to one cycle over the record, seeded frequency and phase — an
+//! offset wandering with temperature, unrelated to the vehicle). Written as a measurement CSV and an experiment TOML, both
 //! plain files a user can open.
 //!
 //! Suspension bench ([`BenchData`]): spring rate and damper forces off, a slow triangle to 70 mm (beyond the
@@ -55,14 +55,16 @@ fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Ve
 /// Default sensor drift of the generated records, as a share of each channel's range.
 pub const DRIFT: f64 = 0.005;
 
-/// White noise of `noise` × the channel's range and a slow drift of `drift` × the range, added in place: half a
-/// cycle of a sine over the record, drift·range·sin(π k/n + φ), with a seeded phase φ.
+/// White noise of `noise` × the channel's range and a slow drift of `drift` × the range, added in place: a sine
+/// of seeded frequency, half to one cycle over the record, and seeded phase, drift·range·sin(2π f k/n + φ)
+/// (a sensor's thermal wander: one or two turning points per record; its mean square is drift²/2 within a third).
 pub fn add_noise_and_drift(c: &mut [f64], noise: f64, drift: f64, rng: &mut impl Rng) {
     let r = range(c);
     let n = c.len().max(1) as f64;
+    let cycles = 0.5 + 0.5 * rng.random::<f64>();
     let phase = 2.0 * std::f64::consts::PI * rng.random::<f64>();
     for (k, v) in c.iter_mut().enumerate() {
-        *v += r * (noise * normal(rng) + drift * (std::f64::consts::PI * k as f64 / n + phase).sin());
+        *v += r * (noise * normal(rng) + drift * (2.0 * std::f64::consts::PI * cycles * k as f64 / n + phase).sin());
     }
 }
 
