@@ -53,8 +53,8 @@ impl DriftBasis {
     }
 
     /// The basis less the drift shapes the orthonormal columns of `q` (the base parameters' sensitivities) make
-    /// themselves: a direction of the basis whose angle to span(q) is below `COLLINEAR` (an offset of toe is a
-    /// static toe) is left to the parameters, so the fit stays identifiable; every other direction stays whole.
+    /// themselves: a direction of the basis whose angle to span(q) has a cosine above `COLLINEAR` (an offset of
+    /// toe is a static toe) is left to the parameters, so the fit stays identifiable; every other direction stays whole.
     /// (Removing each column's whole projection on span(q) instead leaves the part of a real drift that merely
     /// resembles a sensitivity to that parameter: a drift of one cycle over a bench record moved the spring rate
     /// by up to 1.4 % that way, for a 0.1 % scatter without drift.)
@@ -108,8 +108,11 @@ pub fn orthonormal(cols: &[DVector<f64>], n: usize) -> DMatrix<f64> {
     }
 }
 
-/// Cosine of the angle below which a drift direction counts as made by the base parameters (8°).
-pub const COLLINEAR: f64 = 0.99;
+/// Cosine of the principal angle above which a drift direction counts as made by the base parameters: estimating
+/// both would inflate the parameters' variance by 1/(1 − cos²) > 10, the usual limit of collinearity (18°).
+/// Measured: a tyre rig's vertical stiffness against the load cell's offset 0.97–0.995 (left to the stiffness),
+/// the bench spring against the drift shapes 0.62, the K&C gradients 0.75 (both kept as drift).
+pub const COLLINEAR: f64 = 0.9487;
 
 /// Largest share of a channel's variance the drift shapes (degree ≥ 1) may explain for its drift to be removed.
 /// Measured on the generated records: bench force 0.31–0.34 (the triangle), steering rig ≤ 0.22, K&C ≤ 0.12,
