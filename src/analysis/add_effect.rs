@@ -340,7 +340,10 @@ pub fn report(a: &AddedFit) -> String {
     let mut s = if a.effect.is_empty() { "refit of the base and the freed parameters:\n".to_string() } else { format!("refit with {} added:\n", a.effect) };
     for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
         let stage = if a.static_keys.is_empty() { "" } else if a.static_keys.contains(n) { "  (static)" } else { "  (dynamic)" };
-        s.push_str(&format!("  {n:<40} {v:>14.6} ± {sd:.3e}{stage}\n"));
+        // σ is infinite where the record does not move the compared channels with the parameter at all (the
+        // tyre's own vertical damping once the ring carcass carries the load): say so rather than "± inf".
+        let sd = if sd.is_finite() { format!("± {sd:.3e}") } else { "(no sensitivity: not identified by this record)".to_string() };
+        s.push_str(&format!("  {n:<40} {v:>14.6} {sd}{stage}\n"));
     }
     if !a.static_keys.is_empty() {
         s.push_str(&format!("staged: static parameters on the quasi-static {:.0} % of the record, then the dynamic ones on all of it\n", 100.0 * a.quasi_static_share));
