@@ -34,6 +34,23 @@ fn hidden_carcass_is_found_on_a_vertical_sweep_and_its_refit_reaches_the_noise_f
 }
 
 #[test]
+fn a_hidden_carcass_on_a_slow_load_unload_is_not_identifiable_with_this_data() {
+    // 0.3–1.5 Hz: far below the ring's 82 Hz vertical mode the ring moves with the rim, and what is left of it
+    // after the stiffness re-tunes is below the noise, at the truth's amplitude as at any typical one. The
+    // diagnosis must say that, not claim the effect absent on the strength of its low score.
+    let e = load("carcass_slow", TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, sweep_from: 0.3, sweep_to: 1.5, ..TireData::default() });
+    let dg = wheelload::analysis::diagnose::diagnose(&e).unwrap();
+    println!("{}", wheelload::analysis::diagnose::report(&dg));
+    assert!(dg.winner.is_none(), "{}", wheelload::analysis::diagnose::report(&dg));
+    assert!(dg.not_identifiable.iter().any(|n| n == "carcass"), "{:?}", dg.not_identifiable);
+    let carcass = dg.candidates.iter().find(|c| c.name == "carcass").unwrap();
+    assert!(carcass.flags.iter().any(|f| f.contains("not identifiable with this data")), "{:?}", carcass.flags);
+    // The 2–80 Hz sweep of the test above excites it: there the check passes.
+    let swept = wheelload::analysis::diagnose::diagnose(&load("carcass_swept", TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, ..TireData::default() })).unwrap();
+    assert!(!swept.not_identifiable.iter().any(|n| n == "carcass"), "{}", wheelload::analysis::diagnose::report(&swept));
+}
+
+#[test]
 fn control_tire_record_finds_no_missing_effect() {
     assert_nothing_found(&load("control", TireData { noise: NOISE, seed: 6, ..TireData::default() }));
 }

@@ -9,7 +9,7 @@
 //! dynamic parameters (`analysis::staging`).
 
 use crate::analysis::bench_problem::Bench;
-use crate::analysis::diagnose::{added_effect_keys, Lib, LIBRARY};
+use crate::analysis::diagnose::{added_effect_keys, typical_amplitude, Lib, LIBRARY};
 use crate::analysis::drift;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
@@ -163,7 +163,7 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         })?;
         // Unsigned effects start at their documented default amplitude (1 for the scales, the typical width for
         // freeplay), signed ones at zero.
-        let typical = free_by_key(&Vehicle::default_car(), &format!("effects.{effect}.amplitude"))?.start;
+        let typical = typical_amplitude(effect);
         let start = lib.start(if lib.signed { 0.0 } else { typical });
         free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
     }

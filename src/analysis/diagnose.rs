@@ -112,6 +112,9 @@ pub struct Diagnosis {
     pub input_q: f64,
     pub input_threshold: f64,
     pub input_dof: usize,
+    /// Candidates this record cannot reveal: not excited, absorbed by the re-tune, or (scoring below the
+    /// noise) so small at their typical amplitude that they would stay below it too.
+    pub not_identifiable: Vec<String>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -137,6 +140,14 @@ pub(crate) const LIBRARY: [Lib; 4] = [
     Lib { name: "bump_stop", delta: 0.2, min: 0.0, max: 10.0, signed: false },
     Lib { name: "top_mount", delta: 0.2, min: 0.0, max: 10.0, signed: false },
 ];
+
+/// The catalogue's default amplitude of an effect (1 for the scales, the typical lash for freeplay, the
+/// default Δc for the damper asymmetry): the size the identifiability check assumes.
+pub fn typical_amplitude(name: &str) -> f64 {
+    let mut p = crate::model::vehicle::Vehicle::default_car().params;
+    let key = format!("effects.{name}.amplitude");
+    crate::params::flatten(&mut p).iter().find(|f| f.key == key).map_or(1.0, |f| f.value)
+}
 
 /// The excitation that separates two candidates (for the collinearity flag).
 fn separating(a: &str, b: &str) -> &'static str {
@@ -371,10 +382,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let whiteness_q = ljung_box(&r_noise, LB_LAGS);
     let InputCorrelation { q: input_q, threshold: input_threshold, dof: input_dof } = input_correlation(&r_noise, pb.input, pb.segments, LB_LAGS);
     let n_eff = effective_samples(&r_noise);
+    // The sensor noise alone, for the identifiability check: a missing effect's smooth error cancels in the
+    // first differences of the residual, white noise does not (von Neumann: E[(r_k − r_{k−1})²] = 2σ²).
+    let noise_var = r.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n.max(2) - 1) as f64);
 
     // 3–4. Candidate scores.
     let mut cands = Vec::new();
     let mut tildes = Vec::new();
+    let mut not_identifiable = Vec::new();
     for l in pb.library {
         let yj = model(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
         let s: Vec<f64> = yj.iter().zip(&y0).map(|(a, b)| (a - b) / l.delta).collect();
@@ -382,7 +397,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         let (sn2, stn2) = (dot(&s, &s), dot(&st, &st));
         let mut flags = Vec::new();
         let (kappa, err, amp) = if sn2 <= 0.0 || stn2 <= 0.0 {
-            flags.push("rejected: not excited by this record (zero sensitivity)".to_string());
+            flags.push("rejected: not identifiable with this data (not excited by this record: zero sensitivity)".to_string());
+            not_identifiable.push(l.name.to_string());
             (0.0, 0.0, 0.0)
         } else {
             let c = dot(&st, &r);
@@ -403,10 +419,27 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
             });
         }
         if sn2 > 0.0 && kappa < 0.1 {
-            flags.push("rejected: indistinguishable from re-tuning the base parameters".to_string());
+            flags.push(format!("rejected: not identifiable with this data (indistinguishable from re-tuning the base parameters: κ {kappa:.3} < 0.1)"));
+            not_identifiable.push(l.name.to_string());
         }
-        if lm <= LM_THRESHOLD {
-            flags.push(format!("rejected: LM {lm:.1} <= {LM_THRESHOLD} (not above the noise)"));
+        if lm <= LM_THRESHOLD && stn2 > 0.0 {
+            // Absent, or too small for this record to show? The score the effect would get at its typical
+            // amplitude (the catalogue's default), from its response there less what the re-tune absorbs.
+            let typical = typical_amplitude(l.name);
+            let lm_typical = model(&theta0, Some((l.name, typical))).map(|yt| {
+                let st = project_out(&yt.iter().zip(&y0).map(|(a, b)| a - b).collect::<Vec<_>>());
+                let signal = dot(&st, &st);
+                n_eff * signal / (signal + n as f64 * noise_var).max(1e-300)
+            });
+            match lm_typical {
+                Some(lt) if lt <= LM_THRESHOLD => {
+                    flags.push(format!(
+                        "rejected: LM {lm:.1} <= {LM_THRESHOLD} (not above the noise); not identifiable with this data: at its typical amplitude {typical} it would score LM {lt:.1}"
+                    ));
+                    not_identifiable.push(l.name.to_string());
+                }
+                _ => flags.push(format!("rejected: LM {lm:.1} <= {LM_THRESHOLD} (not above the noise)")),
+            }
         }
         tildes.push(st);
         cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, kappa, lm, flags });
@@ -444,7 +477,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let nrmse_before = (pb.score)(&y0);
     if !cands.iter().any(eligible) {
         let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
-        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof });
+        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable });
     }
     let nb = free.len();
     let nf = n as f64;
@@ -481,6 +514,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         c.flags.push(format!("refit: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}", r.amplitude, r.std_dev, r.nrmse_before, r.nrmse_after, r.delta_bic));
     }
     refits.sort_by(|a, b| a.1.delta_bic.total_cmp(&b.1.delta_bic));
+    // A refit that pays for itself shows the record does reveal the effect (the linear score understated it).
+    not_identifiable.retain(|n| !refits.iter().any(|(_, r, _)| r.name == *n && r.delta_bic < -10.0));
     // Look-alikes after the refit: the one-step scores of two dry frictions can differ fourfold while their
     // refits end at the same error (the linearisation of a friction is rough). Among the runner-ups that pay
     // for themselves (ΔBIC < −10 against the baseline), the best is told from one only when its ΔBIC is lower
@@ -526,7 +561,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         if !winner.look_alikes.is_empty() {
             verdict.push_str(&format!(", or its look-alike {} (this record cannot tell them apart)", winner.look_alikes.join(" or ")));
         }
-        return Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof });
+        return Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable });
     }
     // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.
     let mut cands = cands;
@@ -536,7 +571,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         format!("not confirmed: the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.delta_bic)
     });
     let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
-    Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof })
+    Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable })
 }
 
 /// The verdict when no candidate is confirmed: what the residual looks like.
@@ -582,6 +617,9 @@ pub fn report(d: &Diagnosis) -> String {
             "refit {}: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}, held-out SSE ratio {:.3}\n",
             w.name, w.amplitude, w.std_dev, w.nrmse_before, w.nrmse_after, w.delta_bic, w.holdout_ratio
         ));
+    }
+    if !d.not_identifiable.is_empty() {
+        s.push_str(&format!("not identifiable with this data: {}\n", d.not_identifiable.join(", ")));
     }
     s.push_str(&format!("verdict: {}\n", d.verdict));
     s
