@@ -11,12 +11,9 @@ pub const NOISE: f64 = 0.01;
 
 /// The NRMSE floor of a generated record: its noise and its drift (`synthetic::DRIFT`, a sine of amplitude D and
 /// half to one cycle over the record: mean square D²/2 within a third, the floor within 1 %).
-pub const FLOOR: f64 = 0.010_606_601_717_798_213; // √(NOISE² + DRIFT²/2)
-
-#[test]
-fn the_floor_is_the_noise_and_drift_of_the_generators() {
+pub fn floor() -> f64 {
     let d = wheelload::analysis::synthetic::DRIFT;
-    assert!((FLOOR - (NOISE * NOISE + d * d / 2.0).sqrt()).abs() < 1e-15);
+    (NOISE * NOISE + d * d / 2.0).sqrt()
 }
 
 /// The experiment a generator (`synthetic::*Data::write`) writes for the default car, loaded; its scratch

@@ -21,7 +21,7 @@ fn hidden_fancher_hysteresis_is_found_and_its_refit_reaches_the_noise_floor() {
     assert!((w.amplitude - 1.0).abs() < 0.05, "loop scale {}", w.amplitude);
     let a = fit_with_effect(&e, "kc_hysteresis", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     // The toe-gradient mismatch is re-tuned on the way (truth 5 % steeper).
     let k = a.names.iter().position(|n| n == "axle.front.kinematics.toe_gradient").unwrap();
     let g0 = Vehicle::default_car().params.axle.front.kinematics.toe_gradient;

@@ -23,7 +23,7 @@ fn found(name: &str, effect: &str, amplitude: f64, seed: u64) {
     let a = fit_with_effect(&e, effect, &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
     assert!((a.values[2] / amplitude - 1.0).abs() < 0.05, "{effect} amplitude {} (truth {amplitude})", a.values[2]);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     let k0 = Vehicle::default_car().params.steering.torsion_bar_rate;
     assert!((a.values[0] / k0 - 1.05).abs() < 0.01, "torsion bar {}", a.values[0] / k0);
 }
@@ -40,7 +40,7 @@ fn hidden_rack_friction_is_told_from_kingpin_friction_by_the_tie_rod_force() {
     println!("{}", wheelload::analysis::add_effect::report(&a));
     let amplitude = fitted(&a, "effects.rack_friction.amplitude");
     assert!((amplitude - 1.0).abs() < 0.05, "amplitude {amplitude}");
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     // The slow sweep's stick-slip makes the error a plateau a few per cent off the torsion-bar rate (from the
     // vehicle file's values alone the LM stopped with the rack damping at 3x its truth); from the start scan's
     // best point both mismatches come back: torsion bar +5 %, rack damping +10 %.

@@ -30,7 +30,7 @@ fn hidden_carcass_is_found_on_a_vertical_sweep_and_its_refit_reaches_the_noise_f
     assert!((ring - 1.0).abs() < 0.05, "ring fraction {ring}");
     // Both base mismatches come back (stiffness +4 %, damping +20 %).
     assert!((fitted(&a, "tire.vertical_stiffness_scale") - 1.04).abs() < 0.005, "stiffness scale {}", fitted(&a, "tire.vertical_stiffness_scale"));
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
 #[test]
@@ -65,7 +65,7 @@ fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_hal
     println!("{}", wheelload::analysis::add_effect::report(&a));
     let exponent = fitted(&a, "effects.tire_relaxation.amplitude");
     assert!((exponent - 1.0).abs() < 0.05, "relaxation exponent {exponent}");
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }
 
 #[test]
@@ -95,7 +95,7 @@ fn fit_free_identifies_the_rings_vertical_mode_from_the_sweep() {
     let (z, sz) = value(&keys[1]);
     assert!((f - 82.0).abs() < 0.005 * 82.0 && (f - 82.0).abs() < 4.0 * sf.max(1e-6), "frequency {f} ± {sf}");
     assert!((z - 0.06).abs() < 0.05 * 0.06, "damping ratio {z} ± {sz}");
-    assert!(a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     // Without a key to free there is nothing to identify: a clear error, not a silent no-op.
     let err = wheelload::analysis::add_effect::fit_free(&e, &[]).unwrap_err();
     assert!(err.contains("--free"), "{err}");
@@ -121,5 +121,5 @@ fn hidden_carcass_hysteresis_is_found_on_a_vehicle_whose_carcass_lacks_it() {
     let w = dg.winner.unwrap();
     let scale = fitted(&a, "effects.carcass_hysteresis.amplitude");
     assert!((w.amplitude - 1.0).abs() < 0.05 && (scale - 1.0).abs() < 0.05, "loop scale {} / {scale}", w.amplitude);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * FLOOR, "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
 }

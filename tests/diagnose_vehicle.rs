@@ -5,17 +5,14 @@
 //! compared on yaw rate, lateral acceleration, steering-wheel torque and front wheel loads; driven by the
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
 //! must end at the noise floor; with no hidden effect nothing is found.
+mod common_diagnosis;
+use common_diagnosis::{floor, NOISE};
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
 use wheelload::analysis::synthetic::{VehicleData, DRIFT};
 use wheelload::model::vehicle::Vehicle;
 
 const COMPARED: [&str; 7] = VehicleData::COMPARED;
-const NOISE: f64 = 0.01;
-/// The NRMSE floor of the records: noise and drift (a sine of amplitude DRIFT: mean square about DRIFT²/2).
-fn floor() -> f64 {
-    (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt()
-}
 
 fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
     case_on(name, "iso7401_step", hidden, seed)

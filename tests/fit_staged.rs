@@ -27,7 +27,7 @@ fn steering_rig_assist_from_the_slow_sweep_then_the_rack_damping_from_the_weave(
     // gives −13 % to +8 %). Within 35 %.
     let i = a.names.iter().position(|n| n == "steering.rack_damping").unwrap();
     assert!((a.values[i] / (1.10 * s.rack_damping) - 1.0).abs() < 0.35, "rack damping {} ± {}", a.values[i], a.std_dev[i]);
-    assert!(a.nrmse_after <= 1.5 * FLOOR, "NRMSE {}", a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * floor(), "NRMSE {}", a.nrmse_after);
 }
 
 #[test]
@@ -41,5 +41,5 @@ fn tyre_rig_stiffness_from_the_press_then_damping_and_carcass_from_the_sweep() {
     let stiffness = fitted(&a, "tire.vertical_stiffness_scale");
     let ring = fitted(&a, "effects.carcass.amplitude");
     assert!((stiffness - 1.04).abs() < 0.005 && (ring - 1.0).abs() < 0.05, "stiffness {stiffness}, ring {ring}");
-    assert!(a.nrmse_after <= 1.5 * FLOOR, "NRMSE {}", a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * floor(), "NRMSE {}", a.nrmse_after);
 }
