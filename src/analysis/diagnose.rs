@@ -11,20 +11,24 @@
 //!    δ = 0.2), top_mount (scale on the mount's compliance, δ = 0.2). One simulation each: s_j = (ŷ(θ0, α_j = δ_j) − ŷ(θ0))/δ_j; s̃_j = s_j − Q(Qᵀs_j);
 //!    κ_j = ‖s̃_j‖/‖s_j‖; ERR_j = (s̃_jᵀr)²/(‖s̃_j‖²‖r‖²); one-step amplitude α̂_j = s̃_jᵀr/‖s̃_j‖².
 //! 4. Guards: (a) sign: friction and stop amplitudes must be ≥ 0 (rejected otherwise); Δc may be either sign
-//!    (said in the flags); (b) κ < 0.1: "indistinguishable from re-tuning the base parameters"; (c) collinearity:
-//!    |cos(s̃_i, s̃_k)| > 0.9 with ERRs within 20 % of each other flags "ambiguous with k" and names the separating
-//!    excitation; (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ(τ)) of the residual
-//!    less the candidate's one-step share (r − α̂_j s̃_j: colour from the missing effect itself is not noise), the sum of the
-//!    residual autocorrelation over the first lags until it drops below 0.05. Whiteness: Ljung–Box Q(20) of the
-//!    residual against χ²₂₀(0.99) = 37.6.
+//!    (said in the flags); (b) κ < 0.1: "not identifiable with this data (indistinguishable from re-tuning the
+//!    base parameters)", as is a candidate the record does not excite at all; (c) collinearity: |cos(s̃_i, s̃_k)|
+//!    > 0.9 with ERRs within 20 % of each other flags "ambiguous with k" and names the separating excitation;
+//!    (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ(τ)) of the residual less the
+//!    candidate's one-step share (r − α̂_j s̃_j: colour from the missing effect itself is not noise), the sum of
+//!    the residual autocorrelation over the first lags until it drops below 0.05. A candidate below it is
+//!    absent or unseeable: it is "not identifiable with this data" when at its typical amplitude (the
+//!    catalogue's default) its orthogonalised response s̃ would score N_eff‖s̃‖²/(‖s̃‖² + Nσ̂²) ≤ 10.8 too, σ̂²
+//!    the sensor noise from the residual's first differences (one more simulation). Whiteness: Ljung–Box Q(20)
+//!    of the residual against χ²₂₀(0.99) = 37.6.
 //! 5. Verdict: once a candidate passes every guard, each screened candidate (physical sign, excited, κ ≥ 0.1;
 //!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
 //!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
 //!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
 //!    lowest wins; a runner-up that also pays for itself and whose ΔBIC is within 10 of the winner's, counted
 //!    with the effective samples of the winner's residual, is its look-alike (flagged on both, named in the
-//!    verdict: the record cannot tell them apart). If no candidate passes, or the best is not confirmed (ΔBIC ≥ −10 or the held-out check of
-//!    step 6 fails; its flags say which): "no missing effect found" when the residual is white and
+//!    verdict: the record cannot tell them apart). If no candidate passes, or the best is not confirmed
+//!    (ΔBIC ≥ −10 or the held-out check of step 6 fails; its flags say which): "no missing effect found" when the residual is white and
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
 //! Every residual above has the slow sensor drift of each channel removed (Legendre polynomials of degree 0..=3
@@ -44,7 +48,8 @@
 //!    residual white.
 //!
 //! Limits: one greedy step per call (a second round runs on the vehicle with the first effect added: candidates
-//! are the effects the vehicle lacks, and the amplitudes earlier rounds added re-tune with the base parameters); no anti-alias filter or transient drop (step 1 of §1); no shape grid
+//! are the effects the vehicle lacks, and the amplitudes earlier rounds added re-tune with the base parameters);
+//! no anti-alias filter or transient drop (step 1 of §1); no shape grid
 //! (bump-stop clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); σ and
 //! LM assume white noise (N_eff corrects LM only).
 //!
@@ -522,13 +527,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     // by 10 counted with the effective samples of its residual: the colour of that residual (drift left in,
     // model error below the noise) makes its N samples worth fewer, and two look-alike refits differ by far
     // less than either differs from the baseline (where the held-out check guards the raw-N ΔBIC).
-    let (best_dbic, best_neff) = (refits[0].1.delta_bic, refits[0].2);
-    let look_alikes: Vec<(usize, String, f64)> = refits[1..]
-        .iter()
-        .filter(|(_, r, _)| r.delta_bic < -10.0)
-        .map(|(k, r, _)| (*k, r.name.clone(), (r.delta_bic - best_dbic) * best_neff / nf))
-        .filter(|(_, _, evidence)| *evidence < 10.0)
-        .collect();
+    let look_alikes = look_alikes(&refits, nf);
     let best = refits[0].0;
     for (k, name, evidence) in &look_alikes {
         let sep = separating(&cands[best].name, name);
@@ -572,6 +571,19 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     });
     let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
     Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable })
+}
+
+/// The runner-ups of `refits` (sorted by ΔBIC; each with the effective samples of its residual) the record
+/// cannot tell from the best: (candidate index, name, evidence) for those that pay for themselves (ΔBIC < −10)
+/// and trail the best by less than 10 in ΔBIC scaled by the best residual's effective share N_eff/N.
+fn look_alikes(refits: &[(usize, Refit, f64)], n: f64) -> Vec<(usize, String, f64)> {
+    let (best_dbic, best_neff) = (refits[0].1.delta_bic, refits[0].2);
+    refits[1..]
+        .iter()
+        .filter(|(_, r, _)| r.delta_bic < -10.0)
+        .map(|(k, r, _)| (*k, r.name.clone(), (r.delta_bic - best_dbic) * best_neff / n))
+        .filter(|(_, _, evidence)| *evidence < 10.0)
+        .collect()
 }
 
 /// The verdict when no candidate is confirmed: what the residual looks like.

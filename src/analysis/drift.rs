@@ -175,4 +175,22 @@ mod tests {
         // P_3 by the recursion: (5x³ − 3x)/2.
         assert!((legendre(3, 0.7) - (5.0 * 0.343 - 2.1) / 2.0).abs() < 1e-12);
     }
+
+    #[test]
+    fn only_the_drift_shapes_a_parameter_makes_itself_are_left_to_it() {
+        let n = 1000;
+        let basis = DriftBasis::new(n, 1, DRIFT_DEGREE);
+        // A static offset (the basis's own P0: cos 1) and a fast response with a slow trend in it (cos with the basis
+        // 0.55): the offset's direction leaves the basis, the other shapes stay whole.
+        let offset = DVector::from_element(n, 1.0);
+        let mixed = DVector::from_fn(n, |k, _| (0.3 * k as f64).sin() + 0.01 * k as f64 / n as f64 * 80.0);
+        let q = orthonormal(&[offset.clone(), mixed], n);
+        let kept = basis.orthogonal_to(&q);
+        assert_eq!(kept.columns().count(), DRIFT_DEGREE, "the offset alone is dropped");
+        // A linear trend is still removed in full (projecting each column on span(q) would have left a part).
+        let trend: Vec<f64> = (0..n).map(|k| k as f64 / n as f64).collect();
+        let centred: Vec<f64> = trend.iter().map(|v| v - 0.4995).collect();
+        let left = kept.remove(&centred);
+        assert!(left.iter().map(|v| v * v).sum::<f64>().sqrt() < 1e-9 * n as f64, "trend left: {:e}", left.iter().map(|v| v * v).sum::<f64>().sqrt());
+    }
 }
