@@ -345,6 +345,12 @@ pub fn report(a: &AddedFit) -> String {
         let sd = if sd.is_finite() { format!("± {sd:.3e}") } else { "(no sensitivity: not identified by this record)".to_string() };
         s.push_str(&format!("  {n:<40} {v:>14.6} {sd}{stage}\n"));
     }
+    // The fit's notes after the LM's own reason (of each stage, "…; then …"): parameters that ended on a bound,
+    // rank deficiency, parameters without effect.
+    let notes: Vec<&str> = a.termination.split("; ").skip(1).filter(|n| !n.starts_with("then ")).collect();
+    if !notes.is_empty() {
+        s.push_str(&format!("notes: {}\n", notes.join("; ")));
+    }
     if !a.static_keys.is_empty() {
         s.push_str(&format!("staged: static parameters on the quasi-static {:.0} % of the record, then the dynamic ones on all of it\n", 100.0 * a.quasi_static_share));
     }
