@@ -134,7 +134,8 @@ fn report_tells_the_vehicle_story_channel_by_channel() {
     for ch in &COMPARED[..6] {
         assert!(html.contains(&format!("{ch}, whole record")), "no overlay of {ch}");
     }
-    for part in ["Vehicle as given", "With the added effect (refitted)", "Which effect is missing", "kingpin_friction", "<svg"] {
+    // The verdict names the rack friction as the kingpin friction's look-alike on this record.
+    for part in ["Vehicle as given", "With the added effect (refitted)", "Which effect is missing", "kingpin_friction", "look-alike rack_friction", "cross-correlation with the input", "<svg"] {
         assert!(html.contains(part), "report lacks '{part}'");
     }
     assert!(!html.contains("src=\"http") && !html.contains("href=\"http"), "the page loads nothing from the network");

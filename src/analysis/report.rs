@@ -196,11 +196,19 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     for c in &diagnosis.candidates {
         let _ = write!(s, "<tr><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td></tr>", esc(&c.name), c.err, c.amplitude, c.kappa, c.lm, esc(&c.flags.join("; ")));
     }
-    let _ = write!(s, "</table><p>Residual whiteness of the re-tuned baseline: Ljung–Box Q(20) = {:.1}.</p>", diagnosis.whiteness_q);
+    let _ = write!(
+        s,
+        "</table><p>Residual of the re-tuned baseline: whiteness Ljung–Box Q(20) = {:.1}; cross-correlation with the input Q = {:.1} (threshold {:.1}).</p>",
+        diagnosis.whiteness_q, diagnosis.input_q, diagnosis.input_threshold
+    );
+    if !diagnosis.not_identifiable.is_empty() {
+        let _ = write!(s, "<p>Not identifiable with this data (not excited, absorbed by the re-tune, or below the noise at a typical amplitude): {}.</p>", esc(&diagnosis.not_identifiable.join(", ")));
+    }
     if let Some(a) = added {
         s.push_str("<h2>Refit with the effect added</h2><table><tr><th>parameter</th><th>value</th><th>standard deviation</th></tr>");
         for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
-            let _ = write!(s, "<tr><td><code>{}</code></td><td>{v:.6}</td><td>{sd:.3e}</td></tr>", esc(n));
+            let sd = if sd.is_finite() { format!("{sd:.3e}") } else { "not identified by this record".to_string() };
+            let _ = write!(s, "<tr><td><code>{}</code></td><td>{v:.6}</td><td>{sd}</td></tr>", esc(n));
         }
         s.push_str("</table>");
     }
