@@ -449,29 +449,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         tildes.push(st);
         cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, kappa, lm, flags });
     }
-    // Collinearity guard.
-    for i in 0..cands.len() {
-        for k in 0..cands.len() {
-            if i == k {
-                continue;
-            }
-            let (a, b) = (&tildes[i], &tildes[k]);
-            let d = (dot(a, a) * dot(b, b)).sqrt();
-            if d <= 0.0 {
-                continue;
-            }
-            let cos = dot(a, b) / d;
-            let (ei, ek) = (cands[i].err, cands[k].err);
-            if cos.abs() > 0.9 && (ei - ek).abs() <= 0.2 * ei.max(ek) {
-                let msg = format!(
-                    "ambiguous with {} (cos {cos:.2}); separate by {}",
-                    cands[k].name,
-                    separating(&cands[i].name, &cands[k].name)
-                );
-                cands[i].flags.push(msg);
-            }
-        }
-    }
+    flag_collinear(&mut cands, &tildes);
     cands.sort_by(|a, b| b.err.total_cmp(&a.err));
     let eligible = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected"));
     // Screened: physical sign, excited, not absorbed by the re-tune; the LM test may still fail for effects
@@ -571,6 +549,29 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     });
     let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
     Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable })
+}
+
+/// Guard (c): candidates whose orthogonalised sensitivities are collinear (|cos| > 0.9) with ERRs within 20 % of
+/// each other are flagged "ambiguous with k", with the excitation that separates them.
+fn flag_collinear(cands: &mut [Candidate], tildes: &[Vec<f64>]) {
+    for i in 0..cands.len() {
+        for k in 0..cands.len() {
+            if i == k {
+                continue;
+            }
+            let (a, b) = (&tildes[i], &tildes[k]);
+            let d = (dot(a, a) * dot(b, b)).sqrt();
+            if d <= 0.0 {
+                continue;
+            }
+            let cos = dot(a, b) / d;
+            let (ei, ek) = (cands[i].err, cands[k].err);
+            if cos.abs() > 0.9 && (ei - ek).abs() <= 0.2 * ei.max(ek) {
+                let msg = format!("ambiguous with {} (cos {cos:.2}); separate by {}", cands[k].name, separating(&cands[i].name, &cands[k].name));
+                cands[i].flags.push(msg);
+            }
+        }
+    }
 }
 
 /// The runner-ups of `refits` (sorted by ΔBIC; each with the effective samples of its residual) the record
