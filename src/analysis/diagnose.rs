@@ -12,8 +12,9 @@
 //!    κ_j = ‖s̃_j‖/‖s_j‖; ERR_j = (s̃_jᵀr)²/(‖s̃_j‖²‖r‖²); one-step amplitude α̂_j = s̃_jᵀr/‖s̃_j‖².
 //! 4. Guards: (a) sign: friction and stop amplitudes must be ≥ 0 (rejected otherwise); Δc may be either sign
 //!    (said in the flags); (b) κ < 0.1: "not identifiable with this data (indistinguishable from re-tuning the
-//!    base parameters)", as is a candidate the record does not excite at all; (c) collinearity: |cos(s̃_i, s̃_k)|
-//!    > 0.9 with ERRs within 20 % of each other flags "ambiguous with k" and names the separating excitation;
+//!    base parameters)", as is a candidate the record does not excite at all; (c) collinearity:
+//!    |cos(s̃_i, s̃_k)| > 0.9 with ERRs within 20 % of each other flags "ambiguous with k" and names the separating
+//!    excitation;
 //!    (d) noise: LM_j = N_eff·ERR_j > χ²₁(0.999) = 10.8 with N_eff = N/(1 + 2Σρ(τ)) of the residual less the
 //!    candidate's one-step share (r − α̂_j s̃_j: colour from the missing effect itself is not noise), the sum of
 //!    the residual autocorrelation over the first lags until it drops below 0.05. A candidate below it is

@@ -10,6 +10,7 @@
 //! - Static parameters: those whose sensitivity (RMS of ∂ŷ/∂θ per sample) over the quasi-static samples is at
 //!   least `STATIC_SHARE` (half) of that over the rest — stiffnesses, friction levels, the assist curve; a
 //!   damping's sensitivity scales with the rate and falls far below.
+//!
 //! Limits: the split is by the first-order sensitivity at the start values; a parameter the quasi-static part
 //! excites weakly but the dynamic part strongly is dynamic even if it is "static" by name (a stiffness seen
 //! mostly through a resonance).
