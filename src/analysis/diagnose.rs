@@ -83,6 +83,9 @@ pub struct Candidate {
     pub err: f64,
     /// One-step Gauss–Newton amplitude α̂ (units of `effects.<name>.amplitude`).
     pub amplitude: f64,
+    /// Its standard deviation, σ̂/‖s̃‖ with the sensor noise σ̂ (first differences of the residual) and the
+    /// residual's colour (×√(N/N_eff)); NaN where the record does not excite the candidate.
+    pub amplitude_std: f64,
     /// ‖s̃‖/‖s‖: what re-tuning the base parameters cannot absorb.
     pub kappa: f64,
     /// Score statistic N_eff·ERR.
@@ -448,7 +451,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
             }
         }
         tildes.push(st);
-        cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, kappa, lm, flags });
+        let amplitude_std = if stn2 > 0.0 { (noise_var / stn2 * n as f64 / n_eff).sqrt() } else { f64::NAN };
+        cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, amplitude_std, kappa, lm, flags });
     }
     flag_collinear(&mut cands, &tildes);
     cands.sort_by(|a, b| b.err.total_cmp(&a.err));
@@ -602,13 +606,14 @@ fn noise_verdict(whiteness_q: f64, input_q: f64, input_threshold: f64) -> String
 /// Plain-text report of a diagnosis.
 pub fn report(d: &Diagnosis) -> String {
     let mut s = String::new();
-    s.push_str(&format!("{:<18} {:>8} {:>12} {:>7} {:>10}  flags\n", "candidate", "ERR", "amplitude", "kappa", "LM"));
+    s.push_str(&format!("{:<18} {:>8} {:>12} {:>9} {:>7} {:>10}  flags\n", "candidate", "ERR", "amplitude", "± σ", "kappa", "LM"));
     for c in &d.candidates {
         s.push_str(&format!(
-            "{:<18} {:>8.4} {:>12.4} {:>7.3} {:>10.1}  {}\n",
+            "{:<18} {:>8.4} {:>12.4} {:>9.2e} {:>7.3} {:>10.1}  {}\n",
             c.name,
             c.err,
             c.amplitude,
+            c.amplitude_std,
             c.kappa,
             c.lm,
             c.flags.join("; ")

@@ -192,9 +192,19 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     }
     s.push_str(&spectrum_table(&given, after.as_ref()));
     // The diagnosis.
-    s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>κ</th><th>LM</th><th>flags</th></tr>");
+    s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>± σ</th><th>κ</th><th>LM</th><th>flags</th></tr>");
     for c in &diagnosis.candidates {
-        let _ = write!(s, "<tr><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td></tr>", esc(&c.name), c.err, c.amplitude, c.kappa, c.lm, esc(&c.flags.join("; ")));
+        let _ = write!(
+            s,
+            "<tr><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.2e}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td></tr>",
+            esc(&c.name),
+            c.err,
+            c.amplitude,
+            c.amplitude_std,
+            c.kappa,
+            c.lm,
+            esc(&c.flags.join("; "))
+        );
     }
     let _ = write!(
         s,
