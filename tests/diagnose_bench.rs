@@ -53,6 +53,11 @@ fn hidden_damper_asymmetry_ranked_first() {
     let dg = case("asymmetry", &["effects.damper_asymmetry.enabled=true"], 12);
     let a = assert_found(&dg, "damper_asymmetry");
     assert!((a - 600.0).abs() < 60.0, "amplitude {a}");
+    // The asymmetry is linear in Δc: the one-step amplitude's σ (noise over ‖s̃‖) is the refit's σ (from the
+    // final Jacobian) within 30 %, and the one-step amplitude lies within 4σ of the refitted one.
+    let (c, w) = (&dg.candidates[0], dg.winner.as_ref().unwrap());
+    assert!((c.amplitude_std / w.std_dev - 1.0).abs() < 0.3, "σ one-step {} vs refit {}", c.amplitude_std, w.std_dev);
+    assert!((c.amplitude - w.amplitude).abs() < 4.0 * c.amplitude_std, "{} vs {} ± {}", c.amplitude, w.amplitude, c.amplitude_std);
 }
 
 #[test]
