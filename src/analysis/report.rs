@@ -22,22 +22,29 @@ fn thin(x: &[f64], max: usize) -> Vec<f64> {
     x.iter().step_by(k).copied().collect()
 }
 
+/// One table row of already escaped or formatted cells.
+fn row(cells: &[String]) -> String {
+    let mut s = String::from("<tr>");
+    for c in cells {
+        let _ = write!(s, "<td>{c}</td>");
+    }
+    s + "</tr>"
+}
+
 fn metrics_table(title: &str, c: &Comparison) -> String {
     let mut s = format!("<h3>{}</h3><table><tr><th>channel</th><th>NRMSE</th><th>peak error</th><th>correlation</th><th>ISO/TS 18571 R</th><th>grade</th><th>damage ratio</th><th>verdict</th></tr>", esc(title));
     for ch in &c.channels {
         let m = &ch.metrics;
-        let _ = write!(
-            s,
-            "<tr><td>{}</td><td>{:.4}</td><td>{:.4e}</td><td>{:.4}</td><td>{:.3}</td><td>{}</td><td>{:.3}</td><td>{}</td></tr>",
+        s.push_str(&row(&[
             esc(&m.channel),
-            m.nrmse,
-            m.peak_error,
-            m.correlation,
-            m.iso18571.rating,
+            format!("{:.4}", m.nrmse),
+            format!("{:.4e}", m.peak_error),
+            format!("{:.4}", m.correlation),
+            format!("{:.3}", m.iso18571.rating),
             esc(&m.iso18571.grade),
-            m.damage_ratio,
-            esc(&m.verdict)
-        );
+            format!("{:.3}", m.damage_ratio),
+            esc(&m.verdict),
+        ]));
     }
     s + "</table>"
 }
@@ -194,17 +201,15 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     // The diagnosis.
     s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>± σ</th><th>κ</th><th>LM</th><th>flags</th></tr>");
     for c in &diagnosis.candidates {
-        let _ = write!(
-            s,
-            "<tr><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.2e}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td></tr>",
+        s.push_str(&row(&[
             esc(&c.name),
-            c.err,
-            c.amplitude,
-            c.amplitude_std,
-            c.kappa,
-            c.lm,
-            esc(&c.flags.join("; "))
-        );
+            format!("{:.4}", c.err),
+            format!("{:.4}", c.amplitude),
+            format!("{:.2e}", c.amplitude_std),
+            format!("{:.3}", c.kappa),
+            format!("{:.1}", c.lm),
+            esc(&c.flags.join("; ")),
+        ]));
     }
     let _ = write!(
         s,
