@@ -6,7 +6,7 @@
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
 //! must end at the noise floor; with no hidden effect nothing is found.
 mod common_diagnosis;
-use common_diagnosis::{floor, NOISE};
+use common_diagnosis::{floor, generated, NOISE};
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
 use wheelload::analysis::synthetic::{VehicleData, DRIFT};
@@ -19,14 +19,10 @@ fn case(name: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Exper
 }
 
 fn case_on(name: &str, maneuver: &str, hidden: &[&str], seed: u64) -> (Diagnosis, experiment::Experiment) {
-    let d = std::env::temp_dir().join(format!("wheelload_diagnose_vehicle_{name}_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let data = VehicleData { maneuver, hidden, noise: NOISE, drift: DRIFT, seed };
-    let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
+    let e = generated(&format!("vehicle_{name}"), |v, d| VehicleData { maneuver, hidden, noise: NOISE, drift: DRIFT, seed }.write(v, d));
     let t0 = std::time::Instant::now();
     let dg = diagnose(&e).unwrap();
     println!("== {name} ({:.1} s)\n{}", t0.elapsed().as_secs_f64(), report(&dg));
-    let _ = std::fs::remove_dir_all(&d);
     (dg, e)
 }
 

@@ -3,18 +3,28 @@
 //! the record's quasi-static part alone, the dynamic ones after with those held, and both land on the truth.
 mod common_diagnosis;
 use common_diagnosis::*;
-use wheelload::analysis::add_effect::{fit_staged, report};
+use wheelload::analysis::add_effect::{fit_staged, report, AddedFit};
 use wheelload::analysis::synthetic::{SteeringData, TireData};
 use wheelload::model::vehicle::Vehicle;
+
+/// The staged refit of a generated experiment with `effect` added, printed.
+fn staged(e: &wheelload::analysis::experiment::Experiment, effect: &str) -> AddedFit {
+    let a = fit_staged(e, Some(effect), &[]).unwrap();
+    println!("{}", report(&a));
+    a
+}
+
+/// True when the staged refit fitted `key` in its static stage.
+fn is_static(a: &AddedFit, key: &str) -> bool {
+    a.static_keys.iter().any(|s| s == key)
+}
 
 #[test]
 fn steering_rig_assist_from_the_slow_sweep_then_the_rack_damping_from_the_weave() {
     let e = generated("staged_steering", |v, d| SteeringData { hidden: &["effects.steering_assist.enabled=true"], seed: 21, ..SteeringData::default() }.write(v, d));
-    let a = fit_staged(&e, Some("steering_assist"), &[]).unwrap();
-    println!("{}", report(&a));
-    let is_static = |k: &str| a.static_keys.iter().any(|s| s == k);
+    let a = staged(&e, "steering_assist");
     // The boost curve acts at any speed: static; the rack damping only while the rack moves: dynamic.
-    assert!(is_static("effects.steering_assist.amplitude") && !is_static("steering.rack_damping"), "{:?}", a.static_keys);
+    assert!(is_static(&a, "effects.steering_assist.amplitude") && !is_static(&a, "steering.rack_damping"), "{:?}", a.static_keys);
     // The ±0.5 rad sweep at 0.25 rad/s and the slow start of the weave are the quasi-static part.
     assert!(a.quasi_static_share > 0.25 && a.quasi_static_share < 0.7, "quasi-static share {}", a.quasi_static_share);
     let s = Vehicle::default_car().params.steering;
@@ -33,11 +43,9 @@ fn steering_rig_assist_from_the_slow_sweep_then_the_rack_damping_from_the_weave(
 #[test]
 fn tyre_rig_stiffness_from_the_press_then_damping_and_carcass_from_the_sweep() {
     let e = generated("staged_tire", |v, d| TireData { hidden: &["effects.carcass.enabled=true"], seed: 22, ..TireData::default() }.write(v, d));
-    let a = fit_staged(&e, Some("carcass"), &[]).unwrap();
-    println!("{}", report(&a));
-    let is_static = |k: &str| a.static_keys.iter().any(|s| s == k);
-    assert!(is_static("tire.vertical_stiffness_scale"), "{:?}", a.static_keys);
-    assert!(!is_static("tire.vertical_damping_scale") && !is_static("effects.carcass.amplitude"), "{:?}", a.static_keys);
+    let a = staged(&e, "carcass");
+    assert!(is_static(&a, "tire.vertical_stiffness_scale"), "{:?}", a.static_keys);
+    assert!(!is_static(&a, "tire.vertical_damping_scale") && !is_static(&a, "effects.carcass.amplitude"), "{:?}", a.static_keys);
     let stiffness = fitted(&a, "tire.vertical_stiffness_scale");
     let ring = fitted(&a, "effects.carcass.amplitude");
     assert!((stiffness - 1.04).abs() < 0.005 && (ring - 1.0).abs() < 0.05, "stiffness {stiffness}, ring {ring}");

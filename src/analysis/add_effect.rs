@@ -15,7 +15,7 @@ use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::vehicle_problem::{library, VehicleProblem};
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::analysis::staging;
-use crate::analysis::metrics::nrmse;
+use crate::analysis::metrics::{nrmse, rms};
 use crate::model::vehicle::Vehicle;
 use crate::params;
 use serde::Serialize;
@@ -205,8 +205,7 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         starts.push(from_given.clone());
     }
     if effect.is_some_and(stick_slip) {
-        let rms = |x: &[f64]| full(x).map(|m| resid(&m)).map(|r| (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt());
-        starts.extend(scanned_start(&from_given, nb, &rms));
+        starts.extend(scanned_start(&from_given, nb, &|x: &[f64]| full(x).map(|m| rms(&resid(&m)))));
     }
     let mut best: Option<(FitResult, Vec<String>, f64)> = None;
     for start in &starts {
@@ -215,7 +214,7 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
             best = Some(r);
         }
     }
-    let (r, static_keys, quasi_static_share) = best.expect("at least two starts");
+    let (r, static_keys, quasi_static_share) = best.expect("at least one start");
     let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
     let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {
@@ -321,7 +320,6 @@ fn fit_in_stages(
         }
     }
     let r_all = resid(&model(&values).ok_or("the staged result does not run")?);
-    let rms = |r: &[f64]| (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt();
     let result = FitResult {
         names: free.iter().map(|p| p.name.clone()).collect(),
         values,

@@ -472,12 +472,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let mut refits: Vec<(usize, Refit, f64)> = Vec::new();
     for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
         let lib = pb.library.iter().find(|l| l.name == c.name).expect("library entry");
-        let mut free1 = free.to_vec();
-        for (p, v) in free1.iter_mut().zip(&theta0) {
-            p.start = p.inside(*v);
-        }
         let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
-        free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(start), lib.min, lib.max));
+        let free1 = with_amplitude(free, &theta0, lib, start);
         let refit = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| resid(&m)))
             .map_err(|e| format!("{f}: diagnose: refit of {}: {e}", lib.name))?;
         let y1 = model(&refit.values[..nb], Some((lib.name, refit.values[nb]))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
@@ -528,11 +524,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let held_sse = |m: &[f64]| -> f64 { resid(m).iter().zip(pb.holdout).filter(|(_, h)| **h).map(|(v, _)| v * v).sum() };
     let lib = pb.library.iter().find(|l| l.name == winner.name).expect("library entry");
     let base_tr = fit(free, &mut |x: &[f64]| model(x, None).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
-    let mut free1 = free.to_vec();
-    for (p, v) in free1.iter_mut().zip(&base_tr.values) {
-        p.start = p.inside(*v);
-    }
-    free1.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(winner.amplitude), lib.min, lib.max));
+    let free1 = with_amplitude(free, &base_tr.values, lib, winner.amplitude);
     let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m)))
         .map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
     let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
@@ -554,6 +546,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     });
     let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
     Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable })
+}
+
+/// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their
+/// bounds): the free parameters of a refit with the effect.
+fn with_amplitude(free: &[FreeParam], at: &[f64], lib: &Lib, start: f64) -> Vec<FreeParam> {
+    let mut all: Vec<FreeParam> = free.iter().zip(at).map(|(p, v)| FreeParam { start: p.inside(*v), ..p.clone() }).collect();
+    all.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(start), lib.min, lib.max));
+    all
 }
 
 /// Guard (c): candidates whose orthogonalised sensitivities are collinear (|cos| > 0.9) with ERRs within 20 % of

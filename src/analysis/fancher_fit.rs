@@ -21,6 +21,7 @@
 //! recursion starts on the midline at the first sample, as `fancher::run` does; noise on x (spurious reversals)
 //! is not modelled: filter x first.
 
+use crate::analysis::metrics::rms;
 use crate::analysis::fit::{covariance, fit, FitResult, FreeParam};
 use crate::model::effects::fancher::{self, Envelopes};
 use nalgebra::{DMatrix, DVector};
@@ -54,9 +55,6 @@ fn residual_of(env: &Envelopes, beta: f64, x: &[f64], y: &[f64]) -> Vec<f64> {
     fancher::run(env, beta, x).iter().zip(y).map(|(m, d)| m - d).collect()
 }
 
-fn rms(r: &[f64]) -> f64 {
-    (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt()
-}
 
 /// One-shot fit of all coefficients and β from `start` (degrees are the start's lengths − 1).
 pub fn fit_one_shot(x: &[f64], y: &[f64], start: &Envelopes, beta_start: f64) -> Result<FancherFit, String> {

@@ -73,6 +73,11 @@ pub fn range(x: &[f64]) -> f64 {
     }
 }
 
+/// Root mean square of `x` (0 for an empty slice).
+pub fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
+}
+
 pub fn rms_diff(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len()).max(1);
     (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / n as f64).sqrt()

@@ -8,9 +8,9 @@
 //! - `rig = "kc_rig"`: toe, camber, wheel-centre lateral and longitudinal position against the travel (and
 //!   pad forces); base: the corner axle's K&C curves of the compared channels (`analysis::kc_fit`);
 //!   candidate: the K&C hysteresis.
-//! - `rig = "steering_rig"`: steering-wheel torque and rack travel against the steering-wheel angle; base: the
-//!   torsion-bar rate `steering.torsion_bar_rate` and the rack damping `steering.rack_damping`; candidates:
-//!   kingpin and rack friction, the assist, freeplay.
+//! - `rig = "steering_rig"`: steering-wheel torque, rack travel and tie-rod force against the steering-wheel
+//!   angle; base: the torsion-bar rate `steering.torsion_bar_rate` and the rack damping `steering.rack_damping`;
+//!   candidates: kingpin and rack friction, the assist, freeplay.
 //! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the scales on the tyre file's
 //!   vertical stiffness and damping `tire.vertical_stiffness_scale`, `tire.vertical_damping_scale`; candidates:
 //!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track).
@@ -134,6 +134,6 @@ impl<'a> VehicleProblem<'a> {
 
     /// RMS of the stacked range-normalised residual.
     pub fn score(&self, model: &[f64]) -> f64 {
-        (self.y.iter().zip(model).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / self.y.len().max(1) as f64).sqrt()
+        crate::analysis::metrics::rms_diff(&self.y, model)
     }
 }

@@ -22,7 +22,11 @@ pub struct SteeringRigOutput {
     pub sw_torque: Vec<f64>,
     pub rack: Vec<f64>,
     pub assist_torque: Vec<f64>,
-    /// Sum of both tie rods' force on the rack (N, + steers left).
+    /// Sum of both tie rods' force on the rack (N, + steers left): F_tr = F_load + F_kp − m_kp·ẍ_r, the rig's load,
+    /// both kingpins' friction torque reflected to the rack through the steer-curve slope g = dδ/dx_r (rad/m),
+    /// F_kp = −Σ_sides g·T_kp(g ẋ_r) (`VehicleModel::kingpin_friction_at_rack`), and their inertia reflected the
+    /// same way, m_kp = Σ J_kp g² (`kingpin_inertia_at_rack`, kg), times the rack's acceleration. The rack's own
+    /// friction and damping act between the rack and its housing, not in the rods.
     pub tie_rod_force: Vec<f64>,
 }
 
