@@ -159,11 +159,10 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     let time = e.meas.time.clone();
     let ch = |n: &str| e.meas.channel(n);
     let has = |n: &str| e.spec.drive.iter().any(|d| d == n);
+    const DRIVES: [&str; 5] = ["driver.sw_angle", "driver.sw_torque", "driver.drive_torque", "driver.brake_torque", "body.vx"];
     for d in &e.spec.drive {
-        if !["driver.sw_angle", "driver.sw_torque", "driver.drive_torque", "driver.brake_torque"].contains(&d.as_str()) {
-            return Err(format!(
-                "{f}: drive: the vehicle rig cannot be driven by '{d}' (driver.sw_angle, driver.sw_torque, driver.drive_torque, driver.brake_torque)"
-            ));
+        if !DRIVES.contains(&d.as_str()) {
+            return Err(format!("{f}: drive: the vehicle rig cannot be driven by '{d}' ({})", DRIVES.join(", ")));
         }
     }
     if has("driver.sw_angle") && has("driver.sw_torque") {
@@ -177,6 +176,18 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     }
     if has("driver.drive_torque") != has("driver.brake_torque") {
         return Err(format!("{f}: drive: driver.drive_torque and driver.brake_torque go together"));
+    }
+    if has("body.vx") && has("driver.drive_torque") {
+        return Err(format!("{f}: drive: give the measured speed body.vx or the drive and brake torques, not both"));
+    }
+    if let Some(v) = has("body.vx").then(|| ch("body.vx")).flatten() {
+        // The measured speed: the run starts at its first value and the speed driver follows it (a slightly
+        // negative reading at standstill is a sensor's zero: the driver has no reverse, it holds the car).
+        if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
+            return Err(format!("{f}: body.vx: {bad} m/s: a measured speed must be finite"));
+        }
+        m.initial_speed = v[0].max(0.0);
+        m.speed = SpeedSpec::follow(time.clone(), v);
     }
     if has("driver.drive_torque") {
         m.speed = SpeedSpec::Open(TorqueTableSpec {

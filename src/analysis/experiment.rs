@@ -20,7 +20,8 @@
 //! ```
 //! Vehicle rig: the manoeuvre file is used as given (road, initial speed, duration, speed control), except that
 //! drive channels replace its inputs: `driver.sw_angle` (rad) or `driver.sw_torque` (N.m) become a `table`
-//! steering input, `driver.drive_torque` + `driver.brake_torque` (both, N.m) an `open` speed input. The duration
+//! steering input, `driver.drive_torque` + `driver.brake_torque` (both, N.m) an `open` speed input, or the
+//! measured speed `body.vx` (m/s) a `follow` speed input (the run starts at its first value). The duration
 //! is cut to the measurement's. The bench's force channel is `bench.force` (N).
 //! Rig channels (drive → compare): kc_rig `susp.<c>.travel` [+ `tire.<c>.Fx/Fy/Mz`] → any of
 //! `wheel.<c>.toe/camber/lateral/longitudinal`; tire_rig any of `pad.z/x/y/yaw` → any of `wheel.<c>.Fx … Mz`;

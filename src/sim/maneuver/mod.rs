@@ -188,6 +188,9 @@ impl Maneuver {
                 };
                 SpeedController::new(SpeedMode::Open { drive, brake }, 0.0, 0.0, info)
             }
+            SpeedSpec::Follow { time, speed, kp, ki } => {
+                SpeedController::new(SpeedMode::Follow { speed: Table1::new(time.clone(), speed.clone()) }, *kp, *ki, info)
+            }
             SpeedSpec::Coast => SpeedController::new(SpeedMode::Coast, 0.0, 0.0, info),
         };
         Ok(ManeuverDriver { steer, speed })

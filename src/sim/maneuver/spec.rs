@@ -325,8 +325,25 @@ pub enum SpeedSpec {
     },
     /// Open-loop torques from a table.
     Open(TorqueTableSpec),
+    /// Target speed from a measured history (inline `time` and `speed` arrays, m/s): PI control with the
+    /// history's slope as feed-forward (a vehicle test replayed on its measured speed).
+    Follow {
+        time: Vec<f64>,
+        speed: Vec<f64>,
+        #[serde(default = "d_kp")]
+        kp: f64,
+        #[serde(default = "d_ki")]
+        ki: f64,
+    },
     /// No drive, no brake.
     Coast,
+}
+
+impl SpeedSpec {
+    /// Follow the speed history (`time`, `speed`) with the default gains.
+    pub fn follow(time: Vec<f64>, speed: Vec<f64>) -> Self {
+        SpeedSpec::Follow { time, speed, kp: d_kp(), ki: d_ki() }
+    }
 }
 
 impl Default for SpeedSpec {
@@ -501,6 +518,14 @@ impl Maneuver {
                 if t.file.is_none() && t.drive_torque.is_none() {
                     return bad("speed.drive_torque", "missing (or give `file`)".into());
                 }
+            }
+            SpeedSpec::Follow { time, speed, kp, ki } => {
+                check_table(file, "speed", &None, &Some(time.clone()), &[("speed", &Some(speed.clone()))])?;
+                if let Some(v) = speed.iter().find(|v| !v.is_finite()) {
+                    return bad("speed.speed", format!("{v} m/s: a followed speed must be finite"));
+                }
+                nonneg("speed.kp", *kp)?;
+                nonneg("speed.ki", *ki)?;
             }
             SpeedSpec::Coast => {}
         }

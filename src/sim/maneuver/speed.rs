@@ -1,5 +1,5 @@
-//! Longitudinal driver: speed hold and ramp (PI with feed-forward), straight-line braking, open-loop torque tables,
-//! coasting. Output is (drive torque, brake torque), totals at the wheels (Nm, both >= 0, clamped to the vehicle's
+//! Longitudinal driver: speed hold and ramp (PI with feed-forward), a followed speed history (a measured one,
+//! PI with its slope as feed-forward), straight-line braking, open-loop torque tables, coasting. Output is (drive torque, brake torque), totals at the wheels (Nm, both >= 0, clamped to the vehicle's
 //! maxima); torque = m r a_cmd with m the vehicle mass and r the wheel radius.
 //!
 //! Speed control: a_cmd = a_ff + kp (v_t - vx) + ki integral(v_t - vx) dt (kp 1/s, ki 1/s^2; defaults 2 and 1 give
@@ -18,6 +18,8 @@ pub enum SpeedMode {
     Ramp { from: f64, to: f64, rate: f64, t_start: f64 },
     Brake { t_start: f64, decel: Option<f64>, torque: Option<f64>, ramp_time: f64, hold: bool, v_hold: f64 },
     Open { drive: Table1, brake: Option<Table1> },
+    /// Target speed from a table (a measured history): feed-forward its slope over ±`FOLLOW_SLOPE_WINDOW`.
+    Follow { speed: Table1 },
     Coast,
 }
 
@@ -38,6 +40,9 @@ pub struct SpeedController {
 const STOP_SPEED: f64 = 0.1;
 /// The speed integral only runs within this error band (m/s): no wind-up on large set-point changes.
 const INTEG_BAND: f64 = 1.0;
+/// Half-width (s) of the central difference that gives a followed speed history its feed-forward acceleration:
+/// wide enough that a measured speed's noise does not reach the torque, short against a braking's build-up.
+const FOLLOW_SLOPE_WINDOW: f64 = 0.05;
 /// Deceleration loop gains: proportional (-) and integral (1/s).
 const DECEL_KP: f64 = 0.5;
 const DECEL_KI: f64 = 2.0;
@@ -117,6 +122,12 @@ impl SpeedController {
                 }
                 (0.0, tb)
             }
+            SpeedMode::Follow { speed } => {
+                let h = FOLLOW_SLOPE_WINDOW;
+                // No reverse: a negative reading (a sensor's zero at standstill) is a target of 0.
+                let (vt, aff) = (speed.eval(v.t).max(0.0), (speed.eval(v.t + h) - speed.eval(v.t - h)) / (2.0 * h));
+                self.track(vt, aff, v.vx, dt)
+            }
             SpeedMode::Open { .. } | SpeedMode::Coast => self.open_loop(v.t).expect("open-loop modes"),
         }
     }
@@ -136,7 +147,7 @@ impl SpeedController {
                 Some((d, b))
             }
             SpeedMode::Coast => Some((0.0, 0.0)),
-            SpeedMode::Ramp { .. } | SpeedMode::Brake { .. } => None,
+            SpeedMode::Ramp { .. } | SpeedMode::Brake { .. } | SpeedMode::Follow { .. } => None,
         }
     }
 
