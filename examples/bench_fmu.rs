@@ -49,11 +49,8 @@ fn main() {
     package::write_fmu(&files, "wheelload", "bench", H, &package::find_binary().unwrap(), &fmu).unwrap();
     let import: Fmi2Import = fmi::import::from_path(&fmu).unwrap();
     let vr = |s: &str| import.model_description().model_variable_by_name(s).unwrap().value_reference;
-    let loads: Vec<_> = ["FL", "FR", "RL", "RR"]
-        .iter()
-        .flat_map(|c| ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{c}.{q}")))
-        .map(|s| vr(&s))
-        .collect();
+    let loads: Vec<_> =
+        ["FL", "FR", "RL", "RR"].iter().flat_map(|c| ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{c}.{q}"))).map(|s| vr(&s)).collect();
     let (v_sw, v_drive) = (vr("driver.sw_angle"), vr("driver.drive_torque"));
     let (mut imported, mut in_step) = (f64::INFINITY, Duration::ZERO);
     for run in 0..5 {

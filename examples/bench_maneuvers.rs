@@ -18,7 +18,7 @@ fn main() {
         if maneuver::builtin().iter().any(|(n, _)| *n == arg) {
             only.push(arg);
         } else if arg == "--all-effects" {
-            for e in wheelload::model::effects::catalogue() {
+            for e in wheelload::model::effects::CATALOGUE {
                 base.set(&format!("effects.{}.enabled=true", e.name)).expect("effect");
             }
         } else if arg.contains('=') {
@@ -36,10 +36,7 @@ fn main() {
         v
     };
     let (half, quarter) = (at_step(0.5), at_step(0.25));
-    println!(
-        "{:<22} {:>9} {:>10} {:>12}   worst wheel-load change (RMS over range) against h/2 | h/4",
-        "manoeuvre", "sim time", "wall", "x real time"
-    );
+    println!("{:<22} {:>9} {:>10} {:>12}   worst wheel-load change (RMS over range) against h/2 | h/4", "manoeuvre", "sim time", "wall", "x real time");
     let opt = RunOptions { sample_rate: Some(100.0), progress: false };
     // One untimed run first: the first timed manoeuvre would otherwise pay for cold caches and page faults.
     let (m, dir) = maneuver::load("ride_bump").unwrap();
@@ -72,10 +69,7 @@ fn main() {
         let at_h = run(&base, &m, &dir, &every_step).unwrap();
         let w2 = at_h.wheel_load_change(&run(&half, &m, &dir, &every_step).unwrap());
         let w4 = at_h.wheel_load_change(&run(&quarter, &m, &dir, &every_step).unwrap());
-        println!(
-            "{name:<22} {:>7.1} s {:>8.3} s {:>11.0}x   {:.2e} ({}) | {:.2e} ({})",
-            m.duration, wall, m.duration / wall, w2.0, w2.1, w4.0, w4.1
-        );
+        println!("{name:<22} {:>7.1} s {:>8.3} s {:>11.0}x   {:.2e} ({}) | {:.2e} ({})", m.duration, wall, m.duration / wall, w2.0, w2.1, w4.0, w4.1);
     }
     println!(
         "step h = {h} s (Runge-Kutta order {}), timed runs recording at 100 Hz, wall time best of 3; changes at every step of h",

@@ -12,9 +12,16 @@ use wheelload::model::vehicle::Vehicle;
 
 fn main() {
     let dir = std::env::temp_dir().join(format!("wheelload-bench-vehicle-fit-{}", std::process::id()));
-    let data = VehicleData { maneuver: "iso3888_lane_change", hidden: &["effects.kingpin_friction.enabled=true"], noise: 0.01, drift: wheelload::analysis::synthetic::DRIFT, seed: 3 };
+    let data = VehicleData {
+        maneuver: "iso3888_lane_change",
+        hidden: &["effects.kingpin_friction.enabled=true"],
+        noise: 0.01,
+        drift: wheelload::analysis::synthetic::DRIFT,
+        seed: 3,
+    };
     let e = experiment::load(&data.write(&Vehicle::default_car(), &dir).unwrap()).unwrap();
-    let free: Vec<String> = ["steering.torsion_bar_rate", "steering.rack_damping", "axle.front.compliance.toe_per_lateral_force"].iter().map(|s| s.to_string()).collect();
+    let free: Vec<String> =
+        ["steering.torsion_bar_rate", "steering.rack_damping", "axle.front.compliance.toe_per_lateral_force"].iter().map(|s| s.to_string()).collect();
     let mut best = f64::INFINITY;
     let mut last = None;
     for _ in 0..3 {

@@ -3,13 +3,15 @@
 //! Layout (see DESIGN.md in the shared folder):
 //! - [`params`]: the parameter table mechanism (one declaration per parameter: key, unit, bounds, default, doc).
 //! - [`ports`]: the port table (inputs, outputs, parameters, states) that the CLI, the CSV writer and the FMU share.
+//! - [`rig`]: the kinds of experiment (test rigs and the vehicle), shared by the effect descriptors and the analysis.
 //! - [`model`]: the physics components (body, suspension, tire, steering, driveline, road).
 //! - [`sim`]: assembly of the full vehicle, the integrator, manoeuvres and drivers, recording.
-pub mod params;
-pub mod ports;
-pub mod model;
-pub mod sim;
+pub mod analysis;
 pub mod cli;
 pub mod fmi;
 pub mod fmu;
-pub mod analysis;
+pub mod model;
+pub mod params;
+pub mod ports;
+pub mod rig;
+pub mod sim;

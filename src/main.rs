@@ -232,16 +232,16 @@ fn main() -> ExitCode {
         Command::Params { vehicle } => cli::params(vehicle.as_deref().map(Path::new)),
         Command::Effects => cli::effects(),
         Command::Diagnose { experiment, json } => cli::diagnose(&experiment, json.as_deref()),
-        Command::Compare { experiment, json } => {
-            wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}"))
-        }
+        Command::Compare { experiment, json } => wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}")),
         Command::Fit { rig, add: Some(effect), free, staged, out, json, .. } => {
             cli::close_loop::fit_experiment(Path::new(&rig), Some(&effect), &free, staged, out.as_deref(), json.as_deref())
         }
         Command::Fit { rig, add: None, free, staged, out, json, .. } if Path::new(&rig).is_file() => {
             cli::close_loop::fit_experiment(Path::new(&rig), None, &free, staged, out.as_deref(), json.as_deref())
         }
-        Command::Fit { staged: true, rig, .. } => Err(format!("fit {rig}: --staged is for experiment files (the suspension bench fit is staged by its --static and --dynamic records)")),
+        Command::Fit { staged: true, rig, .. } => {
+            Err(format!("fit {rig}: --staged is for experiment files (the suspension bench fit is staged by its --static and --dynamic records)"))
+        }
         Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, input, no_hysteresis, out, json, .. } => cli::fit::run(&cli::fit::Args {
             rig: &rig,
             vehicle: vehicle.as_deref(),

@@ -158,10 +158,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), String>
     impl S<'_> {
         fn check(&mut self, k: &str, meta: &Meta) -> bool {
             if !self.value.is_finite() || self.value < meta.min || self.value > meta.max {
-                self.err = Some(format!(
-                    "{k} = {} is outside its physical range [{}, {}] {}",
-                    self.value, meta.min, meta.max, meta.unit
-                ));
+                self.err = Some(format!("{k} = {} is outside its physical range [{}, {}] {}", self.value, meta.min, meta.max, meta.unit));
                 return false;
             }
             true
@@ -248,7 +245,11 @@ pub fn set_text(p: &mut dyn Params, key: &str, value: &str) -> Result<(), String
     }
     let mut s = S { path: Path::default(), key, value, found: false };
     p.visit(&mut s);
-    if s.found { Ok(()) } else { Err(format!("unknown text parameter '{key}'")) }
+    if s.found {
+        Ok(())
+    } else {
+        Err(format!("unknown text parameter '{key}'"))
+    }
 }
 
 /// Reads a parameter tree from a TOML table. Every key must be known and every value within bounds; keys
@@ -281,10 +282,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
                 }
             };
             if !x.is_finite() || x < meta.min || x > meta.max {
-                self.errors.push(format!(
-                    "{k} = {x} is outside its physical range [{}, {}] {}",
-                    meta.min, meta.max, meta.unit
-                ));
+                self.errors.push(format!("{k} = {x} is outside its physical range [{}, {}] {}", meta.min, meta.max, meta.unit));
                 return None;
             }
             Some(x)
@@ -452,7 +450,11 @@ pub fn to_documented_toml(p: &mut dyn Params, header: &str) -> String {
 /// A real printed so that TOML reads it back as a float, exactly.
 fn fmt_real(x: f64) -> String {
     let s = format!("{x:?}");
-    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") { s } else { format!("{s}.0") }
+    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    }
 }
 
 #[cfg(test)]

@@ -60,11 +60,7 @@ fn malformed_and_missing_files_are_errors() {
     let (ok, err, exists) = simulate_with("wrongtype", Some("[body]\nmass = \"heavy\"\n"), &[]);
     assert!(!ok && !exists && err.contains("body.mass") && err.contains("expected a number"), "{err}");
     let dir = scratch("missing");
-    let o = wheelload()
-        .args(["simulate", "--maneuver", "ride_bump", "--vehicle", "/nonexistent/car.toml", "--out"])
-        .arg(dir.join("o.csv"))
-        .output()
-        .unwrap();
+    let o = wheelload().args(["simulate", "--maneuver", "ride_bump", "--vehicle", "/nonexistent/car.toml", "--out"]).arg(dir.join("o.csv")).output().unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/nonexistent/car.toml"));
     let (ok, err, _) = simulate_with("tire", Some("[tire]\nfile = \"nope.tir\"\n"), &[]);
     assert!(!ok && err.contains("nope.tir"), "{err}");
@@ -145,7 +141,11 @@ fn compare_runs_an_experiment_and_writes_json() {
         .unwrap();
     assert!(o.status.success());
     let exp = dir.join("exp.toml");
-    std::fs::write(&exp, "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n").unwrap();
+    std::fs::write(
+        &exp,
+        "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n",
+    )
+    .unwrap();
     let json = dir.join("cmp.json");
     let o = wheelload().arg("compare").arg(&exp).arg("--json").arg(&json).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -154,7 +154,11 @@ fn compare_runs_an_experiment_and_writes_json() {
     // The measurement has strut friction, the default model has not: a clear, non-zero error.
     assert!(nrmse > 0.02, "{nrmse}");
     let bad = dir.join("bad.toml");
-    std::fs::write(&bad, "rig = \"suspension_bench\"\nmeasurements = \"nope.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n").unwrap();
+    std::fs::write(
+        &bad,
+        "rig = \"suspension_bench\"\nmeasurements = \"nope.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n",
+    )
+    .unwrap();
     let o = wheelload().arg("compare").arg(&bad).output().unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("nope.csv"));
 }

@@ -69,7 +69,9 @@ fn bad_add_and_free_are_named_and_write_nothing() {
     let d = scratch("bad");
     let exp = BenchData::default().write(&Vehicle::default_car(), &d).unwrap();
     let car = d.join("never.toml");
-    for (args, expect) in [(&["--add", "carcass"][..], "not identifiable on this rig"), (&["--add", "strut_friction", "--free", "axle.front.nope"][..], "--free axle.front.nope")] {
+    for (args, expect) in
+        [(&["--add", "carcass"][..], "not identifiable on this rig"), (&["--add", "strut_friction", "--free", "axle.front.nope"][..], "--free axle.front.nope")]
+    {
         let o = wheelload().arg("fit").arg(&exp).args(args).arg("--out").arg(&car).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success() && err.contains(expect), "{args:?}: {err}");

@@ -86,7 +86,10 @@ fn baseline_without_friction_fails_at_reversals_and_friction_model_reaches_the_n
     si_csv(&d, &t, &z, &f);
     let base = run(&d, "");
     let m = &base.channels[0].metrics;
-    println!("baseline: NRMSE {:.4}, R {:.4} ({}), corr {:.4}, D ratio {:.4}, verdict {}", m.nrmse, m.iso18571.rating, m.iso18571.grade, m.correlation, m.damage_ratio, m.verdict);
+    println!(
+        "baseline: NRMSE {:.4}, R {:.4} ({}), corr {:.4}, D ratio {:.4}, verdict {}",
+        m.nrmse, m.iso18571.rating, m.iso18571.grade, m.correlation, m.damage_ratio, m.verdict
+    );
     assert!(m.nrmse > 2.0 * NOISE, "baseline NRMSE {} should exceed the noise {NOISE}", m.nrmse);
     for w in &base.channels[0].worst_windows {
         println!("  window {:.2}-{:.2} s NRMSE {:.4}: {:?}", w.t_start, w.t_end, w.nrmse, w.events.iter().map(|e| e.kind.as_str()).collect::<Vec<_>>());
@@ -126,7 +129,10 @@ fn baseline_without_friction_fails_at_reversals_and_friction_model_reaches_the_n
     assert!(sp.coherence[0].coherent_share < sp.coherence[0].threshold, "{sp:?}");
     let m = &fric.channels[0].metrics;
     let i = &m.iso18571;
-    println!("with friction: NRMSE {:.4}, R {:.4} (Z {:.4} EP {:.4} EM {:.4} ES {:.4}), D ratio {:.4}, verdict {}", m.nrmse, i.rating, i.corridor, i.phase, i.magnitude, i.slope, m.damage_ratio, m.verdict);
+    println!(
+        "with friction: NRMSE {:.4}, R {:.4} (Z {:.4} EP {:.4} EM {:.4} ES {:.4}), D ratio {:.4}, verdict {}",
+        m.nrmse, i.rating, i.corridor, i.phase, i.magnitude, i.slope, m.damage_ratio, m.verdict
+    );
     assert!(m.nrmse < 1.5 * NOISE && m.nrmse > 0.8 * NOISE, "NRMSE {} vs noise floor {NOISE}", m.nrmse);
     assert!(i.rating > 0.9, "ISO rating {}", i.rating);
     assert!(fric.notes.iter().any(|n| n.contains("ISO/TS 18571 rated on block means")), "{:?}", fric.notes);
@@ -150,7 +156,12 @@ fn mapped_units_give_the_si_metrics() {
     write_csv(&d2.join("meas.csv"), "z_mm,time,F_kN", (0..t.len()).map(|k| format!("{:?},{:?},{:?}", z[k] * 1e3, t[k], f[k] * 1e-3)));
     let mapped = run(&d2, "[channels.\"susp.FL.travel\"]\ncolumn = \"z_mm\"\nunit = \"mm\"\n[channels.\"bench.force\"]\ncolumn = \"F_kN\"\nunit = \"kN\"\n");
     let (a, b) = (&si.channels[0].metrics, &mapped.channels[0].metrics);
-    for (x, y, what) in [(a.nrmse, b.nrmse, "nrmse"), (a.iso18571.rating, b.iso18571.rating, "iso"), (a.damage_ratio, b.damage_ratio, "damage"), (a.correlation, b.correlation, "corr")] {
+    for (x, y, what) in [
+        (a.nrmse, b.nrmse, "nrmse"),
+        (a.iso18571.rating, b.iso18571.rating, "iso"),
+        (a.damage_ratio, b.damage_ratio, "damage"),
+        (a.correlation, b.correlation, "corr"),
+    ] {
         assert!((x - y).abs() <= 1e-6 * x.abs().max(1e-12), "{what}: {x} vs {y}");
     }
 }

@@ -13,7 +13,9 @@ fn experiment(d: &Path, extra: &str) -> std::path::PathBuf {
     let p = d.join("exp.toml");
     std::fs::write(
         &p,
-        format!("rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [\"driver.sw_angle\"]\ncompare = [\"wheel.FL.Fz\"]\n{extra}"),
+        format!(
+            "rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [\"driver.sw_angle\"]\ncompare = [\"wheel.FL.Fz\"]\n{extra}"
+        ),
     )
     .unwrap();
     p
@@ -45,7 +47,11 @@ fn vehicle_rig_replays_the_measured_steering() {
     println!("stiffer front spring: NRMSE {:.5}, R {:.4}, D ratio {:.4}", m1.nrmse, m1.iso18571.rating, m1.damage_ratio);
     assert!(m1.nrmse > m0.nrmse, "{} vs {}", m1.nrmse, m0.nrmse);
 
-    std::fs::write(d.join("bad.toml"), "rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [\"wheel.FL.Fz\"]\ncompare = [\"driver.sw_angle\"]\n").unwrap();
+    std::fs::write(
+        d.join("bad.toml"),
+        "rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [\"wheel.FL.Fz\"]\ncompare = [\"driver.sw_angle\"]\n",
+    )
+    .unwrap();
     let e = compare_experiment(&d.join("bad.toml")).unwrap_err();
     assert!(e.contains("cannot be driven by 'wheel.FL.Fz'"), "{e}");
     let _ = std::fs::remove_dir_all(&d);

@@ -38,7 +38,10 @@ fn a_hidden_carcass_on_a_slow_load_unload_is_not_identifiable_with_this_data() {
     // 0.3–1.5 Hz: far below the ring's 82 Hz vertical mode the ring moves with the rim, and what is left of it
     // after the stiffness re-tunes is below the noise, at the truth's amplitude as at any typical one. The
     // diagnosis must say that, not claim the effect absent on the strength of its low score.
-    let e = load("carcass_slow", TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, sweep_from: 0.3, sweep_to: 1.5, ..TireData::default() });
+    let e = load(
+        "carcass_slow",
+        TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, sweep_from: 0.3, sweep_to: 1.5, ..TireData::default() },
+    );
     let dg = wheelload::analysis::diagnose::diagnose(&e).unwrap();
     println!("{}", wheelload::analysis::diagnose::report(&dg));
     assert!(dg.winner.is_none(), "{}", wheelload::analysis::diagnose::report(&dg));
@@ -46,7 +49,11 @@ fn a_hidden_carcass_on_a_slow_load_unload_is_not_identifiable_with_this_data() {
     let carcass = dg.candidates.iter().find(|c| c.name == "carcass").unwrap();
     assert!(carcass.flags.iter().any(|f| f.contains("not identifiable with this data")), "{:?}", carcass.flags);
     // The 2–80 Hz sweep of the test above excites it: there the check passes.
-    let swept = wheelload::analysis::diagnose::diagnose(&load("carcass_swept", TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, ..TireData::default() })).unwrap();
+    let swept = wheelload::analysis::diagnose::diagnose(&load(
+        "carcass_swept",
+        TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 3, ..TireData::default() },
+    ))
+    .unwrap();
     assert!(!swept.not_identifiable.iter().any(|n| n == "carcass"), "{}", wheelload::analysis::diagnose::report(&swept));
 }
 
@@ -59,7 +66,8 @@ fn control_tire_record_finds_no_missing_effect() {
 fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_halves_the_error() {
     // Slip-angle steps at 0.5, 1 and 1.5 times the nominal load on a belt at 3 m/s: the force builds up over a
     // relaxation length that the hidden effect makes load dependent (shorter at low load, longer at high).
-    let e = load_flat_track("relaxation", FlatTrackData { hidden: &["effects.tire_relaxation.enabled=true"], noise: NOISE, seed: 11, ..FlatTrackData::default() });
+    let e =
+        load_flat_track("relaxation", FlatTrackData { hidden: &["effects.tire_relaxation.enabled=true"], noise: NOISE, seed: 11, ..FlatTrackData::default() });
     assert_named(&e, "tire_relaxation");
     let a = fit_with_effect(&e, "tire_relaxation", &[]).unwrap();
     println!("{}", wheelload::analysis::add_effect::report(&a));
@@ -109,7 +117,9 @@ fn hidden_carcass_hysteresis_is_found_on_a_vehicle_whose_carcass_lacks_it() {
     // mode, 50–110 Hz, makes the ring move.
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_carcass_hysteresis_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    let file = TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 14, sweep_from: 50.0, sweep_to: 110.0, ..TireData::default() }.write(&Vehicle::default_car(), &d).unwrap();
+    let file = TireData { hidden: &["effects.carcass.enabled=true"], noise: NOISE, seed: 14, sweep_from: 50.0, sweep_to: 110.0, ..TireData::default() }
+        .write(&Vehicle::default_car(), &d)
+        .unwrap();
     let mut text = std::fs::read_to_string(&file).unwrap();
     text.push_str("set = [\"effects.carcass.enabled=true\", \"effects.carcass_hysteresis.enabled=false\"]\n");
     std::fs::write(&file, text).unwrap();

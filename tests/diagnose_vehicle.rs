@@ -56,7 +56,8 @@ fn hidden_load_dependent_relaxation_is_found_on_a_lane_change_within_three_perce
 
 /// Per channel of `COMPARED`: the RMS of the range-scaled residual over the channel's segment (its NRMSE).
 fn channel_nrmse(e: &experiment::Experiment, model: &[f64]) -> Vec<f64> {
-    let y = wheelload::analysis::vehicle_problem::VehicleProblem::from_experiment(e).unwrap().y;
+    let p = wheelload::analysis::problem::problem(e, &[]).unwrap();
+    let y = p.measured();
     let n = y.len() / COMPARED.len();
     (0..COMPARED.len()).map(|k| ((k * n..(k + 1) * n).map(|i| (y[i] - model[i]).powi(2)).sum::<f64>() / n as f64).sqrt()).collect()
 }
@@ -131,7 +132,15 @@ fn report_tells_the_vehicle_story_channel_by_channel() {
         assert!(html.contains(&format!("{ch}, whole record")), "no overlay of {ch}");
     }
     // The verdict names the rack friction as the kingpin friction's look-alike on this record.
-    for part in ["Vehicle as given", "With the added effect (refitted)", "Which effect is missing", "kingpin_friction", "look-alike rack_friction", "cross-correlation with the input", "<svg"] {
+    for part in [
+        "Vehicle as given",
+        "With the added effect (refitted)",
+        "Which effect is missing",
+        "kingpin_friction",
+        "look-alike rack_friction",
+        "cross-correlation with the input",
+        "<svg",
+    ] {
         assert!(html.contains(part), "report lacks '{part}'");
     }
     assert!(!html.contains("src=\"http") && !html.contains("href=\"http"), "the page loads nothing from the network");

@@ -1,6 +1,7 @@
 //! Effects: residual signatures against closed-form results, amplitude zero = switched off, stability.
 
 mod common_sim;
+use wheelload::model::effects::kc_hysteresis::KcMemory;
 use common_sim::*;
 use std::path::Path;
 use wheelload::model::corner::Corner;
@@ -223,7 +224,11 @@ fn hydraulic_assist_carries_the_rack_force_by_its_valve_curve() {
     assert!((ta / expected - 1.0).abs() < 1e-3, "assist {ta} vs valve curve {expected}");
     assert!(((t + ta) + f * p.steering.pinion_radius).abs() < 1e-3 * (t.abs() + ta.abs()));
     // A valve curve that falls (its third point, 1-based as FMI arrays) is refused with a message naming it.
-    let bad = vehicle_with(&["effects.steering_assist.enabled=true", "effects.steering_assist.eps.hydraulic=true", "effects.steering_assist.eps.valve_pressure[3]=1e5"]);
+    let bad = vehicle_with(&[
+        "effects.steering_assist.enabled=true",
+        "effects.steering_assist.eps.hydraulic=true",
+        "effects.steering_assist.eps.valve_pressure[3]=1e5",
+    ]);
     let err = wheelload::sim::assembly::VehicleModel::new(&bad, wheelload::sim::assembly::SteeringInput::Angle).err().expect("refused");
     assert!(err.contains("valve curve"), "{err}");
 }
@@ -262,7 +267,7 @@ fn steering_freeplay_gives_a_dead_band_of_its_width_then_the_series_stiffness() 
 }
 
 fn all_effects_on() -> Vec<String> {
-    wheelload::model::effects::catalogue().iter().map(|e| format!("effects.{}.enabled=true", e.name)).collect()
+    wheelload::model::effects::CATALOGUE.iter().map(|e| format!("effects.{}.enabled=true", e.name)).collect()
 }
 
 #[test]
@@ -311,8 +316,7 @@ fn every_effect_on_with_stiff_friction_stays_finite_on_every_manoeuvre_at_the_di
     assert!(divisor > 1.5 && (divisor - divisor.round()).abs() < 1e-9, "step {} s", model.step);
     for (name, _) in maneuver::builtin() {
         let (m, base) = maneuver::load(name).unwrap();
-        let rec = run(&v, &m, Path::new(&base), &RunOptions { sample_rate: Some(50.0), progress: false })
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let rec = run(&v, &m, Path::new(&base), &RunOptions { sample_rate: Some(50.0), progress: false }).unwrap_or_else(|e| panic!("{name}: {e}"));
         for (i, n) in rec.names.iter().enumerate() {
             assert!(rec.rows.iter().all(|r| r[i].is_finite()), "{name}: {n} not finite");
         }
@@ -323,33 +327,34 @@ fn every_effect_on_with_stiff_friction_stays_finite_on_every_manoeuvre_at_the_di
 fn kc_hysteresis_loop_has_the_set_height_and_returns_to_its_envelope_over_a_few_beta() {
     let p = wheelload::model::vehicle::VehicleParams::default();
     let k = &p.effects.kc_hysteresis;
-    let (mut o, mut dir, mut z) = ([0.0; 4], 1.0, 0.0);
+    let (mut m, mut z) = (KcMemory::default(), 0.0);
     // Up 30 mm in 0.1 mm steps: on the upper envelope (+h/2); then down: after 3β the gap to the lower
     // envelope is e^-3 of the loop height (the Fancher transition).
     for _ in 0..300 {
-        k.update(1.0, &mut o, z, z + 1e-4, &mut dir);
         z += 1e-4;
+        k.update_travel(1.0, &mut m, 0, z);
     }
+    let o = m.offset[0];
     assert!((o[0] - 0.5 * k.toe_loop).abs() < 1e-3 * k.toe_loop, "e^-7.5 from the upper envelope");
     let steps = (3.0 * k.beta / 1e-4).round() as usize;
     for _ in 0..steps {
-        k.update(1.0, &mut o, z, z - 1e-4, &mut dir);
         z -= 1e-4;
+        k.update_travel(1.0, &mut m, 0, z);
     }
-    let gap = (o[0] + 0.5 * k.toe_loop) / k.toe_loop;
+    let gap = (m.offset[0][0] + 0.5 * k.toe_loop) / k.toe_loop;
     assert!((gap - (-3.0f64).exp()).abs() < 1e-3, "{gap}");
     // The loop height scales with the amplitude.
-    let (mut o2, mut d2) = ([0.0; 4], 1.0);
-    k.update(0.5, &mut o2, 0.0, 1.0, &mut d2);
-    assert!((o2[1] - 0.25 * k.camber_loop).abs() < 1e-12);
+    let mut m2 = KcMemory::default();
+    k.update_travel(0.5, &mut m2, 0, 1.0);
+    assert!((m2.offset[0][1] - 0.25 * k.camber_loop).abs() < 1e-12);
     // Against force: a lateral-force ramp of 10 β_F puts toe, camber and lateral position on their upper
     // envelopes (within e^-10); the longitudinal loop follows Fx only, so it stays at the midline.
-    let (mut of, mut df, mut f) = ([0.0; 4], [1.0, 1.0], [0.0, 0.0]);
+    let mut mf = KcMemory { force_direction: [[1.0, 1.0]; 4], ..KcMemory::default() };
     for _ in 0..1000 {
-        let next = [f[0] + 0.01 * k.beta_force, 0.0];
-        k.update_force(1.0, &mut of, f, next, &mut df);
-        f = next;
+        let next = [mf.force[0][0] + 0.01 * k.beta_force, 0.0];
+        k.update_force(1.0, &mut mf, 0, next);
     }
+    let of = mf.force_offset[0];
     assert!((of[0] - 0.5 * k.toe_force_loop).abs() < 1e-4 * k.toe_force_loop && (of[2] - 0.5 * k.lateral_force_loop).abs() < 1e-4 * k.lateral_force_loop);
     assert_eq!(of[3], 0.0);
 }

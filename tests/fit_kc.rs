@@ -175,15 +175,7 @@ fn cli_fits_a_rig_record_and_names_bad_input() {
     let exe = env!("CARGO_BIN_EXE_wheelload");
     let out = d.join("fitted.toml");
     let json = d.join("fit.json");
-    let o = Command::new(exe)
-        .args(["fit", "kc_rig", "--input"])
-        .arg(d.join("kc.csv"))
-        .arg("--out")
-        .arg(&out)
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .unwrap();
+    let o = Command::new(exe).args(["fit", "kc_rig", "--input"]).arg(d.join("kc.csv")).arg("--out").arg(&out).arg("--json").arg(&json).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut fitted = Vehicle::load(&out).unwrap();
     assert!((flat(&mut fitted, "effects.kc_hysteresis.beta") / 0.006 - 1.0).abs() < 0.05);

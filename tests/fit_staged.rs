@@ -21,7 +21,9 @@ fn is_static(a: &AddedFit, key: &str) -> bool {
 
 #[test]
 fn steering_rig_assist_from_the_slow_sweep_then_the_rack_damping_from_the_weave() {
-    let e = generated("staged_steering", |v, d| SteeringData { hidden: &["effects.steering_assist.enabled=true"], seed: 21, ..SteeringData::default() }.write(v, d));
+    let e = generated("staged_steering", |v, d| {
+        SteeringData { hidden: &["effects.steering_assist.enabled=true"], seed: 21, ..SteeringData::default() }.write(v, d)
+    });
     let a = staged(&e, "steering_assist");
     // The boost curve acts at any speed: static; the rack damping only while the rack moves: dynamic.
     assert!(is_static(&a, "effects.steering_assist.amplitude") && !is_static(&a, "steering.rack_damping"), "{:?}", a.static_keys);

@@ -28,13 +28,7 @@ const X: u32 = 6;
 const V: u32 = 7;
 
 fn callbacks(logger: fmi2CallbackLogger) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: 0x1234 as *mut _,
-    }
+    fmi2CallbackFunctions { logger, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: 0x1234 as *mut _ }
 }
 
 fn c_logger() -> fmi2CallbackLogger {

@@ -29,18 +29,7 @@ fn drive(driver: &mut dyn Driver, v0: f64, duration: f64) -> Vec<(f64, f64, f64,
         let delta = sw / RATIO;
         let beta = (LR / L * delta.tan()).atan();
         let yaw_rate = v * beta.cos() * delta.tan() / L;
-        let view = VehicleView {
-            t,
-            x,
-            y,
-            yaw,
-            vx: v * beta.cos(),
-            vy: v * beta.sin(),
-            yaw_rate,
-            ax,
-            ay: v * yaw_rate,
-            sw_angle: sw,
-        };
+        let view = VehicleView { t, x, y, yaw, vx: v * beta.cos(), vy: v * beta.sin(), yaw_rate, ax, ay: v * yaw_rate, sw_angle: sw };
         let c = driver.command(&view);
         out.push((t, x, y, v));
         sw = c.steer;
@@ -221,10 +210,7 @@ fn follower_on_the_chrono_lane_change_file() {
         eprintln!("skipped: {} not found", file.display());
         return;
     }
-    let toml = format!(
-        "name = \"chrono_dlc\"\nduration = 14.0\ninitial_speed = 12.0\n[steering]\nkind = \"path\"\nfile = \"{}\"\n",
-        file.display()
-    );
+    let toml = format!("name = \"chrono_dlc\"\nduration = 14.0\ninitial_speed = 12.0\n[steering]\nkind = \"path\"\nfile = \"{}\"\n", file.display());
     let m = Maneuver::from_toml(&toml, "inline").unwrap();
     let mut d = m.driver(&info(), Path::new(".")).unwrap();
     let track = drive(d.as_mut(), m.initial_speed, m.duration);
@@ -318,11 +304,7 @@ fn bad_files_name_the_field() {
 
 #[test]
 fn missing_table_file_names_it() {
-    let m = Maneuver::from_toml(
-        "name = \"x\"\nduration = 1.0\ninitial_speed = 1.0\n[steering]\nkind = \"table\"\nfile = \"nope.csv\"\n",
-        "inline",
-    )
-    .unwrap();
+    let m = Maneuver::from_toml("name = \"x\"\nduration = 1.0\ninitial_speed = 1.0\n[steering]\nkind = \"table\"\nfile = \"nope.csv\"\n", "inline").unwrap();
     let e = m.driver(&info(), Path::new("/tmp")).map(|_| ()).unwrap_err().to_string();
     assert!(e.contains("nope.csv"), "{e}");
 }

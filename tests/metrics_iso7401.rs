@@ -63,7 +63,11 @@ fn second_order_overshoot_and_peak_time() {
 fn pulse_record(k: f64, zeta: f64, wn: f64, amp: f64, width: f64) -> Record {
     let u = |t: f64| {
         let s = (t - 1.0) / width;
-        if (0.0..=1.0).contains(&s) { amp * (1.0 - (2.0 * s - 1.0).abs()) } else { 0.0 }
+        if (0.0..=1.0).contains(&s) {
+            amp * (1.0 - (2.0 * s - 1.0).abs())
+        } else {
+            0.0
+        }
     };
     let f = |t: f64, x: [f64; 2]| [x[1], wn * wn * (k * u(t) - x[0]) - 2.0 * zeta * wn * x[1]];
     let mut r = Record::new(&["steer.sw_angle", "body.yaw_rate", "body.ay"], &[]);

@@ -222,10 +222,13 @@ fn hysteresis_loop_is_rate_independent_and_viscous_area_grows_with_frequency() {
     assert!((a_h / (4.0 * fh * (x_amp - 0.5e-3)) - 1.0).abs() < 1e-3, "{a_h}");
 
     // Faster cycles: the area grows by π k ω X² (viscous), the hysteretic part stays.
-    let areas: Vec<(f64, f64, f64)> = [0.5, 1.0, 2.0].iter().map(|&f| {
-        let (_, a, ah) = loop_of(&ring, x_amp, f);
-        (f, a, ah)
-    }).collect();
+    let areas: Vec<(f64, f64, f64)> = [0.5, 1.0, 2.0]
+        .iter()
+        .map(|&f| {
+            let (_, a, ah) = loop_of(&ring, x_amp, f);
+            (f, a, ah)
+        })
+        .collect();
     for &(f, a, ah) in &areas {
         let visc = PI * k * 2.0 * PI * f * x_amp * x_amp;
         println!("{f} Hz: area {a:.5} J = hysteretic {ah:.5} + viscous {:.5} (π k ω X² = {visc:.5})", a - ah);
@@ -263,14 +266,7 @@ struct QuarterCar {
 }
 
 impl QuarterCar {
-    fn run(
-        &self,
-        ring: &Ring,
-        steps: usize,
-        spin: f64,
-        tyre: impl Fn(f64, f64) -> f64,
-        load: impl Fn(f64) -> ([f64; 6], f64),
-    ) -> Vec<[f64; 14]> {
+    fn run(&self, ring: &Ring, steps: usize, spin: f64, tyre: impl Fn(f64, f64) -> f64, load: impl Fn(f64) -> ([f64; 6], f64)) -> Vec<[f64; 14]> {
         let g = 9.81;
         let m_rim = self.unsprung - ring.inertia_share().mass;
         // Start: static equilibrium of the rim at z = 0 on the tyre's static load.

@@ -129,14 +129,14 @@ fn handmade_straight_values_read_from_the_data_block() {
     // (LONG_SECTION_V_RIGHT = -1.5, _INCREMENT = 0.5). Values transcribed from the file:
     let road = load("handmade_straight.crg");
     let cases = [
-        (1.0, 0.0, 0.0111111),   // row u=1: 0 0 0 .0111111 0 0 0
-        (3.0, -1.0, 0.0111111),  // row u=3: 0 .0111111 .0111111 .0111111 .0111111 .0111111 0
+        (1.0, 0.0, 0.0111111),  // row u=1: 0 0 0 .0111111 0 0 0
+        (3.0, -1.0, 0.0111111), // row u=3: 0 .0111111 .0111111 .0111111 .0111111 .0111111 0
         (3.0, 1.5, 0.0),
         (6.0, 1.5, 0.0222222),   // row u=6: .0111111 .0111111 0 0 0 .0111111 .0222222
         (11.0, 0.0, 0.0222222),  // row u=11: 0 .0111111 .0222222 .0222222 .0222222 .0111111 0
         (15.0, 1.5, -0.0333333), // row u=15: .0111111 .0111111 .0111111 0 -.0111111 -.0222222 -.0333333
         (15.0, -1.5, 0.0111111),
-        (19.0, 0.0, 0.0333333),  // row u=19: 0 .0111111 .0222222 .0333333 .0222222 .0111111 0
+        (19.0, 0.0, 0.0333333), // row u=19: 0 .0111111 .0222222 .0333333 .0222222 .0111111 0
         // Row u=7 reads "*missing* .0111111 .0111111 0 .0111111 .0222222 *missing*": OpenCRG's
         // default NaN handling (keep last value in the cross section) fills from the neighbour.
         (7.0, -1.5, 0.0111111),
@@ -156,10 +156,8 @@ fn handmade_straight_values_read_from_the_data_block() {
 
 /// Reference-line height from the slope channel: the value on row i is the slope of the segment
 /// ending at u_i (row 0 is `**unused**`), increment 1 m, so z_ref(u_i) = Σ_{k ≤ i} slope_k.
-const SLOPES: [f64; 23] = [
-    0.0, 0.0, 0.011, 0.022, 0.033, 0.044, 0.055, 0.066, 0.077, 0.088, 0.099, 0.110, 0.110, 0.099, 0.088, 0.077, 0.066,
-    0.055, 0.044, 0.033, 0.022, 0.011, 0.0,
-];
+const SLOPES: [f64; 23] =
+    [0.0, 0.0, 0.011, 0.022, 0.033, 0.044, 0.055, 0.066, 0.077, 0.088, 0.099, 0.110, 0.110, 0.099, 0.088, 0.077, 0.066, 0.055, 0.044, 0.033, 0.022, 0.011, 0.0];
 
 fn zref(i: usize) -> f64 {
     SLOPES[..=i].iter().sum()
@@ -172,9 +170,9 @@ fn handmade_sloped_values_read_from_the_data_block() {
     let cases = [
         (5, -1.5, 0.0111111), // row u=5: .044 | .0111111 0 0 .0111111 0 0 .0111111
         (5, 0.0, 0.0111111),
-        (7, 1.5, 0.0333333),  // row u=7: .066 | .0111111 .0111111 .0111111 0 .0111111 .0222222 .0333333
+        (7, 1.5, 0.0333333), // row u=7: .066 | .0111111 .0111111 .0111111 0 .0111111 .0222222 .0333333
         (7, -1.25, 0.0111111),
-        (10, 0.0, 0.0222222), // row u=10: .099 | 0 0 .0111111 .0222222 .0111111 0 0
+        (10, 0.0, 0.0222222),  // row u=10: .099 | 0 0 .0111111 .0222222 .0111111 0 0
         (15, 1.5, -0.0333333), // row u=15: .077 | .0111111 .0111111 .0111111 0 -.0111111 -.0222222 -.0333333
         (22, 0.0, 0.0),
     ];
@@ -239,10 +237,7 @@ fn handmade_curved_banked_sloped_evaluates_everywhere() {
 #[test]
 fn placement_offsets_and_spec() {
     let dir = crg_dir();
-    let spec: RoadSpec = toml::from_str(
-        "kind = \"crg\"\nfile = \"handmade_straight.crg\"\nx0 = 100.0\ny0 = -2.0\nz0 = 0.5\nheading_deg = 90.0\n",
-    )
-    .unwrap();
+    let spec: RoadSpec = toml::from_str("kind = \"crg\"\nfile = \"handmade_straight.crg\"\nx0 = 100.0\ny0 = -2.0\nz0 = 0.5\nheading_deg = 90.0\n").unwrap();
     let placed = spec.build(&dir).unwrap();
     let plain = load("handmade_straight.crg");
     // Heading 90°: the file's u axis points along world +y, its v axis along world −x.

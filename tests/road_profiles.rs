@@ -8,9 +8,7 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use wheelload::model::road::iso8608::{coherence, Coupling, Outside};
-use wheelload::model::road::{
-    psd, psd_class_bounds, psd_class_value, rms_closed_form, Iso8608Class, Iso8608Road, Iso8608Spec, Road, RoadSpec,
-};
+use wheelload::model::road::{psd, psd_class_bounds, psd_class_value, rms_closed_form, Iso8608Class, Iso8608Road, Iso8608Spec, Road, RoadSpec};
 
 // ---------------------------------------------------------------- spectral estimation helpers
 
@@ -149,8 +147,7 @@ fn iso8608_welch_psd_matches_class_c_in_octave_bands() {
     let xs: Vec<f64> = OCTAVES.iter().map(|c| c.ln()).collect();
     let ys: Vec<f64> = bands.iter().map(|b| b.ln()).collect();
     let (mx, my) = (xs.iter().sum::<f64>() / 5.0, ys.iter().sum::<f64>() / 5.0);
-    let slope = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum::<f64>()
-        / xs.iter().map(|x| (x - mx).powi(2)).sum::<f64>();
+    let slope = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum::<f64>() / xs.iter().map(|x| (x - mx).powi(2)).sum::<f64>();
     eprintln!("fitted waviness {:.3}", -slope);
     assert!((slope + 2.0).abs() < 0.1, "slope {slope}");
     // Fitted G_d(n0) within the class C bounds.
@@ -173,15 +170,7 @@ fn iso8608_rms_matches_closed_form() {
         }
     }
     // Non-ISO waviness and bounds (override G_d and w): closed form for w = 2.5 over [0.1, 10].
-    let spec = Iso8608Spec {
-        gd_n0: Some(1e-4),
-        waviness: 2.5,
-        n_min: 0.1,
-        n_max: 10.0,
-        length: 500.0,
-        dx: 0.01,
-        ..Default::default()
-    };
+    let spec = Iso8608Spec { gd_n0: Some(1e-4), waviness: 2.5, n_min: 0.1, n_max: 10.0, length: 500.0, dx: 0.01, ..Default::default() };
     let road = Iso8608Road::new(&spec).unwrap();
     let target = (1e-4 * 0.1f64.powf(2.5) * (10f64.powf(-1.5) - 0.1f64.powf(-1.5)) / -1.5).sqrt();
     let (l, _) = sample_tracks(&road, 500.0, 0.005);
@@ -215,8 +204,7 @@ fn iso8608_track_coupling() {
         // ~300 effectively independent harmonics carry the variance: σ(ρ) ≈ 0.04.
         assert!(rho.abs() < 0.15, "independent tracks, seed {seed}: corr {rho}");
     }
-    let same = Iso8608Road::new(&Iso8608Spec { coupling: Coupling::Identical, length: 500.0, ..Iso8608Spec::class(Iso8608Class::C) })
-        .unwrap();
+    let same = Iso8608Road::new(&Iso8608Spec { coupling: Coupling::Identical, length: 500.0, ..Iso8608Spec::class(Iso8608Class::C) }).unwrap();
     let (l, r) = sample_tracks(&same, 500.0, 0.05);
     assert!(corr(&l, &r) > 0.999_999);
 
@@ -242,10 +230,7 @@ fn iso8608_track_coupling() {
     for (k, &c) in bands.iter().enumerate() {
         let est = (cre[k] * cre[k] + cim[k] * cim[k]) / (saa[k] * sbb[k]);
         // Model averaged over the octave (γ² varies across it).
-        let model = (0..50)
-            .map(|i| coherence(c / 2f64.sqrt() * 2f64.powf((i as f64 + 0.5) / 50.0), 1.6, 2.0, &params))
-            .sum::<f64>()
-            / 50.0;
+        let model = (0..50).map(|i| coherence(c / 2f64.sqrt() * 2f64.powf((i as f64 + 0.5) / 50.0), 1.6, 2.0, &params)).sum::<f64>() / 50.0;
         eprintln!("coherence octave {c}: estimated {est:.3}, model {model:.3}");
         assert!((est - model).abs() < 0.1, "band {c}: {est} vs {model}");
     }
@@ -277,9 +262,7 @@ fn iso8608_errors() {
     assert!(e.contains("n_min"), "{e}");
     let e = Iso8608Road::new(&Iso8608Spec { dx: 0.2, ..Iso8608Spec::class(Iso8608Class::A) }).unwrap_err().to_string();
     assert!(e.contains("dx"), "{e}");
-    let e = Iso8608Road::new(&Iso8608Spec { coupling: Coupling::Coherent, ..Iso8608Spec::class(Iso8608Class::G) })
-        .unwrap_err()
-        .to_string();
+    let e = Iso8608Road::new(&Iso8608Spec { coupling: Coupling::Coherent, ..Iso8608Spec::class(Iso8608Class::G) }).unwrap_err().to_string();
     assert!(e.contains("coherence_omega_p"), "{e}");
 }
 
@@ -305,18 +288,14 @@ fn trapezoid_and_gbt5902_triangle_geometry() {
     assert!(r.height(20.4, 0.7).abs() < 1e-12);
     assert_eq!(r.height(20.41, 0.7), 0.0);
     // Trapezoid, left track only, with a 0.5 m top and 0.1 m ramps.
-    let r = build(
-        "[road]\nkind = \"trapezoid_bump\"\nx_start = 5.0\nheight = 0.1\nlength = 0.5\nramp = 0.1\ntracks = \"left\"\n",
-    )
-    .unwrap();
+    let r = build("[road]\nkind = \"trapezoid_bump\"\nx_start = 5.0\nheight = 0.1\nlength = 0.5\nramp = 0.1\ntracks = \"left\"\n").unwrap();
     assert!((r.height(5.05, 0.8) - 0.05).abs() < 1e-12);
     assert!((r.height(5.1, 0.8) - 0.1).abs() < 1e-12);
     assert!((r.height(5.6, 0.8) - 0.1).abs() < 1e-12);
     assert!((r.height(5.65, 0.8) - 0.05).abs() < 1e-12);
     assert_eq!(r.height(5.3, -0.8), 0.0);
     // Band: only 0.5 ≤ y ≤ 1.0.
-    let r = build("[road]\nkind = \"trapezoid_bump\"\nx_start = 0.0\nheight = 0.1\nlength = 1.0\nramp = 0.0\ny_left = 1.0\ny_right = 0.5\n")
-        .unwrap();
+    let r = build("[road]\nkind = \"trapezoid_bump\"\nx_start = 0.0\nheight = 0.1\nlength = 1.0\nramp = 0.0\ny_left = 1.0\ny_right = 0.5\n").unwrap();
     assert_eq!(r.height(0.5, 0.75), 0.1);
     assert_eq!(r.height(0.5, 0.4), 0.0);
     assert_eq!(r.height(0.5, 1.1), 0.0);

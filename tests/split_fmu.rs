@@ -61,7 +61,14 @@ fn variables(import: &Fmi2Import, causality: &str) -> Vec<(String, u32)> {
 impl FmuMember {
     fn new(path: &Path, name: &str, speed: f64, record: bool) -> Self {
         let (import, inst) = instantiate(path, name, speed);
-        Self { name: name.into(), inst, inputs: variables(import, "input"), outputs: variables(import, "output"), record: record.then(Vec::new), last_inputs: Vec::new() }
+        Self {
+            name: name.into(),
+            inst,
+            inputs: variables(import, "input"),
+            outputs: variables(import, "output"),
+            record: record.then(Vec::new),
+            last_inputs: Vec::new(),
+        }
     }
 }
 
@@ -213,7 +220,10 @@ fn composed_split_matches_the_full_vehicle_within_one_percent_at_1ms() {
 fn another_tyre_fmu_changes_the_loads_as_the_full_vehicle_with_that_tyre() {
     // The same car with 30 % less cornering stiffness (LKY) and 10 % less lateral friction (LMUY).
     let mut other = Vehicle::default_car();
-    other.tire_text = other.tire_text.replace("LKY                      = 1 ", "LKY                      = 0.7 ").replace("LMUY                     = 1 ", "LMUY                     = 0.9 ");
+    other.tire_text = other
+        .tire_text
+        .replace("LKY                      = 1 ", "LKY                      = 0.7 ")
+        .replace("LMUY                     = 1 ", "LMUY                     = 0.9 ");
     assert_ne!(other.tire_text, Vehicle::default_car().tire_text);
     let base_dir = scratch("swap-base");
     let other_dir = scratch("swap-other");
@@ -260,4 +270,3 @@ fn every_subsystem_fmu_alone_reproduces_its_recorded_outputs() {
         assert!(worst < 1e-6, "{}: {worst}", m.name);
     }
 }
-

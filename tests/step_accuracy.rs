@@ -45,7 +45,14 @@ fn open_loop_inputs_keep_the_integrators_order() {
     // steer (open-loop steering ramp, speed held by the sampled driver) converges at third order.
     let mut v = Vehicle::default_car();
     for axle in ["front", "rear"] {
-        for k in ["toe_per_lateral_force", "toe_per_longitudinal_force", "steer_per_aligning_torque", "camber_per_lateral_force", "lateral_per_lateral_force", "longitudinal_per_longitudinal_force"] {
+        for k in [
+            "toe_per_lateral_force",
+            "toe_per_longitudinal_force",
+            "steer_per_aligning_torque",
+            "camber_per_lateral_force",
+            "lateral_per_lateral_force",
+            "longitudinal_per_longitudinal_force",
+        ] {
             v.set(&format!("axle.{axle}.compliance.{k}=0")).unwrap();
         }
     }

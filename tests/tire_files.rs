@@ -133,11 +133,7 @@ fn mirrored_tyre_gives_mirror_image_forces() {
             for k in [-0.1, 0.05] {
                 let fl = mf.forces(&state(fz, k, a, g));
                 let fr = r.forces(&state(fz, k, -a, -g));
-                assert!(
-                    (fl.fx - fr.fx).abs() < 1e-9 * fz
-                        && (fl.fy + fr.fy).abs() < 1e-9 * fz
-                        && (fl.mz + fr.mz).abs() < 1e-9 * fz
-                );
+                assert!((fl.fx - fr.fx).abs() < 1e-9 * fz && (fl.fy + fr.fy).abs() < 1e-9 * fz && (fl.mz + fr.mz).abs() < 1e-9 * fz);
                 assert!((fl.mx + fr.mx).abs() < 1e-9 * fz && (fl.my - fr.my).abs() < 1e-9 * fz);
             }
         }
@@ -203,9 +199,7 @@ fn sedan_text() -> String {
 fn unit_conversion_gives_the_same_tyre() {
     // The Sedan file rewritten in mm / kN / deg for the dimensional keys.
     let si = sedan_text();
-    let mut t = si
-        .replace("LENGTH                   ='meter'", "LENGTH = 'mm'")
-        .replace("FORCE                    ='newton'", "FORCE = 'kN'");
+    let mut t = si.replace("LENGTH                   ='meter'", "LENGTH = 'mm'").replace("FORCE                    ='newton'", "FORCE = 'kN'");
     t = t.replace("ANGLE                    ='radian'", "ANGLE = 'deg'");
     for (k, v) in [
         ("UNLOADED_RADIUS", "344.0"),
@@ -337,9 +331,7 @@ fn malformed_files_give_errors_with_the_line() {
     assert!(e.starts_with("m.tir:9:") && e.contains("PCY1") && e.contains("1.3.0"), "{e}");
     let e = MagicFormula::from_tir_str(&good.replace("FNOMIN = 4000\n", ""), "m.tir").unwrap_err().to_string();
     assert!(e.contains("m.tir") && e.contains("FNOMIN") && e.contains("missing"), "{e}");
-    let e = MagicFormula::from_tir_str(&good.replace("PROPERTY_FILE_FORMAT = 'PAC2002'", "FITTYP = 5"), "m.tir")
-        .unwrap_err()
-        .to_string();
+    let e = MagicFormula::from_tir_str(&good.replace("PROPERTY_FILE_FORMAT = 'PAC2002'", "FITTYP = 5"), "m.tir").unwrap_err().to_string();
     assert!(e.contains("FITTYP = 5") && e.contains("not supported"), "{e}");
     let e = MagicFormula::from_tir_str(&good.replace("FNOMIN = 4000", "FNOMIN = -1"), "m.tir").unwrap_err().to_string();
     assert!(e.starts_with("m.tir:6:") && e.contains("FNOMIN"), "{e}");
@@ -355,16 +347,11 @@ fn timing_forces() {
     let t0 = std::time::Instant::now();
     for i in 0..n {
         let x = (i % 1000) as f64 * 1e-3;
-        let s =
-            SlipState { fz: 3000.0 + 2000.0 * x, kappa: 0.2 * x - 0.1, alpha: 0.15 * x - 0.05, gamma: 0.01, vx: 25.0 };
+        let s = SlipState { fz: 3000.0 + 2000.0 * x, kappa: 0.2 * x - 0.1, alpha: 0.15 * x - 0.05, gamma: 0.01, vx: 25.0 };
         let f = mf.forces(std::hint::black_box(&s));
         acc += f.fx + f.fy + f.mz + f.mx + f.my;
     }
     let dt = t0.elapsed().as_secs_f64() / n as f64;
     std::hint::black_box(acc);
-    eprintln!(
-        "MagicFormula::forces: {:.0} ns per call ({} build, {n} calls)",
-        dt * 1e9,
-        if cfg!(debug_assertions) { "debug" } else { "release" }
-    );
+    eprintln!("MagicFormula::forces: {:.0} ns per call ({} build, {n} calls)", dt * 1e9, if cfg!(debug_assertions) { "debug" } else { "release" });
 }

@@ -34,12 +34,7 @@ fn compare(tir: &Path) {
     };
     let script = manifest().join("scripts/mf_reference.py");
     let out = Command::new(py).arg(&script).arg(tir).output().expect("run mf_reference.py");
-    assert!(
-        out.status.success(),
-        "mf_reference.py failed on {}: {}",
-        tir.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "mf_reference.py failed on {}: {}", tir.display(), String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8(out.stdout).unwrap();
     let (mf, _notes) = MagicFormula::from_tir_path(tir).unwrap();
     let mut n = 0;
@@ -49,9 +44,7 @@ fn compare(tir: &Path) {
         assert_eq!(v.len(), 10, "bad line {line}");
         let s = SlipState { fz: v[0], kappa: v[1], alpha: v[2], gamma: v[3], vx: v[4] };
         let f = mf.forces(&s);
-        for (name, got, want) in
-            [("Fx", f.fx, v[5]), ("Fy", f.fy, v[6]), ("Mz", f.mz, v[7]), ("Mx", f.mx, v[8]), ("My", f.my, v[9])]
-        {
+        for (name, got, want) in [("Fx", f.fx, v[5]), ("Fy", f.fy, v[6]), ("Mz", f.mz, v[7]), ("Mx", f.mx, v[8]), ("My", f.my, v[9])] {
             let err = (got - want).abs();
             let ok = err <= 1e-3 || err <= 1e-6 * want.abs();
             worst = worst.max(if want.abs() > 1.0 { err / want.abs() } else { err });

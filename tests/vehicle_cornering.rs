@@ -16,14 +16,14 @@ const G: f64 = 9.81;
 
 /// Linear-range quantities of one axle from the parameters and the tyre at the static load.
 struct AxleRef {
-    mass: f64,        // axle load / g (kg)
-    trail: f64,       // pneumatic trail −dMz/dFy (m)
+    mass: f64,  // axle load / g (kg)
+    trail: f64, // pneumatic trail −dMz/dFy (m)
     roll_stiffness: f64,
     rc_height: f64,
     track: f64,
-    unsprung: f64,    // both corners (kg)
+    unsprung: f64, // both corners (kg)
     wc_height: f64,
-    tyre_rate: f64,   // vertical stiffness of one tyre at the static load (N/m)
+    tyre_rate: f64, // vertical stiffness of one tyre at the static load (N/m)
 }
 
 fn axle_ref(model: &VehicleModel, v: &Vehicle, front: bool) -> AxleRef {
@@ -54,9 +54,9 @@ fn axle_ref(model: &VehicleModel, v: &Vehicle, front: bool) -> AxleRef {
 }
 
 struct Reference {
-    roll_gradient: f64,      // suspension roll per a_y, mean of the axles (rad per m/s²)
-    understeer: f64,         // rad per m/s² (road-wheel angle)
-    transfer: [f64; 2],      // per-wheel load transfer per a_y (N per m/s²), front and rear
+    roll_gradient: f64, // suspension roll per a_y, mean of the axles (rad per m/s²)
+    understeer: f64,    // rad per m/s² (road-wheel angle)
+    transfer: [f64; 2], // per-wheel load transfer per a_y (N per m/s²), front and rear
 }
 
 fn reference(model: &VehicleModel, v: &Vehicle) -> Reference {
@@ -68,14 +68,13 @@ fn reference(model: &VehicleModel, v: &Vehicle) -> Reference {
     // Roll axis height under the CG and the roll lever arm h'; the unsprung masses ride with the body in
     // roll (independent suspension), so their lateral inertia above the roll centre loads the springs too.
     let h_ra = f.rc_height + (r.rc_height - f.rc_height) * a / l;
-    let lever_mass = ms * (p.body.cg_height - h_ra)
-        + f.unsprung * (f.wc_height - f.rc_height)
-        + r.unsprung * (r.wc_height - r.rc_height);
+    let lever_mass = ms * (p.body.cg_height - h_ra) + f.unsprung * (f.wc_height - f.rc_height) + r.unsprung * (r.wc_height - r.rc_height);
     // Body roll φ (to the ground) = suspension roll + tyre roll c_a ΔF_a per axle, c_a = 2/(t k_t).
     // Axle: ΔF_a t_a = K_a (φ − c_a ΔF_a) + a_y m_a h_RC,a;  body: Σ K_a (φ − c_a ΔF_a) = A (a_y + g φ).
     let axles = [&f, &r];
     let c = axles.map(|x| 2.0 / (x.track * x.tyre_rate));
-    let denom = axles.iter().zip(c).map(|(x, c)| x.roll_stiffness - x.roll_stiffness.powi(2) * c / (x.track + x.roll_stiffness * c)).sum::<f64>() - lever_mass * G;
+    let denom =
+        axles.iter().zip(c).map(|(x, c)| x.roll_stiffness - x.roll_stiffness.powi(2) * c / (x.track + x.roll_stiffness * c)).sum::<f64>() - lever_mass * G;
     let numer = lever_mass + axles.iter().zip(c).map(|(x, c)| x.roll_stiffness * c * x.mass * x.rc_height / (x.track + x.roll_stiffness * c)).sum::<f64>();
     let phi = numer / denom;
     let transfer = [0, 1].map(|k| {
@@ -101,17 +100,20 @@ fn reference(model: &VehicleModel, v: &Vehicle) -> Reference {
         let (tire_in, tire_out) = (model.tire(c), model.tire(c_out));
         let fz0 = model.design[c.index()].static_load;
         let dfz = transfer[k] * ay;
-        let gamma = ay * (phi + ax.kinematics.camber_gradient * 0.5 * x.track * roll_susp[k]
-            + ax.compliance.camber_per_lateral_force * 0.5 * fy_axle);
+        let gamma = ay * (phi + ax.kinematics.camber_gradient * 0.5 * x.track * roll_susp[k] + ax.compliance.camber_per_lateral_force * 0.5 * fy_axle);
         let static_incl = ax.kinematics.static_camber; // ISO inclination of the right (outer) wheel; the left mirrors
-        // Left turn: the left wheel is inside; the right wheel carries the mirrored tyre.
+                                                       // Left turn: the left wheel is inside; the right wheel carries the mirrored tyre.
         let (g_in, g_out) = (-static_incl + gamma, static_incl + gamma);
         let total = |alpha: f64| tire_in.pure_fy(fz0 - dfz, alpha, g_in) + tire_out.pure_fy(fz0 + dfz, alpha, g_out);
         let target = fy_axle * ay;
         let (mut lo, mut hi) = (-0.2, 0.0);
         for _ in 0..100 {
             let mid = 0.5 * (lo + hi);
-            if total(mid) > target { lo = mid } else { hi = mid }
+            if total(mid) > target {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         let alpha = 0.5 * (lo + hi);
         let mz = tire_in.pure_mz(fz0 - dfz, alpha, g_in) + tire_out.pure_mz(fz0 + dfz, alpha, g_out);
@@ -217,4 +219,3 @@ fn understeer_gradient_roll_gradient_and_load_transfer_in_the_linear_range() {
     assert!(k_sim > 0.0, "the default car understeers");
     assert!((k_sim / reference.understeer - 1.0).abs() < 0.05, "K {k_sim} vs {}", reference.understeer);
 }
-

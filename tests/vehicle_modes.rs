@@ -24,9 +24,7 @@ fn quarter_car(ms: f64, mu: f64, kw: f64, kt: f64) -> (f64, f64) {
 fn peak_frequency(x: &[f64], dt: f64, lo: f64, hi: f64) -> f64 {
     let n = x.len();
     let mean = x.iter().sum::<f64>() / n as f64;
-    let w: Vec<f64> = (0..n)
-        .map(|i| (x[i] - mean) * (0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos()))
-        .collect();
+    let w: Vec<f64> = (0..n).map(|i| (x[i] - mean) * (0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos())).collect();
     let mag = |f: f64| {
         let (mut re, mut im) = (0.0, 0.0);
         let dphi = 2.0 * std::f64::consts::PI * f * dt;
@@ -42,15 +40,16 @@ fn peak_frequency(x: &[f64], dt: f64, lo: f64, hi: f64) -> f64 {
         re * re + im * im
     };
     let steps = 400;
-    let best = (0..=steps)
-        .map(|k| lo + (hi - lo) * k as f64 / steps as f64)
-        .max_by(|a, b| mag(*a).partial_cmp(&mag(*b)).unwrap())
-        .unwrap();
+    let best = (0..=steps).map(|k| lo + (hi - lo) * k as f64 / steps as f64).max_by(|a, b| mag(*a).partial_cmp(&mag(*b)).unwrap()).unwrap();
     let (mut a, mut b) = (best - (hi - lo) / steps as f64, best + (hi - lo) / steps as f64);
     for _ in 0..40 {
         let m1 = b - 0.618 * (b - a);
         let m2 = a + 0.618 * (b - a);
-        if mag(m1) > mag(m2) { b = m2 } else { a = m1 }
+        if mag(m1) > mag(m2) {
+            b = m2
+        } else {
+            a = m1
+        }
     }
     0.5 * (a + b)
 }

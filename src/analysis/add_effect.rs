@@ -8,16 +8,14 @@
 //! ±10 % scan of each base parameter about them) and keeps the lowest error; `fit_staged` separates static from
 //! dynamic parameters (`analysis::staging`).
 
-use crate::analysis::bench_problem::Bench;
-use crate::analysis::diagnose::{added_effect_keys, typical_amplitude, Lib, LIBRARY};
+use crate::analysis::candidates::{added_effect_keys, library, typical_amplitude};
 use crate::analysis::drift;
-use crate::analysis::experiment::{Experiment, Rig};
-use crate::analysis::vehicle_problem::{library, VehicleProblem};
+use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
+use crate::analysis::metrics::rms;
+use crate::analysis::problem::{free_by_key, problem};
 use crate::analysis::staging;
-use crate::analysis::metrics::{nrmse, rms};
 use crate::model::vehicle::Vehicle;
-use crate::params;
 use serde::Serialize;
 
 /// The outcome of a refit with an added effect.
@@ -46,68 +44,6 @@ pub struct AddedFit {
     pub model_before: Vec<f64>,
     #[serde(skip)]
     pub model_after: Vec<f64>,
-}
-
-/// Start value and bounds of a parameter by key (its table's physical bounds); the start is moved strictly
-/// inside the bounds, as the transformed LM needs.
-pub fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
-    let mut p = v.params.clone();
-    let flat = params::flatten(&mut p);
-    let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
-    let p = FreeParam::new(key, f.value, f.meta.min, f.meta.max);
-    Ok(FreeParam { start: p.inside(f.value), ..p })
-}
-
-/// ŷ or the vehicle for (θ, effect, extra keys).
-type Eval<'a, T> = Box<dyn Fn(&[f64], Option<(&str, f64)>, &[(String, f64)]) -> T + 'a>;
-
-/// The rig's identification problem in one shape: measured y, base parameters, model, vehicle, error measure.
-struct Setup<'a> {
-    y: Vec<f64>,
-    base: Vec<FreeParam>,
-    base_vehicle: Vehicle,
-    library: &'static [Lib],
-    model: Eval<'a, Option<Vec<f64>>>,
-    vehicle: Eval<'a, Result<Vehicle, String>>,
-    score: Box<dyn Fn(&[f64]) -> f64 + 'a>,
-    /// Channel segments stacked in y (for the drift nuisance).
-    segments: usize,
-}
-
-fn setup<'a>(exp: &'a Experiment, effect: Option<&str>) -> Result<Setup<'a>, String> {
-    Ok(match exp.spec.rig {
-        Rig::SuspensionBench => {
-            let off: Vec<&str> = effect.into_iter().collect();
-            let (bench, y, base) = Bench::from_experiment(exp, &off)?;
-            let bench = std::rc::Rc::new(bench);
-            let (b1, b2) = (bench.clone(), bench.clone());
-            let y2 = y.clone();
-            Setup {
-                base_vehicle: bench.base.clone(),
-                y,
-                base,
-                library: &LIBRARY,
-                model: Box::new(move |x, e, extra| b1.force_with(x, e, extra)),
-                vehicle: Box::new(move |x, e, extra| b2.vehicle(x, e, extra)),
-                score: Box::new(move |m| nrmse(&y2, m)),
-                segments: 1,
-            }
-        }
-        Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
-            let p = std::rc::Rc::new(VehicleProblem::from_experiment(exp)?);
-            let (p1, p2, p3) = (p.clone(), p.clone(), p.clone());
-            Setup {
-                base_vehicle: p.base_vehicle.clone(),
-                y: p.y.clone(),
-                base: p.base.clone(),
-                library: library(exp.spec.rig),
-                model: Box::new(move |x, e, extra| p1.response(x, e, extra)),
-                vehicle: Box::new(move |x, e, extra| p2.vehicle(x, e, extra)),
-                score: Box::new(move |m| p3.score(m)),
-                segments: exp.spec.compare.len(),
-            }
-        }
-    })
 }
 
 pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> Result<AddedFit, String> {
@@ -140,37 +76,43 @@ fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result
 
 fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], staged: bool) -> Result<AddedFit, String> {
     let f = exp.file.display();
-    let s = setup(exp, effect)?;
-    let y = &s.y;
+    let off: Vec<&str> = effect.into_iter().collect();
+    let s = problem(exp, &off)?;
+    let y = s.measured();
+    let base = s.base();
     // The slow sensor drift of each channel is estimated with the parameters (`analysis::drift`, as `diagnose`
     // does): a drifting sensor must not bias them. The NRMSE figures are of the raw residual.
-    let drift = drift::nuisance(y, &|x: &[f64]| (s.model)(x, None, &[]), &s.base, s.segments).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let drift = drift::nuisance(y, &|x: &[f64]| s.response(x, None, &[]), base, s.segments()).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
-    let nb = s.base.len();
-    let theta_given: Vec<f64> = s.base.iter().map(|p| p.start).collect();
-    let given = (s.model)(&theta_given, None, &[]).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
-    let retune = fit(&s.base, &mut |x: &[f64]| (s.model)(x, None, &[]).map(|m| resid(&m))).map_err(|e| format!("{f}: re-tune: {e}"))?;
-    let before = (s.model)(&retune.values, None, &[]).ok_or_else(|| format!("{f}: re-tuned model failed"))?;
+    let nb = base.len();
+    let theta_given: Vec<f64> = base.iter().map(|p| p.start).collect();
+    let given = s.response(&theta_given, None, &[]).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let retune = fit(base, &mut |x: &[f64]| s.response(x, None, &[]).map(|m| resid(&m))).map_err(|e| format!("{f}: re-tune: {e}"))?;
+    let before = s.response(&retune.values, None, &[]).ok_or_else(|| format!("{f}: re-tuned model failed"))?;
 
-    let mut free = s.base.clone();
+    let mut free = base.to_vec();
     for (p, v) in free.iter_mut().zip(&retune.values) {
         p.start = p.inside(*v);
     }
-    if let Some(effect) = effect {
-        let lib = s.library.iter().find(|l| l.name == effect).ok_or_else(|| {
-            let names: Vec<&str> = s.library.iter().map(|l| l.name).collect();
-            format!("--add {effect}: not identifiable on this rig; its effects: {}", names.join(", "))
-        })?;
-        // Unsigned effects start at their documented default amplitude (1 for the scales, the typical width for
-        // freeplay), signed ones at zero.
-        let typical = typical_amplitude(effect);
-        let start = lib.start(if lib.signed { 0.0 } else { typical });
-        free.push(FreeParam::new(format!("effects.{effect}.amplitude"), start, lib.min, lib.max));
-    }
-    // With an effect added, those an earlier round added re-tune too (`diagnose::added_effect_keys`).
+    let candidate = match effect {
+        None => None,
+        Some(effect) => {
+            let candidates = library(exp.spec.rig);
+            let lib = candidates.iter().find(|l| l.name == effect).copied().ok_or_else(|| {
+                let names: Vec<&str> = candidates.iter().map(|l| l.name).collect();
+                format!("--add {effect}: not identifiable on this rig; its effects: {}", names.join(", "))
+            })?;
+            // Unsigned effects start at their documented default amplitude (1 for the scales, the typical width for
+            // freeplay), signed ones at zero.
+            let start = lib.start(if lib.signed { 0.0 } else { typical_amplitude(effect) });
+            free.push(FreeParam::new(lib.descriptor.amplitude_key(), start, lib.min, lib.max));
+            Some(lib)
+        }
+    };
+    // With an effect added, those an earlier round added re-tune too (`candidates::added_effect_keys`).
     let mut free_keys = free_keys.to_vec();
     if let Some(effect) = effect {
-        for k in added_effect_keys(&s.base_vehicle, s.library) {
+        for k in added_effect_keys(s.base_vehicle(), exp.spec.rig) {
             if !free_keys.contains(&k) && k != format!("effects.{effect}.amplitude") {
                 free_keys.push(k);
             }
@@ -178,7 +120,7 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     }
     let n_fixed = free.len();
     for k in &free_keys {
-        free.push(free_by_key(&s.base_vehicle, k)?);
+        free.push(free_by_key(s.base_vehicle(), k)?);
     }
     let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };
     let added = |x: &[f64]| effect.map(|e| (e, x[nb]));
@@ -191,10 +133,10 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     for (p, v) in from_given.iter_mut().zip(&theta_given) {
         p.start = p.inside(*v);
     }
-    let full = |x: &[f64]| (s.model)(&x[..nb], added(x), &extra(x));
+    let full = |x: &[f64]| s.response(&x[..nb], added(x), &extra(x));
     let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), String> {
         if staged {
-            fit_in_stages(exp, start, &full, &resid, s.segments).map_err(|e| format!("{f}: staged refit with {what}: {e}"))
+            fit_in_stages(exp, start, &full, &resid, s.segments()).map_err(|e| format!("{f}: staged refit with {what}: {e}"))
         } else {
             let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
             Ok((r, Vec::new(), 0.0))
@@ -204,7 +146,12 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     if from_given.iter().zip(&free).any(|(a, b)| a.start != b.start) {
         starts.push(from_given.clone());
     }
-    if effect.is_some_and(stick_slip) {
+    // Dry friction sticks and slips, a lash opens and closes: on a slow sweep the stick-slip cycle's timing follows
+    // the compliance in series with the friction (the torsion bar on the steering rig), and a few per cent off it
+    // the misplaced cycles make the error a plateau. Measured on the steering rig with rack friction: flat at
+    // 2.4x the floor for the torsion bar 2–5 % soft, halving within 2 % of the truth, where the LM from the
+    // vehicle file's values sees no slope and stops in a far minimum (rack damping 3x its truth).
+    if candidate.is_some_and(|l| l.stick_slip()) {
         starts.extend(scanned_start(&from_given, nb, &|x: &[f64]| full(x).map(|m| rms(&resid(&m)))));
     }
     let mut best: Option<(FitResult, Vec<String>, f64)> = None;
@@ -215,16 +162,16 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         }
     }
     let (r, static_keys, quasi_static_share) = best.expect("at least one start");
-    let after = (s.model)(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
-    let vehicle = (s.vehicle)(&r.values[..nb], added(&r.values), &extra(&r.values))?;
+    let after = s.response(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
+    let vehicle = s.vehicle(&r.values[..nb], added(&r.values), &extra(&r.values))?;
     Ok(AddedFit {
         effect: effect.unwrap_or_default().to_string(),
         names: r.names.clone(),
         values: r.values.clone(),
         std_dev: r.std_dev.clone(),
-        nrmse_given: (s.score)(&given),
-        nrmse_retuned: (s.score)(&before),
-        nrmse_after: (s.score)(&after),
+        nrmse_given: s.score(&given),
+        nrmse_retuned: s.score(&before),
+        nrmse_after: s.score(&after),
         termination: r.termination.clone(),
         static_keys,
         quasi_static_share,
@@ -232,16 +179,6 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         model_before: before,
         model_after: after,
     })
-}
-
-/// Effects whose response is not smooth in the parameters: dry friction sticks and slips, a lash opens and
-/// closes. On a slow sweep the stick-slip cycle's timing follows the compliance in series with the friction
-/// (the torsion bar on the steering rig), and a few per cent off it the misplaced cycles make the error a
-/// plateau: measured on the steering rig with rack friction, the error is flat at 2.4x the floor for the
-/// torsion bar 2–5 % soft and halves within 2 % of the truth, where the LM from the vehicle file's values sees no
-/// slope and stops in a far minimum (rack damping 3x its truth).
-fn stick_slip(effect: &str) -> bool {
-    effect.ends_with("_friction") || effect == "steering_freeplay"
 }
 
 /// Relative offsets of the start scan: ±10 % (a vehicle file within a few per cent of the truth) in 2 % steps,
@@ -337,7 +274,13 @@ pub fn report(a: &AddedFit) -> String {
     let with = if a.effect.is_empty() { "the freed parameters".to_string() } else { a.effect.clone() };
     let mut s = if a.effect.is_empty() { "refit of the base and the freed parameters:\n".to_string() } else { format!("refit with {} added:\n", a.effect) };
     for ((n, v), sd) in a.names.iter().zip(&a.values).zip(&a.std_dev) {
-        let stage = if a.static_keys.is_empty() { "" } else if a.static_keys.contains(n) { "  (static)" } else { "  (dynamic)" };
+        let stage = if a.static_keys.is_empty() {
+            ""
+        } else if a.static_keys.contains(n) {
+            "  (static)"
+        } else {
+            "  (dynamic)"
+        };
         // σ is infinite where the record does not move the compared channels with the parameter at all (the
         // tyre's own vertical damping once the ring carcass carries the load): say so rather than "± inf".
         let sd = if sd.is_finite() { format!("± {sd:.3e}") } else { "(no sensitivity: not identified by this record)".to_string() };
@@ -350,7 +293,10 @@ pub fn report(a: &AddedFit) -> String {
         s.push_str(&format!("notes: {}\n", notes.join("; ")));
     }
     if !a.static_keys.is_empty() {
-        s.push_str(&format!("staged: static parameters on the quasi-static {:.0} % of the record, then the dynamic ones on all of it\n", 100.0 * a.quasi_static_share));
+        s.push_str(&format!(
+            "staged: static parameters on the quasi-static {:.0} % of the record, then the dynamic ones on all of it\n",
+            100.0 * a.quasi_static_share
+        ));
     }
     s.push_str(&format!(
         "NRMSE: vehicle as given {:.4}, base parameters re-tuned {:.4}, with {} {:.4} ({:.1}x lower)\n",

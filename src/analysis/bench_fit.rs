@@ -198,11 +198,7 @@ impl Stage {
         Self {
             name: "static".into(),
             data: Data::QuasiStatic,
-            free: vec![
-                StageParam::key(&format!("axle.{}.spring.rate", axle_name(corner))),
-                StageParam::key(COULOMB),
-                StageParam::of(BenchParam::ForceOffset),
-            ],
+            free: vec![StageParam::key(&format!("axle.{}.spring.rate", axle_name(corner))), StageParam::key(COULOMB), StageParam::of(BenchParam::ForceOffset)],
             stiction: StictionTie::BaseRatio,
             skip: 0.0,
         }
@@ -230,7 +226,11 @@ pub struct BenchFit {
 }
 
 fn axle_name(c: Corner) -> &'static str {
-    if c.is_front() { "front" } else { "rear" }
+    if c.is_front() {
+        "front"
+    } else {
+        "rear"
+    }
 }
 
 /// Applies `key=value` assignments; ones that fail only because of a relation with a later one
@@ -241,7 +241,7 @@ fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), String> {
         let mut failed = Vec::new();
         let mut last_err = None;
         for a in &pending {
-            if let Err(e) = v.set(&format!("{}={:?}", a.0, a.1)) {
+            if let Err(e) = v.set_value(&a.0, a.1) {
                 failed.push(*a);
                 last_err = Some(e);
             }
@@ -284,7 +284,7 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
             if let BenchParam::Key(k) = &sp.param {
                 if let Some(rest) = k.strip_prefix("effects.") {
                     let effect = rest.split('.').next().unwrap_or_default();
-                    vehicle.set(&format!("effects.{effect}.enabled=true")).map_err(ctx)?;
+                    vehicle.set_value(&format!("effects.{effect}.enabled"), 1.0).map_err(ctx)?;
                 }
             }
         }

@@ -20,8 +20,8 @@ use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::maneuver::{self, SpeedSpec, SteeringMode, SteeringSpec, TableSpec, TorqueTableSpec};
 use crate::sim::record::{write_atomic, Record};
 use crate::sim::rigs::kc_rig::{self, KcInput};
-use crate::sim::rigs::{steering_rig, suspension_bench};
 use crate::sim::rigs::tire_rig::{self, Pad, TireRig};
+use crate::sim::rigs::{steering_rig, suspension_bench};
 use crate::sim::run::{run, RunOptions};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -265,8 +265,7 @@ fn events(e: &Experiment) -> Vec<Event> {
     let mut ev = Vec::new();
     let clearance = e.vehicle.params.effects.bump_stop.stop.jounce_clearance;
     // Drive channels, and measured steering channels even when they are only compared.
-    let names: Vec<&String> =
-        e.meas.names.iter().filter(|n| e.spec.drive.contains(n) || n.starts_with("driver.sw_")).collect();
+    let names: Vec<&String> = e.meas.names.iter().filter(|n| e.spec.drive.contains(n) || n.starts_with("driver.sw_")).collect();
     for name in names {
         let Some(x) = e.meas.channel(name) else { continue };
         let steer = name.starts_with("driver.sw_");
@@ -426,9 +425,7 @@ pub fn report(c: &Comparison) -> String {
         let _ = writeln!(
             s,
             "  mean residual (model - meas) over {} (rows, bin lower edge) x its rate (columns, {:.3e} .. {:.3e}); '.' = fewer than {MAP_MIN_COUNT} samples:",
-            ch.map.x_channel,
-            ch.map.y_edges[0],
-            ch.map.y_edges[MAP_BINS]
+            ch.map.x_channel, ch.map.y_edges[0], ch.map.y_edges[MAP_BINS]
         );
         for (i, row) in ch.map.mean.iter().enumerate() {
             let cells: Vec<String> = row.iter().map(|v| v.map(|x| format!("{x:9.3e}")).unwrap_or_else(|| format!("{:>9}", "."))).collect();

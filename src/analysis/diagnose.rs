@@ -58,15 +58,14 @@
 //! 2nd ed. 1999, §16.6 (residual whiteness, Ljung–Box); score/LM test = N·R² of the residual on the
 //! orthogonalised sensitivity; Kennedy & O'Hagan, JRSS-B 63 (2001) and Brynjarsdóttir & O'Hagan, Inverse
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
-use crate::analysis::bench_problem::Bench;
+use crate::analysis::candidates::{added_effect_keys, separating, typical_amplitude, CandidateEffect};
 use crate::analysis::drift;
-use crate::analysis::experiment::{Experiment, Rig};
-use crate::analysis::vehicle_problem::{library, VehicleProblem};
+use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
-use crate::analysis::metrics::nrmse;
+use crate::analysis::problem::{free_by_key, problem};
 use nalgebra::DMatrix;
-use statrs::distribution::{ChiSquared, ContinuousCDF};
 use serde::Serialize;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
 
 /// χ²₁(0.999): threshold of the LM (score) test.
 pub const LM_THRESHOLD: f64 = 10.8;
@@ -126,54 +125,6 @@ pub struct Diagnosis {
     pub not_identifiable: Vec<String>,
 }
 
-#[derive(Debug, Clone, Copy)]
-pub struct Lib {
-    pub name: &'static str,
-    pub delta: f64,
-    pub min: f64,
-    pub max: f64,
-    pub signed: bool,
-}
-
-impl Lib {
-    /// A start amplitude strictly inside the bounds (the bounded LM needs one).
-    pub fn start(&self, a: f64) -> f64 {
-        let span = self.max - self.min;
-        a.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span)
-    }
-}
-
-pub(crate) const LIBRARY: [Lib; 4] = [
-    Lib { name: "strut_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "damper_asymmetry", delta: 100.0, min: -1e4, max: 1e4, signed: true },
-    Lib { name: "bump_stop", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "top_mount", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-];
-
-/// The catalogue's default amplitude of an effect (1 for the scales, the typical lash for freeplay, the
-/// default Δc for the damper asymmetry): the size the identifiability check assumes.
-pub fn typical_amplitude(name: &str) -> f64 {
-    let mut p = crate::model::vehicle::Vehicle::default_car().params;
-    let key = format!("effects.{name}.amplitude");
-    crate::params::flatten(&mut p).iter().find(|f| f.key == key).map_or(1.0, |f| f.value)
-}
-
-/// The excitation that separates two candidates (for the collinearity flag).
-fn separating(a: &str, b: &str) -> &'static str {
-    let has = |x: &str| a == x || b == x;
-    if has("strut_friction") && has("damper_asymmetry") {
-        "sweeps at several amplitudes and frequencies (friction is rate-independent, asymmetry grows with compression speed)"
-    } else if has("strut_friction") && has("bump_stop") {
-        "small-stroke cycles inside the jounce clearance (only friction acts there)"
-    } else if has("kingpin_friction") && has("rack_friction") {
-        "the tie-rod force (steer.tie_rod_force on the steering rig: it carries the kingpins' friction, not the rack's) or a kingpin's rotation against the rack (at the rack both are dry friction on its travel)"
-    } else if has("top_mount") {
-        "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)"
-    } else {
-        "slow strokes past the jounce clearance and fast strokes inside it"
-    }
-}
-
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -184,9 +135,7 @@ pub fn autocorrelation(r: &[f64], lags: usize) -> Vec<f64> {
     let m = r.iter().sum::<f64>() / n.max(1) as f64;
     let e: Vec<f64> = r.iter().map(|v| v - m).collect();
     let r0 = dot(&e, &e);
-    (0..=lags.min(n.saturating_sub(1)))
-        .map(|t| if r0 > 0.0 { dot(&e[t..], &e[..n - t]) / r0 } else { 0.0 })
-        .collect()
+    (0..=lags.min(n.saturating_sub(1))).map(|t| if r0 > 0.0 { dot(&e[t..], &e[..n - t]) / r0 } else { 0.0 }).collect()
 }
 
 /// Ljung–Box Q(M) = N(N+2) Σ ρ(τ)²/(N−τ).
@@ -210,71 +159,28 @@ pub fn effective_samples(r: &[f64]) -> f64 {
     (n / (1.0 + 2.0 * s)).clamp(1.0, n)
 }
 
-/// Runs OSR on a suspension-bench experiment (see the module doc).
+/// Runs OSR on an experiment of any rig (see the module doc).
 pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     let file = exp.file.display().to_string();
-    // Candidates are the library's effects the vehicle does not have yet; those it has stay in the baseline
-    // (a second round after `fit --add` looks for the next effect).
-    // Their amplitudes re-tune with the base parameters when an earlier round added them (`added_effect_keys`).
-    let missing = |lib: &[Lib]| -> Vec<Lib> { lib.iter().filter(|l| !effect_enabled(&exp.vehicle, l.name)).copied().collect() };
-    let added = added_effect_keys(&exp.vehicle, rig_library(exp.spec.rig));
-    let with_added = |free: &[FreeParam]| -> Result<Vec<FreeParam>, String> {
-        let mut all = free.to_vec();
-        for k in &added {
-            all.push(crate::analysis::add_effect::free_by_key(&exp.vehicle, k)?);
-        }
-        Ok(all)
-    };
-    let extra = |x: &[f64], nb: usize| -> Vec<(String, f64)> { added.iter().cloned().zip(x[nb..].iter().copied()).collect() };
-    match exp.spec.rig {
-        Rig::SuspensionBench => {
-            let library = missing(&LIBRARY);
-            let (bench, y, free) = Bench::from_experiment(exp, &[])?;
-            let nb = free.len();
-            let free = with_added(&free)?;
-            let model = |x: &[f64], effect: Option<(&str, f64)>| bench.force_with(&x[..nb], effect, &extra(x, nb));
-            let score = |m: &[f64]| nrmse(&y, m);
-            let holdout = held_out_blocks(y.len(), 1);
-            let input = bench.travel.clone();
-            osr(&Problem { file: &file, y: &y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments: 1 })
-        }
-        Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
-            let library = missing(library(exp.spec.rig));
-            let p = VehicleProblem::from_experiment(exp)?;
-            let nb = p.base.len();
-            let free = with_added(&p.base)?;
-            let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(&x[..nb], effect, &extra(x, nb));
-            let score = |m: &[f64]| p.score(m);
-            let segments = exp.spec.compare.len();
-            let holdout = held_out_blocks(p.y.len(), segments);
-            let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
-            osr(&Problem { file: &file, y: &p.y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
-        }
+    // Candidates are the rig's effects the vehicle does not have yet; those it has stay in the baseline (a
+    // second round after `fit --add` looks for the next effect), their amplitudes re-tuned with the base
+    // parameters when an earlier round added them (`added_effect_keys`).
+    let library: Vec<CandidateEffect> = crate::analysis::candidates::library(exp.spec.rig).into_iter().filter(|l| !exp.vehicle.effect_enabled(l.name)).collect();
+    let added = added_effect_keys(&exp.vehicle, exp.spec.rig);
+    let p = problem(exp, &[])?;
+    let nb = p.base().len();
+    let mut free = p.base().to_vec();
+    for k in &added {
+        free.push(free_by_key(&exp.vehicle, k)?);
     }
-}
-
-/// The candidate library of a rig (the bench's, or the multi-channel rigs' of `vehicle_problem`).
-pub fn rig_library(rig: Rig) -> &'static [Lib] {
-    if rig == Rig::SuspensionBench { &LIBRARY } else { library(rig) }
-}
-
-/// `effects.<name>.amplitude` of the library's effects this vehicle has on and the default car has off: an
-/// earlier `fit --add` added them, fitted on a record on which the next missing effect was still missing, so
-/// their amplitudes carry its share. They re-tune with the base parameters in the next `diagnose` and in the
-/// next `fit --add` (FROLS re-estimates every selected term at each step; held at the first round's value, a
-/// bump stop fitted while the friction was missing kept 6 % too much and the third round read "not white").
-pub fn added_effect_keys(v: &crate::model::vehicle::Vehicle, lib: &[Lib]) -> Vec<String> {
-    let default = crate::model::vehicle::Vehicle::default_car();
-    lib.iter()
-        .filter(|l| effect_enabled(v, l.name) && !effect_enabled(&default, l.name))
-        .map(|l| format!("effects.{}.amplitude", l.name))
-        .collect()
-}
-
-/// True when `effects.<name>.enabled` is set in the vehicle.
-pub fn effect_enabled(v: &crate::model::vehicle::Vehicle, name: &str) -> bool {
-    let mut p = v.params.clone();
-    crate::params::flatten(&mut p).iter().any(|f| f.key == format!("effects.{name}.enabled") && f.value != 0.0)
+    let extra = |x: &[f64]| -> Vec<(String, f64)> { added.iter().cloned().zip(x[nb..].iter().copied()).collect() };
+    let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(&x[..nb], effect, &extra(x));
+    let score = |m: &[f64]| p.score(m);
+    let segments = p.segments();
+    let y = p.measured();
+    let holdout = held_out_blocks(y.len(), segments);
+    let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
+    osr(&Problem { file: &file, y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
 }
 
 /// ŷ(θ, optional (effect, amplitude)); None when that model cannot run.
@@ -286,7 +192,7 @@ pub struct Problem<'a> {
     pub file: &'a str,
     pub y: &'a [f64],
     pub base: &'a [FreeParam],
-    pub library: &'a [Lib],
+    pub library: &'a [CandidateEffect],
     pub model: &'a ModelFn<'a>,
     pub score: &'a dyn Fn(&[f64]) -> f64,
     /// Samples held out of the confirming refit (true), for the held-out check.
@@ -373,7 +279,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
 
     // 2. Baseline Jacobian and its orthonormal basis, with the drift basis (a candidate's share of the drift is
     // not its signature).
-    let mut jcols = crate::analysis::fit::forward_jacobian(&base_model, &theta0, free, &y0).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
+    let mut jcols =
+        crate::analysis::fit::forward_jacobian(&base_model, &theta0, free, &y0).ok_or_else(|| format!("{f}: diagnose: Jacobian evaluation failed"))?;
     jcols.extend(drift.columns());
     let q = drift::orthonormal(&jcols, n);
     let project_out = |s: &[f64]| -> Vec<f64> {
@@ -420,12 +327,9 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         if !l.signed && amp < 0.0 {
             flags.push(format!("rejected: amplitude {amp:.3} < 0 is non-physical"));
         }
-        if l.signed {
-            flags.push(if amp >= 0.0 {
-                "sign: Δc > 0, extra compression damping (either sign allowed)".to_string()
-            } else {
-                "sign: Δc < 0, less compression damping than the table (either sign allowed)".to_string()
-            });
+        if let Some(sign) = l.descriptor.screening.and_then(|s| s.sign) {
+            let meaning = if amp >= 0.0 { sign.positive } else { sign.negative };
+            flags.push(format!("sign: {meaning} (either sign allowed)"));
         }
         if sn2 > 0.0 && kappa < 0.1 {
             flags.push(format!("rejected: not identifiable with this data (indistinguishable from re-tuning the base parameters: κ {kappa:.3} < 0.1)"));
@@ -495,7 +399,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     for (k, r, _) in &refits {
         let c = &mut cands[*k];
         c.flags.retain(|s| !s.starts_with("rejected: LM"));
-        c.flags.push(format!("refit: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}", r.amplitude, r.std_dev, r.nrmse_before, r.nrmse_after, r.delta_bic));
+        c.flags.push(format!(
+            "refit: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}",
+            r.amplitude, r.std_dev, r.nrmse_before, r.nrmse_after, r.delta_bic
+        ));
     }
     refits.sort_by(|a, b| a.1.delta_bic.total_cmp(&b.1.delta_bic));
     // A refit that pays for itself shows the record does reveal the effect (the linear score understated it).
@@ -525,10 +432,12 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
     let lib = pb.library.iter().find(|l| l.name == winner.name).expect("library entry");
     let base_tr = fit(free, &mut |x: &[f64]| model(x, None).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
     let free1 = with_amplitude(free, &base_tr.values, lib, winner.amplitude);
-    let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m)))
-        .map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
+    let eff_tr =
+        fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
     let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
-    let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb]))).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
+    let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb])))
+        .map(|m| held_sse(&m))
+        .ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
     winner.holdout_ratio = h1 / h0.max(1e-300);
     if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
         let mut verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
@@ -550,7 +459,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
 
 /// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their
 /// bounds): the free parameters of a refit with the effect.
-fn with_amplitude(free: &[FreeParam], at: &[f64], lib: &Lib, start: f64) -> Vec<FreeParam> {
+fn with_amplitude(free: &[FreeParam], at: &[f64], lib: &CandidateEffect, start: f64) -> Vec<FreeParam> {
     let mut all: Vec<FreeParam> = free.iter().zip(at).map(|(p, v)| FreeParam { start: p.inside(*v), ..p.clone() }).collect();
     all.push(FreeParam::new(format!("effects.{}.amplitude", lib.name), lib.start(start), lib.min, lib.max));
     all

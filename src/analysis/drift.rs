@@ -66,13 +66,8 @@ impl DriftBasis {
         // squared cosines and its eigenvectors a full orthonormal set of principal directions within the basis.
         let m = self.q.transpose() * q;
         let eig = (&m * m.transpose()).symmetric_eigen();
-        let kept: Vec<DVector<f64>> = eig
-            .eigenvalues
-            .iter()
-            .enumerate()
-            .filter(|(_, c2)| **c2 <= COLLINEAR * COLLINEAR)
-            .map(|(i, _)| &self.q * eig.eigenvectors.column(i))
-            .collect();
+        let kept: Vec<DVector<f64>> =
+            eig.eigenvalues.iter().enumerate().filter(|(_, c2)| **c2 <= COLLINEAR * COLLINEAR).map(|(i, _)| &self.q * eig.eigenvectors.column(i)).collect();
         Self { q: if kept.is_empty() { DMatrix::zeros(self.q.nrows(), 0) } else { DMatrix::from_columns(&kept) } }
     }
 

@@ -34,30 +34,15 @@
 //! median step (note); fewer than 50 samples or less than 1 s (error). Relative paths resolve against the
 //! experiment file's directory. Units: m, mm, cm, km, N, kN, rad, deg, s, ms, m/s, mm/s, km/h, rad/s, deg/s,
 //! m/s^2, g, N.m (Nm), kN.m, bar, Pa, kPa, "-" and "" (SI as is); anything else is an error naming it.
-pub use crate::sim::record::interp;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
+pub use crate::sim::record::interp;
 use crate::sim::record::Record;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Rig {
-    SuspensionBench,
-    /// K&C rig (`sim::rigs::kc_rig`): drive `susp.<c>.travel` and optionally `tire.<c>.Fx/Fy/Mz`; compare any of
-    /// `wheel.<c>.toe/camber/lateral/longitudinal`.
-    KcRig,
-    /// Tyre rig (`sim::rigs::tire_rig`): drive any of `pad.z`, `pad.x`, `pad.y`, `pad.yaw`; compare any of
-    /// `wheel.<c>.Fx` … `wheel.<c>.Mz` (the wrench on the held rim).
-    TireRig,
-    /// Steering rig (`sim::rigs::steering_rig`): drive `steer.sw_angle` (and optionally `steer.rack_load`, N);
-    /// compare any of `steer.sw_torque`, `steer.rack`, `steer.assist_torque`; the rig's tyre stand-in
-    /// `rack_stiffness` (N/m) and the vehicle `speed` (m/s) are fields of the experiment.
-    SteeringRig,
-    Vehicle,
-}
+pub use crate::rig::Rig;
 
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -247,9 +232,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
         let col = map.column.clone().unwrap_or_else(|| n.clone());
         let unit = map.unit.clone().unwrap_or_default();
         let k = unit_factor(&unit).ok_or_else(|| format!("{f}: channels.{n}.unit: unknown unit '{unit}'"))?;
-        let x = raw
-            .channel(&col)
-            .ok_or_else(|| format!("{}: no column '{col}' (channel {n} of {f})", mpath.display()))?;
+        let x = raw.channel(&col).ok_or_else(|| format!("{}: no column '{col}' (channel {n} of {f})", mpath.display()))?;
         cols.push(x.into_iter().map(|v| v * k).collect::<Vec<f64>>());
     }
     let mut notes = Vec::new();
@@ -282,12 +265,7 @@ pub fn clean(
             return Err(format!("{file}: time is not finite at sample {} (data line {})", k + 1, k + 1));
         }
         if k > 0 && time[k] <= time[k - 1] {
-            return Err(format!(
-                "{file}: time is not strictly increasing at sample {} ({} after {})",
-                k + 1,
-                time[k],
-                time[k - 1]
-            ));
+            return Err(format!("{file}: time is not strictly increasing at sample {} ({} after {})", k + 1, time[k], time[k - 1]));
         }
     }
     if time[n - 1] - time[0] < 1.0 {
@@ -310,10 +288,7 @@ pub fn clean(
                 return Err(format!("{file}: channel {name}: {len} non-finite samples at the {} of the record", if s == 0 { "start" } else { "end" }));
             }
             if len > max_gap {
-                return Err(format!(
-                    "{file}: channel {name}: gap of {len} non-finite samples from t = {} s (max_gap = {max_gap})",
-                    time[s]
-                ));
+                return Err(format!("{file}: channel {name}: gap of {len} non-finite samples from t = {} s (max_gap = {max_gap})", time[s]));
             }
             let (t0, t1, y0, y1) = (time[s - 1], time[k], c[s - 1], c[k]);
             for j in s..k {
@@ -336,9 +311,6 @@ pub fn clean(
     let m = ((time[n - 1] - time[0]) / med).floor() as usize + 1;
     let t_new: Vec<f64> = (0..m).map(|k| time[0] + k as f64 * med).collect();
     let cols = cols.iter().map(|c| interp(time, c, &t_new)).collect();
-    notes.push(format!(
-        "time steps are not uniform (median {med:.6e} s, largest deviation {off:.3e} s): resampled linearly to {m} samples at the median step"
-    ));
+    notes.push(format!("time steps are not uniform (median {med:.6e} s, largest deviation {off:.3e} s): resampled linearly to {m} samples at the median step"));
     Ok((t_new, cols))
 }
-

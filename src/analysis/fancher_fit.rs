@@ -21,8 +21,8 @@
 //! recursion starts on the midline at the first sample, as `fancher::run` does; noise on x (spurious reversals)
 //! is not modelled: filter x first.
 
-use crate::analysis::metrics::rms;
 use crate::analysis::fit::{covariance, fit, FitResult, FreeParam};
+use crate::analysis::metrics::rms;
 use crate::model::effects::fancher::{self, Envelopes};
 use nalgebra::{DMatrix, DVector};
 
@@ -54,7 +54,6 @@ fn check_data(x: &[f64], y: &[f64]) -> Result<(), String> {
 fn residual_of(env: &Envelopes, beta: f64, x: &[f64], y: &[f64]) -> Vec<f64> {
     fancher::run(env, beta, x).iter().zip(y).map(|(m, d)| m - d).collect()
 }
-
 
 /// One-shot fit of all coefficients and β from `start` (degrees are the start's lengths − 1).
 pub fn fit_one_shot(x: &[f64], y: &[f64], start: &Envelopes, beta_start: f64) -> Result<FancherFit, String> {
@@ -103,7 +102,11 @@ pub fn fit_step_by_step(x: &[f64], y: &[f64], mid_degree: usize, height_degree: 
             }
             if (x[i] - rev).abs() >= settle {
                 rows.push((x[i], y[i], if rising { 0.5 } else { -0.5 }));
-                if rising { n_up += 1 } else { n_lo += 1 }
+                if rising {
+                    n_up += 1
+                } else {
+                    n_lo += 1
+                }
             }
         }
     }
@@ -114,7 +117,11 @@ pub fn fit_step_by_step(x: &[f64], y: &[f64], mid_degree: usize, height_degree: 
     }
     let a = DMatrix::from_fn(rows.len(), m + k, |r, c| {
         let (xi, _, s) = rows[r];
-        if c < m { xi.powi(c as i32) } else { s * xi.powi((c - m) as i32) }
+        if c < m {
+            xi.powi(c as i32)
+        } else {
+            s * xi.powi((c - m) as i32)
+        }
     });
     let b = DVector::from_iterator(rows.len(), rows.iter().map(|r| r.1));
     // Column-scaled SVD solve (monomials of small x differ by orders of magnitude).

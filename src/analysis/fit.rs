@@ -113,11 +113,7 @@ impl std::fmt::Display for FitResult {
             let rel = if *v != 0.0 { format!(" ({:.2} %)", 100.0 * s / v.abs()) } else { String::new() };
             writeln!(f, "  {n:<44} {v:>14.6e} ± {s:.3e}{rel}")?;
         }
-        write!(
-            f,
-            "  rms {:.4e} -> {:.4e}, {} evaluations, {}",
-            self.rms_before, self.rms_after, self.evaluations, self.termination
-        )
+        write!(f, "  rms {:.4e} -> {:.4e}, {} evaluations, {}", self.rms_before, self.rms_after, self.evaluations, self.termination)
     }
 }
 
@@ -271,9 +267,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 
 fn termination_text(t: &TerminationReason) -> String {
     match t {
-        TerminationReason::User("jacobian") => {
-            "stopped: the residual was undefined at every finite-difference point (User(\"jacobian\"))".into()
-        }
+        TerminationReason::User("jacobian") => "stopped: the residual was undefined at every finite-difference point (User(\"jacobian\"))".into(),
         TerminationReason::Converged { ftol, xtol } => format!("converged (ftol: {ftol}, xtol: {xtol})"),
         other => format!("{other:?}"),
     }
@@ -295,10 +289,7 @@ fn check_params(params: &[FreeParam]) -> Result<(), String> {
             return Err(format!("fit: parameter '{n}': start {} is outside its bounds [{}, {}]", p.start, p.min, p.max));
         }
         if p.start == p.min || p.start == p.max {
-            return Err(format!(
-                "fit: parameter '{n}': start {} is on its bound of [{}, {}]; start strictly inside",
-                p.start, p.min, p.max
-            ));
+            return Err(format!("fit: parameter '{n}': start {} is on its bound of [{}, {}]; start strictly inside", p.start, p.min, p.max));
         }
     }
     let mut names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
@@ -320,11 +311,7 @@ pub fn fit(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<
 }
 
 /// [`fit`] with explicit tolerances.
-pub fn fit_with(
-    params: &[FreeParam],
-    residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>,
-    opt: &FitOptions,
-) -> Result<FitResult, String> {
+pub fn fit_with(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, opt: &FitOptions) -> Result<FitResult, String> {
     check_params(params)?;
     let p = params.len();
     let tr: Vec<Transform> = params.iter().map(Transform::of).collect();
@@ -332,17 +319,8 @@ pub fn fit_with(
     let q0 = DVector::from_iterator(p, params.iter().zip(&tr).map(|(fp, t)| t.to_q(fp.start)));
     let q_scale: Vec<f64> = q0.iter().map(|q| if *q != 0.0 { q.abs() } else { 1.0 }).collect();
 
-    let mut problem = Problem {
-        tr: tr.clone(),
-        q: q0.clone(),
-        r: None,
-        m: 0,
-        norm0: 0.0,
-        q_scale,
-        fd_step: opt.fd_step,
-        f: RefCell::new(residual),
-        evals: Cell::new(0),
-    };
+    let mut problem =
+        Problem { tr: tr.clone(), q: q0.clone(), r: None, m: 0, norm0: 0.0, q_scale, fd_step: opt.fd_step, f: RefCell::new(residual), evals: Cell::new(0) };
     // Start: the residual must be defined; it fixes N.
     problem.evals.set(1);
     let r0 = (problem.f.borrow_mut())(&x0).ok_or("fit: the residual is undefined at the start values")?;
@@ -359,11 +337,7 @@ pub fn fit_with(
     let rms_before = rms(&r0);
     problem.r = Some(r0);
 
-    let lm = LevenbergMarquardt::new()
-        .with_ftol(opt.ftol)
-        .with_xtol(opt.xtol)
-        .with_gtol(opt.gtol)
-        .with_patience(opt.patience);
+    let lm = LevenbergMarquardt::new().with_ftol(opt.ftol).with_xtol(opt.xtol).with_gtol(opt.gtol).with_patience(opt.patience);
     let (mut problem, report) = lm.minimize(problem);
     let converged = report.termination.was_successful();
     let mut termination = termination_text(&report.termination);
@@ -437,9 +411,8 @@ pub fn fit_with(
         let names: Vec<&str> = inert.iter().map(|&c| params[c].name.as_str()).collect();
         termination.push_str(&format!("; no effect on the residual, left at the start (not identifiable): {}", names.join(", ")));
     }
-    let correlation = (0..p)
-        .map(|i| (0..p).map(|k| if i == k && std_dev[i] > 0.0 { 1.0 } else { cov[(i, k)] / (std_dev[i] * std_dev[k]) }).collect())
-        .collect();
+    let correlation =
+        (0..p).map(|i| (0..p).map(|k| if i == k && std_dev[i] > 0.0 { 1.0 } else { cov[(i, k)] / (std_dev[i] * std_dev[k]) }).collect()).collect();
 
     Ok(FitResult {
         names: params.iter().map(|fp| fp.name.clone()).collect(),

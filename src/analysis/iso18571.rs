@@ -160,7 +160,13 @@ pub fn phase(c: &[f64], t: &[f64], o: &IsoOptions) -> (i64, f64) {
         k += 1;
     }
     let n = best.0;
-    let ep = if n == 0 { 1.0 } else if (n.abs() as f64) >= lim { 0.0 } else { ((lim - n.abs() as f64) / lim).powf(o.kp) };
+    let ep = if n == 0 {
+        1.0
+    } else if (n.abs() as f64) >= lim {
+        0.0
+    } else {
+        ((lim - n.abs() as f64) / lim).powf(o.kp)
+    };
     (n, ep)
 }
 
@@ -236,7 +242,15 @@ pub fn magnitude(c: &[f64], t: &[f64], o: &IsoOptions) -> f64 {
     let (cw, tw) = dtw_band(c, t, w);
     let num: f64 = cw.iter().zip(&tw).map(|(a, b)| (a - b).abs()).sum();
     let den: f64 = tw.iter().map(|v| v.abs()).sum();
-    let eps = if den == 0.0 { if num == 0.0 { 0.0 } else { 1.0 } } else { num / den };
+    let eps = if den == 0.0 {
+        if num == 0.0 {
+            0.0
+        } else {
+            1.0
+        }
+    } else {
+        num / den
+    };
     if eps > 0.5 {
         0.0
     } else {
@@ -274,7 +288,15 @@ pub fn slope(c: &[f64], t: &[f64]) -> f64 {
     let dt = moving_average9(&derivative(t));
     let num: f64 = dc.iter().zip(&dt).map(|(a, b)| (a - b).abs()).sum();
     let den: f64 = dt.iter().map(|v| v.abs()).sum();
-    let eps = if den == 0.0 { if num == 0.0 { 0.0 } else { 2.0 } } else { num / den };
+    let eps = if den == 0.0 {
+        if num == 0.0 {
+            0.0
+        } else {
+            2.0
+        }
+    } else {
+        num / den
+    };
     if eps >= 2.0 {
         0.0
     } else {

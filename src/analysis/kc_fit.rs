@@ -19,7 +19,7 @@
 //! the final Jacobian (`analysis::fit`). Limits: the loop heights are constant along the travel (the effect's
 //! form), both axles share the hysteresis parameters, the pad radius of the rig is fixed (0.3 m).
 
-use crate::analysis::add_effect::free_by_key;
+use crate::analysis::problem::free_by_key;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
@@ -122,7 +122,11 @@ const COMPLIANCES: [(&str, usize, usize); 6] = [
 ];
 
 fn axle_of(corner: Corner) -> &'static str {
-    if corner.is_front() { "front" } else { "rear" }
+    if corner.is_front() {
+        "front"
+    } else {
+        "rear"
+    }
 }
 
 /// The keys of the corner axle's curves that shape the measured channels (toe, camber, lateral, longitudinal).
@@ -143,14 +147,10 @@ fn free_keys(r: &KcRecord, corner: Corner, hysteresis: bool) -> Vec<String> {
         }
     }
     let excited = [r.range_of(|i| i.fx) > 1.0, r.range_of(|i| i.fy) > 1.0, r.range_of(|i| i.mz) > 0.1];
-    keys.extend(
-        COMPLIANCES.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("axle.{a}.compliance.{q}")),
-    );
+    keys.extend(COMPLIANCES.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("axle.{a}.compliance.{q}")));
     if hysteresis && (excited[0] || excited[1]) {
         let before = keys.len();
-        keys.extend(
-            FORCE_LOOPS.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("effects.kc_hysteresis.{q}")),
-        );
+        keys.extend(FORCE_LOOPS.iter().filter(|(_, input, ch)| excited[*input] && measured(*ch)).map(|(q, _, _)| format!("effects.kc_hysteresis.{q}")));
         if keys.len() > before {
             keys.push("effects.kc_hysteresis.beta_force".into());
         }
@@ -163,8 +163,7 @@ fn free_keys(r: &KcRecord, corner: Corner, hysteresis: bool) -> Vec<String> {
 pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: bool) -> Result<KcFit, String> {
     let mut start = base.clone();
     if hysteresis {
-        start.set("effects.kc_hysteresis.enabled=true")?;
-        start.set("effects.kc_hysteresis.amplitude=1")?;
+        start.set_effect("kc_hysteresis", 1.0)?;
     }
     let keys = free_keys(record, corner, hysteresis);
     if keys.is_empty() {
@@ -179,7 +178,7 @@ pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: boo
     let vehicle_at = |theta: &[f64]| -> Result<Vehicle, String> {
         let mut v = start.clone();
         for (k, x) in keys.iter().zip(theta) {
-            v.set(&format!("{k}={x:?}"))?;
+            v.set_value(k, *x)?;
         }
         Ok(v)
     };

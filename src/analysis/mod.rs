@@ -8,23 +8,25 @@
 //! - [`spectrum`]: Welch residual spectra and their coherence with the inputs (for `compare`).
 //! - [`drift`]: slow sensor drift as a nuisance of the diagnosis.
 //! - [`kc_fit`]: a corner's K&C curves, compliances and K&C hysteresis from a kc_rig record, in one shot.
+pub mod add_effect;
 pub mod bench_fit;
 pub mod bench_problem;
-pub mod add_effect;
+pub mod candidates;
+pub mod compare;
+pub mod diagnose;
+pub mod drift;
+pub mod experiment;
 pub mod fancher_fit;
 pub mod fit;
+pub mod iso18571;
 pub mod kc_fit;
+pub mod metrics;
 pub mod plot;
+pub mod problem;
 pub mod rainflow;
 pub mod report;
 pub mod spectrum;
 pub mod staging;
 pub mod study;
-pub mod vehicle_problem;
 pub mod synthetic;
-pub mod compare;
-pub mod diagnose;
-pub mod drift;
-pub mod experiment;
-pub mod iso18571;
-pub mod metrics;
+pub mod vehicle_problem;

@@ -125,7 +125,15 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         Rig::SteeringRig => "steering rig".to_string(),
         Rig::Vehicle => format!("vehicle test, manoeuvre {}", e.spec.maneuver.as_deref().unwrap_or("?")),
     };
-    let _ = write!(s, "<h1>Model against measurement</h1><p>Experiment <code>{}</code> ({}), {} samples at {:.4} s; vehicle <i>{}</i>.</p>", esc(&e.file.display().to_string()), esc(&what), e.meas.len(), e.dt, esc(&e.vehicle.params.name));
+    let _ = write!(
+        s,
+        "<h1>Model against measurement</h1><p>Experiment <code>{}</code> ({}), {} samples at {:.4} s; vehicle <i>{}</i>.</p>",
+        esc(&e.file.display().to_string()),
+        esc(&what),
+        e.meas.len(),
+        e.dt,
+        esc(&e.vehicle.params.name)
+    );
     for n in &given.notes {
         let _ = write!(s, "<p>note: {}</p>", esc(n));
     }
@@ -135,7 +143,9 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     if let Some(a) = added {
         let of = match e.spec.rig {
             Rig::SuspensionBench => "bench.force".to_string(),
-            Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len()),
+            Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => {
+                format!("the {} compared channels (each over its range, stacked)", e.spec.compare.len())
+            }
         };
         let _ = write!(
             s,
@@ -187,7 +197,15 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     for ch in &given.channels {
         for w in &ch.worst_windows {
             let evs: Vec<String> = w.events.iter().map(|ev| format!("{:.3} s {}", ev.t, esc(&ev.kind))).collect();
-            let _ = write!(s, "<li>{}: {:.3}–{:.3} s: NRMSE {:.4}; {}</li>", esc(&ch.metrics.channel), w.t_start, w.t_end, w.nrmse, if evs.is_empty() { "no event".into() } else { evs.join(", ") });
+            let _ = write!(
+                s,
+                "<li>{}: {:.3}–{:.3} s: NRMSE {:.4}; {}</li>",
+                esc(&ch.metrics.channel),
+                w.t_start,
+                w.t_end,
+                w.nrmse,
+                if evs.is_empty() { "no event".into() } else { evs.join(", ") }
+            );
         }
     }
     s.push_str("</ul>");
@@ -199,7 +217,9 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     }
     s.push_str(&spectrum_table(&given, after.as_ref()));
     // The diagnosis.
-    s.push_str("<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>± σ</th><th>κ</th><th>LM</th><th>flags</th></tr>");
+    s.push_str(
+        "<h2>Which effect is missing</h2><table><tr><th>candidate</th><th>ERR</th><th>amplitude</th><th>± σ</th><th>κ</th><th>LM</th><th>flags</th></tr>",
+    );
     for c in &diagnosis.candidates {
         s.push_str(&row(&[
             esc(&c.name),
@@ -217,7 +237,11 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         diagnosis.whiteness_q, diagnosis.input_q, diagnosis.input_threshold
     );
     if !diagnosis.not_identifiable.is_empty() {
-        let _ = write!(s, "<p>Not identifiable with this data (not excited, absorbed by the re-tune, or below the noise at a typical amplitude): {}.</p>", esc(&diagnosis.not_identifiable.join(", ")));
+        let _ = write!(
+            s,
+            "<p>Not identifiable with this data (not excited, absorbed by the re-tune, or below the noise at a typical amplitude): {}.</p>",
+            esc(&diagnosis.not_identifiable.join(", "))
+        );
     }
     if let Some(a) = added {
         s.push_str("<h2>Refit with the effect added</h2><table><tr><th>parameter</th><th>value</th><th>standard deviation</th></tr>");

@@ -84,17 +84,24 @@ mod tests {
     #[test]
     fn a_slow_ramp_before_a_fast_sine_is_the_quasi_static_part() {
         // 1 s ramp at 1 unit/s, then a 10 Hz sine of amplitude 1 (peak rate 62.8/s), 1 kHz.
-        let u: Vec<f64> = (0..3000).map(|k| {
-            let t = k as f64 * 1e-3;
-            if t < 1.0 { t } else { 1.0 + (2.0 * std::f64::consts::PI * 10.0 * (t - 1.0)).sin() }
-        }).collect();
+        let u: Vec<f64> = (0..3000)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                if t < 1.0 {
+                    t
+                } else {
+                    1.0 + (2.0 * std::f64::consts::PI * 10.0 * (t - 1.0)).sin()
+                }
+            })
+            .collect();
         let m = quasi_static_mask(&[u]);
         assert!(m[1..999].iter().all(|q| *q), "the ramp is quasi-static");
         // The sine's moments of small acceleration ((2/π) asin(0.2) = 13 % of it) come in runs of 6 samples,
         // far below the shortest run kept (2 % of the record): none of the sine is quasi-static.
         assert!(m[1001..].iter().all(|q| !*q), "the sine is dynamic");
         // A stiffness-like column (the same on both parts) is static; a damping-like one (∝ rate) is not.
-        let rate: Vec<f64> = (0..3000).map(|k| if k < 1000 { 1.0 } else { 62.8 * (2.0 * std::f64::consts::PI * 10.0 * (k - 1000) as f64 * 1e-3).cos() }).collect();
+        let rate: Vec<f64> =
+            (0..3000).map(|k| if k < 1000 { 1.0 } else { 62.8 * (2.0 * std::f64::consts::PI * 10.0 * (k - 1000) as f64 * 1e-3).cos() }).collect();
         assert!(is_static(&vec![1.0; 3000], &m) && !is_static(&rate, &m));
     }
 }

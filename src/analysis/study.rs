@@ -52,7 +52,7 @@ pub fn run_study(vehicle: &Vehicle, m: &Maneuver, base: &Path, effects: &[String
     let with = |on: &[&String]| -> Result<Record, String> {
         let mut v = vehicle.clone();
         for e in effects {
-            v.set(&format!("effects.{e}.enabled={}", on.contains(&e))).map_err(|err| format!("effect '{e}': {err}"))?;
+            v.set_value(&format!("effects.{e}.enabled"), if on.contains(&e) { 1.0 } else { 0.0 }).map_err(|err| format!("effect '{e}': {err}"))?;
         }
         run(&v, m, base, &opt)
     };

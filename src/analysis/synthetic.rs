@@ -44,7 +44,7 @@ impl Default for BenchData<'_> {
 fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Vehicle, String> {
     let mut v = base.clone();
     for (k, x) in mismatch {
-        v.set(&format!("{k}={x:?}"))?;
+        v.set_value(k, *x)?;
     }
     for s in hidden {
         v.set(s)?;
@@ -191,7 +191,17 @@ pub struct TireData<'a> {
 
 impl Default for TireData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, stiffness_mismatch: 0.04, sweep_amplitude: 0.001, sweep_from: 2.0, sweep_to: 80.0, noise: 0.01, drift: DRIFT, seed: 1 }
+        Self {
+            hidden: &[],
+            damping_mismatch: 0.2,
+            stiffness_mismatch: 0.04,
+            sweep_amplitude: 0.001,
+            sweep_from: 2.0,
+            sweep_to: 80.0,
+            noise: 0.01,
+            drift: DRIFT,
+            seed: 1,
+        }
     }
 }
 
@@ -199,7 +209,10 @@ impl Default for TireData<'_> {
 /// `damping` and `stiffness` (relative) and the `hidden` settings.
 fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> Result<VehicleModel, String> {
     let t = &base.params.tire;
-    let mismatch = [("tire.vertical_damping_scale", t.vertical_damping_scale * (1.0 + damping)), ("tire.vertical_stiffness_scale", t.vertical_stiffness_scale * (1.0 + stiffness))];
+    let mismatch = [
+        ("tire.vertical_damping_scale", t.vertical_damping_scale * (1.0 + damping)),
+        ("tire.vertical_stiffness_scale", t.vertical_stiffness_scale * (1.0 + stiffness)),
+    ];
     VehicleModel::new(&truth(base, &mismatch, hidden)?, SteeringInput::Angle)
 }
 

@@ -15,55 +15,12 @@
 //!   vertical stiffness and damping `tire.vertical_stiffness_scale`, `tire.vertical_damping_scale`; candidates:
 //!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track).
 
-use crate::analysis::add_effect::free_by_key;
 use crate::analysis::compare::simulate_with;
-use crate::analysis::diagnose::Lib;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::kc_fit;
+use crate::analysis::problem::{free_by_key, EffectAt, RigProblem};
 use crate::model::vehicle::Vehicle;
-
-/// Candidates a manoeuvre record can reveal: steering friction and assist, the load-dependent relaxation, and
-/// the force transfer through the links (a candidate only for a vehicle file that switched it off).
-pub const VEHICLE_LIBRARY: [Lib; 5] = [
-    Lib { name: "kingpin_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "rack_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "tire_relaxation", delta: 0.2, min: 0.0, max: 5.0, signed: false },
-    Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
-    Lib { name: "force_transfer", delta: 0.2, min: 0.0, max: 2.0, signed: false },
-];
-
-/// Candidates a K&C rig record can reveal.
-pub const KC_LIBRARY: [Lib; 1] = [Lib { name: "kc_hysteresis", delta: 0.2, min: 0.0, max: 10.0, signed: false }];
-
-/// Candidates a tyre-rig record can reveal (the carcass's amplitude is the free fraction of the ring, at most 1;
-/// its hysteresis is a candidate for a vehicle whose carcass is on without it; the load-dependent relaxation shows
-/// on the flat-track).
-pub const TIRE_LIBRARY: [Lib; 3] = [
-    Lib { name: "carcass", delta: 0.2, min: 0.0, max: 1.0, signed: false },
-    Lib { name: "carcass_hysteresis", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "tire_relaxation", delta: 0.2, min: 0.0, max: 5.0, signed: false },
-];
-
-/// Candidates a steering-rig record can reveal (freeplay's amplitude is its width in rad; it is screened by the
-/// secant over a typical lash, 1 deg: the response to a lash is far from linear in it, and the secant over a
-/// fraction of it points the wrong way once the torsion-bar rate has re-tuned).
-pub const STEERING_LIBRARY: [Lib; 4] = [
-    Lib { name: "kingpin_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "rack_friction", delta: 0.2, min: 0.0, max: 10.0, signed: false },
-    Lib { name: "steering_assist", delta: 0.2, min: 0.0, max: 5.0, signed: false },
-    Lib { name: "steering_freeplay", delta: 0.017, min: 0.0, max: 0.5, signed: false },
-];
-
-/// The candidate library of a multi-channel rig.
-pub fn library(rig: Rig) -> &'static [Lib] {
-    match rig {
-        Rig::KcRig => &KC_LIBRARY,
-        Rig::TireRig => &TIRE_LIBRARY,
-        Rig::SteeringRig => &STEERING_LIBRARY,
-        _ => &VEHICLE_LIBRARY,
-    }
-}
 
 pub struct VehicleProblem<'a> {
     exp: &'a Experiment,
@@ -74,9 +31,9 @@ pub struct VehicleProblem<'a> {
 }
 
 impl<'a> VehicleProblem<'a> {
-    pub fn from_experiment(exp: &'a Experiment) -> Result<Self, String> {
+    /// The problem of a multi-channel experiment on the vehicle `base_vehicle`.
+    pub fn from_experiment(exp: &'a Experiment, base_vehicle: Vehicle) -> Result<Self, String> {
         let f = exp.file.display();
-        let base_vehicle = exp.vehicle.clone();
         let mut y = Vec::new();
         let mut scales = Vec::new();
         for c in &exp.spec.compare {
@@ -88,7 +45,7 @@ impl<'a> VehicleProblem<'a> {
             scales.push(1.0 / range);
             y.extend(m.iter().map(|v| v / range));
         }
-        let p = &exp.vehicle.params;
+        let p = &base_vehicle.params;
         let base = match exp.spec.rig {
             Rig::KcRig => {
                 let corner = exp.corner.ok_or_else(|| format!("{f}: no corner"))?;
@@ -97,32 +54,45 @@ impl<'a> VehicleProblem<'a> {
             }
             Rig::TireRig => vec![free_by_key(&base_vehicle, "tire.vertical_stiffness_scale")?, free_by_key(&base_vehicle, "tire.vertical_damping_scale")?],
             Rig::SteeringRig => vec![free_by_key(&base_vehicle, "steering.torsion_bar_rate")?, free_by_key(&base_vehicle, "steering.rack_damping")?],
-            _ => vec![
+            Rig::Vehicle | Rig::SuspensionBench => vec![
                 FreeParam::new("body.izz", p.body.izz, 0.5 * p.body.izz, 2.0 * p.body.izz),
                 FreeParam::new("steering.steer_gain", p.steering.steer_gain, 0.5 * p.steering.steer_gain, 2.0 * p.steering.steer_gain),
             ],
         };
         Ok(Self { exp, base_vehicle, scales, y, base })
     }
+}
+
+impl RigProblem for VehicleProblem<'_> {
+    fn measured(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn base(&self) -> &[FreeParam] {
+        &self.base
+    }
+
+    fn base_vehicle(&self) -> &Vehicle {
+        &self.base_vehicle
+    }
 
     /// The vehicle for base parameters θ, an optional (effect, amplitude) and extra (key, value).
-    pub fn vehicle(&self, theta: &[f64], effect: Option<(&str, f64)>, extra: &[(String, f64)]) -> Result<Vehicle, String> {
+    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, String> {
         let mut v = self.base_vehicle.clone();
         for (k, x) in extra {
-            v.set(&format!("{k}={x:?}"))?;
+            v.set_value(k, *x)?;
         }
         for (k, x) in self.base.iter().zip(theta) {
-            v.set(&format!("{}={x:?}", k.name))?;
+            v.set_value(&k.name, *x)?;
         }
         if let Some((name, a)) = effect {
-            v.set(&format!("effects.{name}.enabled=true"))?;
-            v.set(&format!("effects.{name}.amplitude={a:?}"))?;
+            v.set_effect(name, a)?;
         }
         Ok(v)
     }
 
     /// Stacked, range-scaled model channels; None when the vehicle is invalid or the run fails.
-    pub fn response(&self, theta: &[f64], effect: Option<(&str, f64)>, extra: &[(String, f64)]) -> Option<Vec<f64>> {
+    fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>> {
         let v = self.vehicle(theta, effect, extra).ok()?;
         let rec = simulate_with(self.exp, &v).ok()?;
         let mut out = Vec::with_capacity(self.y.len());
@@ -133,7 +103,11 @@ impl<'a> VehicleProblem<'a> {
     }
 
     /// RMS of the stacked range-normalised residual.
-    pub fn score(&self, model: &[f64]) -> f64 {
+    fn score(&self, model: &[f64]) -> f64 {
         crate::analysis::metrics::rms_diff(&self.y, model)
+    }
+
+    fn segments(&self) -> usize {
+        self.exp.spec.compare.len()
     }
 }

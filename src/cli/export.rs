@@ -79,7 +79,14 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), String>
     Ok((out, None))
 }
 
-pub fn write_member(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>, binary: &Path, out: &Path) -> Result<package::Exported, String> {
+pub fn write_member(
+    vehicle: &Vehicle,
+    road: Option<&toml::Table>,
+    kind: Kind,
+    corner: Option<Corner>,
+    binary: &Path,
+    out: &Path,
+) -> Result<package::Exported, String> {
     let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
     let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
     let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
@@ -100,10 +107,7 @@ pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: 
         components.push(ssp::Component { name, fmu, vars: e.variables.clone() });
         exported.push(e);
     }
-    let outputs: Vec<String> = Corner::ALL
-        .iter()
-        .flat_map(|c| ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", c.name())))
-        .collect();
+    let outputs: Vec<String> = Corner::ALL.iter().flat_map(|c| ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].map(|q| format!("wheel.{}.{q}", c.name()))).collect();
     let ssd = ssp::system_structure("wheelload_split", &components, &outputs, 10.0)?;
     let ssv = ssp::parameter_values(&components, &[])?;
     let out = dir.join("wheelload_split.ssp");

@@ -25,9 +25,7 @@ pub fn load_vehicle(path: Option<&Path>, sets: &[String]) -> Result<Vehicle, Str
 
 /// What the tyre file holds that the model does not use (printed so nothing is silently ignored).
 pub fn tire_notes(v: &Vehicle) -> Result<Vec<String>, String> {
-    crate::model::tire::magic_formula::MagicFormula::from_tir_str(&v.tire_text, &v.tire_source)
-        .map(|(_, notes)| notes)
-        .map_err(|e| e.to_string())
+    crate::model::tire::magic_formula::MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map(|(_, notes)| notes).map_err(|e| e.to_string())
 }
 
 pub fn params(path: Option<&Path>) -> Result<(), String> {
@@ -50,22 +48,33 @@ pub fn diagnose(experiment: &Path, json: Option<&Path>) -> Result<(), String> {
 
 /// `wheelload effects`: the catalogue, with each effect's keys.
 pub fn effects() -> Result<(), String> {
+    use crate::model::effects::{Component, CATALOGUE};
     let mut p = crate::model::vehicle::VehicleParams::default();
     let flat = crate::params::flatten(&mut p);
-    for e in crate::model::effects::catalogue() {
-        println!("{}
-  models:    {}
-  thesis:    {}
-  signature: {}
-  rig:       {}", e.name, e.models, e.thesis, e.signature, e.rig);
-        let prefix = format!("effects.{}.", e.name);
-        let keys: Vec<String> = flat
+    for e in CATALOGUE {
+        println!("{}\n  models:    {}\n  thesis:    {}\n  signature: {}\n  rig:       {}", e.name, e.models, e.thesis, e.signature, e.isolated_by);
+        let parts: Vec<&str> = e
+            .acts_in
             .iter()
-            .filter(|f| f.key.starts_with(&prefix))
-            .map(|f| format!("{} = {} {}", f.key, f.value, f.meta.unit))
+            .map(|c| match c {
+                Component::Corner => "corner",
+                Component::Steering => "steering",
+                Component::Tire => "tyre",
+            })
             .collect();
-        println!("  keys:      {}
-", keys.join("\n             "));
+        let split = if e.split { "" } else { " (full-vehicle FMU only)" };
+        println!("  acts in:   {}{split}", parts.join(", "));
+        if let Some(s) = e.screening {
+            let rigs: Vec<&str> = s.revealed_by.iter().map(|r| r.name()).collect();
+            println!("  diagnosed: from {} records", rigs.join(", "));
+            if !s.shape.is_empty() {
+                let shape: Vec<String> = s.shape.iter().map(|k| format!("{}{k}", e.prefix())).collect();
+                println!("  shape:     {} (free them in a refit with --free)", shape.join(", "));
+            }
+        }
+        let prefix = e.prefix();
+        let keys: Vec<String> = flat.iter().filter(|f| f.key.starts_with(&prefix)).map(|f| format!("{} = {} {}", f.key, f.value, f.meta.unit)).collect();
+        println!("  keys:      {}\n", keys.join("\n             "));
     }
     println!("Switch one on in a vehicle file ([effects.NAME] enabled = true), with --set effects.NAME.enabled=true,");
     println!("or as the FMU parameter effects.NAME.enabled. Amplitude 0 gives exactly the model without the effect.");
@@ -76,10 +85,7 @@ pub fn maneuvers(show: Option<&str>) -> Result<(), String> {
     let list = crate::sim::maneuver::builtin();
     match show {
         Some(name) => {
-            let (_, text) = list
-                .iter()
-                .find(|(n, _)| *n == name)
-                .ok_or_else(|| format!("no built-in manoeuvre '{name}' (see `wheelload maneuvers`)"))?;
+            let (_, text) = list.iter().find(|(n, _)| *n == name).ok_or_else(|| format!("no built-in manoeuvre '{name}' (see `wheelload maneuvers`)"))?;
             print!("{text}");
         }
         None => {

@@ -54,8 +54,15 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let Some(j) = a.json {
         metrics.write_json(j).map_err(|e| e.to_string())?;
     }
-    println!("{}: {:.1} s simulated in {:.2} s ({:.0}x real time), {} channels -> {}",
-        m.name, m.duration, wall, m.duration / wall.max(1e-9), rec.names.len(), a.out.display());
+    println!(
+        "{}: {:.1} s simulated in {:.2} s ({:.0}x real time), {} channels -> {}",
+        m.name,
+        m.duration,
+        wall,
+        m.duration / wall.max(1e-9),
+        rec.names.len(),
+        a.out.display()
+    );
     print!("{metrics}");
     Ok(())
 }

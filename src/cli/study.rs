@@ -18,7 +18,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     if !(a.basquin.is_finite() && a.basquin > 0.0) {
         return Err(format!("--basquin {}: must be a positive exponent", a.basquin));
     }
-    let known: Vec<&str> = crate::model::effects::catalogue().iter().map(|e| e.name).collect();
+    let known: Vec<&str> = crate::model::effects::CATALOGUE.iter().map(|e| e.name).collect();
     let effects: Vec<String> = match a.effects {
         None => known.iter().map(|s| s.to_string()).collect(),
         Some(list) => list.split(',').map(|s| s.trim().to_string()).collect(),
@@ -38,8 +38,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     bar.finish_and_clear();
     print!("{}", st.table(3));
     if let Some(j) = a.json {
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "maneuver": st.maneuver, "basquin": a.basquin, "rows": st.rows }))
-            .map_err(|e| e.to_string())?;
+        let text =
+            serde_json::to_string_pretty(&serde_json::json!({ "maneuver": st.maneuver, "basquin": a.basquin, "rows": st.rows })).map_err(|e| e.to_string())?;
         crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
     }
     if let Some(h) = a.html {

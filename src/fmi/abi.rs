@@ -73,10 +73,7 @@ pub unsafe fn instance_mut<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 }
 
 fn panic_text(p: &(dyn Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown payload".into())
+    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown payload".into())
 }
 
 /// Runs `body` on the instance behind `c` (the common frame of every function but fmi2Instantiate and
@@ -93,9 +90,7 @@ fn call(c: fmi2Component, f: &'static str, body: impl FnOnce(&mut Instance) -> S
         Err(p) => {
             let what = panic_text(&*p);
             let inst = unsafe { &mut *(c as *mut Instance) };
-            catch_unwind(AssertUnwindSafe(|| inst.on_panic(f, &what)))
-                .unwrap_or(Status::Fatal)
-                .to_fmi2()
+            catch_unwind(AssertUnwindSafe(|| inst.on_panic(f, &what))).unwrap_or(Status::Fatal).to_fmi2()
         }
     }
 }
@@ -203,8 +198,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }));
     result.unwrap_or_else(|p| {
         let name = unsafe { opt_str(instanceName) }.unwrap_or_default();
-        Logger::from_callbacks(&name, functions, true)
-            .error(&format!("fmi2Instantiate: internal error (panic: {})", panic_text(&*p)));
+        Logger::from_callbacks(&name, functions, true).error(&format!("fmi2Instantiate: internal error (panic: {})", panic_text(&*p)));
         null_mut()
     })
 }
@@ -221,12 +215,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
-    c: fmi2Component,
-    loggingOn: fmi2Boolean,
-    nCategories: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     call(c, F, |inst| {
         let Some(ptrs) = (unsafe { slice(categories, nCategories) }) else { return null_arg(inst, F, "categories") };
@@ -253,11 +242,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     call(c, "fmi2SetupExperiment", |inst| {
-        inst.setup_experiment(
-            (toleranceDefined != 0).then_some(tolerance),
-            startTime,
-            (stopTimeDefined != 0).then_some(stopTime),
-        )
+        inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))
     })
 }
 const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
@@ -294,12 +279,7 @@ const _: fmi2ResetTYPE = Some(fmi2Reset);
 macro_rules! values_fn {
     ($name:ident, $ty:ident, get, $cty:ty, $method:ident) => {
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *mut $cty,
-        ) -> fmi2Status {
+        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $cty) -> fmi2Status {
             const F: &str = stringify!($name);
             call(c, F, |inst| {
                 let Some(vr) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, F, "vr") };
@@ -311,12 +291,7 @@ macro_rules! values_fn {
     };
     ($name:ident, $ty:ident, set, $cty:ty, $method:ident) => {
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $cty,
-        ) -> fmi2Status {
+        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $cty) -> fmi2Status {
             const F: &str = stringify!($name);
             call(c, F, |inst| {
                 let Some(vr) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, F, "vr") };
@@ -336,12 +311,7 @@ values_fn!(fmi2SetInteger, fmi2SetIntegerTYPE, set, fmi2Integer, set_integer);
 values_fn!(fmi2SetBoolean, fmi2SetBooleanTYPE, set, fmi2Boolean, set_boolean);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     const F: &str = "fmi2GetString";
     call(c, F, |inst| {
         let Some(vr) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, F, "vr") };
@@ -354,12 +324,7 @@ pub unsafe extern "C" fn fmi2GetString(
 const _: fmi2GetStringTYPE = Some(fmi2GetString);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     const F: &str = "fmi2SetString";
     call(c, F, |inst| {
         let Some(vr) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, F, "vr") };
@@ -441,11 +406,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     call(c, F, |inst| {
         if size.is_null() {
@@ -464,12 +425,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    serializedState: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     call(c, F, |inst| {
         let Some(s) = (unsafe { snapshot_mut(FMUstate) }) else { return bad_state(inst, F, "FMUstate") };
@@ -482,12 +438,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: fmi2Component,
-    serializedState: *const fmi2Byte,
-    size: usize,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     call(c, F, |inst| {
         if FMUstate.is_null() {
@@ -576,9 +527,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2DoStep", |inst| {
-        inst.do_step(currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint != 0)
-    })
+    call(c, "fmi2DoStep", |inst| inst.do_step(currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint != 0))
 }
 const _: fmi2DoStepTYPE = Some(fmi2DoStep);
 

@@ -247,11 +247,7 @@ impl Instance {
     /// A panic caught by abi.rs in function `f`: enters Error (or Fatal if the recovery calls fmi2Reset or
     /// fmi2SetFMUstate panicked) and returns the status to report.
     pub fn on_panic(&mut self, f: &str, what: &str) -> Status {
-        let (state, status) = if matches!(f, "fmi2Reset" | "fmi2SetFMUstate") {
-            (S::Fatal, Status::Fatal)
-        } else {
-            (S::Error, Status::Error)
-        };
+        let (state, status) = if matches!(f, "fmi2Reset" | "fmi2SetFMUstate") { (S::Fatal, Status::Fatal) } else { (S::Error, Status::Error) };
         self.state = state;
         self.logger.error(&format!("{f}: internal error (panic: {what}); instance state is now {state:?}"));
         status
@@ -264,11 +260,7 @@ impl Instance {
             Err(Failure { status: Status::Fatal, msg: "the instance is in state Fatal (only fmi2FreeInstance is allowed)".into(), enter: None })
         } else {
             let names: Vec<String> = allowed.iter().map(|s| format!("{s:?}")).collect();
-            Err(Failure::misuse(format!(
-                "illegal call sequence: not allowed in state {:?} (allowed in: {})",
-                self.state,
-                names.join(", ")
-            )))
+            Err(Failure::misuse(format!("illegal call sequence: not allowed in state {:?} (allowed in: {})", self.state, names.join(", "))))
         }
     }
 
@@ -301,11 +293,7 @@ impl Instance {
         self.time = start;
         self.last_successful_time = start;
         let show = |x: Option<f64>| x.map_or("undefined".to_string(), |x| x.to_string());
-        self.log_event(&format!(
-            "fmi2SetupExperiment: startTime = {start}, stopTime = {}, tolerance = {}",
-            show(stop),
-            show(tolerance)
-        ));
+        self.log_event(&format!("fmi2SetupExperiment: startTime = {start}, stopTime = {}, tolerance = {}", show(stop), show(tolerance)));
         Ok(())
     }
 
@@ -348,18 +336,16 @@ impl Instance {
 
     /// fmi2Reset: back to Instantiated with all start values.
     pub fn reset(&mut self) -> Status {
-        let r = self
-            .require(&[S::Instantiated, S::InitializationMode, S::Stepping, S::StepFailed, S::Terminated, S::Error])
-            .and_then(|_| {
-                self.model.reset().map_err(|e| Failure::model(format!("model reset failed: {e}")))?;
-                self.state = S::Instantiated;
-                self.experiment = NO_EXPERIMENT;
-                self.time = 0.0;
-                self.last_successful_time = 0.0;
-                self.terminated = false;
-                self.log_event("fmi2Reset");
-                Ok(())
-            });
+        let r = self.require(&[S::Instantiated, S::InitializationMode, S::Stepping, S::StepFailed, S::Terminated, S::Error]).and_then(|_| {
+            self.model.reset().map_err(|e| Failure::model(format!("model reset failed: {e}")))?;
+            self.state = S::Instantiated;
+            self.experiment = NO_EXPERIMENT;
+            self.time = 0.0;
+            self.last_successful_time = 0.0;
+            self.terminated = false;
+            self.log_event("fmi2Reset");
+            Ok(())
+        });
         self.status_of("fmi2Reset", r)
     }
 
@@ -367,9 +353,7 @@ impl Instance {
 
     fn variable(&self, vr: u32, ty: VarType, f: &str) -> Res<&Variable> {
         let vars = self.model.variables();
-        let var = vars.get(vr as usize).ok_or_else(|| {
-            Failure::misuse(format!("unknown value reference {vr} (the model has {} variables)", vars.len()))
-        })?;
+        let var = vars.get(vr as usize).ok_or_else(|| Failure::misuse(format!("unknown value reference {vr} (the model has {} variables)", vars.len())))?;
         if var.var_type != ty {
             return Err(Failure::misuse(format!(
                 "value reference {vr} ('{}') is {}, not {} (use fmi2{f}{})",
@@ -386,9 +370,7 @@ impl Instance {
         let why = match (var.causality, var.variability, self.state) {
             (Causality::Output, ..) => "it is an output",
             (Causality::Parameter, Variability::Tunable, _) => return Ok(()),
-            (Causality::Parameter, _, S::Stepping) => {
-                "it is a fixed parameter (settable only before fmi2ExitInitializationMode)"
-            }
+            (Causality::Parameter, _, S::Stepping) => "it is a fixed parameter (settable only before fmi2ExitInitializationMode)",
             _ => return Ok(()),
         };
         Err(Failure::misuse(format!("value reference {vr} ('{}') cannot be set: {why}", var.name)))
@@ -407,9 +389,9 @@ impl Instance {
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
-            self.model.set_value(vr as usize, v).map_err(|e| {
-                Failure::misuse(format!("value reference {vr} ('{}') = {v} rejected: {e}", self.model.variables()[vr as usize].name))
-            })?;
+            self.model
+                .set_value(vr as usize, v)
+                .map_err(|e| Failure::misuse(format!("value reference {vr} ('{}') = {v} rejected: {e}", self.model.variables()[vr as usize].name)))?;
         }
         self.trace(|| format!("set {vrs:?} = {values:?}"));
         Ok(())
@@ -424,9 +406,10 @@ impl Instance {
             self.variable(vr, ty, "Get")?;
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.model.get_value(vr as usize).map_err(|e| {
-                Failure::misuse(format!("value reference {vr} ('{}'): {e}", self.model.variables()[vr as usize].name))
-            })?;
+            *o = self
+                .model
+                .get_value(vr as usize)
+                .map_err(|e| Failure::misuse(format!("value reference {vr} ('{}'): {e}", self.model.variables()[vr as usize].name)))?;
         }
         Ok(())
     }
@@ -504,11 +487,7 @@ impl Instance {
 
     /// A function this FMU does not provide (capability flag false): logs and returns fmi2Error.
     pub fn unsupported(&mut self, f: &str, why: &str) -> Status {
-        let r = if self.state == S::Fatal {
-            self.require(&[])
-        } else {
-            Err(Failure::misuse(format!("not supported: {why}")))
-        };
+        let r = if self.state == S::Fatal { self.require(&[]) } else { Err(Failure::misuse(format!("not supported: {why}"))) };
         self.status_of(f, r)
     }
 
@@ -559,10 +538,7 @@ impl Instance {
                 return Err(Failure::misuse("called before fmi2ExitInitializationMode"));
             }
             S::StepFailed => {
-                return Err(Failure::misuse(format!(
-                    "the simulation was ended by fmi2Discard at t = {} (fmi2Terminated = true)",
-                    self.last_successful_time
-                )));
+                return Err(Failure::misuse(format!("the simulation was ended by fmi2Discard at t = {} (fmi2Terminated = true)", self.last_successful_time)));
             }
             _ => self.require(&[S::Stepping])?,
         }
@@ -573,11 +549,7 @@ impl Instance {
             return Err(Failure::misuse(format!("communicationStepSize = {h} must be > 0")));
         }
         if !same_time(t, self.time) {
-            return Err(Failure::misuse(format!(
-                "currentCommunicationPoint = {t} but the FMU is at t = {} (difference {:e})",
-                self.time,
-                t - self.time
-            )));
+            return Err(Failure::misuse(format!("currentCommunicationPoint = {t} but the FMU is at t = {} (difference {:e})", self.time, t - self.time)));
         }
         if let Some(stop) = self.experiment.stop_time {
             if t + h > stop && !same_time(t + h, stop) {
@@ -613,9 +585,9 @@ impl Instance {
         self.require(&[S::Stepping, S::StepFailed, S::Terminated])?;
         match kind {
             k if Some(k) == wanted => Ok(()),
-            StatusKind::DoStepStatus | StatusKind::PendingStatus => Err(Failure::misuse(format!(
-                "{kind:?} is not available: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously = false)"
-            ))),
+            StatusKind::DoStepStatus | StatusKind::PendingStatus => {
+                Err(Failure::misuse(format!("{kind:?} is not available: fmi2DoStep never returns fmi2Pending (canRunAsynchronuously = false)")))
+            }
             StatusKind::Other(k) => Err(Failure::misuse(format!("unknown fmi2StatusKind {k}"))),
             k => Err(Failure::misuse(format!("fmi2{k:?} is not a{ty} status"))),
         }
@@ -653,8 +625,7 @@ impl Instance {
 
     // ----- FMU state -----
 
-    const STATE_STATES: [MachineState; 6] =
-        [S::Instantiated, S::InitializationMode, S::Stepping, S::StepFailed, S::Terminated, S::Error];
+    const STATE_STATES: [MachineState; 6] = [S::Instantiated, S::InitializationMode, S::Stepping, S::StepFailed, S::Terminated, S::Error];
 
     /// fmi2GetFMUstate: a snapshot of everything (abi.rs stores it in a new or the reused allocation).
     pub fn get_fmu_state(&mut self) -> Result<Snapshot, Status> {
@@ -689,9 +660,7 @@ impl Instance {
     /// fmi2SetFMUstate: restores model, times, experiment and machine state.
     pub fn set_fmu_state(&mut self, s: &Snapshot) -> Status {
         let r = self.require(&Self::STATE_STATES).and_then(|_| self.check_fits(s)).and_then(|_| {
-            self.model
-                .restore_state(&s.model)
-                .map_err(|e| Failure::model(format!("the model rejected the FMU state: {e}")))?;
+            self.model.restore_state(&s.model).map_err(|e| Failure::model(format!("the model rejected the FMU state: {e}")))?;
             let p = &s.instance;
             self.state = p.machine;
             self.terminated = p.terminated;

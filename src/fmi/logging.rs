@@ -20,18 +20,9 @@ use std::ffi::{CStr, CString};
 /// The log categories of every FMU of this crate, with their descriptions, in the order the
 /// modelDescription.xml `<LogCategories>` lists them.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusError",
-        "Calls that return fmi2Error or fmi2Fatal: the reason (always reported)",
-    ),
-    (
-        "logStatusWarning",
-        "fmi2Warning, and fmi2Discard (a step the model could not complete; always reported)",
-    ),
-    (
-        "logEvents",
-        "Life cycle: instantiation, experiment set-up, initialisation, termination, reset, FMU state get/set",
-    ),
+    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal: the reason (always reported)"),
+    ("logStatusWarning", "fmi2Warning, and fmi2Discard (a step the model could not complete; always reported)"),
+    ("logEvents", "Life cycle: instantiation, experiment set-up, initialisation, termination, reset, FMU state get/set"),
     ("logAll", "Everything, including a trace of every step and set call"),
 ];
 
@@ -45,8 +36,7 @@ pub enum Category {
 }
 
 impl Category {
-    pub const EVERY: [Category; 4] =
-        [Category::StatusError, Category::StatusWarning, Category::Events, Category::All];
+    pub const EVERY: [Category; 4] = [Category::StatusError, Category::StatusWarning, Category::Events, Category::All];
 
     pub fn name(self) -> &'static str {
         LOG_CATEGORIES[self as usize].0
@@ -156,12 +146,7 @@ impl Logger {
         }
         if !unknown.is_empty() {
             let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
-            return Err(format!(
-                "unknown log categor{} {} (known: {})",
-                if unknown.len() == 1 { "y" } else { "ies" },
-                unknown.join(", "),
-                known.join(", ")
-            ));
+            return Err(format!("unknown log categor{} {} (known: {})", if unknown.len() == 1 { "y" } else { "ies" }, unknown.join(", "), known.join(", ")));
         }
         match (on, categories.is_empty()) {
             (true, true) => {
@@ -198,14 +183,7 @@ impl Logger {
                     // "%s" format consuming exactly the one vararg; all strings are NUL-terminated and live
                     // for the duration of the call.
                     unsafe {
-                        logger(
-                            f.componentEnvironment,
-                            self.instance_name.as_ptr(),
-                            status.to_fmi2(),
-                            category.c_name().as_ptr(),
-                            c"%s".as_ptr(),
-                            msg.as_ptr(),
-                        )
+                        logger(f.componentEnvironment, self.instance_name.as_ptr(), status.to_fmi2(), category.c_name().as_ptr(), c"%s".as_ptr(), msg.as_ptr())
                     }
                 }
             }
@@ -266,13 +244,11 @@ mod tests {
 
     #[test]
     fn interior_nul_and_percent_do_not_panic() {
-        let mut l = Logger::from_callbacks("a\0b", c::fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        }, true);
+        let mut l = Logger::from_callbacks(
+            "a\0b",
+            c::fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() },
+            true,
+        );
         l.error("x\0y %s %n");
         let mut cap = Logger::capture("i", true);
         cap.error("x\0y");

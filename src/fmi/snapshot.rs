@@ -19,7 +19,7 @@
 //! a wrong magic, version, machine state, flags or total size.
 
 use super::instance::MachineState;
-use super::model::{Causality, Variable, Variability, VarType};
+use super::model::{Causality, VarType, Variability, Variable};
 
 /// Marks a live snapshot allocated by this layer (checked on every `fmi2FMUstate` pointer).
 pub(crate) const SNAPSHOT_MAGIC: u64 = 0x574C_5354_4154_4531; // "WLSTATE1"
@@ -75,17 +75,10 @@ impl Snapshot {
     /// Writes the byte format into `out`, which must be exactly [`Snapshot::serialized_len`] long.
     pub fn serialize_into(&self, out: &mut [u8]) -> Result<(), String> {
         if out.len() != self.serialized_len() {
-            return Err(format!(
-                "size = {} but the serialized FMU state is {} bytes (see fmi2SerializedFMUstateSize)",
-                out.len(),
-                self.serialized_len()
-            ));
+            return Err(format!("size = {} but the serialized FMU state is {} bytes (see fmi2SerializedFMUstateSize)", out.len(), self.serialized_len()));
         }
         let i = &self.instance;
-        let flags = (i.terminated as u8)
-            | (i.stop_time.is_some() as u8) << 1
-            | (i.tolerance.is_some() as u8) << 2
-            | (i.experiment_set as u8) << 3;
+        let flags = (i.terminated as u8) | (i.stop_time.is_some() as u8) << 1 | (i.tolerance.is_some() as u8) << 2 | (i.experiment_set as u8) << 3;
         let mut w = Vec::with_capacity(out.len());
         w.extend_from_slice(FORMAT_MAGIC);
         w.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -113,9 +106,7 @@ impl Snapshot {
         let f64_at = |o: usize| f64::from_bits(u64_at(o));
         let version = u32::from_le_bytes(b[5..9].try_into().expect("4 bytes"));
         if version != FORMAT_VERSION {
-            return Err(format!(
-                "serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}"
-            ));
+            return Err(format!("serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}"));
         }
         let machine = MachineState::from_u8(b[17])
             .filter(|m| *m != MachineState::Fatal)
@@ -126,11 +117,7 @@ impl Snapshot {
         }
         let n = u64_at(59);
         if n != (b.len() - HEADER_LEN) as u64 {
-            return Err(format!(
-                "serialized FMU state size mismatch: {} bytes given, the header says {}",
-                b.len(),
-                n.saturating_add(HEADER_LEN as u64)
-            ));
+            return Err(format!("serialized FMU state size mismatch: {} bytes given, the header says {}", b.len(), n.saturating_add(HEADER_LEN as u64)));
         }
         let instance = InstancePart {
             fingerprint: u64_at(9),

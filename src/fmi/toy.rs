@@ -60,8 +60,8 @@ impl Default for Oscillator {
 impl Oscillator {
     pub fn new() -> Oscillator {
         use Causality::*;
-        use Variability::*;
         use VarType::*;
+        use Variability::*;
         let vars = vec![
             var("k", Parameter, Fixed, Real, Some(100.0)),
             var("c", Parameter, Tunable, Real, Some(2.0)),
@@ -73,19 +73,7 @@ impl Oscillator {
             var("v", Output, Continuous, Real, None),
             var("substeps", Output, Discrete, Integer, None),
         ];
-        Oscillator {
-            vars,
-            k: 100.0,
-            c: 2.0,
-            x_max: 10.0,
-            fail_mode: 0,
-            force: 0.0,
-            brake: false,
-            x: 0.1,
-            v: 0.0,
-            t: 0.0,
-            substeps: 0,
-        }
+        Oscillator { vars, k: 100.0, c: 2.0, x_max: 10.0, fail_mode: 0, force: 0.0, brake: false, x: 0.1, v: 0.0, t: 0.0, substeps: 0 }
     }
 
     /// The same model with one more variable: its states must not fit an [`Oscillator`].

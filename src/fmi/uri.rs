@@ -12,21 +12,16 @@ use std::path::PathBuf;
 
 /// The directory a `file:` resource URI names.
 pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
-    let (scheme, rest) = split_scheme(uri)
-        .ok_or_else(|| format!("resource location '{uri}' is not a URI (expected file:///absolute/path)"))?;
+    let (scheme, rest) = split_scheme(uri).ok_or_else(|| format!("resource location '{uri}' is not a URI (expected file:///absolute/path)"))?;
     if !scheme.eq_ignore_ascii_case("file") {
-        return Err(format!(
-            "unsupported scheme '{scheme}' in resource location '{uri}': only file: URIs are supported"
-        ));
+        return Err(format!("unsupported scheme '{scheme}' in resource location '{uri}': only file: URIs are supported"));
     }
     let rest = rest.split(['?', '#']).next().unwrap_or("");
     let path = match rest.strip_prefix("//") {
         Some(after) => {
             let (host, path) = after.find('/').map_or((after, ""), |i| after.split_at(i));
             if !host.is_empty() && !host.eq_ignore_ascii_case("localhost") {
-                return Err(format!(
-                    "resource location '{uri}' names host '{host}': only local files (no host or localhost) are supported"
-                ));
+                return Err(format!("resource location '{uri}' names host '{host}': only local files (no host or localhost) are supported"));
             }
             path
         }
@@ -127,7 +122,7 @@ mod tests {
             "file:/tmp/fmu%20x/resources//",
             "file://localhost/tmp/fmu%20x/resources",
             "FILE://LocalHost/tmp/fmu%20x/resources/",
-            "file:///tmp/fmu x/resources",     // unencoded space (lenient)
+            "file:///tmp/fmu x/resources", // unencoded space (lenient)
             "file:///tmp/fmu%20x/resources?x=1",
             "file:///tmp/fmu%20x/resources#frag",
         ] {

@@ -100,11 +100,7 @@ pub fn write(d: &Description, vars: &[Variable]) -> Result<String, String> {
     }
     close(&mut w, "LogCategories")?;
 
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[("startTime", "0.0".into()), ("stopTime", attr_num(d.stop_time)), ("stepSize", attr_num(d.step_size))],
-    )?;
+    empty(&mut w, "DefaultExperiment", &[("startTime", "0.0".into()), ("stopTime", attr_num(d.stop_time)), ("stepSize", attr_num(d.step_size))])?;
 
     open(&mut w, "ModelVariables", &[])?;
     for (vr, v) in vars.iter().enumerate() {

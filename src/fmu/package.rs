@@ -48,7 +48,12 @@ fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable], k
                 Causality::Output => "output",
             };
             let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
-            format!("<tr><td>{i}</td><td><code>{}</code></td><td>{c}</td><td>{}</td><td>{start}</td><td>{}</td></tr>\n", escape(&v.name), escape(&v.unit), escape(&v.description))
+            format!(
+                "<tr><td>{i}</td><td><code>{}</code></td><td>{c}</td><td>{}</td><td>{start}</td><td>{}</td></tr>\n",
+                escape(&v.name),
+                escape(&v.unit),
+                escape(&v.description)
+            )
         })
         .collect();
     DOC_TEMPLATE
@@ -83,11 +88,15 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
 pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binary: &Path, out: &Path) -> Result<Exported, String> {
     let (xml, guid, n, vars) = describe(files, name, description, step)?;
     let so = std::fs::read(binary).map_err(|e| format!("FMU binary {}: {e} (build it with `cargo build --release`)", binary.display()))?;
-    let suffix = if cfg!(target_os = "windows") { "dll" } else if cfg!(target_os = "macos") { "dylib" } else { "so" };
-    let mut entries: Vec<(String, &[u8])> = vec![
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/{}/{MODEL_IDENTIFIER}.{suffix}", platform()), &so),
-    ];
+    let suffix = if cfg!(target_os = "windows") {
+        "dll"
+    } else if cfg!(target_os = "macos") {
+        "dylib"
+    } else {
+        "so"
+    };
+    let mut entries: Vec<(String, &[u8])> =
+        vec![("modelDescription.xml".into(), xml.as_bytes()), (format!("binaries/{}/{MODEL_IDENTIFIER}.{suffix}", platform()), &so)];
     entries.extend(files.0.iter().map(|(fname, bytes)| (format!("resources/{fname}"), bytes.as_slice())));
     let doc = documentation(name, description, &guid, &vars, &files.kind());
     entries.push(("documentation/index.html".into(), doc.as_bytes()));
@@ -124,7 +133,13 @@ pub fn find_binary() -> Result<PathBuf, String> {
     if let Ok(p) = std::env::var("WHEELLOAD_FMU_BINARY") {
         return Ok(PathBuf::from(p));
     }
-    let name = if cfg!(target_os = "windows") { "wheelload.dll" } else if cfg!(target_os = "macos") { "libwheelload.dylib" } else { "libwheelload.so" };
+    let name = if cfg!(target_os = "windows") {
+        "wheelload.dll"
+    } else if cfg!(target_os = "macos") {
+        "libwheelload.dylib"
+    } else {
+        "libwheelload.so"
+    };
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut dir = exe.parent().map(Path::to_path_buf);
     for _ in 0..2 {

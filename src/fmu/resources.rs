@@ -9,8 +9,8 @@ use crate::fmu::guid;
 use crate::fmu::subsystem_fmu::SubsystemFmu;
 use crate::fmu::vehicle_fmu::VehicleFmu;
 use crate::model::corner::Corner;
-use crate::sim::subsystem::Kind;
 use crate::model::vehicle::Vehicle;
+use crate::sim::subsystem::Kind;
 use std::path::Path;
 
 pub const CONFIG: &str = "fmu.toml";

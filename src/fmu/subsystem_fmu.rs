@@ -19,7 +19,8 @@ use crate::sim::subsystem::{build, Kind, Subsystem};
 use std::path::{Path, PathBuf};
 
 const STATE_MAGIC: &[u8; 4] = b"WLSS";
-const STATE_VERSION: u32 = 1;
+/// Version of the layout of `save_state` (the memory is `EffectState::to_vec`, in catalogue order).
+const STATE_VERSION: u32 = 2;
 
 pub struct SubsystemFmu {
     kind: Kind,
@@ -81,7 +82,14 @@ impl SubsystemFmu {
         })
     }
 
-    fn build_subsystem(kind: Kind, corner: Option<Corner>, v: &Vehicle, road_spec: Option<&toml::Table>, dir: &Path, speed: f64) -> Result<Box<dyn Subsystem>, String> {
+    fn build_subsystem(
+        kind: Kind,
+        corner: Option<Corner>,
+        v: &Vehicle,
+        road_spec: Option<&toml::Table>,
+        dir: &Path,
+        speed: f64,
+    ) -> Result<Box<dyn Subsystem>, String> {
         let road: Box<dyn Road> = match road_spec {
             Some(t) => {
                 let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("resources road.toml: {e}"))?;

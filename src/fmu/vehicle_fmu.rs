@@ -35,9 +35,9 @@ const FMU_PARAMS: [(&str, &str, &str); 3] = [
     ("fmu.external_road", "", "false: the road in the FMU's resources; true: road.<corner>.height inputs"),
 ];
 const STATE_MAGIC: &[u8; 4] = b"WLVH";
-/// 2: the state holds the rigid-ring carcass states (layout::RING0..) and their hysteresis memory (EffectState::ring).
-/// 3: and the input derivatives after the inputs.
-const STATE_VERSION: u32 = 3;
+/// Version of the layout below (`save_state`): a state of another version is refused, not misread. The effects'
+/// memory is `EffectState::to_vec`, in catalogue order.
+const STATE_VERSION: u32 = 4;
 
 pub struct VehicleFmu {
     base: Vehicle,
@@ -349,7 +349,9 @@ impl CoSimModel for VehicleFmu {
         // Whole internal steps when h is a multiple of the step (bit-identical to the native run), else the
         // communication step is divided into equal sub-steps no longer than the internal step.
         let n = (h / dt).round();
-        let (n, sub) = if n >= 1.0 && (n * dt - h).abs() <= 1e-9 * h { (n as usize, dt) } else {
+        let (n, sub) = if n >= 1.0 && (n * dt - h).abs() <= 1e-9 * h {
+            (n as usize, dt)
+        } else {
             let n = (h / dt).ceil().max(1.0) as usize;
             (n, h / n as f64)
         };

@@ -31,11 +31,7 @@ impl DrivelineParams {
     pub fn wheel_torques(&self, front: bool, drive_total: f64, brake_total: f64) -> (f64, f64) {
         let d = drive_total.clamp(-self.max_drive_torque, self.max_drive_torque);
         let b = brake_total.clamp(0.0, self.max_brake_torque);
-        let (ds, bs) = if front {
-            (self.front_drive_share, self.front_brake_share)
-        } else {
-            (1.0 - self.front_drive_share, 1.0 - self.front_brake_share)
-        };
+        let (ds, bs) = if front { (self.front_drive_share, self.front_brake_share) } else { (1.0 - self.front_drive_share, 1.0 - self.front_brake_share) };
         (0.5 * d * ds, 0.5 * b * bs)
     }
 

@@ -5,12 +5,12 @@
 //! default with its documentation. Unknown keys, wrong types and values outside their physical range are errors
 //! that name the file and the key.
 
-use crate::model::tire::enveloping::EnvelopingParams;
 use crate::model::body::BodyParams;
 use crate::model::driveline::DrivelineParams;
 use crate::model::effects::EffectsParams;
 use crate::model::steering::SteeringParams;
 use crate::model::suspension::AxleParams;
+use crate::model::tire::enveloping::EnvelopingParams;
 use crate::params;
 use std::path::{Path, PathBuf};
 
@@ -62,16 +62,11 @@ params! {
 impl VehicleParams {
     fn relations(&self) -> Result<(), String> {
         if self.body.cg_to_front_axle >= self.body.wheelbase {
-            return Err(format!(
-                "body.cg_to_front_axle = {} m must be below body.wheelbase = {} m",
-                self.body.cg_to_front_axle, self.body.wheelbase
-            ));
+            return Err(format!("body.cg_to_front_axle = {} m must be below body.wheelbase = {} m", self.body.cg_to_front_axle, self.body.wheelbase));
         }
         self.axle.front.check().map_err(|e| format!("axle.front: {e}"))?;
         self.axle.rear.check().map_err(|e| format!("axle.rear: {e}"))?;
-        self.effects.bump_stop.stop.table().map(|_| ())?;
-        params::Params::check(&self.effects.strut_friction.lugre).map_err(|e| format!("effects.strut_friction.lugre: {e}"))?;
-        params::Params::check(&self.effects.kingpin_friction.lugre).map_err(|e| format!("effects.kingpin_friction.lugre: {e}"))
+        params::Params::check(&self.effects)
     }
 }
 
@@ -94,12 +89,7 @@ pub struct Vehicle {
 impl Vehicle {
     /// The embedded default C-segment car.
     pub fn default_car() -> Self {
-        Self {
-            params: VehicleParams::default(),
-            tire_text: DEFAULT_TIRE.to_string(),
-            tire_source: "embedded default_tire.tir".into(),
-            base_dir: None,
-        }
+        Self { params: VehicleParams::default(), tire_text: DEFAULT_TIRE.to_string(), tire_source: "embedded default_tire.tir".into(), base_dir: None }
     }
 
     /// Reads a vehicle file; the error names the file and the key.
@@ -149,9 +139,7 @@ impl Vehicle {
 
     /// Applies `key=value` overrides (the CLI's `--set`).
     pub fn set(&mut self, assignment: &str) -> Result<(), String> {
-        let (k, v) = assignment
-            .split_once('=')
-            .ok_or_else(|| format!("--set {assignment}: expected key=value"))?;
+        let (k, v) = assignment.split_once('=').ok_or_else(|| format!("--set {assignment}: expected key=value"))?;
         let (k, v) = (k.trim(), v.trim());
         if k == "tire.file" || k == "name" {
             params::set_text(&mut self.params, k, v)?;
@@ -162,7 +150,29 @@ impl Vehicle {
             "false" => 0.0,
             _ => v.parse().map_err(|_| format!("--set {k}: '{v}' is not a number"))?,
         };
-        params::set_flat(&mut self.params, k, x)
+        self.set_value(k, x)
+    }
+
+    /// Sets one real parameter, switch (0/1) or table element (`key[i]`) by its key; the error names the key and
+    /// its bounds.
+    pub fn set_value(&mut self, key: &str, value: f64) -> Result<(), String> {
+        params::set_flat(&mut self.params, key, value)
+    }
+
+    /// Switches the named effect on at `amplitude` (checked against the amplitude's bounds).
+    pub fn set_effect(&mut self, name: &str, amplitude: f64) -> Result<(), String> {
+        self.set_value(&format!("effects.{name}.enabled"), 1.0)?;
+        self.set_value(&format!("effects.{name}.amplitude"), amplitude)
+    }
+
+    /// Switches the named effect off.
+    pub fn disable_effect(&mut self, name: &str) -> Result<(), String> {
+        self.set_value(&format!("effects.{name}.enabled"), 0.0)
+    }
+
+    /// Whether the named effect is switched on (false for an unknown name).
+    pub fn effect_enabled(&self, name: &str) -> bool {
+        self.params.effects.switch_of(name).is_some_and(|s| s.enabled)
     }
 
     /// The documented TOML of these parameters.
@@ -178,4 +188,3 @@ impl Vehicle {
         )
     }
 }
-

@@ -17,18 +17,17 @@
 
 use crate::model::body::{self, BodyParams};
 use crate::model::corner::Corner;
-use crate::model::effects::EffectState;
-use crate::model::table::Table1;
+use crate::model::effects::{BuildContext, BuiltEffects, CornerMotion, Effect, EffectState, RackMotion};
+use crate::model::road::Road;
 use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
 use crate::model::suspension::spring::Spring;
 use crate::model::suspension::AxleParams;
 use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample, WheelKinematics};
 use crate::model::tire::enveloping::Cams;
-use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, Wrench};
 use crate::model::tire::magic_formula::MagicFormula;
+use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, Wrench};
 use crate::model::vehicle::{Vehicle, VehicleParams};
-use crate::model::road::Road;
 use crate::sim::integrator::Method;
 
 pub mod corner;
@@ -195,7 +194,8 @@ pub struct VehicleModel {
     pub design: [CornerDesign; 4],
     settings: ContactSettings,
     pub steering_input: SteeringInput,
-    bump_table: Table1,
+    /// What the effects precomputed from their parameters.
+    built_effects: BuiltEffects,
     /// Rigid-ring carcass per corner (amplitude 0 unless the `carcass` effect is on).
     pub(crate) rings: [Ring; 4],
     /// Enveloping cams per corner when `tire.enveloping` is on.
@@ -209,7 +209,11 @@ pub struct VehicleModel {
 }
 
 pub(crate) fn axle(p: &VehicleParams, c: Corner) -> &AxleParams {
-    if c.is_front() { &p.axle.front } else { &p.axle.rear }
+    if c.is_front() {
+        &p.axle.front
+    } else {
+        &p.axle.rear
+    }
 }
 
 fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
@@ -220,9 +224,9 @@ fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
 /// carcass's highest mode inside the method's stability bound (see `tire::ring`, "Integration").
 fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result<f64, String> {
     let Some(ring) = ring else { return Ok(largest) };
-    let limit = ring.max_step(method.imaginary_axis_bound()).ok_or_else(|| {
-        format!("effects.carcass: solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages())
-    })?;
+    let limit = ring
+        .max_step(method.imaginary_axis_bound())
+        .ok_or_else(|| format!("effects.carcass: solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages()))?;
     Ok(largest / (largest / limit).ceil().max(1.0))
 }
 
@@ -239,20 +243,13 @@ impl VehicleModel {
         for c in Corner::ALL {
             springs.push(Spring::new(&axle(&p, c).spring)?);
             let axle_name = if c.is_front() { "front" } else { "rear" };
-            let damper = Damper::new(&axle(&p, c).damper).map_err(|e| format!("axle.{axle_name}.damper: {e}"))?;
-            if p.effects.top_mount() != 0.0 && !damper.table().is_non_decreasing() {
-                // The series solve of damper and mount needs a unique damper velocity for each force.
-                return Err(format!("effects.top_mount: axle.{axle_name}.damper.force must not fall as the velocity rises"));
-            }
-            dampers.push(damper);
+            dampers.push(Damper::new(&axle(&p, c).damper).map_err(|e| format!("axle.{axle_name}.damper: {e}"))?);
         }
-        if p.effects.steering_assist() != 0.0 {
-            p.effects.steering_assist.eps.check().map_err(|e| format!("effects.steering_assist.eps: {e}"))?;
-        }
+        let dampers: [Damper; 4] = dampers.try_into().map_err(|_| "corner count")?;
+        let built_effects = p.effects.build(&BuildContext { dampers: &dampers })?;
         let nominal_relaxation = mf.relaxation_lengths(mf.nominal_load(), 0.0);
-        let bump_table = p.effects.bump_stop.stop.table()?;
-        let a_ring = p.effects.carcass();
-        let mut ring_p = p.effects.carcass.ring.with_hysteresis_scaled(p.effects.carcass_hysteresis());
+        let a_ring = p.effects.carcass.active();
+        let mut ring_p = p.effects.carcass.ring.with_hysteresis_scaled(p.effects.carcass_hysteresis.active());
         if a_ring != 0.0 {
             ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| format!("effects.carcass.ring: {e}"))?;
         }
@@ -264,7 +261,10 @@ impl VehicleModel {
                 let ax = axle(&p, c);
                 let sh = ring.inertia_share();
                 if sh.mass >= ax.wheel_mass || sh.inertia[1] >= ax.wheel_spin_inertia {
-                    return Err(format!("effects.carcass: free ring ({:.2} kg, {:.3} kg m2) must be lighter than the wheel ({} kg, {} kg m2)", sh.mass, sh.inertia[1], ax.wheel_mass, ax.wheel_spin_inertia));
+                    return Err(format!(
+                        "effects.carcass: free ring ({:.2} kg, {:.3} kg m2) must be lighter than the wheel ({} kg, {} kg m2)",
+                        sh.mass, sh.inertia[1], ax.wheel_mass, ax.wheel_spin_inertia
+                    ));
                 }
             }
         }
@@ -273,11 +273,11 @@ impl VehicleModel {
         let mut m = Self {
             step,
             method,
-            bump_table,
+            built_effects,
             rings,
             settings: ContactSettings {
                 nominal_relaxation,
-                relaxation_load_blend: p.effects.tire_relaxation(),
+                relaxation_load_blend: p.effects.tire_relaxation.active(),
                 min_relaxation_time: step,
                 rolling_radius_ratio: p.tire.rolling_radius_ratio,
                 vertical_damping_scale: p.tire.vertical_damping_scale,
@@ -287,7 +287,7 @@ impl VehicleModel {
             p,
             tires,
             springs: springs.try_into().map_err(|_| "corner count")?,
-            dampers: dampers.try_into().map_err(|_| "corner count")?,
+            dampers,
             design: [CornerDesign::default(); 4],
             steering_input,
             tire_notes: notes,
@@ -327,7 +327,12 @@ impl VehicleModel {
             // Body axes have their origin at the sprung-mass CG, which sits cg_lateral left of the centreline.
             let y = c.side() * (0.5 * ax.track + r_l * camber_out.sin()) - b.cg_lateral;
             let z = -b.cg_height + r_l * camber_out.cos();
-            self.design[c.index()] = CornerDesign { centre: Vector3::new(x, y, z), static_load: load, static_deflection: defl, kingpin_axis: self.p.steering.kingpin_axis(c.side()) };
+            self.design[c.index()] = CornerDesign {
+                centre: Vector3::new(x, y, z),
+                static_load: load,
+                static_deflection: defl,
+                kingpin_axis: self.p.steering.kingpin_axis(c.side()),
+            };
             let spring = &mut self.springs[c.index()];
             spring.preload = sprung / spring.motion_ratio(0.0);
         }
@@ -359,7 +364,7 @@ impl VehicleModel {
 
     /// The effects' memory at the start (the ring hysteresis at rest in its static state).
     pub fn initial_effects(&self) -> EffectState {
-        EffectState { ring: std::array::from_fn(|i| self.ring_static(i).1), ..EffectState::default() }
+        EffectState { carcass: std::array::from_fn(|i| self.ring_static(i).1), ..EffectState::default() }
     }
 
     pub fn ring(&self, c: Corner) -> &Ring {
@@ -441,7 +446,7 @@ impl VehicleModel {
                 let fc = carrier_w.transpose() * wc_force;
                 let mc = carrier_w.transpose() * wc_moment;
                 let wr: Wrench = [fc.x, fc.y, fc.z, mc.x, mc.y, mc.z];
-                let cw = rg.carcass(&xr, &disc.effects.ring[i]);
+                let cw = rg.carcass(&xr, &disc.effects.carcass[i]);
                 let rw = rg.rim_wrench(&xr, &cw, &wr);
                 wc_force = carrier_w * Vector3::new(rw[0], rw[1], rw[2]);
                 wc_moment = carrier_w * Vector3::new(rw[3], rw[4], rw[5]);
@@ -565,7 +570,7 @@ impl VehicleModel {
         let (d, t_tb) = self.steering_derivatives([rack, rack_rate, x[SW_ANGLE], x[SW_RATE]], (inp.steer, inp.steer_rate), rack_moment_sum, &disc.effects, h);
         dx[RACK..RACK + 4].copy_from_slice(&d);
         ev.sw_torque = t_tb;
-        ev.assist_torque = disc.effects.assist_torque;
+        ev.assist_torque = disc.effects.steering_assist;
         ev.rack_force_tyres = rack_moment_sum;
     }
 
@@ -580,7 +585,7 @@ impl VehicleModel {
             SteeringInput::Angle => (steer_input, steer_rate),
             SteeringInput::Torque => (sw_state, sw_rate_state),
         };
-        let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());
+        let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay.active());
         let m_eff = p.rack_mass + self.kingpin_inertia_at_rack(rack);
         let effects_rack = self.steering_effects(rack, rack_rate, st, h);
         let rack_acc = (t_tb / p.pinion_radius + tyre_rack_force + effects_rack - p.rack_damping * rack_rate) / m_eff;
@@ -607,91 +612,48 @@ impl VehicleModel {
     /// spring, damper and suspension effects at the wheel for travel z and rate ż (N, + pushes the wheel down).
     pub fn bench_force(&self, c: Corner, z: f64, zd: f64, st: &EffectState, h: f64) -> f64 {
         let i = c.index();
-        self.springs[i].wheel_force(z) + self.damper_wheel_force(i, zd, st) + self.suspension_effects(i, z, zd, st, h)
+        self.springs[i].wheel_force(z) + self.damper_wheel_force(i, z, zd, st, h) + self.suspension_effects(i, z, zd, st, h)
     }
 
-    /// Damper force at the wheel (N, + pushes the wheel down): the F–v table at MR·ż, or through the top mount
-    /// (`effects::top_mount`) when that effect is on.
-    pub(crate) fn damper_wheel_force(&self, i: usize, zd: f64, st: &EffectState) -> f64 {
-        let damper = &self.dampers[i];
-        let a = self.p.effects.top_mount();
-        if a == 0.0 {
-            return damper.wheel_force(zd);
-        }
-        damper.motion_ratio() * self.p.effects.top_mount.mount.damper_force(damper, a, st.top_mount[i], zd)
+    /// What the suspension effects of corner i see at travel z, rate ż, over a step h.
+    fn corner_motion(&self, i: usize, z: f64, zd: f64, h: f64) -> CornerMotion<'_> {
+        CornerMotion { index: i, travel: z, rate: zd, damper: &self.dampers[i], step: h }
     }
 
-    /// A corner's suspension-effect memory after a step ending at rate ż (strut-friction bristle, top-mount
-    /// deflection); the bench, the corner subsystem and the full vehicle all advance it here.
-    pub fn bench_update(&self, c: Corner, zd: f64, h: f64, st: &mut EffectState) {
-        let e = &self.p.effects;
-        let i = c.index();
-        if e.strut_friction() != 0.0 {
-            let mr = axle(&self.p, c).damper.motion_ratio;
-            st.strut_bristle[i] = e.strut_friction.lugre.bristle_after(st.strut_bristle[i], mr * zd, h);
-        }
-        let a = e.top_mount();
-        if a != 0.0 {
-            st.top_mount[i] = e.top_mount.mount.deflection_after(&self.dampers[i], a, st.top_mount[i], zd, h);
-        }
+    /// Damper force at the wheel (N, + pushes the wheel down): the F–v table at MR·ż, or the damper path of an
+    /// effect that replaces it (a top mount in series, `effects::top_mount`).
+    pub(crate) fn damper_wheel_force(&self, i: usize, z: f64, zd: f64, st: &EffectState, h: f64) -> f64 {
+        self.p.effects.damper_force(st, &self.corner_motion(i, z, zd, h)).unwrap_or_else(|| self.dampers[i].wheel_force(zd))
+    }
+
+    /// A corner's suspension-effect memory after a step ending at travel z and rate ż (strut-friction bristle,
+    /// top-mount deflection); the bench, the corner subsystem and the full vehicle all advance it here.
+    pub fn bench_update(&self, c: Corner, z: f64, zd: f64, h: f64, st: &mut EffectState) {
+        self.p.effects.after_corner_step(st, &self.corner_motion(c.index(), z, zd, h));
     }
 
     /// Suspension effects at corner i (force at the wheel, + pushes the wheel down). See `model::effects`.
     fn suspension_effects(&self, i: usize, z: f64, zd: f64, st: &EffectState, h: f64) -> f64 {
-        let e = &self.p.effects;
-        let c = Corner::ALL[i];
-        let mr = axle(&self.p, c).damper.motion_ratio;
-        let mut f = 0.0;
-        let a = e.strut_friction();
-        if a != 0.0 {
-            f += mr * e.strut_friction.lugre.force(st.strut_bristle[i], mr * zd, h, a);
-        }
-        let a = e.bump_stop();
-        if a != 0.0 {
-            f += e.bump_stop.stop.force(&self.bump_table, z, zd, a);
-        }
-        let a = e.damper_asymmetry();
-        if a != 0.0 {
-            f += mr * a * (mr * zd).max(0.0);
-        }
-        f
+        self.p.effects.wheel_force(&self.built_effects, st, &self.corner_motion(i, z, zd, h))
     }
 
     /// Steering effects: force on the rack (N, + steers left). Kingpin friction acts on each front wheel's
     /// kingpin rate δ̇ = g ẋ_r and reaches the rack through the steer curve; rack friction acts on the rack rate
     /// itself; the assist torque acts on the pinion.
     fn steering_effects(&self, rack: f64, rack_rate: f64, st: &EffectState, h: f64) -> f64 {
-        let e = &self.p.effects;
-        let s = &self.p.steering;
-        let mut f = self.kingpin_friction_at_rack(rack, rack_rate, st, h);
-        let a = e.rack_friction();
-        if a != 0.0 {
-            f -= e.rack_friction.lugre.force(st.rack_bristle, rack_rate, h, a);
-        }
-        let a = e.steering_assist();
-        if a != 0.0 {
-            let pinion_rate = rack_rate / s.pinion_radius;
-            f += a * (st.assist_torque - e.steering_assist.eps.active_damping * pinion_rate) / s.pinion_radius;
-        }
-        f
+        let m = RackMotion { rack, rate: rack_rate, steering: &self.p.steering, step: h, torsion_bar: 0.0, speed: 0.0 };
+        self.p.effects.rack_force(st, &m)
     }
 
     /// Both kingpins' friction reflected to the rack through the steer curve (N, + steers left): it reaches the
     /// rack through the tie rods, where the rack friction does not.
     pub fn kingpin_friction_at_rack(&self, rack: f64, rack_rate: f64, st: &EffectState, h: f64) -> f64 {
-        let e = &self.p.effects;
-        let a = e.kingpin_friction();
+        let k = &self.p.effects.kingpin_friction;
+        let a = k.active();
         if a == 0.0 {
             return 0.0;
         }
-        [1.0, -1.0]
-            .into_iter()
-            .enumerate()
-            .map(|(k, side)| {
-                let (_, g) = self.p.steering.wheel_angle(rack, side);
-                -g * e.kingpin_friction.lugre.force(st.kingpin_bristle[k], g * rack_rate, h, a)
-            })
-            .sum()
+        k.at_rack(a, &st.kingpin_friction, &self.p.steering, rack, rack_rate, h)
     }
 
     /// Kingpin inertia of both front wheels reflected to the rack through the steer curve (kg).
@@ -703,15 +665,13 @@ impl VehicleModel {
     /// The K&C force hysteresis after a step that ended with the carrier-frame contact forces `held` (fx, fy, mz
     /// per corner, as the compliance holds them).
     pub fn update_kc_force(&self, held: &[[f64; 3]; 4], st: &mut EffectState) {
-        let e = &self.p.effects;
-        let a = e.kc_hysteresis();
+        let kc = &self.p.effects.kc_hysteresis;
+        let a = kc.active();
         if a == 0.0 {
             return;
         }
         for (i, c) in Corner::ALL.into_iter().enumerate() {
-            let f = [-c.side() * held[i][1], held[i][0]];
-            e.kc_hysteresis.update_force(a, &mut st.kc_force_offset[i], st.kc_force[i], f, &mut st.kc_force_direction[i]);
-            st.kc_force[i] = f;
+            kc.update_force(a, &mut st.kc_hysteresis, i, [-c.side() * held[i][1], held[i][0]]);
         }
     }
 
@@ -720,20 +680,18 @@ impl VehicleModel {
         use layout::*;
         let e = &self.p.effects;
         for (i, c) in Corner::ALL.into_iter().enumerate() {
-            self.bench_update(c, x[corner(i, TRAVEL_RATE)], h, st);
+            self.bench_update(c, x[corner(i, TRAVEL)], x[corner(i, TRAVEL_RATE)], h, st);
         }
-        let a = e.kc_hysteresis();
+        let a = e.kc_hysteresis.active();
         if a != 0.0 {
             for i in 0..4 {
-                let z = x[corner(i, TRAVEL)];
-                e.kc_hysteresis.update(a, &mut st.kc_offset[i], st.kc_travel[i], z, &mut st.kc_direction[i]);
-                st.kc_travel[i] = z;
+                e.kc_hysteresis.update_travel(a, &mut st.kc_hysteresis, i, x[corner(i, TRAVEL)]);
             }
         }
-        if e.carcass() != 0.0 {
+        if e.carcass.active() != 0.0 {
             for i in 0..4 {
                 let xr: [f64; 12] = std::array::from_fn(|k| x[ring(i, k)]);
-                self.rings[i].update_hysteresis(&xr, &mut st.ring[i]);
+                self.rings[i].update_hysteresis(&xr, &mut st.carcass[i]);
             }
         }
         let (sw, sw_rate) = match self.steering_input {
@@ -744,25 +702,13 @@ impl VehicleModel {
     }
 
     /// The steering effects' memory after a step that ended at rack travel and rate, steering-wheel angle and
-    /// rate `s`, vehicle speed `speed` (m/s): kingpin-friction bristles, assist torque (motor lag).
+    /// rate `s`, vehicle speed `speed` (m/s): kingpin-friction bristles, rack-friction bristle, assist torque
+    /// (motor lag).
     pub fn update_steering_effects(&self, s: [f64; 4], speed: f64, h: f64, st: &mut EffectState) {
-        let e = &self.p.effects;
         let p = &self.p.steering;
         let [rack, rack_rate, sw, sw_rate] = s;
-        if e.kingpin_friction() != 0.0 {
-            for (k, side) in [1.0, -1.0].into_iter().enumerate() {
-                let (_, g) = p.wheel_angle(rack, side);
-                st.kingpin_bristle[k] = e.kingpin_friction.lugre.bristle_after(st.kingpin_bristle[k], g * rack_rate, h);
-            }
-        }
-        if e.rack_friction() != 0.0 {
-            st.rack_bristle = e.rack_friction.lugre.bristle_after(st.rack_bristle, rack_rate, h);
-        }
-        if e.steering_assist() != 0.0 {
-            let t_tb = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay());
-            let target = e.steering_assist.eps.target(t_tb, speed.abs(), p.pinion_radius);
-            st.assist_torque = e.steering_assist.eps.after_lag(st.assist_torque, target, h);
-        }
+        let torsion_bar = p.torsion_bar_torque(sw, sw_rate, rack, rack_rate, self.p.effects.steering_freeplay.active());
+        self.p.effects.after_steering_step(st, &RackMotion { rack, rate: rack_rate, steering: p, step: h, torsion_bar, speed });
     }
 
     /// The tyre forces to hold for compliance: carrier-frame Fx, Fy and Mz at the contact patch.
@@ -797,7 +743,11 @@ pub fn static_deflection(tire: &MagicFormula, load: f64) -> f64 {
     let (mut lo, mut hi) = (0.0, 0.5 * tire.unloaded_radius());
     for _ in 0..100 {
         let mid = 0.5 * (lo + hi);
-        if tire.vertical_force(mid, 0.0) < load { lo = mid } else { hi = mid }
+        if tire.vertical_force(mid, 0.0) < load {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     0.5 * (lo + hi)
 }

@@ -381,8 +381,7 @@ fn iso4138(rec: &Record, range: [f64; 2], radius: Option<f64>, info: &VehicleInf
     let vy = rec.channel("body.vy");
     let roll = rec.channel("body.roll");
     let s = if mean(&ay) < 0.0 { -1.0 } else { 1.0 };
-    let idx: Vec<usize> =
-        (0..ay.len()).filter(|&k| (range[0]..=range[1]).contains(&(s * ay[k])) && vx[k] > 0.5).collect();
+    let idx: Vec<usize> = (0..ay.len()).filter(|&k| (range[0]..=range[1]).contains(&(s * ay[k])) && vx[k] > 0.5).collect();
     if idx.len() < 3 {
         return Err(MetricsError::Invalid { kind: K, msg: format!("fewer than 3 samples with a_y in {range:?} m/s^2") });
     }

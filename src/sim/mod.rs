@@ -1,9 +1,9 @@
 //! Assembly, integration, manoeuvres, recording.
 pub mod assembly;
 pub mod integrator;
-pub mod outputs;
 pub mod maneuver;
 pub mod metrics;
+pub mod outputs;
 pub mod record;
 pub mod rigs;
 pub mod run;

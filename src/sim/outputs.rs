@@ -3,6 +3,7 @@
 
 use crate::model::body;
 use crate::model::corner::Corner;
+use crate::model::effects::Effect;
 use crate::ports::OutputSink;
 use crate::sim::assembly::{layout, Eval, Inputs, SteeringInput, VehicleModel, GRAVITY};
 use nalgebra::{Matrix3, Vector3};
@@ -61,7 +62,14 @@ impl VehicleModel {
             out.put("susp", co, "spring_force", "N", "spring force at the wheel", ce.spring_force);
             out.put("susp", co, "damper_force", "N", "damper force at the wheel", ce.damper_force);
             out.put("susp", co, "arb_force", "N", "anti-roll bar force at the wheel", ce.arb_force);
-            out.put("susp", co, "effects_force", "N", "force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry)", ce.effects_force);
+            out.put(
+                "susp",
+                co,
+                "effects_force",
+                "N",
+                "force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry)",
+                ce.effects_force,
+            );
         }
         let pos = Vector3::new(x[POS], x[POS + 1], x[POS + 2]);
         out.put("body", None, "x", "m", "CG position x, world", pos.x);
@@ -89,7 +97,14 @@ impl VehicleModel {
         out.put("steer", None, "rack", "m", "rack travel, + steers left", x[RACK]);
         out.put("steer", None, "rack_rate", "m/s", "rack velocity", x[RACK_RATE]);
         out.put("steer", None, "rack_force", "N", "rack force from the tyres (kingpin moments through the steer curve)", ev.rack_force_tyres);
-        out.put("steer", None, "assist_torque", "N.m", "power-assist torque at the pinion (steering_assist effect)", self.p.effects.steering_assist() * ev.assist_torque);
+        out.put(
+            "steer",
+            None,
+            "assist_torque",
+            "N.m",
+            "power-assist torque at the pinion (steering_assist effect)",
+            self.p.effects.steering_assist.active() * ev.assist_torque,
+        );
     }
 
     /// The driver inputs as channels (the same names as the FMU's inputs), for recording.

@@ -26,8 +26,7 @@ pub fn build_road(m: &Maneuver, base_dir: &Path) -> Result<Box<dyn Road>, String
     match &m.road {
         None => Ok(Box::new(FlatRoad)),
         Some(t) => {
-            let spec: RoadSpec =
-                toml::Value::Table(t.clone()).try_into().map_err(|e| format!("[road]: {e}"))?;
+            let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("[road]: {e}"))?;
             spec.build(base_dir).map_err(|e| format!("[road]: {e}"))
         }
     }
@@ -182,8 +181,7 @@ fn progress_bar(show: bool, len: u64, name: &str) -> indicatif::ProgressBar {
     }
     let bar = indicatif::ProgressBar::new(len);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% ({eta} left)")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar.set_message(name.to_string());
     bar

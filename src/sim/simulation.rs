@@ -36,7 +36,8 @@ impl Simulation {
         // With rigid tyres the ring states (last in the layout) never move: skip them in the stage updates.
         let active = if model.rings.iter().all(|r| r.is_rigid()) { layout::RING0 } else { n };
         let rk = ExplicitRk::new(n, model.method).with_active(active);
-        let mut sim = Self { model, road, x, t: 0.0, disc, yaw_unwrapped: 0.0, rk, ev: Eval::default(), dx: vec![0.0; n], refreshed: None, refreshed_x: vec![0.0; n] };
+        let mut sim =
+            Self { model, road, x, t: 0.0, disc, yaw_unwrapped: 0.0, rk, ev: Eval::default(), dx: vec![0.0; n], refreshed: None, refreshed_x: vec![0.0; n] };
         // The compliance starts from the tyre forces of the initial state (held forces of a step before the
         // first), not from zero: no spurious jump of toe and wheel-centre offsets after the first step.
         sim.refresh(&Inputs::default());
@@ -147,4 +148,3 @@ impl Simulation {
         self.x.iter().all(|v| v.is_finite())
     }
 }
-

@@ -6,8 +6,58 @@
 //! Rebound: below −z_r a stiff linear stop k_r·(−z − z_r). Force at the wheel, positive pushing the wheel down.
 //! Both scale with the amplitude; amplitude 0 or travel inside the free range gives exactly zero force.
 
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Probe, Screening};
 use crate::model::table::Table1;
 use crate::params;
+use crate::rig::Rig;
+
+params! {
+    /// Bump and rebound stops.
+    pub struct BumpStop {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the stop forces (0 = no stops)"),
+        stop: BumpStopParams = BumpStopParams::default() => group("stop characteristics"),
+    }
+}
+
+impl Effect for BumpStop {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "bump_stop",
+        group_doc: "bump stop: jounce bumper with hysteresis and rebound stop (thesis ch. 4)",
+        models: "jounce bumper beyond its clearance (table, loading/unloading branches) and a linear rebound stop",
+        thesis: "ch. 4, elastic limiters",
+        signature: "zero inside the free travel, bursts at peak jounce; only the outer travel bins of the residual map light up",
+        isolated_by: "suspension_bench (large-amplitude triangle wave)",
+        acts_in: &[Component::Corner],
+        split: true,
+        acts_with: None,
+        screening: Some(Screening {
+            revealed_by: &[Rig::SuspensionBench],
+            probe: Probe::Linear(0.2),
+            sign: None,
+            stick_slip: false,
+            shape: &["stop.jounce_clearance", "stop.hysteresis", "stop.rebound_clearance"],
+            look_alikes: &[],
+        }),
+    };
+    type Memory = ();
+    /// The bumper's force–compression table.
+    type Built = Table1;
+
+    crate::effect_switch!();
+
+    fn build(&self, _: &BuildContext) -> Result<Table1, String> {
+        self.stop.table()
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        self.stop.table().map(|_| ()).map_err(|e| format!("stop: {e}"))
+    }
+
+    fn wheel_force(&self, a: f64, table: &Table1, _: &(), m: &CornerMotion) -> Option<f64> {
+        Some(self.stop.force(table, m.travel, m.rate, a))
+    }
+}
 
 params! {
     /// Jounce bumper and rebound stop, at the wheel.

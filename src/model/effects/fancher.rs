@@ -25,7 +25,11 @@ impl Envelopes {
         poly(&self.mid, x) - 0.5 * poly(&self.height, x).max(0.0)
     }
     pub fn envelope(&self, x: f64, rising: bool) -> f64 {
-        if rising { self.upper(x) } else { self.lower(x) }
+        if rising {
+            self.upper(x)
+        } else {
+            self.lower(x)
+        }
     }
 }
 

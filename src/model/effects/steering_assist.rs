@@ -13,7 +13,64 @@
 //! last one: the relief valve), the assist force is A_p·Δp at the rack, i.e. T* = sgn(T_tb)·A_p·Δp·r_p at the
 //! pinion; no speed gain (constant-flow pump); the lag τ is then the hydraulics' (hoses, oil compliance).
 
+use super::{BuildContext, Component, Descriptor, Effect, Probe, RackMotion, Screening};
 use crate::params;
+use crate::rig::Rig;
+
+params! {
+    /// Power steering assist.
+    pub struct SteeringAssist {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 5.0, "scale on the assist torque"),
+        eps: AssistParams = AssistParams::default() => group("EPS boost curve, speed gain, motor lag"),
+    }
+}
+
+impl Effect for SteeringAssist {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "steering_assist",
+        group_doc: "EPS power assist (thesis ch. 2)",
+        models: "EPS boost curve with dead band and speed gain, motor lag, assist torque at the pinion",
+        thesis: "ch. 2, power assist",
+        signature: "steering-wheel torque too high by the boost ratio beyond the dead band, more so at low speed",
+        isolated_by: "steering_rig (angle sweep at several speeds)",
+        acts_in: &[Component::Steering],
+        split: true,
+        acts_with: None,
+        screening: Some(Screening {
+            revealed_by: &[Rig::Vehicle, Rig::SteeringRig],
+            probe: Probe::Linear(0.2),
+            sign: None,
+            stick_slip: false,
+            shape: &["eps.dead_band", "eps.motor_lag"],
+            look_alikes: &[],
+        }),
+    };
+    /// The motor's torque after its lag (N m).
+    type Memory = f64;
+    type Built = ();
+
+    crate::effect_switch!();
+
+    fn build(&self, _: &BuildContext) -> Result<(), String> {
+        if self.active() != 0.0 {
+            self.eps.check().map_err(|e| format!("effects.steering_assist.eps: {e}"))?;
+        }
+        Ok(())
+    }
+
+    /// The lagged motor torque less the active damping on the pinion speed, at the rack.
+    fn rack_force(&self, a: f64, torque: &f64, m: &RackMotion) -> Option<f64> {
+        let r_p = m.steering.pinion_radius;
+        let pinion_rate = m.rate / r_p;
+        Some(a * (*torque - self.eps.active_damping * pinion_rate) / r_p)
+    }
+
+    fn after_steering_step(&self, _: f64, torque: &mut f64, m: &RackMotion) {
+        let target = self.eps.target(m.torsion_bar, m.speed.abs(), m.steering.pinion_radius);
+        *torque = self.eps.after_lag(*torque, target, m.step);
+    }
+}
 
 params! {
     /// EPS assist.

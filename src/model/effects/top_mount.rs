@@ -28,8 +28,72 @@
 //! Residual signature: damper force too large and early at high frequency; error grows with frequency and with
 //! the damper force, ≈ F_d'(v)·Ḟ/k_t; zero in quasi-static strokes.
 
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Probe, Screening};
+use crate::model::corner::Corner;
 use crate::model::suspension::damper::Damper;
 use crate::params;
+use crate::rig::Rig;
+
+params! {
+    /// Top-mount bushing in series with the damper.
+    pub struct TopMount {
+        enabled: bool = false => flag("", 0.0, 1.0, "switch the effect on"),
+        amplitude: f64 = 1.0 => real("-", 0.0, 10.0, "scale on the mount's compliance (0 = rigid mount)"),
+        mount: TopMountParams = TopMountParams::default() => group("mount stiffness and damping, axial, damper path"),
+    }
+}
+
+impl Effect for TopMount {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "top_mount",
+        group_doc: "top mount: rubber bushing in series with the damper (thesis ch. 4)",
+        models: "Kelvin-Voigt rubber mount (k_t, c_t) in series with the damper: F_d(MR ż − ṡ) = k_t s + c_t ṡ",
+        thesis: "ch. 4, suspension bearing characteristic (top mount stiffness and damping)",
+        signature: "damper force too large and too early at high frequency, growing with frequency and damper force; nothing in quasi-static strokes",
+        isolated_by: "suspension_bench (sine sweeps to high frequency)",
+        acts_in: &[Component::Corner],
+        split: true,
+        acts_with: None,
+        screening: Some(Screening {
+            revealed_by: &[Rig::SuspensionBench],
+            probe: Probe::Linear(0.2),
+            sign: None,
+            stick_slip: false,
+            shape: &["mount.stiffness", "mount.damping", "mount.clearance"],
+            look_alikes: &[LookAlike {
+                other: None,
+                separate_by: "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)",
+            }],
+        }),
+    };
+    /// Mount deflection per corner (m, along the damper, + compressed).
+    type Memory = [f64; 4];
+    type Built = ();
+
+    crate::effect_switch!();
+
+    /// The series solve of damper and mount needs a unique damper velocity for each force.
+    fn build(&self, ctx: &BuildContext) -> Result<(), String> {
+        if self.active() == 0.0 {
+            return Ok(());
+        }
+        for c in Corner::ALL {
+            if !ctx.dampers[c.index()].table().is_non_decreasing() {
+                let axle = if c.is_front() { "front" } else { "rear" };
+                return Err(format!("effects.top_mount: axle.{axle}.damper.force must not fall as the velocity rises"));
+            }
+        }
+        Ok(())
+    }
+
+    fn damper_force(&self, a: f64, mem: &[f64; 4], m: &CornerMotion) -> Option<f64> {
+        Some(m.damper.motion_ratio() * self.mount.damper_force(m.damper, a, mem[m.index], m.rate))
+    }
+
+    fn after_corner_step(&self, a: f64, mem: &mut [f64; 4], m: &CornerMotion) {
+        mem[m.index] = self.mount.deflection_after(m.damper, a, mem[m.index], m.rate, m.step);
+    }
+}
 
 params! {
     /// Top-mount bushing in series with the damper.

@@ -87,14 +87,10 @@ impl CrgRoad {
         if !path.is_file() {
             return Err(RoadError::MissingFile { path: path.to_path_buf() });
         }
-        let grid = CrgGrid::from_path(path)
-            .map_err(|e| RoadError::Crg { path: path.to_path_buf(), message: e.to_string() })?;
+        let grid = CrgGrid::from_path(path).map_err(|e| RoadError::Crg { path: path.to_path_buf(), message: e.to_string() })?;
         let (nu, nv) = grid.dims();
         if nu < 2 || nv < 1 {
-            return Err(RoadError::Crg {
-                path: path.to_path_buf(),
-                message: format!("grid of {nu} x {nv} nodes is too small"),
-            });
+            return Err(RoadError::Crg { path: path.to_path_buf(), message: format!("grid of {nu} x {nv} nodes is too small") });
         }
         let straight = detect_straight(&grid);
         Ok(Self {

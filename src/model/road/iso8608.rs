@@ -147,11 +147,8 @@ pub fn psd(n: f64, gd_n0: f64, waviness: f64) -> f64 {
 /// RMS height (m) of the continuous PSD over [n_min, n_max] (cycle/m): sqrt(∫ G_d dn).
 pub fn rms_closed_form(gd_n0: f64, waviness: f64, n_min: f64, n_max: f64) -> f64 {
     let w = waviness;
-    let var = if (w - 1.0).abs() < 1e-12 {
-        gd_n0 * N0 * (n_max / n_min).ln()
-    } else {
-        gd_n0 * N0.powf(w) * (n_max.powf(1.0 - w) - n_min.powf(1.0 - w)) / (1.0 - w)
-    };
+    let var =
+        if (w - 1.0).abs() < 1e-12 { gd_n0 * N0 * (n_max / n_min).ln() } else { gd_n0 * N0.powf(w) * (n_max.powf(1.0 - w) - n_min.powf(1.0 - w)) / (1.0 - w) };
     var.sqrt()
 }
 
@@ -184,7 +181,11 @@ fn phase_spread(c: f64) -> f64 {
     let (mut lo, mut hi) = (0.0_f64, PI);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if mid.sin() / mid > c { lo = mid } else { hi = mid }
+        if mid.sin() / mid > c {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     0.5 * (lo + hi)
 }
@@ -296,13 +297,7 @@ impl Iso8608Spec {
     fn coherence_params(&self) -> Result<CoherenceParams, RoadError> {
         let base = self.class.and_then(Iso8608Class::coherence_params);
         let pick = |field: &'static str, v: Option<f64>, d: Option<f64>| {
-            v.or(d).ok_or_else(|| {
-                RoadError::invalid(
-                    K,
-                    field,
-                    format!("needed for coupling = \"coherent\" (class {:?} has no default)", self.class),
-                )
-            })
+            v.or(d).ok_or_else(|| RoadError::invalid(K, field, format!("needed for coupling = \"coherent\" (class {:?} has no default)", self.class)))
         };
         Ok(CoherenceParams {
             omega_p: pick("coherence_omega_p", self.coherence_omega_p, base.map(|b| b.omega_p))?,
@@ -358,32 +353,20 @@ impl Iso8608Road {
             return Err(RoadError::invalid(K, "n_max", format!("must exceed n_min = {n_min}, got {n_max}")));
         }
         if n_max * dx_max > 0.25 {
-            return Err(RoadError::invalid(
-                K,
-                "dx",
-                format!("{dx_max} m is too coarse for n_max = {n_max} cycle/m (need n_max*dx <= 0.25)"),
-            ));
+            return Err(RoadError::invalid(K, "dx", format!("{dx_max} m is too coarse for n_max = {n_max} cycle/m (need n_max*dx <= 0.25)")));
         }
         let dn = 1.0 / length;
         let k_lo = ((n_min * length) - 1e-9).ceil().max(1.0) as usize;
         let k_hi = ((n_max * length) + 1e-9).floor() as usize;
         if (n_min * length) < 1.0 - 1e-9 {
-            return Err(RoadError::invalid(
-                K,
-                "n_min",
-                format!("{n_min} cycle/m is below 1/length = {dn} cycle/m; lengthen the road"),
-            ));
+            return Err(RoadError::invalid(K, "n_min", format!("{n_min} cycle/m is below 1/length = {dn} cycle/m; lengthen the road")));
         }
         if k_hi < k_lo {
             return Err(RoadError::invalid(K, "length", format!("no harmonic k/length falls in [{n_min}, {n_max}]")));
         }
         let n_grid = ((length / dx_max).ceil() as usize).next_power_of_two().max(4);
         if n_grid > MAX_GRID {
-            return Err(RoadError::invalid(
-                K,
-                "length",
-                format!("length/dx = {} grid points exceeds the limit {MAX_GRID}", n_grid),
-            ));
+            return Err(RoadError::invalid(K, "length", format!("length/dx = {} grid points exceeds the limit {MAX_GRID}", n_grid)));
         }
         if spec.outside == Outside::Zero && !(spec.taper.is_finite() && spec.taper >= 0.0 && 2.0 * spec.taper <= length) {
             return Err(RoadError::invalid(K, "taper", format!("must be in [0, length/2] m, got {}", spec.taper)));

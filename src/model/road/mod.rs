@@ -38,7 +38,7 @@ use serde::Deserialize;
 
 pub use crg::CrgRoad;
 pub use iso8608::{psd, psd_class_bounds, psd_class_value, rms_closed_form, Iso8608Class, Iso8608Road, Iso8608Spec};
-pub use obstacles::{HalfRoundCleat, LateralBand, TrapezoidBump, Tracks};
+pub use obstacles::{HalfRoundCleat, LateralBand, Tracks, TrapezoidBump};
 
 /// Height of the road surface (m, ISO 8855 z up) at world position (x, y) in metres, x forward along the track.
 pub trait Road: Send + Sync {

@@ -45,12 +45,7 @@ pub struct LateralBand {
 impl LateralBand {
     /// Band from the track selection and the optional bounds `y_left` (upper, m) and `y_right`
     /// (lower, m). Fails if the band is empty.
-    pub fn new(
-        kind: &'static str,
-        tracks: Tracks,
-        y_left: Option<f64>,
-        y_right: Option<f64>,
-    ) -> Result<Self, RoadError> {
+    pub fn new(kind: &'static str, tracks: Tracks, y_left: Option<f64>, y_right: Option<f64>) -> Result<Self, RoadError> {
         let (mut band, mut lo_open, mut hi_open) = match tracks {
             Tracks::Both => ((f64::NEG_INFINITY, f64::INFINITY), false, false),
             Tracks::Left => ((0.0, f64::INFINITY), true, false),
@@ -76,13 +71,7 @@ impl LateralBand {
             }
         }
         if band.0 > band.1 || (band.0 == band.1 && (lo_open || hi_open)) {
-            return Err(RoadError::invalid(
-                kind,
-                "y_left",
-                format!(
-                    "lateral band is empty: tracks = {tracks:?}, y_left = {y_left:?}, y_right = {y_right:?}"
-                ),
-            ));
+            return Err(RoadError::invalid(kind, "y_left", format!("lateral band is empty: tracks = {tracks:?}, y_left = {y_left:?}, y_right = {y_right:?}")));
         }
         Ok(Self { y_min: band.0, y_max: band.1, exclude_min: lo_open, exclude_max: hi_open })
     }
@@ -158,7 +147,11 @@ impl TrapezoidBump {
 impl Road for TrapezoidBump {
     #[inline]
     fn height(&self, x: f64, y: f64) -> f64 {
-        if self.band.contains(y) { self.profile(x) } else { 0.0 }
+        if self.band.contains(y) {
+            self.profile(x)
+        } else {
+            0.0
+        }
     }
 }
 
@@ -185,11 +178,7 @@ impl HalfRoundCleat {
         let height = height.unwrap_or(radius);
         check_finite(K, "height", height)?;
         if height <= 0.0 || height > radius {
-            return Err(RoadError::invalid(
-                K,
-                "height",
-                format!("must satisfy 0 < height <= radius = {radius} m, got {height}"),
-            ));
+            return Err(RoadError::invalid(K, "height", format!("must satisfy 0 < height <= radius = {radius} m, got {height}")));
         }
         let half_chord = (height * (2.0 * radius - height)).sqrt();
         Ok(Self { radius, height, x_center: x_start + half_chord, half_chord, band })
@@ -215,6 +204,10 @@ impl HalfRoundCleat {
 impl Road for HalfRoundCleat {
     #[inline]
     fn height(&self, x: f64, y: f64) -> f64 {
-        if self.band.contains(y) { self.profile(x) } else { 0.0 }
+        if self.band.contains(y) {
+            self.profile(x)
+        } else {
+            0.0
+        }
     }
 }

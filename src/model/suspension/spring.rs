@@ -7,8 +7,8 @@
 //! The preload is not a parameter: it is solved so the car sits at design ride height (z = 0) under its own
 //! weight (`sim::assembly`). Limits: no coil bind, no spring seat friction (see the bearing-model effects).
 
-use crate::params;
 use crate::model::table::Table1;
+use crate::params;
 
 params! {
     /// Coil spring, at the spring.

@@ -117,15 +117,7 @@ pub enum NormalForce<'a> {
 }
 
 /// The contact of one wheel (module doc), with the normal force from `normal`.
-pub fn evaluate_with(
-    mf: &MagicFormula,
-    set: &ContactSettings,
-    w: &WheelKinematics,
-    road: &RoadSample,
-    u: f64,
-    v: f64,
-    normal: NormalForce,
-) -> ContactResult {
+pub fn evaluate_with(mf: &MagicFormula, set: &ContactSettings, w: &WheelKinematics, road: &RoadSample, u: f64, v: f64, normal: NormalForce) -> ContactResult {
     let n = if road.tilt == [0.0, 0.0] { Vector3::z() } else { Vector3::new(-road.tilt[0], -road.tilt[1], 1.0).normalize() };
     let mut heading = w.axis_y.cross(&n);
     let hn = heading.norm();

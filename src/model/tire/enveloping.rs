@@ -88,7 +88,11 @@ impl Cams {
             let (m1, m2) = (hi - r * (hi - lo), lo + r * (hi - lo));
             let (g1, g2) = (gap(m1), gap(m2));
             best = best.max(g1).max(g2);
-            if g1 > g2 { hi = m2 } else { lo = m1 }
+            if g1 > g2 {
+                hi = m2
+            } else {
+                lo = m1
+            }
         }
         best
     }
@@ -119,7 +123,11 @@ mod tests {
     struct Step(f64);
     impl Road for Step {
         fn height(&self, x: f64, _: f64) -> f64 {
-            if x >= 0.0 { self.0 } else { 0.0 }
+            if x >= 0.0 {
+                self.0
+            } else {
+                0.0
+            }
         }
     }
 

@@ -563,7 +563,9 @@ impl MagicFormula {
                 Some(other) => {
                     return Err(TireError::Unsupported {
                         source_name: src,
-                        msg: format!("PROPERTY_FILE_FORMAT = '{other}' without FITTYP is not supported (wheelload reads 'PAC2002', 'MF_05', or FITTYP 6/21/61/62)"),
+                        msg: format!(
+                            "PROPERTY_FILE_FORMAT = '{other}' without FITTYP is not supported (wheelload reads 'PAC2002', 'MF_05', or FITTYP 6/21/61/62)"
+                        ),
                     })
                 }
                 None => {
@@ -618,11 +620,7 @@ impl MagicFormula {
         }
 
         // ---- vertical ----
-        c.FNOMIN = ld.num("FNOMIN")?.ok_or_else(|| TireError::Missing {
-            source_name: src.clone(),
-            section: "VERTICAL".into(),
-            key: "FNOMIN".into(),
-        })?;
+        c.FNOMIN = ld.num("FNOMIN")?.ok_or_else(|| TireError::Missing { source_name: src.clone(), section: "VERTICAL".into(), key: "FNOMIN".into() })?;
         if c.FNOMIN <= 0.0 {
             return Err(value_err(f, "FNOMIN", "must be > 0"));
         }
@@ -668,11 +666,7 @@ impl MagicFormula {
                     pts.insert(0, (0.0, 0.0));
                 }
                 if pts.windows(2).any(|w| w[1].0 <= w[0].0) {
-                    return Err(TireError::Parse {
-                        source_name: src,
-                        line: t.line,
-                        msg: "[DEFLECTION_LOAD_CURVE]: deflections must be distinct".into(),
-                    });
+                    return Err(TireError::Parse { source_name: src, line: t.line, msg: "[DEFLECTION_LOAD_CURVE]: deflections must be distinct".into() });
                 }
                 notes.push(format!(
                     "[DEFLECTION_LOAD_CURVE] ({} points) is used for the static vertical force (piecewise linear, last slope extrapolated); QFZ1/QFZ2/VERTICAL_STIFFNESS only set the nominal stiffness",
@@ -700,11 +694,7 @@ impl MagicFormula {
             (None, Some(cz)) => {
                 let r = (cz * c.R0 / c.FNOMIN).powi(2) - 4.0 * c.QFZ2;
                 if r <= 0.0 {
-                    return Err(value_err(
-                        f,
-                        "VERTICAL_STIFFNESS",
-                        "too small for the given Q_FZ2 (QFZ1^2 = (Cz R0/Fz0)^2 - 4 Q_FZ2 <= 0)",
-                    ));
+                    return Err(value_err(f, "VERTICAL_STIFFNESS", "too small for the given Q_FZ2 (QFZ1^2 = (Cz R0/Fz0)^2 - 4 Q_FZ2 <= 0)"));
                 }
                 (r.sqrt(), cz)
             }
@@ -946,7 +936,10 @@ impl MagicFormula {
 
         // ---- notes on missing groups ----
         if c.RBX1 == 0.0 && c.RBX3 == 0.0 && c.RBY1 == 0.0 && c.RBY4 == 0.0 {
-            notes.push("no combined-slip coefficients (RBX*, RBY*): Gxa = Gyk = 1, combined Fx and Fy are the pure-slip forces (they can exceed the friction ellipse)".into());
+            notes.push(
+                "no combined-slip coefficients (RBX*, RBY*): Gxa = Gyk = 1, combined Fx and Fy are the pure-slip forces (they can exceed the friction ellipse)"
+                    .into(),
+            );
         } else if c.RBX1 == 0.0 && c.RBX3 == 0.0 {
             notes.push("no RBX1: Gxa = 1 (Fx is not reduced by side slip)".into());
         } else if c.RBY1 == 0.0 && c.RBY4 == 0.0 {
@@ -964,22 +957,21 @@ impl MagicFormula {
                 c.FZMAX
             ));
         }
-        let ranges: Vec<&str> = ["LONG_SLIP_RANGE", "SLIP_ANGLE_RANGE", "INCLINATION_ANGLE_RANGE", "PRESSURE_RANGE"]
-            .into_iter()
-            .filter(|s| f.has_section(s))
-            .collect();
+        let ranges: Vec<&str> =
+            ["LONG_SLIP_RANGE", "SLIP_ANGLE_RANGE", "INCLINATION_ANGLE_RANGE", "PRESSURE_RANGE"].into_iter().filter(|s| f.has_section(s)).collect();
         if !ranges.is_empty() {
             notes.push(format!(
                 "{}: validity ranges are not enforced, the formulas are evaluated outside them",
                 ranges.iter().map(|s| format!("[{s}]")).collect::<Vec<_>>().join(", ")
             ));
         }
-        let pressure_terms = [
-            c.PPX1, c.PPX2, c.PPX3, c.PPX4, c.PPY1, c.PPY2, c.PPY3, c.PPY4, c.PPY5, c.PPZ1, c.PPZ2, c.PPMX1, c.PFZ1,
-            c.PCFX3, c.PCFY3, c.QSY[8],
-        ];
+        let pressure_terms =
+            [c.PPX1, c.PPX2, c.PPX3, c.PPX4, c.PPY1, c.PPY2, c.PPY3, c.PPY4, c.PPY5, c.PPZ1, c.PPZ2, c.PPMX1, c.PFZ1, c.PCFX3, c.PCFY3, c.QSY[8]];
         if !have_p && pressure_terms.iter().any(|x| *x != 0.0) {
-            notes.push("pressure coefficients are given but no inflation/nominal pressure (INFLPRES/NOMPRES or IP/IP_NOM): evaluated at nominal pressure (dpi = 0)".into());
+            notes.push(
+                "pressure coefficients are given but no inflation/nominal pressure (INFLPRES/NOMPRES or IP/IP_NOM): evaluated at nominal pressure (dpi = 0)"
+                    .into(),
+            );
         }
 
         // ---- notes on sections and keys not used ----
@@ -1112,10 +1104,7 @@ impl MagicFormula {
         let c = &self.c;
         let kya = self.kya(fz, gy);
         let (shy, svyg) = match self.version {
-            MfVersion::Mf52 => (
-                (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy * c.LKYC,
-                fz * (c.PVY3 + c.PVY4 * dfz) * gy * c.LKYC * c.LMUY,
-            ),
+            MfVersion::Mf52 => ((c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy * c.LKYC, fz * (c.PVY3 + c.PVY4 * dfz) * gy * c.LKYC * c.LMUY),
             MfVersion::Mf61 => {
                 let svyg = fz * (c.PVY3 + c.PVY4 * dfz) * gy * c.LKYC * c.LMUY;
                 let kyg0 = fz * (c.PKY6 + c.PKY7 * dfz) * self.kyg_p;
@@ -1126,8 +1115,7 @@ impl MagicFormula {
         let ay = a + shy;
         let muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 - c.PDY3 * gy * gy) * self.muy_p;
         let dy = muy * fz;
-        let ey =
-            ((c.PEY1 + c.PEY2 * dfz) * (1.0 + c.PEY5 * gy * gy - (c.PEY3 + c.PEY4 * gy) * sgn(ay)) * c.LEY).min(1.0);
+        let ey = ((c.PEY1 + c.PEY2 * dfz) * (1.0 + c.PEY5 * gy * gy - (c.PEY3 + c.PEY4 * gy) * sgn(ay)) * c.LEY).min(1.0);
         let by = kya / guard(self.cy * dy);
         Fy0 { fy0: dy * mf_sin(by, self.cy, ey, ay) + svy, kya, shy, svy, by, muy }
     }
@@ -1145,13 +1133,10 @@ impl MagicFormula {
             MfVersion::Mf61 => c.QDZ3 * gz.abs(),
         };
         let dt = fz * (c.QDZ1 + c.QDZ2 * dfz) * (1.0 + qdz3 + c.QDZ4 * gz * gz) * self.dt_p * vsign;
-        let et = ((c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz)
-            * (1.0 + (c.QEZ4 + c.QEZ5 * gz) * FRAC_2_PI * (bt * ct * at).atan()))
-        .min(1.0);
+        let et = ((c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) * (1.0 + (c.QEZ4 + c.QEZ5 * gz) * FRAC_2_PI * (bt * ct * at).atan())).min(1.0);
         let br = c.QBZ9 * self.lky_lmuy + c.QBZ10 * y.by * self.cy;
         let dr = fz
-            * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES
-                + ((c.QDZ8 + c.QDZ9 * dfz) * self.dr_cam_p + (c.QDZ10 + c.QDZ11 * dfz) * gz.abs() * c.LKZC) * gz)
+            * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES + ((c.QDZ8 + c.QDZ9 * dfz) * self.dr_cam_p + (c.QDZ10 + c.QDZ11 * dfz) * gz.abs() * c.LKZC) * gz)
             * self.dr_p
             * vsign;
         (bt, dt, et, at, br, dr)
@@ -1280,11 +1265,7 @@ impl MagicFormula {
         }
         let vn = vx / c.LONGVL;
         let vn2 = vn * vn;
-        let base = q[1]
-            + q[2] * fx * self.inv_fz0
-            + q[3] * vn.abs()
-            + q[4] * vn2 * vn2
-            + (q[5] + q[6] * fz * self.inv_fz0) * gamma * gamma;
+        let base = q[1] + q[2] * fx * self.inv_fz0 + q[3] * vn.abs() + q[4] * vn2 * vn2 + (q[5] + q[6] * fz * self.inv_fz0) * gamma * gamma;
         match self.version {
             MfVersion::Mf52 => -sv * c.R0 * fz * c.LMY * base,
             MfVersion::Mf61 => -sv * c.R0 * c.FNOMIN * c.LMY * base * (fz * self.inv_fz0).powf(q[7]) * self.my_p,
@@ -1407,14 +1388,7 @@ impl MagicFormula {
             }
         };
         let sa = match self.relax_y {
-            Relax::Mf52 => {
-                c.PTY1
-                    * sin_2atan(f / (c.PTY2 * self.fz0p))
-                    * (1.0 - c.PKY3 * gy.abs())
-                    * c.R0
-                    * c.LFZO
-                    * c.LSGAL
-            }
+            Relax::Mf52 => c.PTY1 * sin_2atan(f / (c.PTY2 * self.fz0p)) * (1.0 - c.PKY3 * gy.abs()) * c.R0 * c.LFZO * c.LSGAL,
             Relax::Stiffness(c0) => {
                 let cy = c0 * (1.0 + c.PCFY1 * dfz + c.PCFY2 * dfz * dfz) * (1.0 + c.PCFY3 * self.dpi);
                 (self.kya(f, gy) / cy).abs()
@@ -1470,15 +1444,7 @@ impl MagicFormula {
         if !(c.p0 > 0.0) {
             c.p0 = p;
         }
-        MagicFormula::build(
-            c,
-            self.version,
-            self.side,
-            self.source.clone(),
-            self.deflection_curve.clone(),
-            self.relax_x,
-            self.relax_y,
-        )
+        MagicFormula::build(c, self.version, self.side, self.source.clone(), self.deflection_curve.clone(), self.relax_x, self.relax_y)
     }
 
     /// Elastic vertical force (N) at deflection rho (m), without damping.
@@ -1586,15 +1552,7 @@ impl MagicFormula {
         if self.version == MfVersion::Mf52 {
             c.QDZ3 = -c.QDZ3;
         }
-        MagicFormula::build(
-            c,
-            self.version,
-            self.side.other(),
-            self.source.clone(),
-            self.deflection_curve.clone(),
-            self.relax_x,
-            self.relax_y,
-        )
+        MagicFormula::build(c, self.version, self.side.other(), self.source.clone(), self.deflection_curve.clone(), self.relax_x, self.relax_y)
     }
 
     /// Side the tyre was measured on (TYRESIDE; LEFT if absent). Flipped by [`MagicFormula::mirrored`].
@@ -1731,8 +1689,7 @@ fn unused_notes(f: &TirFile, used: &std::collections::HashSet<String>, version: 
             continue;
         }
         if let Some(n) = whole_section(&s.name) {
-            let nonzero =
-                s.entries.values().any(|e| !matches!(e.value, TirValue::Number(x) if x == 0.0)) || !s.tables.is_empty();
+            let nonzero = s.entries.values().any(|e| !matches!(e.value, TirValue::Number(x) if x == 0.0)) || !s.tables.is_empty();
             if nonzero || s.name == "SHAPE" || s.name == "BOTTOMING_CURVE" {
                 notes.push(n);
             }
@@ -1748,12 +1705,7 @@ fn unused_notes(f: &TirFile, used: &std::collections::HashSet<String>, version: 
             continue;
         }
         for t in &s.tables {
-            notes.push(format!(
-                "[{}] contains a numeric block at line {} ({} rows): ignored",
-                s.name,
-                t.line,
-                t.rows.len()
-            ));
+            notes.push(format!("[{}] contains a numeric block at line {} ({} rows): ignored", s.name, t.line, t.rows.len()));
         }
         for (k, e) in &s.entries {
             if used.contains(k) || harmless_keys.contains(&k.as_str()) {
@@ -1780,14 +1732,10 @@ fn unused_notes(f: &TirFile, used: &std::collections::HashSet<String>, version: 
             let reason = match k.as_str() {
                 "CONTACT_MODEL" => "wheelload uses a single-point contact".to_string(),
                 "BELT_DYNAMICS" => "belt (rigid ring) dynamics are not modelled".to_string(),
-                "FE_METHOD" => {
-                    "Chrono's friction-ellipse switch: wheelload always uses the MF combined-slip functions".to_string()
-                }
+                "FE_METHOD" => "Chrono's friction-ellipse switch: wheelload always uses the MF combined-slip functions".to_string(),
                 _ => match unused_reason(k) {
                     Some(r) => r.to_string(),
-                    None if s.name == "STRUCTURAL" => {
-                        "MF-Swift / rigid-ring structural dynamics are not modelled".to_string()
-                    }
+                    None if s.name == "STRUCTURAL" => "MF-Swift / rigid-ring structural dynamics are not modelled".to_string(),
                     None => format!("not part of the {vname} equations evaluated by wheelload"),
                 },
             };

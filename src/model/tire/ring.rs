@@ -457,10 +457,7 @@ impl Ring {
     /// The inertia moving with the ring, a·(m_b, I_bx, I_by, I_bz): remove it from the rim side.
     pub fn inertia_share(&self) -> InertiaShare {
         let a = self.amplitude;
-        InertiaShare {
-            mass: a * self.params.mass,
-            inertia: [a * self.params.inertia_xz, a * self.params.inertia_y, a * self.params.inertia_xz],
-        }
+        InertiaShare { mass: a * self.params.mass, inertia: [a * self.params.inertia_xz, a * self.params.inertia_y, a * self.params.inertia_xz] }
     }
 
     /// Where the contact model evaluates the tyre (scaled by the amplitude; zero at amplitude 0).

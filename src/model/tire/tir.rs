@@ -112,14 +112,9 @@ pub enum Dimension {
 pub fn dimension_of(key: &str) -> Dimension {
     use Dimension::*;
     match key {
-        "UNLOADED_RADIUS" | "WIDTH" | "RIM_RADIUS" | "RIM_WIDTH" | "BOTTOMING_RADIUS" | "BOTTOM_OFFST"
-        | "ELLIPS_MAX_STEP" | "ROAD_INCREMENT" => Length,
+        "UNLOADED_RADIUS" | "WIDTH" | "RIM_RADIUS" | "RIM_WIDTH" | "BOTTOMING_RADIUS" | "BOTTOM_OFFST" | "ELLIPS_MAX_STEP" | "ROAD_INCREMENT" => Length,
         "FNOMIN" | "FZMIN" | "FZMAX" => Force,
-        "VERTICAL_STIFFNESS"
-        | "BOTTOM_STIFF"
-        | "LONGITUDINAL_STIFFNESS"
-        | "LATERAL_STIFFNESS"
-        | "DYNAMIC_STIFFNESS" => Stiffness,
+        "VERTICAL_STIFFNESS" | "BOTTOM_STIFF" | "LONGITUDINAL_STIFFNESS" | "LATERAL_STIFFNESS" | "DYNAMIC_STIFFNESS" => Stiffness,
         "VERTICAL_DAMPING" | "DYNAMIC_DAMPING" => Damping,
         "YAW_STIFFNESS" => RotStiffness,
         "LONGVL" | "VXLOW" => Speed,
@@ -303,11 +298,8 @@ impl TirFile {
             };
             if let Some(rest) = line.strip_prefix('{') {
                 let close = rest.find('}').ok_or_else(|| err(ln, format!("table header without '}}': {line}")))?;
-                let columns: Vec<String> = rest[..close]
-                    .split(|c: char| c.is_whitespace() || c == ',')
-                    .filter(|s| !s.is_empty())
-                    .map(|s| s.to_string())
-                    .collect();
+                let columns: Vec<String> =
+                    rest[..close].split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).map(|s| s.to_string()).collect();
                 if columns.is_empty() {
                     return Err(err(ln, "table header '{}' names no columns".into()));
                 }
@@ -323,9 +315,7 @@ impl TirFile {
                     return Err(err(ln, format!("key '{key}' contains blanks")));
                 }
                 let rhs = line[eq + 1..].trim_start();
-                let value = if let Some(q) =
-                    rhs.strip_prefix('\'').map(|r| ('\'', r)).or_else(|| rhs.strip_prefix('"').map(|r| ('"', r)))
-                {
+                let value = if let Some(q) = rhs.strip_prefix('\'').map(|r| ('\'', r)).or_else(|| rhs.strip_prefix('"').map(|r| ('"', r))) {
                     let (quote, body) = q;
                     let end = body.find(quote).ok_or_else(|| err(ln, format!("{key}: unterminated quoted string")))?;
                     let after = strip_comment(&body[end + 1..]).trim();
@@ -344,10 +334,7 @@ impl TirFile {
                     }
                 };
                 if let Some(old) = section.entries.get(&key) {
-                    file.warnings.push(format!(
-                        "{source}:{ln}: [{}] {key} repeated (first at line {}); the last value is used",
-                        section.name, old.line
-                    ));
+                    file.warnings.push(format!("{source}:{ln}: [{}] {key} repeated (first at line {}); the last value is used", section.name, old.line));
                 }
                 section.entries.insert(key, TirEntry { value, line: ln });
                 continue;
@@ -357,8 +344,7 @@ impl TirFile {
             if body.is_empty() {
                 continue;
             }
-            let toks: Vec<&str> =
-                body.split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).collect();
+            let toks: Vec<&str> = body.split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).collect();
             let nums: Option<Vec<f64>> = toks.iter().map(|t| parse_number(t)).collect();
             let open_table = section.tables.last_mut().filter(|t| !t.columns.is_empty());
             match (nums, open_table) {
@@ -380,28 +366,19 @@ impl TirFile {
                 }
                 (None, Some(table)) => {
                     let bad = toks.iter().find(|t| parse_number(t).is_none()).unwrap_or(&"");
-                    return Err(err(
-                        ln,
-                        format!("[{}] table {{{}}}: '{bad}' is not a number", section.name, table.columns.join(" ")),
-                    ));
+                    return Err(err(ln, format!("[{}] table {{{}}}: '{bad}' is not a number", section.name, table.columns.join(" "))));
                 }
                 (Some(row), None) => {
                     // Bare numeric block without a {...} header: keep it as an anonymous table.
                     let start_new = !matches!(section.tables.last(), Some(t) if t.columns.is_empty());
                     if start_new {
-                        file.warnings.push(format!(
-                            "{source}:{ln}: [{}] numeric rows without a {{...}} header (kept as an anonymous table)",
-                            section.name
-                        ));
+                        file.warnings.push(format!("{source}:{ln}: [{}] numeric rows without a {{...}} header (kept as an anonymous table)", section.name));
                         section.tables.push(TirTable { columns: Vec::new(), rows: Vec::new(), line: ln });
                     }
                     section.tables.last_mut().expect("just pushed").rows.push(row);
                 }
                 (None, None) => {
-                    file.warnings.push(format!(
-                        "{source}:{ln}: [{}] line ignored (not KEY = value, not a table row): {body}",
-                        section.name
-                    ));
+                    file.warnings.push(format!("{source}:{ln}: [{}] line ignored (not KEY = value, not a table row): {body}", section.name));
                 }
             }
         }
@@ -414,8 +391,7 @@ impl TirFile {
                     TirValue::Text(s) => s.clone(),
                     TirValue::Number(x) => x.to_string(),
                 };
-                let f = unit_factor(key, &name)
-                    .ok_or_else(|| err(e.line, format!("[UNITS] {key}: unknown unit '{name}'")))?;
+                let f = unit_factor(key, &name).ok_or_else(|| err(e.line, format!("[UNITS] {key}: unknown unit '{name}'")))?;
                 match key.as_str() {
                     "LENGTH" => units.length = f,
                     "FORCE" => units.force = f,
@@ -423,9 +399,7 @@ impl TirFile {
                     "MASS" => units.mass = f,
                     "TIME" => units.time = f,
                     "PRESSURE" => units.pressure = f,
-                    other => {
-                        unit_warnings.push(format!("{source}:{}: [UNITS] {other} is not a known unit key", e.line))
-                    }
+                    other => unit_warnings.push(format!("{source}:{}: [UNITS] {other} is not a known unit key", e.line)),
                 }
             }
         }

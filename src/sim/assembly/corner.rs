@@ -5,7 +5,7 @@
 
 use super::{axle, VehicleModel, GRAVITY};
 use crate::model::corner::Corner;
-use crate::model::effects::EffectState;
+use crate::model::effects::{Effect, EffectState};
 use crate::model::tire::contact::{self, ContactResult, NormalForce, RoadSample, WheelKinematics};
 use nalgebra::{Matrix3, Vector3};
 
@@ -83,7 +83,18 @@ impl VehicleModel {
     /// Pose of corner i at travel z (rate ż), spin Ω, rack share of the road-wheel angle δ and its rate δ̇, with
     /// the compliance from the tyre forces held over the step and the K&C hysteresis offsets.
     #[allow(clippy::too_many_arguments)]
-    pub fn corner_pose(&self, i: usize, body: &BodyMotion, z: f64, zd: f64, spin: f64, delta: f64, delta_rate: f64, held: &[f64; 3], kc_offset: [f64; 4]) -> CornerPose {
+    pub fn corner_pose(
+        &self,
+        i: usize,
+        body: &BodyMotion,
+        z: f64,
+        zd: f64,
+        spin: f64,
+        delta: f64,
+        delta_rate: f64,
+        held: &[f64; 3],
+        kc_offset: [f64; 4],
+    ) -> CornerPose {
         let c = Corner::ALL[i];
         let ax = axle(&self.p, c);
         let side = c.side();
@@ -153,7 +164,7 @@ impl VehicleModel {
         let m_carrier_b = moment_b + pose.carrier_b.column(1).into_owned() * drive;
 
         let spring_force = self.springs[i].wheel_force(z);
-        let damper_force = self.damper_wheel_force(i, zd, effects);
+        let damper_force = self.damper_wheel_force(i, z, zd, effects, h);
         let arb_force = ax.anti_roll_bar_rate * (z - z_partner);
         let effects_force = self.suspension_effects(i, z, zd, effects, h);
         let f_susp = spring_force + damper_force + arb_force + effects_force;
@@ -163,7 +174,7 @@ impl VehicleModel {
         // by the force_transfer effect.
         // At the default amplitude 1 the split is not needed (this runs in every evaluation of every corner).
         let total = force_b.dot(&pose.e) + m_carrier_b.dot(&pose.d_rot);
-        let a = self.p.effects.force_transfer();
+        let a = self.p.effects.force_transfer.active();
         let transferred = if a == 1.0 {
             total
         } else {
@@ -200,7 +211,15 @@ impl VehicleModel {
     /// Wheel-centre loads as a hub wheel-force transducer sees them, in the non-rotating carrier frame:
     /// F = F_tyre − m_w (a − g), M = M_wc − I_w Ω̇ about the spin axis (world accel and gravity).
     #[allow(clippy::too_many_arguments)]
-    pub fn transducer_loads(&self, i: usize, carrier_w: &Matrix3<f64>, wc: (Vector3<f64>, Vector3<f64>), accel_w: Vector3<f64>, gravity_w: Vector3<f64>, spin_accel: f64) -> (Vector3<f64>, Vector3<f64>) {
+    pub fn transducer_loads(
+        &self,
+        i: usize,
+        carrier_w: &Matrix3<f64>,
+        wc: (Vector3<f64>, Vector3<f64>),
+        accel_w: Vector3<f64>,
+        gravity_w: Vector3<f64>,
+        spin_accel: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let ax = axle(&self.p, Corner::ALL[i]);
         let share = self.rings[i].inertia_share();
         let f = wc.0 - (accel_w - gravity_w) * (ax.wheel_mass - share.mass);

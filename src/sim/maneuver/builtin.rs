@@ -36,8 +36,7 @@ const BUILTINS: &[(&str, &str)] = embed!(
     "study_weave",
 );
 
-const ASSETS: &[(&str, &str)] =
-    &[("csv_inputs.csv", include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/maneuvers/csv_inputs.csv")))];
+const ASSETS: &[(&str, &str)] = &[("csv_inputs.csv", include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/maneuvers/csv_inputs.csv")))];
 
 /// (name, TOML text) of every built-in manoeuvre.
 pub fn builtin() -> Vec<(&'static str, &'static str)> {
@@ -60,8 +59,7 @@ pub fn load(name_or_path: &str) -> Result<(Maneuver, PathBuf), ManeuverError> {
         let list = BUILTINS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ");
         return Err(ManeuverError::NotFound { name: name_or_path.to_string(), list });
     }
-    let text = std::fs::read_to_string(path)
-        .map_err(|source| ManeuverError::Io { file: path.display().to_string(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| ManeuverError::Io { file: path.display().to_string(), source })?;
     let m = Maneuver::from_toml(&text, &path.display().to_string())?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     Ok((m, base))

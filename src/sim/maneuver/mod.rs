@@ -132,12 +132,8 @@ impl Maneuver {
         let torque_mode = self.steering_mode == SteeringMode::Torque;
         let steer = match &self.steering {
             SteeringSpec::None => Steer::Signal(Signal::Zero),
-            SteeringSpec::Step { angle, t_start, rise_time } => {
-                Steer::Signal(Signal::Step { value: *angle, t_start: *t_start, rise_time: *rise_time })
-            }
-            SteeringSpec::Pulse { amplitude, t_start, width } => {
-                Steer::Signal(Signal::Pulse { amplitude: *amplitude, t_start: *t_start, width: *width })
-            }
+            SteeringSpec::Step { angle, t_start, rise_time } => Steer::Signal(Signal::Step { value: *angle, t_start: *t_start, rise_time: *rise_time }),
+            SteeringSpec::Pulse { amplitude, t_start, width } => Steer::Signal(Signal::Pulse { amplitude: *amplitude, t_start: *t_start, width: *width }),
             SteeringSpec::Sine { amplitude, frequency, t_start, cycles } => Steer::Signal(Signal::Sine {
                 amplitude: *amplitude,
                 frequency: *frequency,
@@ -161,14 +157,7 @@ impl Maneuver {
                 SpeedController::new(SpeedMode::Ramp { from, to: *to, rate, t_start: *t_start }, *kp, *ki, info)
             }
             SpeedSpec::Brake { t_start, decel, torque, ramp_time, hold, kp, ki } => SpeedController::new(
-                SpeedMode::Brake {
-                    t_start: *t_start,
-                    decel: *decel,
-                    torque: *torque,
-                    ramp_time: *ramp_time,
-                    hold: *hold,
-                    v_hold: self.initial_speed,
-                },
+                SpeedMode::Brake { t_start: *t_start, decel: *decel, torque: *torque, ramp_time: *ramp_time, hold: *hold, v_hold: self.initial_speed },
                 *kp,
                 *ki,
                 info,

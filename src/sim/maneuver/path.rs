@@ -112,8 +112,7 @@ impl PathLine {
     pub fn circle(radius: f64, left: bool) -> PathLine {
         let n = ((2.0 * PI * radius / DS).ceil() as usize).max(16);
         let sg = if left { 1.0 } else { -1.0 };
-        let pts: Vec<(f64, f64)> =
-            (0..n).map(|k| 2.0 * PI * k as f64 / n as f64).map(|a| (radius * a.sin(), sg * radius * (1.0 - a.cos()))).collect();
+        let pts: Vec<(f64, f64)> = (0..n).map(|k| 2.0 * PI * k as f64 / n as f64).map(|a| (radius * a.sin(), sg * radius * (1.0 - a.cos()))).collect();
         PathLine::from_uniform(&pts, true).expect("circle has >= 16 points")
     }
 
@@ -310,12 +309,7 @@ impl PathLine {
 }
 
 fn numbers(lines: &[(usize, Vec<&str>)]) -> Result<Vec<Vec<f64>>, String> {
-    lines
-        .iter()
-        .map(|(ln, toks)| {
-            toks.iter().map(|t| t.parse::<f64>().map_err(|_| format!("line {ln}: `{t}` is not a number"))).collect()
-        })
-        .collect()
+    lines.iter().map(|(ln, toks)| toks.iter().map(|t| t.parse::<f64>().map_err(|_| format!("line {ln}: `{t}` is not a number"))).collect()).collect()
 }
 
 /// Chrono Bezier rows (x y z, in x y z, out x y z) sampled about every 5 cm.
@@ -328,10 +322,7 @@ fn bezier(rows: &[Vec<f64>]) -> Vec<(f64, f64)> {
         for k in 1..=m {
             let t = k as f64 / m as f64;
             let b = [(1.0 - t).powi(3), 3.0 * (1.0 - t).powi(2) * t, 3.0 * (1.0 - t) * t * t, t.powi(3)];
-            out.push((
-                b.iter().zip(&p).map(|(b, q)| b * q.0).sum(),
-                b.iter().zip(&p).map(|(b, q)| b * q.1).sum(),
-            ));
+            out.push((b.iter().zip(&p).map(|(b, q)| b * q.0).sum(), b.iter().zip(&p).map(|(b, q)| b * q.1).sum()));
         }
     }
     out

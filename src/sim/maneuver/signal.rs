@@ -45,9 +45,7 @@ impl Table1 {
         for (name, required) in cols {
             match rec.channel(name) {
                 Some(y) => out.push(Some(Table1::new(rec.time.clone(), y))),
-                None if *required => {
-                    return Err(ManeuverError::invalid(&shown, name, format!("no such column (have: {})", rec.names.join(", "))))
-                }
+                None if *required => return Err(ManeuverError::invalid(&shown, name, format!("no such column (have: {})", rec.names.join(", ")))),
                 None => out.push(None),
             }
         }

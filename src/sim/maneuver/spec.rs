@@ -410,8 +410,7 @@ fn d_rate() -> f64 {
 impl Maneuver {
     /// Parse and check a manoeuvre; `file` names the source in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Maneuver, ManeuverError> {
-        let m: Maneuver =
-            toml::from_str(text).map_err(|e| ManeuverError::Parse { file: file.to_string(), msg: e.to_string() })?;
+        let m: Maneuver = toml::from_str(text).map_err(|e| ManeuverError::Parse { file: file.to_string(), msg: e.to_string() })?;
         m.validate(file)?;
         Ok(m)
     }
@@ -534,13 +533,7 @@ impl Maneuver {
 }
 
 /// Either a file, or inline `time` + value arrays of equal length with strictly increasing time.
-fn check_table(
-    file: &str,
-    table: &str,
-    src: &Option<String>,
-    time: &Option<Vec<f64>>,
-    values: &[(&str, &Option<Vec<f64>>)],
-) -> Result<(), ManeuverError> {
+fn check_table(file: &str, table: &str, src: &Option<String>, time: &Option<Vec<f64>>, values: &[(&str, &Option<Vec<f64>>)]) -> Result<(), ManeuverError> {
     let inline = time.is_some() || values.iter().any(|(_, v)| v.is_some());
     match (src, inline) {
         (Some(_), true) => return Err(ManeuverError::invalid(file, table, "give either `file` or inline arrays, not both")),

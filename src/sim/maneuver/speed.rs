@@ -15,11 +15,28 @@ use super::signal::Table1;
 use super::{VehicleInfo, VehicleView};
 
 pub enum SpeedMode {
-    Ramp { from: f64, to: f64, rate: f64, t_start: f64 },
-    Brake { t_start: f64, decel: Option<f64>, torque: Option<f64>, ramp_time: f64, hold: bool, v_hold: f64 },
-    Open { drive: Table1, brake: Option<Table1> },
+    Ramp {
+        from: f64,
+        to: f64,
+        rate: f64,
+        t_start: f64,
+    },
+    Brake {
+        t_start: f64,
+        decel: Option<f64>,
+        torque: Option<f64>,
+        ramp_time: f64,
+        hold: bool,
+        v_hold: f64,
+    },
+    Open {
+        drive: Table1,
+        brake: Option<Table1>,
+    },
     /// Target speed from a table (a measured history): feed-forward its slope over ±`FOLLOW_SLOPE_WINDOW`.
-    Follow { speed: Table1 },
+    Follow {
+        speed: Table1,
+    },
     Coast,
 }
 

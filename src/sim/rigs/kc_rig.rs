@@ -4,7 +4,8 @@
 //! each wheel (compliance tests). Uses the vehicle's K&C curves, compliance and the K&C hysteresis effect.
 
 use crate::model::corner::Corner;
-use crate::model::effects::EffectState;
+use crate::model::effects::kc_hysteresis::KcMemory;
+use crate::model::effects::Effect;
 use crate::model::vehicle::VehicleParams;
 
 /// One sample of the rig's inputs for one corner: travel (m) and contact forces (N, N, N m; carrier frame).
@@ -40,25 +41,22 @@ impl KcOutput {
 pub fn run(p: &VehicleParams, c: Corner, inputs: &[KcInput]) -> Vec<KcOutput> {
     let ax = if c.is_front() { &p.axle.front } else { &p.axle.rear };
     let side = c.side();
-    let a = p.effects.kc_hysteresis();
-    let mut st = EffectState::default();
+    let a = p.effects.kc_hysteresis.active();
+    let mut st = KcMemory::default();
     let i = c.index();
     inputs
         .iter()
         .map(|inp| {
             if a != 0.0 {
                 let k = &p.effects.kc_hysteresis;
-                k.update(a, &mut st.kc_offset[i], st.kc_travel[i], inp.travel, &mut st.kc_direction[i]);
-                st.kc_travel[i] = inp.travel;
+                k.update_travel(a, &mut st, i, inp.travel);
                 // Lateral force towards the vehicle centre and longitudinal force, as the compliance takes them.
-                let f = [-side * inp.fy, inp.fx];
-                k.update_force(a, &mut st.kc_force_offset[i], st.kc_force[i], f, &mut st.kc_force_direction[i]);
-                st.kc_force[i] = f;
+                k.update_force(a, &mut st, i, [-side * inp.fy, inp.fx]);
             }
             // Radius for the centre/contact conversion: unloaded radius is good enough on a pad rig.
             let pose = ax.kinematics.pose(inp.travel, side, 0.3);
             let mut comp = ax.compliance.deflection(inp.fx, inp.fy, inp.mz, side);
-            comp.add_offsets(st.kc_total(i), side);
+            comp.add_offsets(st.total(i), side);
             // Back from vehicle axes to the per-corner conventions (toe-in +, camber top-out +, outward +).
             KcOutput {
                 toe: -side * (pose.steer + comp.steer),

@@ -6,10 +6,10 @@
 //! which is how a rig tells the two frictions apart). The rack dynamics and the steering effects are the
 //! vehicle's own (`VehicleModel::steering_derivatives`, `update_effects`).
 
+use crate::model::effects::{Effect, EffectState};
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{layout, Inputs, SteeringInput, VehicleModel};
 use crate::sim::integrator::ExplicitRk;
-use crate::model::effects::EffectState;
 
 /// Vehicle speed (m/s, for the assist's speed gain) of a steering rig record that gives none.
 pub const DEFAULT_SPEED: f64 = 10.0;
@@ -47,7 +47,7 @@ pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffne
     let mut rk = ExplicitRk::rk4(4);
     let mut s = [0.0; 4];
     let mut out = SteeringRigOutput { sw_torque: Vec::new(), rack: Vec::new(), assist_torque: Vec::new(), tie_rod_force: Vec::new() };
-    let a = vehicle.params.effects.steering_assist();
+    let a = vehicle.params.effects.steering_assist.active();
     for k in 0..sw_angle.len() {
         let (sw, f_ext) = (sw_angle[k], rack_force.get(k).copied().unwrap_or(0.0));
         // The angle ramps to the next sample over the step (as the vehicle's open-loop inputs do): the
@@ -59,7 +59,7 @@ pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffne
         out.sw_torque.push(t_tb);
         out.tie_rod_force.push(load + model.kingpin_friction_at_rack(s[0], s[1], &st, dt) - model.kingpin_inertia_at_rack(s[0]) * d[1]);
         out.rack.push(s[0]);
-        out.assist_torque.push(a * st.assist_torque);
+        out.assist_torque.push(a * st.steering_assist);
         let stc = st;
         let method = rk.method();
         rk.step(&mut s, dt, |stage, y, d| {

@@ -17,7 +17,8 @@ pub fn run(model: &VehicleModel, corner: Corner, travel: &[f64], dt: f64) -> Vec
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
         out.push(model.bench_force(corner, travel[k], rate[k], &st, dt));
-        model.bench_update(corner, rate[(k + 1).min(n - 1)], dt, &mut st);
+        let next = (k + 1).min(n - 1);
+        model.bench_update(corner, travel[next], rate[next], dt, &mut st);
     }
     out
 }
@@ -29,7 +30,13 @@ pub fn triangle(a: f64, v: f64, cycles: f64, dt: f64) -> Vec<f64> {
     (0..=n)
         .map(|k| {
             let p = (k as f64 * dt / period).fract();
-            let x = if p < 0.25 { 4.0 * p } else if p < 0.75 { 2.0 - 4.0 * p } else { 4.0 * p - 4.0 };
+            let x = if p < 0.25 {
+                4.0 * p
+            } else if p < 0.75 {
+                2.0 - 4.0 * p
+            } else {
+                4.0 * p - 4.0
+            };
             a * x
         })
         .collect()

@@ -152,12 +152,7 @@ impl<'a> TireRig<'a> {
         let contact: Wrench = [fx, fy, fz, r_l * fy, -r_l * fx, mz];
         let ev = self.ring.evaluate(&xr, hyst, &contact, &RimMotion::default());
         dx[..12].copy_from_slice(&ev.dx);
-        let sample = TireRigSample {
-            wheel: ev.rim_wrench,
-            ring: std::array::from_fn(|k| a * xr[k]),
-            carcass: e,
-            contact: [u, v, rho_c, psi],
-        };
+        let sample = TireRigSample { wheel: ev.rim_wrench, ring: std::array::from_fn(|k| a * xr[k]), carcass: e, contact: [u, v, rho_c, psi] };
         Eval { sample, dx }
     }
 

@@ -27,7 +27,12 @@ impl ChassisSubsystem {
             let load = model.design[c.index()].static_load;
             for (q, unit) in [("force.x", "N"), ("force.y", "N"), ("force.z", "N"), ("moment.x", "N.m"), ("moment.y", "N.m"), ("moment.z", "N.m")] {
                 let start = if q == "force.z" { load - model.unsprung_mass(c.index()) * GRAVITY } else { 0.0 };
-                inputs.push(input(format!("corner.{}.{q}", c.name()), unit, "wrench of the corner on the body, body axes, about the body reference point", start));
+                inputs.push(input(
+                    format!("corner.{}.{q}", c.name()),
+                    unit,
+                    "wrench of the corner on the body, body axes, about the body reference point",
+                    start,
+                ));
             }
         }
         let x0 = model.initial_state(initial_speed, 0.0)[..layout::CORNER0].to_vec();
@@ -88,8 +93,25 @@ impl Subsystem for ChassisSubsystem {
         use layout::*;
         let (v_dot, w_dot) = self.accelerations(x, u);
         let values = [
-            x[POS], x[POS + 1], x[POS + 2], x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3], x[VEL], x[VEL + 1], x[VEL + 2], x[OMEGA], x[OMEGA + 1],
-            x[OMEGA + 2], v_dot.x, v_dot.y, v_dot.z, w_dot.x, w_dot.y, w_dot.z,
+            x[POS],
+            x[POS + 1],
+            x[POS + 2],
+            x[QUAT],
+            x[QUAT + 1],
+            x[QUAT + 2],
+            x[QUAT + 3],
+            x[VEL],
+            x[VEL + 1],
+            x[VEL + 2],
+            x[OMEGA],
+            x[OMEGA + 1],
+            x[OMEGA + 2],
+            v_dot.x,
+            v_dot.y,
+            v_dot.z,
+            w_dot.x,
+            w_dot.y,
+            w_dot.z,
         ];
         for (&(name, unit, doc), v) in BODY_SIGNALS.iter().zip(values) {
             // Names are "body.<quantity>": the sink takes the group and the quantity apart.

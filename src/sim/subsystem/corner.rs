@@ -90,8 +90,25 @@ impl CornerSubsystem {
         let c = corner.name();
         let mut inputs = Vec::new();
         let body_start = [
-            design_body.pos.x, design_body.pos.y, design_body.pos.z, 1.0, 0.0, 0.0, 0.0, design_body.v.x, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0, 0.0,
+            design_body.pos.x,
+            design_body.pos.y,
+            design_body.pos.z,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            design_body.v.x,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
         ];
         for ((name, unit, doc), start) in BODY_SIGNALS.iter().zip(body_start) {
             inputs.push(input(name.to_string(), unit, doc, start));
@@ -175,7 +192,7 @@ impl Subsystem for CornerSubsystem {
         dx[2] = ev.loads.spin_accel;
     }
     fn after_step(&mut self, x: &mut [f64], _u: &[f64], h: f64) {
-        self.model.bench_update(self.corner, x[1], h, &mut self.effects);
+        self.model.bench_update(self.corner, x[0], x[1], h, &mut self.effects);
     }
     fn outputs(&self, x: &[f64], u: &[f64], out: &mut dyn OutputSink) {
         let ev = self.eval(x, u, 0.0);
@@ -208,8 +225,10 @@ impl Subsystem for CornerSubsystem {
         out.put("wheel", co, "kingpin_moment", "N.m", "kingpin moment from the contact wrench (0 on a rear corner)", ev.loads.kingpin_moment);
         let side = self.corner.side();
         let rot = ev.body.rot;
-        let (fc, mc) = self.model.transducer_loads(self.corner.index(), &ev.pose.carrier_w, ev.wc, rot * ev.accel, rot * ev.body.gravity(), ev.loads.spin_accel);
-        let wft: [(&'static str, &'static str, f64); 6] = [("Fx", "N", fc.x), ("Fy", "N", fc.y), ("Fz", "N", fc.z), ("Mx", "N.m", mc.x), ("My", "N.m", mc.y), ("Mz", "N.m", mc.z)];
+        let (fc, mc) =
+            self.model.transducer_loads(self.corner.index(), &ev.pose.carrier_w, ev.wc, rot * ev.accel, rot * ev.body.gravity(), ev.loads.spin_accel);
+        let wft: [(&'static str, &'static str, f64); 6] =
+            [("Fx", "N", fc.x), ("Fy", "N", fc.y), ("Fz", "N", fc.z), ("Mx", "N.m", mc.x), ("My", "N.m", mc.y), ("Mz", "N.m", mc.z)];
         for (q, unit, v) in wft {
             out.put("wheel", co, q, unit, "wheel-centre load, carrier frame (WFT)", v);
         }

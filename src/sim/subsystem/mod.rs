@@ -25,6 +25,7 @@ pub mod steering;
 pub mod tire;
 
 use crate::model::corner::Corner;
+use crate::model::effects::{Component, CATALOGUE};
 use crate::model::road::Road;
 use crate::model::vehicle::Vehicle;
 use crate::ports::{OutputSink, Port, PortCollector};
@@ -60,17 +61,31 @@ impl Kind {
         matches!(self, Kind::Tire | Kind::Corner)
     }
 
-    /// True for the vehicle parameters (flattened keys) this subsystem exposes as FMU parameters; the others
-    /// are in its resources too (the vehicle file) but belong to its neighbours.
+    /// The part of the vehicle this subsystem is: the effects acting in it are its own (`Descriptor::acts_in`).
+    pub fn component(self) -> Option<Component> {
+        match self {
+            Kind::Tire => Some(Component::Tire),
+            Kind::Corner => Some(Component::Corner),
+            Kind::Steering => Some(Component::Steering),
+            Kind::Chassis => None,
+        }
+    }
+
+    /// True for the vehicle parameters (flattened keys) this subsystem exposes as FMU parameters: its groups'
+    /// and those of every effect that acts in it and is available split; the others are in its resources too
+    /// (the vehicle file) but belong to its neighbours.
     pub fn exposes(self, key: &str, corner: Option<Corner>) -> bool {
-        let prefixes: &[&str] = match (self, corner) {
-            (Kind::Tire, _) => &["tire.", "effects.tire_relaxation."],
-            (Kind::Corner, Some(c)) if c.is_front() => &["axle.front.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
-            (Kind::Corner, _) => &["axle.rear.", "driveline.", "effects.strut_friction.", "effects.bump_stop.", "effects.damper_asymmetry."],
-            (Kind::Steering, _) => &["steering.", "effects.kingpin_friction.", "effects.steering_assist."],
+        let groups: &[&str] = match (self, corner) {
+            (Kind::Tire, _) => &["tire."],
+            (Kind::Corner, Some(c)) if c.is_front() => &["axle.front.", "driveline."],
+            (Kind::Corner, _) => &["axle.rear.", "driveline."],
+            (Kind::Steering, _) => &["steering."],
             (Kind::Chassis, _) => &["body."],
         };
-        key.starts_with("solver.") || prefixes.iter().any(|p| key.starts_with(p))
+        let own_effect = || {
+            CATALOGUE.iter().any(|d| d.split && self.component().is_some_and(|c| d.acts_in.contains(&c)) && key.starts_with(&d.prefix()))
+        };
+        key.starts_with("solver.") || groups.iter().any(|p| key.starts_with(p)) || own_effect()
     }
 
     /// Instance name in a system: `tire_FL`, `steering`.
@@ -131,12 +146,9 @@ impl dyn Subsystem {
 
 /// Builds a subsystem of a vehicle (`corner` for the per-wheel kinds); `road` is the tyre's internal road.
 pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, String> {
-    let e = &vehicle.params.effects;
-    if e.carcass() != 0.0 {
-        return Err("effects.carcass: the rigid-ring carcass is not available in the split packaging (its states couple tyre and corner); export the full vehicle".into());
-    }
-    if e.kc_hysteresis() != 0.0 {
-        return Err("effects.kc_hysteresis: not available in the split packaging; export the full vehicle".into());
+    // Effects whose states span subsystems are not available split; name the first that is on.
+    if let Some(d) = CATALOGUE.iter().find(|d| !d.split && vehicle.params.effects.acts(d.name)) {
+        return Err(format!("effects.{}: not available in the split packaging (its states couple the subsystems); export the full vehicle", d.name));
     }
     let need_corner = |c: Option<Corner>| c.ok_or_else(|| format!("the {} subsystem needs a corner (FL, FR, RL or RR)", kind.name()));
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
@@ -207,7 +219,10 @@ mod tests {
         let c = connections(&table).unwrap();
         let system: std::collections::BTreeSet<_> = c.iter().filter(|((f, _), _)| f.is_none()).map(|((_, n), _)| n.clone()).collect();
         let expected: std::collections::BTreeSet<String> =
-            ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque", "road.FL.height", "road.FR.height", "road.RL.height", "road.RR.height"].iter().map(|s| s.to_string()).collect();
+            ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque", "road.FL.height", "road.FR.height", "road.RL.height", "road.RR.height"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
         assert_eq!(system, expected);
     }
 }

@@ -48,4 +48,3 @@ impl SubsystemSim {
         self.sub.outputs(&self.x, &self.u, &mut ValueCollector(values));
     }
 }
-

@@ -7,7 +7,7 @@
 
 use super::{input, InputPort, Kind, Subsystem};
 use crate::model::corner::Corner;
-use crate::model::effects::EffectState;
+use crate::model::effects::{Effect, EffectState};
 use crate::ports::OutputSink;
 use crate::sim::assembly::VehicleModel;
 
@@ -74,7 +74,14 @@ impl Subsystem for SteeringSubsystem {
         out.put("steer", None, "rack", "m", "rack travel, + steers left", x[0]);
         out.put("steer", None, "rack_rate", "m/s", "rack velocity", x[1]);
         out.put("steer", None, "rack_force", "N", "rack force from the tyres (kingpin moments through the steer curve)", self.rack_force(x[0], u));
-        out.put("steer", None, "assist_torque", "N.m", "power-assist torque at the pinion (steering_assist effect)", self.model.p.effects.steering_assist() * self.effects.assist_torque);
+        out.put(
+            "steer",
+            None,
+            "assist_torque",
+            "N.m",
+            "power-assist torque at the pinion (steering_assist effect)",
+            self.model.p.effects.steering_assist.active() * self.effects.steering_assist,
+        );
     }
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()

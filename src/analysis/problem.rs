@@ -1,0 +1,57 @@
+//! One identification problem for every experiment: the measured samples, the base parameters an engineer
+//! re-tunes first, the model's response for parameters θ with optionally one effect of the catalogue at an
+//! amplitude and further parameters by key, and the error measure reported. `diagnose` and `fit` work on any
+//! [`RigProblem`]; [`problem`] is the one place that picks the rig's.
+//! - suspension bench: `bench_problem` (the bench force; spring rate and damper scale);
+//! - K&C, tyre and steering rigs and the vehicle: `vehicle_problem` (the compared channels scaled by their
+//!   ranges and stacked).
+
+use crate::analysis::bench_problem::Bench;
+use crate::analysis::experiment::{Experiment, Rig};
+use crate::analysis::fit::FreeParam;
+use crate::analysis::vehicle_problem::VehicleProblem;
+use crate::model::vehicle::Vehicle;
+use crate::params;
+
+/// An effect at an amplitude, by name.
+pub type EffectAt<'a> = Option<(&'a str, f64)>;
+
+/// See the module doc.
+pub trait RigProblem {
+    /// The measured samples as `response` gives the model's (stacked channel segments).
+    fn measured(&self) -> &[f64];
+    /// The base parameters with their starts (the vehicle's values) and bounds.
+    fn base(&self) -> &[FreeParam];
+    /// The vehicle the problem starts from.
+    fn base_vehicle(&self) -> &Vehicle;
+    /// The vehicle for base parameters θ, an optional effect at an amplitude and further (key, value).
+    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, String>;
+    /// The model's response for the same; None when that vehicle is invalid or its run fails.
+    fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>>;
+    /// The error measure reported for a response (NRMSE, pooled over the channels).
+    fn score(&self, model: &[f64]) -> f64;
+    /// How many channel segments `measured` stacks.
+    fn segments(&self) -> usize;
+}
+
+/// The experiment's problem, with the effects `off` switched off in its base vehicle.
+pub fn problem<'a>(exp: &'a Experiment, off: &[&str]) -> Result<Box<dyn RigProblem + 'a>, String> {
+    let mut base = exp.vehicle.clone();
+    for name in off {
+        base.disable_effect(name).map_err(|e| format!("{}: {e}", exp.file.display()))?;
+    }
+    Ok(match exp.spec.rig {
+        Rig::SuspensionBench => Box::new(Bench::from_experiment(exp, base)?),
+        Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => Box::new(VehicleProblem::from_experiment(exp, base)?),
+    })
+}
+
+/// Start value and bounds of a parameter by key (its table's physical bounds); the start is moved strictly
+/// inside the bounds, as the transformed LM needs.
+pub fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
+    let mut p = v.params.clone();
+    let flat = params::flatten(&mut p);
+    let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
+    let p = FreeParam::new(key, f.value, f.meta.min, f.meta.max);
+    Ok(FreeParam { start: p.inside(f.value), ..p })
+}
