@@ -1,10 +1,10 @@
 //! Effects: residual signatures against closed-form results, amplitude zero = switched off, stability.
 
 mod common_sim;
-use wheelload::model::effects::kc_hysteresis::KcMemory;
 use common_sim::*;
 use std::path::Path;
 use wheelload::model::corner::Corner;
+use wheelload::model::effects::kc_hysteresis::KcMemory;
 use wheelload::sim::assembly::{Inputs, SteeringInput, VehicleModel};
 use wheelload::sim::maneuver;
 use wheelload::sim::rigs::suspension_bench;

@@ -82,7 +82,8 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     let base = s.base();
     // The slow sensor drift of each channel is estimated with the parameters (`analysis::drift`, as `diagnose`
     // does): a drifting sensor must not bias them. The NRMSE figures are of the raw residual.
-    let drift = drift::nuisance(y, &|x: &[f64]| s.response(x, None, &[]), base, s.segments()).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
+    let drift =
+        drift::nuisance(y, &|x: &[f64]| s.response(x, None, &[]), base, s.segments()).ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
     let nb = base.len();
     let theta_given: Vec<f64> = base.iter().map(|p| p.start).collect();

@@ -69,11 +69,7 @@ pub fn separating(a: &str, b: &str) -> &'static str {
     let alikes = |x: &str| crate::model::effects::descriptor(x).and_then(|d| d.screening).map_or(&[][..], |s| s.look_alikes);
     let named = |x: &str, y: &str| alikes(x).iter().find(|l| l.other == Some(y)).map(|l| l.separate_by);
     let any = |x: &str| alikes(x).iter().find(|l| l.other.is_none()).map(|l| l.separate_by);
-    named(a, b)
-        .or_else(|| named(b, a))
-        .or_else(|| any(a))
-        .or_else(|| any(b))
-        .unwrap_or("slow strokes past the jounce clearance and fast strokes inside it")
+    named(a, b).or_else(|| named(b, a)).or_else(|| any(a)).or_else(|| any(b)).unwrap_or("slow strokes past the jounce clearance and fast strokes inside it")
 }
 
 /// `effects.<name>.amplitude` of the rig's candidate effects this vehicle has on and the default car has off: an

@@ -165,7 +165,8 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
     // Candidates are the rig's effects the vehicle does not have yet; those it has stay in the baseline (a
     // second round after `fit --add` looks for the next effect), their amplitudes re-tuned with the base
     // parameters when an earlier round added them (`added_effect_keys`).
-    let library: Vec<CandidateEffect> = crate::analysis::candidates::library(exp.spec.rig).into_iter().filter(|l| !exp.vehicle.effect_enabled(l.name)).collect();
+    let library: Vec<CandidateEffect> =
+        crate::analysis::candidates::library(exp.spec.rig).into_iter().filter(|l| !exp.vehicle.effect_enabled(l.name)).collect();
     let added = added_effect_keys(&exp.vehicle, exp.spec.rig);
     let p = problem(exp, &[])?;
     let nb = p.base().len();

@@ -19,8 +19,8 @@
 //! the final Jacobian (`analysis::fit`). Limits: the loop heights are constant along the travel (the effect's
 //! form), both axles share the hysteresis parameters, the pad radius of the rig is fixed (0.3 m).
 
-use crate::analysis::problem::free_by_key;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
+use crate::analysis::problem::free_by_key;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::record::Record;

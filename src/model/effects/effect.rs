@@ -71,7 +71,11 @@ pub trait Effect: Params + Default + Clone + PartialEq + std::fmt::Debug {
     /// The amplitude when the effect is on, else 0 (so "off" and "amplitude 0" are the same model).
     fn active(&self) -> f64 {
         let s = self.switch();
-        if s.enabled { s.amplitude } else { 0.0 }
+        if s.enabled {
+            s.amplitude
+        } else {
+            0.0
+        }
     }
 
     /// Precomputes what the terms need; the error names the parameter (`effects.<name>...`).

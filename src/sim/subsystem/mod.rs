@@ -82,9 +82,7 @@ impl Kind {
             (Kind::Steering, _) => &["steering."],
             (Kind::Chassis, _) => &["body."],
         };
-        let own_effect = || {
-            CATALOGUE.iter().any(|d| d.split && self.component().is_some_and(|c| d.acts_in.contains(&c)) && key.starts_with(&d.prefix()))
-        };
+        let own_effect = || CATALOGUE.iter().any(|d| d.split && self.component().is_some_and(|c| d.acts_in.contains(&c)) && key.starts_with(&d.prefix()));
         key.starts_with("solver.") || groups.iter().any(|p| key.starts_with(p)) || own_effect()
     }
 
