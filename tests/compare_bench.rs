@@ -99,7 +99,7 @@ fn baseline_without_friction_fails_at_reversals_and_friction_model_reaches_the_n
     let map = &base.channels[0].map;
     assert_eq!(map.count.iter().flatten().sum::<usize>(), t.len());
     assert!(map.mean.iter().flatten().any(|v| v.is_none()), "sparse bins are masked");
-    // Coulomb signature (diagnosis.md §2): the mean residual flips sign across zero rate; away from the reversal
+    // Coulomb signature (docs/diagnosis.md §2): the mean residual flips sign across zero rate; away from the reversal
     // bins (|rate| > 0.15 max) model − meas is +F_c for falling and −F_c for rising travel.
     let ymax = map.y_edges[10].max(-map.y_edges[0]);
     let (mut pos, mut neg) = (0, 0);

@@ -1,4 +1,4 @@
-//! ISO/TS 18571 rating (`analysis::iso18571`) against the closed-form facts of diagnosis.md §4: identical curves
+//! ISO/TS 18571 rating (`analysis::iso18571`) against the closed-form facts of docs/diagnosis.md §4: identical curves
 //! rate 1; a pure time shift of n samples gives E_P = (ε_pN − n)/(ε_pN); a constant +5 % amplitude error on a
 //! piecewise-constant curve (where DTW cannot re-match) gives E_M = 1 − 0.05/0.5 = 0.9; a constant offset of
 //! 0.2·max|T| (between the inner 0.05 and outer 0.5 corridors) gives Z = ((0.5−0.2)/(0.5−0.05))² = 4/9.

@@ -1,4 +1,4 @@
-//! `analysis::diagnose` (OSR, diagnosis.md §1) on suspension-bench experiments generated here (seeded): the
+//! `analysis::diagnose` (OSR, docs/diagnosis.md §1) on suspension-bench experiments generated here (seeded): the
 //! "truth" is the default car with its FL spring rate 3 % and its damper forces 5 % off the baseline vehicle and
 //! one hidden effect switched on (strut friction, damper asymmetry, bump stop, top mount, or none), driven by a
 //! slow triangle to 70 mm (beyond the 60 mm jounce clearance) plus sweeps at 5 and 20 mm (0.5–8 Hz), dt = 2 ms,

@@ -1,4 +1,4 @@
-//! The `force_transfer` effect (two-force rods, physics.md §4.3): in a quasi-steady state the wheel travel's
+//! The `force_transfer` effect (two-force rods, docs/physics.md §4.3): in a quasi-steady state the wheel travel's
 //! generalised force balances, Q_z = F_z,body + a·(F_x ∂x_cp/∂z + F_y ∂y_cp/∂z) − F_susp = (unsprung inertia),
 //! so switching the rods on (a = 1) against off (a = 0) moves the spring-path force of each corner by the
 //! horizontal tyre forces times the contact-patch slopes of the K&C curves — jacking in a turn, anti-dive and

@@ -205,7 +205,7 @@ fn follower_stays_on_the_gbt6323_slalom() {
 
 #[test]
 fn follower_on_the_chrono_lane_change_file() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/paths/ISO_double_lane_change.txt");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paths/ISO_double_lane_change.txt");
     if !file.exists() {
         eprintln!("skipped: {} not found", file.display());
         return;

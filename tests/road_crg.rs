@@ -1,5 +1,4 @@
-//! OpenCRG road tests against the files in `shared/data/crg` (read in place from
-//! `$CARGO_MANIFEST_DIR/../shared/data/crg`, never copied): grid sizes/increments parsed by this
+//! OpenCRG road tests against the third-party files in `tests/data/crg` (Project Chrono's, `tests/data/README.md`): grid sizes/increments parsed by this
 //! test from each file's own header, spot heights read by hand from the data blocks of the
 //! handmade files (OpenCRG 1.x samples, Daimler/J. Rauh, Apache-2.0), the half-round cleat
 //! heights stated in the Chrono files' `$CT` comments, the detrended RMS stated in the RMS-course
@@ -10,7 +9,7 @@ use std::path::{Path, PathBuf};
 use wheelload::model::road::{CrgRoad, HalfRoundCleat, LateralBand, Road, RoadSpec, Tracks};
 
 fn crg_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/crg")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/crg")
 }
 
 fn load(name: &str) -> CrgRoad {

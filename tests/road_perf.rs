@@ -26,7 +26,7 @@ fn time_per_call(road: &dyn Road, x_end: f64) -> f64 {
 #[test]
 #[ignore]
 fn height_call_cost() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/crg");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/crg");
     let specs = [
         ("flat", "kind = \"flat\"", 100.0),
         ("trapezoid_bump", "kind = \"trapezoid_bump\"\nx_start = 20.0\nheight = 0.06", 100.0),

@@ -1,4 +1,4 @@
-//! Tyre property files: every `.tir` in the shared data folder (`../shared/data/tir`, read in place)
+//! Tyre property files: every `.tir` in the test data folder (`tests/data/tir`, read in place)
 //! and wheelload's `vehicles/default_tire.tir` parse and give sensible forces (ISO signs, magnitudes
 //! against the file's own friction, restoring aligning moment, near-zero forces at zero slip,
 //! mirror symmetry); malformed files give errors that name the line; unit conversion, MF 6.1
@@ -15,7 +15,7 @@ fn manifest() -> PathBuf {
 }
 
 fn shared_files() -> Vec<PathBuf> {
-    let dir = manifest().join("../shared/data/tir");
+    let dir = manifest().join("tests/data/tir");
     let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .map(|e| e.unwrap().path())
@@ -179,7 +179,7 @@ fn default_tire_meets_its_design_targets() {
 
 #[test]
 fn relaxation_lengths_follow_the_mf52_formulas() {
-    let (mf, _) = MagicFormula::from_tir_path(manifest().join("../shared/data/tir/Sedan_Pac02Tire.tir")).unwrap();
+    let (mf, _) = MagicFormula::from_tir_path(manifest().join("tests/data/tir/Sedan_Pac02Tire.tir")).unwrap();
     // Sedan: PTX 2.3657/1.4112/0.56626, PTY 2.1439/1.9829, R0 0.344, FNOMIN 4850, LFZO 0.81
     let fz = 4850.0 * 0.81;
     let (sk, sa) = mf.relaxation_lengths(fz, 0.0);
@@ -192,7 +192,7 @@ fn relaxation_lengths_follow_the_mf52_formulas() {
 }
 
 fn sedan_text() -> String {
-    std::fs::read_to_string(manifest().join("../shared/data/tir/Sedan_Pac02Tire.tir")).unwrap()
+    std::fs::read_to_string(manifest().join("tests/data/tir/Sedan_Pac02Tire.tir")).unwrap()
 }
 
 #[test]

@@ -66,12 +66,12 @@ fn compare(tir: &Path) {
 
 #[test]
 fn sedan_pac2002_matches_reference() {
-    compare(&manifest().join("../shared/data/tir/Sedan_Pac02Tire.tir"));
+    compare(&manifest().join("tests/data/tir/Sedan_Pac02Tire.tir"));
 }
 
 #[test]
 fn mf_185_80r14_matches_reference() {
-    compare(&manifest().join("../shared/data/tir/mf_185_80R14.tir"));
+    compare(&manifest().join("tests/data/tir/mf_185_80R14.tir"));
 }
 
 #[test]

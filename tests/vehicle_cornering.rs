@@ -2,7 +2,7 @@
 //! - the understeer gradient of the linear bicycle model with effective axle cornering compliances that
 //!   include the column torsion bar, compliance steer and camber, roll steer and roll camber
 //!   (Gillespie 1992 ch. 6; Milliken 1995 ch. 5), and
-//! - lateral load transfer per axle from the roll-centre / roll-stiffness formula (physics.md §4.3).
+//! - lateral load transfer per axle from the roll-centre / roll-stiffness formula (docs/physics.md §4.3).
 //!
 //! The references use only parameters and the tyre's own Magic Formula derivatives at the static loads.
 

@@ -1,5 +1,5 @@
 //! `wheelload compare EXPERIMENT`: runs the model for an experiment, aligns it to the measurement time base,
-//! scores every compared channel (`metrics`) and shows where it fails (diagnosis.md §2 items 1–3).
+//! scores every compared channel (`metrics`) and shows where it fails (docs/diagnosis.md §2 items 1–3).
 //!
 //! - Bench: `suspension_bench::run` driven by the measured travel at the measurement step.
 //! - Vehicle: the manoeuvre with the measured driver inputs (`experiment` header), recorded at the measurement

@@ -1,7 +1,7 @@
 //! Which physical effect is missing? Orthogonalised Sensitivity Ranking (OSR) for suspension-bench and vehicle
-//! experiments (research note `diagnosis.md` §0–§2; problems in `bench_problem` and `vehicle_problem`).
+//! experiments (docs/diagnosis.md §0–§2; problems in `bench_problem` and `vehicle_problem`).
 //!
-//! Algorithm (diagnosis.md §1, "Recommended algorithm"):
+//! Algorithm (docs/diagnosis.md §1, "Recommended algorithm"):
 //! 1. Baseline θ0 = spring rate `axle.<front|rear>.spring.rate` of the corner's axle and a scale on every
 //!    force of its damper table `axle.<..>.damper.force[*]` (as `bench_fit` does), re-tuned by the bounded LM of
 //!    `analysis::fit` on the record. Residual r = y_meas − ŷ(θ0) (bench force, N).

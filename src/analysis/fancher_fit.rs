@@ -1,4 +1,4 @@
-//! Identification of a Fancher hysteresis loop (Fancher et al., SAE 800905, 1980; physics.md §3.3; thesis
+//! Identification of a Fancher hysteresis loop (Fancher et al., SAE 800905, 1980; docs/physics.md §3.3; thesis
 //! ch. 5, ref. 119: He, Guo, Guan, Peng 2013) from samples (x_i, y_i) along a measured path, two ways:
 //!
 //! **One-shot** (the thesis's method): all envelope coefficients and β at once by Levenberg–Marquardt on the

@@ -1,5 +1,5 @@
 //! Bounded nonlinear least squares on the `levenberg-marquardt` crate (MINPACK `lmder` port), with parameter
-//! uncertainty (DESIGN.md "Analysis": fit; reference/diagnosis.md §3).
+//! uncertainty (DESIGN.md "Analysis": fit; docs/diagnosis.md §3).
 //!
 //! Problem: minimise S(x) = Σ_i r_i(x)² over physical parameters x_j ∈ [min_j, max_j].
 //!
@@ -15,7 +15,7 @@
 //! **Jacobian**: our own forward differences in q, ∂r/∂q_j ≈ (r(q + h_j e_j) − r(q))/h_j,
 //! h_j = 1e-6·max(|q_j|, 1) (transformed) or 1e-6·max(|q_j|, |q_j,start|) (identity): n extra residual
 //! evaluations per Jacobian, the residual at q being cached by `set_params` (the crate's
-//! `differentiate_numerically` would cost m·n evaluations; diagnosis.md §3). If the forward point is undefined
+//! `differentiate_numerically` would cost m·n evaluations; docs/diagnosis.md §3). If the forward point is undefined
 //! the backward difference is used.
 //!
 //! **Undefined residuals** (`None`, e.g. the simulation diverged, or a non-finite entry): at the start this is an

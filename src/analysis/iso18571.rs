@@ -1,4 +1,4 @@
-//! ISO/TS 18571 objective rating of a model curve C against a test (measured) curve T (diagnosis.md §4; the 2014
+//! ISO/TS 18571 objective rating of a model curve C against a test (measured) curve T (docs/diagnosis.md §4; the 2014
 //! formulas and defaults as implemented in PyPI `objective-rating-metrics` 1.3, VSI TU Graz).
 //!
 //! - Corridor Z: `T_norm = max|T|`, δ_i = a0·T_norm (a0 = 0.05), δ_o = b0·T_norm (b0 = 0.5); per sample
@@ -10,7 +10,7 @@
 //!   `E_M = ((0.5−ε)/0.5)^km` (km = 1), 0 if ε > 0.5.
 //! - Slope E_S: central-difference derivatives of the shifted curves, 9-point moving average (1, 3, 5, 7 points at
 //!   the ends); `ε = ‖C'−T'‖₁/‖T'‖₁`, `E_S = (2−ε)/2`, 0 if ε ≥ 2.
-//! - `R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S`; grades (2014, from memory in diagnosis.md, unverified against the TS):
+//! - `R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S`; grades (2014, from memory in docs/diagnosis.md, unverified against the TS):
 //!   excellent R > 0.94, good > 0.80, fair > 0.58, else poor.
 //!
 //! Limits: the TS targets crash pulses sampled at 10 kHz; here any uniformly sampled pair of equal length is rated.

@@ -7,7 +7,7 @@
 //! - travel varying (range > 1 mm): the axle's curves `axle.<a>.kinematics.{static_toe, toe_gradient,
 //!   toe_curvature, static_camber, camber_gradient, camber_curvature, half_track_*, recession_*}` (the Fancher
 //!   midline of each channel) and, with `hysteresis`, `effects.kc_hysteresis.{toe,camber,lateral,
-//!   longitudinal}_loop` and `beta` (the envelopes' distance and the transition, physics.md §3.3) — the
+//!   longitudinal}_loop` and `beta` (the envelopes' distance and the transition, docs/physics.md §3.3) — the
 //!   thesis's one-shot fit of envelopes and β together, with β shared by the four channels as the effect has it;
 //!   pad forces varying, with `hysteresis`: the loops against force (`*_force_loop`, `beta_force`) likewise;
 //! - lateral force varying: `toe_per_lateral_force`, `camber_per_lateral_force`, `lateral_per_lateral_force`;

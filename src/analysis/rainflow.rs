@@ -1,5 +1,5 @@
 //! Rainflow counting (ASTM E1049-85 §5.4.4, three-point method) and Basquin/Miner pseudo-damage
-//! (physics.md §8; diagnosis.md §4). The residue left at the end is counted as half cycles, as the PyPI
+//! (docs/physics.md §8; docs/diagnosis.md §4). The residue left at the end is counted as half cycles, as the PyPI
 //! `rainflow` package does (the test compares against it).
 //!   D = Σ n_i · R_i^k   (R range, k the Basquin exponent, 5 by default; no S-N constant: a ratio is compared).
 

@@ -1,4 +1,4 @@
-//! Residual spectrum and its coherence with the inputs (diagnosis.md §0: "where it fails" in frequency): Welch
+//! Residual spectrum and its coherence with the inputs (docs/diagnosis.md §0: "where it fails" in frequency): Welch
 //! estimates with a Hann window and 50 % overlap.
 //!
 //! For segments x_m of L samples (a power of two), window w, U = Σ w²: X_m(f_j) = Σ_k w_k x_m[k] e^{−2πijk/L},

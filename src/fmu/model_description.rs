@@ -1,6 +1,6 @@
 //! modelDescription.xml (FMI 2.0, co-simulation) generated from a model's variable table with quick-xml.
 //!
-//! What importers check (fmpy validation, see fmi.md): units referenced by variables exist in
+//! What importers check (fmpy validation, see docs/fmi.md): units referenced by variables exist in
 //! UnitDefinitions; parameters are fixed/tunable + exact with a start value; inputs have a start value and no
 //! `initial`; outputs are `initial="calculated"` without start; ModelStructure lists every output in index
 //! order in Outputs and InitialUnknowns; no empty `<Derivatives/>`.

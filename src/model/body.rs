@@ -1,4 +1,4 @@
-//! Sprung mass: a 6-DOF rigid body (thesis ch. 2, "sprung mass characteristics model"; physics.md §6).
+//! Sprung mass: a 6-DOF rigid body (thesis ch. 2, "sprung mass characteristics model"; docs/physics.md §6).
 //!
 //! State: CG position in the world frame (m), attitude as a unit quaternion body→world (no singularity at any
 //! attitude), CG velocity and angular velocity in body axes (m/s, rad/s). Axes ISO 8855: x forward, y left, z up.

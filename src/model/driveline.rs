@@ -1,5 +1,5 @@
 //! Driveline and brakes: drive torque split by an open differential, brake torque by a fixed distribution
-//! (physics.md §6: I_w Ω̇ = T_drive − T_brake − F_x R_l + M_y).
+//! (docs/physics.md §6: I_w Ω̇ = T_drive − T_brake − F_x R_l + M_y).
 //!
 //! An open differential gives equal torque to both wheels of a driven axle.
 //!

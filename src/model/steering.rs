@@ -1,4 +1,4 @@
-//! Rack-and-pinion steering with column torsion bar (thesis ch. 2; physics.md §5).
+//! Rack-and-pinion steering with column torsion bar (thesis ch. 2; docs/physics.md §5).
 //!
 //! Degrees of freedom: rack travel x_r (+ steers left) and, when the input is a steering-wheel torque, the
 //! steering-wheel angle θ_sw (with an angle input θ_sw is prescribed). The pinion is rigid on the rack,

@@ -1,5 +1,5 @@
 //! The vehicle file: every parameter of the full vehicle in one tree (TOML, SI), with the embedded default
-//! C-segment car (physics.md §3.1, §4.2, §5; each default is documented where it is declared).
+//! C-segment car (docs/physics.md §3.1, §4.2, §5; each default is documented where it is declared).
 //!
 //! A vehicle file may contain only the keys that differ from the default. `wheelload params` prints the whole
 //! default with its documentation. Unknown keys, wrong types and values outside their physical range are errors
@@ -31,7 +31,7 @@ params! {
         vertical_stiffness_scale: f64 = 1.0 => real("-", 0.3, 3.0, "scale on the tyre file's vertical stiffness (on its LCZ; calibration, e.g. a rig tyre at another pressure than the file's)"),
         low_speed: f64 = 1.0 => real("m/s", 0.05, 10.0, "speed below which slip damping is blended in (VXLOW idea of MF 6.1)"),
         low_speed_damping: f64 = 770.0 => real("Ns/m", 0.0, 1e5, "slip damping at standstill: force per slip velocity, fading to zero at low_speed"),
-        enveloping: EnvelopingParams = EnvelopingParams::default() => group("effective road: tandem elliptical cams (MF-Swift, physics.md §2.4)"),
+        enveloping: EnvelopingParams = EnvelopingParams::default() => group("effective road: tandem elliptical cams (MF-Swift, docs/physics.md §2.4)"),
     }
 }
 

@@ -1,4 +1,4 @@
-//! The full vehicle: components connected and integrated together (monolithic), physics.md §6.
+//! The full vehicle: components connected and integrated together (monolithic), docs/physics.md §6.
 //!
 //! Generalised speeds: body velocity v and angular velocity ω (body axes), the four wheel-travel rates ż_i;
 //! with Kane's equations the unsprung masses (point masses at the wheel centres, guided along the K&C curves

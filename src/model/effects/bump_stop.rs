@@ -1,4 +1,4 @@
-//! Jounce bumper and rebound stop (physics.md §3.1: PU/MCU bumper; thesis ch. 4 "elastic limiters").
+//! Jounce bumper and rebound stop (docs/physics.md §3.1: PU/MCU bumper; thesis ch. 4 "elastic limiters").
 //!
 //! Jounce: after the free travel z_b the bumper is compressed by s = z − z_b > 0 with the force–compression
 //! table F_el(s) (linear interpolation, end slope beyond), and a rate-independent-looking hysteresis by
@@ -64,7 +64,7 @@ params! {
     pub struct BumpStopParams {
         jounce_clearance: f64 = 0.06 => real("m", 0.0, 0.5, "free wheel travel before the bumper touches"),
         compression: Vec<f64> = vec![0.0, 0.005, 0.010, 0.015, 0.025] => table("m", 0.0, 0.5, "bumper compression points (rising, from 0)"),
-        force: Vec<f64> = vec![0.0, 500.0, 1500.0, 4000.0, 10000.0] => table("N", 0.0, 1e6, "bumper force at the compression points (physics.md §3.1)"),
+        force: Vec<f64> = vec![0.0, 500.0, 1500.0, 4000.0, 10000.0] => table("N", 0.0, 1e6, "bumper force at the compression points (docs/physics.md §3.1)"),
         hysteresis: f64 = 0.15 => real("-", 0.0, 0.9, "half relative loop height η: loading ×(1+η), unloading ×(1−η)"),
         hysteresis_velocity: f64 = 0.01 => real("m/s", 1e-4, 1.0, "compression rate over which the branch changes"),
         rebound_clearance: f64 = 0.08 => real("m", 0.0, 0.5, "free rebound travel before the rebound stop"),

@@ -1,4 +1,4 @@
-//! Fancher hysteresis (Fancher, Ervin, MacAdam, Winkler, SAE 800905, 1980; physics.md §3.3; thesis ch. 5):
+//! Fancher hysteresis (Fancher, Ervin, MacAdam, Winkler, SAE 800905, 1980; docs/physics.md §3.3; thesis ch. 5):
 //! a characteristic y(x) between an upper (loading, x rising) and a lower (unloading) envelope, with an
 //! exponential transition of length β after each reversal:
 //!   y_i = y_env,i + (y_{i−1} − y_env,{i−1})·exp(−|x_i − x_{i−1}|/β),  y_env = upper if x rises, lower if it falls,

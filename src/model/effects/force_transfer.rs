@@ -1,4 +1,4 @@
-//! Force transfer through the guiding mechanism (thesis ch. 2, suspension guiding-mechanism model; physics.md
+//! Force transfer through the guiding mechanism (thesis ch. 2, suspension guiding-mechanism model; docs/physics.md
 //! §4.3): the tyre wrench reaches the travel through the two-force rods by virtual work,
 //! Q_z = F_z ∂z_cp/∂z + a (F_x ∂x_cp/∂z + F_y ∂y_cp/∂z + M·∂θ/∂z), the slopes of the K&C curves re-evaluated at
 //! every travel; brake forces at the contact patch (anti-dive, anti-lift), inboard drive at the wheel centre
@@ -12,7 +12,7 @@ use crate::rig::Rig;
 params! {
     /// Force transfer through the guiding mechanism (two-force rods), varying with travel, with the anti-dive /
     /// anti-squat split: the virtual-work coupling of the horizontal tyre forces and the tyre moments into the
-    /// wheel travel (`model::suspension` module doc, physics.md §4.3). On by default: it is part of the thesis's
+    /// wheel travel (`model::suspension` module doc, docs/physics.md §4.3). On by default: it is part of the thesis's
     /// core model; switching it off gives a model whose links carry the horizontal forces horizontally.
     pub struct ForceTransfer {
         enabled: bool = true => flag("", 0.0, 1.0, "switch the effect on (on by default: part of the core model)"),

@@ -1,4 +1,4 @@
-//! Dry friction with stick: the LuGre model (Canudas de Wit et al. 1995; physics.md §3.2), used by the strut
+//! Dry friction with stick: the LuGre model (Canudas de Wit et al. 1995; docs/physics.md §3.2), used by the strut
 //! friction and the kingpin friction effects. It separates static from dynamic friction: below the break-away
 //! force the contact sticks on its bristle stiffness σ0 (pre-sliding deflection Fs/σ0), above it slides with
 //! the Stribeck curve g(v) = Fc + (Fs − Fc)·exp(−(v/vs)²).

@@ -1,4 +1,4 @@
-//! K&C hysteresis (thesis ch. 5, K&C correction model with hysteresis): Fancher loops (`fancher`, physics.md
+//! K&C hysteresis (thesis ch. 5, K&C correction model with hysteresis): Fancher loops (`fancher`, docs/physics.md
 //! §3.3) of toe, camber and the wheel centre's lateral and longitudinal position, against the travel and
 //! against the contact forces (toe, camber and lateral position against the lateral force towards the vehicle
 //! centre, longitudinal position against the longitudinal force), between envelopes ±h/2 about the midline (the
@@ -97,7 +97,7 @@ impl KcHysteresis {
     }
 }
 
-/// One Fancher step (physics.md §3.3) of offsets from the midline, envelopes ±h/2, for an input change dx:
+/// One Fancher step (docs/physics.md §3.3) of offsets from the midline, envelopes ±h/2, for an input change dx:
 /// o ← e + (o − e)·exp(−|dx|/β), e = ±h/2 by the direction of motion (kept through dx = 0).
 fn fancher_step(offsets: &mut [f64], heights: &[f64], beta: f64, dx: f64, direction: &mut f64) {
     if dx == 0.0 {

@@ -1,4 +1,4 @@
-//! Electric power steering, column assist (thesis ch. 2 "power assist"; physics.md §5).
+//! Electric power steering, column assist (thesis ch. 2 "power assist"; docs/physics.md §5).
 //!
 //! Target assist torque T* = G(v)·f(T_tb): boost curve f = sgn(T)·k·(|T| − T0) beyond the dead band T0,
 //! saturated at T_max; speed gain G(v) = G∞ + (G0 − G∞)/(1 + (v/v½)²) falls from parking to high speed. The
@@ -8,7 +8,7 @@
 //! damping of about G k k_tb τ at the pinion, which c_a must exceed (as real EPS compensators do).
 //! In steady state without dead band the driver's torque falls by 1/(1 + G k).
 //!
-//! Hydraulic variant (`hydraulic = true`, HPS, physics.md §5): an open-centre rotary valve sets the pressure
+//! Hydraulic variant (`hydraulic = true`, HPS, docs/physics.md §5): an open-centre rotary valve sets the pressure
 //! difference Δp(|T_tb|) across the rack piston from the valve curve (linear between its points, held at the
 //! last one: the relief valve), the assist force is A_p·Δp at the rack, i.e. T* = sgn(T_tb)·A_p·Δp·r_p at the
 //! pinion; no speed gain (constant-flow pump); the lag τ is then the hydraulics' (hoses, oil compliance).
@@ -85,7 +85,7 @@ params! {
         active_damping: f64 = 5.0 => real("N.m s/rad", 0.0, 100.0, "active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack"),
         hydraulic: bool = false => flag("", 0.0, 1.0, "hydraulic rotary valve (HPS) instead of the EPS boost curve: assist force A_p Δp(T_tb) at the rack, no speed gain"),
         valve_torque: Vec<f64> = vec![0.0, 1.0, 2.0, 3.0, 5.0] => table("N.m", 0.0, 50.0, "torsion-bar torques of the valve curve (rising, from 0)"),
-        valve_pressure: Vec<f64> = vec![0.0, 0.35e6, 2.2e6, 8.0e6, 9.5e6] => table("Pa", 0.0, 3e7, "valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)"),
+        valve_pressure: Vec<f64> = vec![0.0, 0.35e6, 2.2e6, 8.0e6, 9.5e6] => table("Pa", 0.0, 3e7, "valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)"),
         piston_area: f64 = 1.0e-3 => real("m2", 0.0, 0.01, "rack piston area A_p (8–12 cm2)"),
     }
 }

@@ -1,5 +1,5 @@
 //! Top mount: the rubber bushing between damper rod and body, in series with the damper (thesis ch. 4,
-//! suspension bearing characteristic; physics.md §3.1 strut).
+//! suspension bearing characteristic; docs/physics.md §3.1 strut).
 //!
 //! Model: a Kelvin–Voigt mount (stiffness k_t, damping c_t) carries the damper force F_d(v) of the F–v table.
 //! With s the mount deflection along the damper axis (+ compressed by a compression force) and ż the travel

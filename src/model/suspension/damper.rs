@@ -1,10 +1,10 @@
-//! Damper with a force–velocity table (physics.md §3.1).
+//! Damper with a force–velocity table (docs/physics.md §3.1).
 //!
 //! Damper velocity v_d = MR_d·ż (compression +). Force F_d(v_d) from a table of (velocity, force), linear
 //! interpolation, linear extrapolation with the end slopes; rebound (v_d < 0) and compression (v_d > 0) branches
 //! are independent, so the usual rebound/compression asymmetry is part of the base characteristic. Force at the
 //! wheel: F_w = MR_d·F_d. Limits: no gas force, no frequency dependence, no friction (bearing-model effects).
-//! Default table: the C-segment front values of physics.md §3.1 (rebound 500 N at 0.1 m/s, 1050 at 0.3, 2100 at 1;
+//! Default table: the C-segment front values of docs/physics.md §3.1 (rebound 500 N at 0.1 m/s, 1050 at 0.3, 2100 at 1;
 //! compression 220, 420, 850).
 
 use crate::model::table::Table1;

@@ -1,5 +1,5 @@
 //! K&C characteristics of one corner: kinematic curves against wheel travel and linear compliance
-//! (thesis ch. 2 and 5; physics.md §4.1–4.3).
+//! (thesis ch. 2 and 5; docs/physics.md §4.1–4.3).
 //!
 //! Conventions (per corner, mirrored left/right so both sides share one parameter set): wheel travel z, jounce +;
 //! toe-in +; camber top-out +; half-track change at the contact patch, outward +; wheel recession x of the wheel

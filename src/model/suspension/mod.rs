@@ -1,6 +1,6 @@
 //! Corner suspension: the unsprung mass with one degree of freedom (wheel travel z relative to the body, jounce +)
 //! guided by K&C characteristics, the spring, damper and anti-roll bar acting on that travel, and the
-//! force transfer to the body (physics.md §3.1, §4.3; thesis ch. 2 "two-force rod").
+//! force transfer to the body (docs/physics.md §3.1, §4.3; thesis ch. 2 "two-force rod").
 //!
 //! Force transfer: the guiding mechanism is represented by its K&C curves. By virtual work the tyre wrench at
 //! the wheel centre (F, M) acts on travel with Q_z = F·∂r_wc/∂z + M·∂θ/∂z − F_susp: the lateral force enters
@@ -44,7 +44,7 @@ params! {
 }
 
 impl AxleParams {
-    /// The rear twist-beam axle of the default C-segment car (physics.md §3.1, §4.2).
+    /// The rear twist-beam axle of the default C-segment car (docs/physics.md §3.1, §4.2).
     pub fn default_rear() -> Self {
         let mut a = Self::default();
         a.track = 1.53;
@@ -54,7 +54,7 @@ impl AxleParams {
         a.spring.rate = 47300.0;
         a.spring.motion_ratio = 0.65;
         a.damper.motion_ratio = 0.85;
-        // About 85 % of the front damper forces at the damper (physics.md §3.1), scaled for the motion ratio.
+        // About 85 % of the front damper forces at the damper (docs/physics.md §3.1), scaled for the motion ratio.
         a.damper.force = vec![-2300.0, -1150.0, -550.0, 0.0, 240.0, 460.0, 930.0];
         // Twist beam: about 200 Nm/deg roll stiffness from the beam (rate = K_φ / t²).
         a.anti_roll_bar_rate = 4900.0;

@@ -1,4 +1,4 @@
-//! Coil spring with motion ratio (physics.md §3.1).
+//! Coil spring with motion ratio (docs/physics.md §3.1).
 //!
 //! Spring deflection from the design position d(z) = ∫MR dz = MR0·z + ½·MR'·z² for wheel travel z (jounce +).
 //! Spring force F_s(d) = F_preload + f(d), f from a table (deflection → force change, linear interpolation and

@@ -1,5 +1,5 @@
 //! Tyre contact: single-point contact geometry, slip velocities and first-order relaxation in the deflection
-//! form, feeding the Magic Formula (physics.md §2.3; Pacejka 2012 ch. 7).
+//! form, feeding the Magic Formula (docs/physics.md §2.3; Pacejka 2012 ch. 7).
 //!
 //! Geometry: the road normal n is taken vertical. With the spin axis y_c, the heading in the road plane is
 //! l = (y_c × n)/|…|, the lateral direction s = n × l, the wheel-plane "up" u = l × y_c. The contact point lies

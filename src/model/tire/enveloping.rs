@@ -1,4 +1,4 @@
-//! Effective road by tandem elliptical cams (MF-Swift; Schmeitz, Besselink & Jansen, VSD 42 (2004); physics.md
+//! Effective road by tandem elliptical cams (MF-Swift; Schmeitz, Besselink & Jansen, VSD 42 (2004); docs/physics.md
 //! §2.4): instead of the road height under the wheel centre, the tyre feels the height and slope of the surface
 //! that two cams sliding over the profile trace, so short obstacles load the wheel earlier, longer and less
 //! sharply, as the enveloping tread does.

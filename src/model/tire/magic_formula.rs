@@ -1,4 +1,4 @@
-//! Steady-state Magic Formula tyre: contact-patch forces and moments from slip, physics.md §2.1
+//! Steady-state Magic Formula tyre: contact-patch forces and moments from slip, docs/physics.md §2.1
 //! (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. 2012, ch. 4 "4.E" equations = MF-Tyre 6.1) with
 //! the MF 5.2 / PAC2002 deltas, relaxation lengths of §2.3, vertical force and radii of §2.1.
 //!
@@ -64,7 +64,7 @@ use super::tir::{TirFile, TirValue, TireError};
 
 const EPS: f64 = 1e-6;
 /// Ratios of the total longitudinal/lateral tyre stiffness to the vertical stiffness used for the
-/// relaxation-length fallback (TNO car 205/60R15: 3.82e5/2.097e5 and 1.58e5/2.097e5, physics.md §2.4).
+/// relaxation-length fallback (TNO car 205/60R15: 3.82e5/2.097e5 and 1.58e5/2.097e5, docs/physics.md §2.4).
 const CX_OVER_CZ: f64 = 1.82;
 const CY_OVER_CZ: f64 = 0.75;
 /// Smallest relaxation length returned (m): lengths go to 0 with Fz.
@@ -450,7 +450,7 @@ impl<'a> Loader<'a> {
     }
 }
 
-/// Human description of a USE_MODE value (ADAMS / TNO convention, physics.md §2.2).
+/// Human description of a USE_MODE value (ADAMS / TNO convention, docs/physics.md §2.2).
 fn describe_use_mode(m: i64) -> String {
     let a = m.abs();
     let base = match a % 10 {
@@ -1364,7 +1364,7 @@ impl MagicFormula {
         self.fy0(f, dfz, 0.0, gy).shy
     }
 
-    /// Relaxation lengths (sigma_kappa, sigma_alpha) in m, physics.md §2.3:
+    /// Relaxation lengths (sigma_kappa, sigma_alpha) in m, docs/physics.md §2.3:
     /// MF 5.2 `sigma_k = Fz (PTX1 + PTX2 dfz) exp(-PTX3 dfz) (R0/Fz0) LSGKP`,
     /// `sigma_a = PTY1 sin(2 atan(Fz/(PTY2 Fz0'))) (1 - PKY3|gamma_y|) R0 LFZO LSGAL`;
     /// MF 6.1 `|Kxk|/Cx`, `|Kya|/Cy` with `Cx = LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)
@@ -1496,7 +1496,7 @@ impl MagicFormula {
     }
 
     /// Effective rolling radius (m) at load fz (N) and wheel spin omega (rad/s). With BREFF/DREFF/FREFF
-    /// in the file (MF 6.1, 4.E / physics.md §2.1): `Re = R_omega - (FNOMIN/Cz)(DREFF atan(BREFF Fz/FNOMIN)
+    /// in the file (MF 6.1, 4.E / docs/physics.md §2.1): `Re = R_omega - (FNOMIN/Cz)(DREFF atan(BREFF Fz/FNOMIN)
     /// + FREFF Fz/FNOMIN)`, `R_omega = R0 (Q_RE0 + Q_V1 (R0 omega/LONGVL)^2)`, Cz = effective vertical
     /// stiffness. Without them, Chrono's Rill estimate `(2 R0 + R_loaded)/3`, `R_loaded = R0 - rho(Fz)`.
     pub fn effective_rolling_radius(&self, fz: f64, omega: f64) -> f64 {
@@ -1753,7 +1753,7 @@ mod tests {
     use super::*;
 
     fn sedan() -> MagicFormula {
-        let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/tir/Sedan_Pac02Tire.tir");
+        let p = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/tir/Sedan_Pac02Tire.tir");
         MagicFormula::from_tir_path(p).unwrap().0
     }
     fn default_tire() -> MagicFormula {

@@ -1,5 +1,5 @@
 //! Tyre carcass as a rigid ring on the rim (thesis ch. 3: "pneumatic tyre model considering the nonlinear
-//! characteristic of the carcass"; MF-Swift rigid ring, physics.md §2.4; hysteresis physics.md §3.2/§3.3).
+//! characteristic of the carcass"; MF-Swift rigid ring, docs/physics.md §2.4; hysteresis docs/physics.md §3.2/§3.3).
 //!
 //! # What it models
 //! The belt and tread are a rigid ring (mass m_b, inertias I_bx = I_bz about x/z and I_by about the spin axis)
@@ -23,12 +23,12 @@
 //! The hysteresis memory ([`RingHysteresis`], 12 numbers) is discrete: updated once per step.
 //!
 //! # Equations (per direction i, deflection d, rate ḋ)
-//! * Modal data → linear stiffness and damping (physics.md §2.4, MF-Swift convention: multiply, f is the
+//! * Modal data → linear stiffness and damping (docs/physics.md §2.4, MF-Swift convention: multiply, f is the
 //!   *undamped* natural frequency of the ring on a fixed rim with the contact free, per direction, I_i the ring
 //!   mass or inertia):  c_i = (2π f_i)² I_i,   k_i = 2 ζ_i (2π f_i) I_i.
 //! * Elastic backbone (asymmetric + progressive):  F_el(d) = c_i d + c3_i d³ for d ≥ 0,  r_i c_i d + c3_i d³ for
 //!   d < 0  (r_i = `negative_ratio`, c3_i ≥ 0 = `cubic`). The modal frequency sets the d ≥ 0 branch.
-//! * Hysteresis (Dahl, α = 1; = Bouc–Wen with n = 1, γ = 0; = Fancher's recursion, physics.md §3.3, with flat
+//! * Hysteresis (Dahl, α = 1; = Bouc–Wen with n = 1, γ = 0; = Fancher's recursion, docs/physics.md §3.3, with flat
 //!   envelopes ±Fh and β = δh):  F_h = Fh·w,  dw/dd = (1 − w·sgn ḋ)/δh,  |w| ≤ 1. Rate-independent: w depends on the deflection path
 //!   only. Closed form for a monotone increment Δ (exact, unconditionally stable, keeps |w| ≤ 1):
 //!   w(Δ) = s + (w₀ − s)·exp(−|Δ|/δh),  s = sgn Δ. The memory holds w₀ and the deflection d_ref at the start of
@@ -67,9 +67,9 @@
 //! Damping ratios here are ≤ 0.1, far from the real-axis limits.
 //!
 //! # Defaults (205/55R16 C-segment tyre)
-//! TNO MF-Swift 205/60R15 data (physics.md §2.4) taken for the 205/55R16 (same width, R0 0.316 vs 0.313 m):
+//! TNO MF-Swift 205/60R15 data (docs/physics.md §2.4) taken for the 205/55R16 (same width, R0 0.316 vs 0.313 m):
 //! m_b = 7.698 kg, I_bx = I_bz = 0.3519, I_by = 0.4889 kg·m². Mapping of the four TNO frequencies, fixed by the
-//! stiffnesses physics.md lists (c_by = 5.23e5 N/m needs 41.47 Hz on m_b, c_bθ = 8.85e4 N·m/rad needs 67.73 Hz
+//! stiffnesses docs/physics.md lists (c_by = 5.23e5 N/m needs 41.47 Hz on m_b, c_bθ = 8.85e4 N·m/rad needs 67.73 Hz
 //! on I_by; the other assignment would give 1.39e6 and 3.3e4):
 //!
 //! | direction             | f (Hz) | ζ     | c                 | k              |
@@ -103,7 +103,7 @@
 //!
 //! # Limits
 //! Rigid ring only: no belt flexibility above ≈ 80–100 Hz (no flexible belt modes), no enveloping or effective
-//! road (short obstacles still load one point; physics.md §2.4's tandem cams are not here), no contact-patch mass
+//! road (short obstacles still load one point; docs/physics.md §2.4's tandem cams are not here), no contact-patch mass
 //! or dynamics beyond the contact model's relaxation (the total relaxation length is not re-split between
 //! carcass and patch), linear residual vertical spring (the tyre file's Q_FZ2 / deflection curve is not used
 //! when a > 0), small rotations (first order), carrier-rate terms (Coriolis, centripetal, gyroscopic moments of
@@ -146,7 +146,7 @@ params! {
 }
 
 params! {
-    /// Rigid-ring carcass (thesis ch. 3; MF-Swift ring, physics.md §2.4). Defaults: TNO 205/60R15 modal data
+    /// Rigid-ring carcass (thesis ch. 3; MF-Swift ring, docs/physics.md §2.4). Defaults: TNO 205/60R15 modal data
     /// used for the 205/55R16 C-segment tyre; nonlinear terms illustrative until identified on the K&C rig.
     /// Signs are those of a left wheel (ISO axes, +y outward); right wheels get the mirror image (`mirrored`).
     pub struct RingParams {
@@ -595,7 +595,7 @@ mod tests {
         let r = Ring::new(&RingParams::default(), 1.0).unwrap();
         let c = r.stiffness();
         let k = r.damping();
-        // physics.md §2.4: c_bx = c_bz 1.785e6 (k 362), c_by 5.23e5 (20), c_bθ 8.85e4 (21), c_bγ,ψ 3.97e4 (24).
+        // docs/physics.md §2.4: c_bx = c_bz 1.785e6 (k 362), c_by 5.23e5 (20), c_bθ 8.85e4 (21), c_bγ,ψ 3.97e4 (24).
         for (got, want) in [(c[0], 1.785e6), (c[2], 1.785e6), (c[1], 5.23e5), (c[4], 8.85e4), (c[3], 3.97e4), (c[5], 3.97e4)] {
             assert!(rel(got, want) < 0.002, "{got} vs {want}");
         }

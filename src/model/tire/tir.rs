@@ -1,4 +1,4 @@
-//! Reader for MF-Tyre / ADAMS tyre property files (`.tir`, TeimOrbit format), physics.md §2.2.
+//! Reader for MF-Tyre / ADAMS tyre property files (`.tir`, TeimOrbit format), docs/physics.md §2.2.
 //!
 //! What it models: the file only, not the tyre. A `.tir` file is a list of `[SECTION]` blocks holding
 //! `KEY = value $comment` lines (numbers, or strings in single quotes) and, in a few sections

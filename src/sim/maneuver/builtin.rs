@@ -4,7 +4,7 @@
 //! A built-in has no directory; its base directory is the marker [`BUILTIN_DIR`], under which file names are looked
 //! up among the embedded assets (e.g. `csv_inputs.csv`). A copied built-in is an ordinary file: its file names are
 //! relative to the directory of the copy. The built-in lane change generates the ISO 3888-1 centre line itself
-//! rather than reading `../shared/data/paths/ISO_double_lane_change.txt` (that Chrono file is the 4 m offset,
+//! rather than reading `tests/data/paths/ISO_double_lane_change.txt` (that Chrono file is the 4 m offset,
 //! ISO 3888-2-like variant, and a built-in must not depend on the current directory); use `file = ...` for it.
 use std::path::{Path, PathBuf};
 

@@ -1,4 +1,4 @@
-//! K&C rig (physics.md §4.1): the body is held, the wheel pads prescribe wheel travel and apply contact-patch
+//! K&C rig (docs/physics.md §4.1): the body is held, the wheel pads prescribe wheel travel and apply contact-patch
 //! forces; the rig reports toe, camber and wheel-centre displacement of one axle's corners. Inputs per sample:
 //! travel of the left and right wheel (bounce: equal; roll: opposite) and the contact forces Fx, Fy, Mz on
 //! each wheel (compliance tests). Uses the vehicle's K&C curves, compliance and the K&C hysteresis effect.

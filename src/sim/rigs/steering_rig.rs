@@ -1,4 +1,4 @@
-//! Steering rig (physics.md §5): the steering system alone on a test stand. The steering-wheel angle follows a
+//! Steering rig (docs/physics.md §5): the steering system alone on a test stand. The steering-wheel angle follows a
 //! prescribed history; the rack works against a load that stands in for the tyres, a linear spring at the
 //! rack F = −k·x_r (the steering stiffness of the tyres at the vehicle speed) plus an optional prescribed
 //! force. Outputs: steering-wheel (torsion-bar) torque, rack travel, assist torque and the tie-rod force (the

@@ -1,4 +1,4 @@
-//! Tyre K&C rig (physics.md §2.4, thesis ch. 3): one tyre with its wheel centre held, standing on a pad that is
+//! Tyre K&C rig (docs/physics.md §2.4, thesis ch. 3): one tyre with its wheel centre held, standing on a pad that is
 //! prescribed in vertical displacement z (+ pushes into the tyre), x, y (carrier axes, m) and rotation about z
 //! (rad), at zero rolling speed and zero spin; or, with a belt speed V > 0, a flat-track: the pad is a belt
 //! running at V under the freely rolling tyre and its rotation about z is the slip angle (`rolling`). Reports

@@ -1,7 +1,7 @@
 //! The chassis as a subsystem ("the rest"): the sprung body as a 6-DOF rigid body with aerodynamic drag,
 //! loaded by the four corners' wrenches. In: each corner's force and moment on the body (body axes, about the
 //! reference point = CG). Out: the body's pose, velocities and their derivatives (what the corners need) and
-//! the body channels of the full vehicle. Equations (physics.md §6, Newton–Euler in body axes):
+//! the body channels of the full vehicle. Equations (docs/physics.md §6, Newton–Euler in body axes):
 //!   m_s (v̇ + ω×v) = m_s g + F_aero + Σ F_i,   I ω̇ + ω×(I ω) = Σ M_i,   q̇ = ½ q ⊗ (0, ω).
 //! States: position (world), attitude quaternion, v, ω (the full vehicle's first 13 states).
 
