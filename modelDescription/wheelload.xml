@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{e6fb97b1-fb63-a6ba-2054-e32246610397}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{64c94998-710d-c2b9-7fa9-179f16e0a231}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -532,19 +532,19 @@
     <ScalarVariable name="effects.bump_stop.stop.compression[5]" valueReference="140" description="bumper compression points (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.5" nominal="0.025" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[1]" valueReference="141" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[1]" valueReference="141" description="bumper force at the compression points (docs/physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[2]" valueReference="142" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[2]" valueReference="142" description="bumper force at the compression points (docs/physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="500.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[3]" valueReference="143" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[3]" valueReference="143" description="bumper force at the compression points (docs/physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="1500.0" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[4]" valueReference="144" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[4]" valueReference="144" description="bumper force at the compression points (docs/physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="4000.0" start="4000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.bump_stop.stop.force[5]" valueReference="145" description="bumper force at the compression points (physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.bump_stop.stop.force[5]" valueReference="145" description="bumper force at the compression points (docs/physics.md §3.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" nominal="10000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="effects.bump_stop.stop.hysteresis" valueReference="146" description="half relative loop height η: loading ×(1+η), unloading ×(1−η)" causality="parameter" variability="fixed" initial="exact">
@@ -676,19 +676,19 @@
     <ScalarVariable name="effects.steering_assist.eps.valve_torque[5]" valueReference="188" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[1]" valueReference="189" description="valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[1]" valueReference="189" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[2]" valueReference="190" description="valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[2]" valueReference="190" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="350000.0" start="350000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[3]" valueReference="191" description="valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[3]" valueReference="191" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="2200000.0" start="2200000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[4]" valueReference="192" description="valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[4]" valueReference="192" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="8000000.0" start="8000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[5]" valueReference="193" description="valve pressure difference at those torques (physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[5]" valueReference="193" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="9500000.0" start="9500000.0"/>
     </ScalarVariable>
     <ScalarVariable name="effects.steering_assist.eps.piston_area" valueReference="194" description="rack piston area A_p (8–12 cm2)" causality="parameter" variability="fixed" initial="exact">

@@ -1,16 +1,32 @@
-//! The port table: every input, output and parameter of the model, with name, unit, description and bounds.
-//! It is the single source of truth for the CSV columns, the FMU variables and value references and
-//! `modelDescription.xml`, and the generated documentation.
+//! The port table: every input and output of a model, with name, unit, description, bounds and causality. It is
+//! the single source of truth for the CSV columns, the FMU variables and value references, `modelDescription.xml`
+//! and the generated documentation.
 //!
-//! Outputs are declared by the code that computes them: the model writes its outputs through an
-//! [`OutputSink`], once with a sink that records the names (the table) and then at every sample with a sink that
-//! records only the values, in the same order. Names follow `<component>.<corner>.<quantity>`.
+//! Ports are declared by the code that computes or reads them, so a port and its use cannot drift apart:
+//! - outputs are written through an [`OutputSink`], once with a sink that records the names (the table) and then
+//!   at every sample with a sink that records only the values, in the same order;
+//! - inputs are read through an [`InputSource`] from their [`PortDecl`]s, once with a source that records them
+//!   and answers their start values (the table), then with one that answers the values in the same order.
+//!
+//! Names follow `<group>.<corner>.<quantity>` (`port_name`).
 
 use crate::model::corner::Corner;
 
 /// Receives outputs in declaration order. Name parts are static so writing values allocates nothing.
 pub trait OutputSink {
     fn put(&mut self, group: &'static str, corner: Option<Corner>, quantity: &'static str, unit: &'static str, doc: &'static str, value: f64);
+
+    /// An output declared by a [`PortDecl`] (a port another model reads as an input).
+    fn port(&mut self, d: &PortDecl, corner: Option<Corner>, value: f64) {
+        self.put(d.group, corner, d.quantity, d.unit, d.doc, value);
+    }
+}
+
+/// Whether a port is read or written by the model (the FMI causality).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Input,
+    Output,
 }
 
 /// One port of the table.
@@ -19,6 +35,12 @@ pub struct Port {
     pub name: String,
     pub unit: String,
     pub description: String,
+    pub causality: Causality,
+    /// The start value of an input (outputs have none).
+    pub start: Option<f64>,
+    /// Bounds a value must keep (inputs), None: unbounded.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 pub fn port_name(group: &str, corner: Option<Corner>, quantity: &str) -> String {
@@ -28,17 +50,25 @@ pub fn port_name(group: &str, corner: Option<Corner>, quantity: &str) -> String 
     }
 }
 
-/// Collects the port table.
+/// Collects the output table.
 #[derive(Default)]
 pub struct PortCollector(pub Vec<Port>);
 
 impl OutputSink for PortCollector {
     fn put(&mut self, group: &'static str, corner: Option<Corner>, quantity: &'static str, unit: &'static str, doc: &'static str, _: f64) {
-        let description = match corner {
-            Some(c) => format!("{doc} ({})", c.name()),
-            None => doc.to_string(),
-        };
-        self.0.push(Port { name: port_name(group, corner, quantity), unit: unit.to_string(), description });
+        self.0.push(Port {
+            name: port_name(group, corner, quantity),
+            unit: unit.to_string(),
+            // An output's description names its corner (inputs are described as read, without it).
+            description: match corner {
+                Some(c) => format!("{doc} ({})", c.name()),
+                None => doc.to_string(),
+            },
+            causality: Causality::Output,
+            start: None,
+            min: None,
+            max: None,
+        });
     }
 }
 
@@ -49,4 +79,78 @@ impl OutputSink for ValueCollector<'_> {
     fn put(&mut self, _: &'static str, _: Option<Corner>, _: &'static str, _: &'static str, _: &'static str, value: f64) {
         self.0.push(value);
     }
+}
+
+/// A port as the code that reads (or writes) it declares it; the corner, if any, and an input's start value come
+/// with the read. A port that connects two models (one's output, the other's input) is declared once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PortDecl {
+    pub group: &'static str,
+    pub quantity: &'static str,
+    pub unit: &'static str,
+    pub doc: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl PortDecl {
+    pub const fn new(group: &'static str, quantity: &'static str, unit: &'static str, doc: &'static str) -> Self {
+        PortDecl { group, quantity, unit, doc, min: None, max: None }
+    }
+}
+
+/// Answers inputs in declaration order.
+pub trait InputSource {
+    fn get(&mut self, decl: &PortDecl, corner: Option<Corner>, start: f64) -> f64;
+
+    /// Three inputs in a row (a vector's x, y, z).
+    fn get3(&mut self, decls: &[PortDecl; 3], corner: Option<Corner>, start: [f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|k| self.get(&decls[k], corner, start[k]))
+    }
+}
+
+/// Collects the input table; answers the start values.
+#[derive(Default)]
+pub struct InputCollector(pub Vec<Port>);
+
+impl InputSource for InputCollector {
+    fn get(&mut self, d: &PortDecl, corner: Option<Corner>, start: f64) -> f64 {
+        self.0.push(Port {
+            name: port_name(d.group, corner, d.quantity),
+            unit: d.unit.to_string(),
+            description: d.doc.to_string(),
+            causality: Causality::Input,
+            start: Some(start),
+            min: d.min,
+            max: d.max,
+        });
+        start
+    }
+}
+
+/// Answers the values of an input vector in table order.
+pub struct InputValues<'a> {
+    values: &'a [f64],
+    next: usize,
+}
+
+impl<'a> InputValues<'a> {
+    pub fn new(values: &'a [f64]) -> Self {
+        InputValues { values, next: 0 }
+    }
+}
+
+impl InputSource for InputValues<'_> {
+    fn get(&mut self, _: &PortDecl, _: Option<Corner>, _: f64) -> f64 {
+        let v = self.values[self.next];
+        self.next += 1;
+        v
+    }
+}
+
+/// The input table of a reader: what it reads, in order, with its start values.
+pub fn input_table<T>(read: impl FnOnce(&mut dyn InputSource) -> T) -> Vec<Port> {
+    let mut c = InputCollector::default();
+    read(&mut c);
+    c.0
 }

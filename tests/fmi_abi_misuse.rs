@@ -13,6 +13,7 @@ use wheelload::fmi::abi::{self, *};
 use wheelload::fmi::instance::{Instance, MachineState};
 use wheelload::fmi::logging::Logger;
 use wheelload::fmi::toy::Oscillator;
+use wheelload::fmu::factory::fmi2Instantiate;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERR: fmi2Status = fmi2Status_fmi2Error;

@@ -17,7 +17,9 @@
 //!   fmi2LastSuccessfulTime (Real) and fmi2Terminated (Boolean) only.
 //! - fmi2Instantiate returns NULL (after logging the reason through the callbacks, if any) when
 //!   `functions`, `instanceName` (or blank), `fmuGUID` or `fmuResourceLocation` is NULL, fmuType is not
-//!   fmi2CoSimulation, the URI is not a local `file:` URI, or `crate::fmu::factory::instantiate` fails.
+//!   fmi2CoSimulation, the URI is not a local `file:` URI, or the model factory fails. The layer holds no
+//!   model: the crate that packages models exports `fmi2Instantiate` on its [`ModelFactory`] with
+//!   [`export_fmi2_instantiate!`](crate::export_fmi2_instantiate) (wheelload's in `fmu::factory`).
 //!   The callbacks are copied by value; a NULL `logger` is accepted (logs nowhere); allocateMemory and
 //!   freeMemory are not used (canNotUseMemoryManagementFunctions = true).
 //!
@@ -29,6 +31,7 @@
 
 use super::instance::{Instance, StatusKind};
 use super::logging::Logger;
+use super::model::CoSimModel;
 use super::snapshot::Snapshot;
 use super::status::Status;
 use super::uri;
@@ -36,7 +39,11 @@ use fmi_sys::fmi2::*;
 use std::any::Any;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::Path;
 use std::ptr::null_mut;
+
+/// The C types of the FMI 2.0 headers (for `export_fmi2_instantiate!`).
+pub use fmi_sys::fmi2 as ffi;
 
 /// The `<CoSimulation>` capability attributes this layer implements, for the modelDescription.xml writer
 /// (add `modelIdentifier`; `canInterpolateInputs` is the model's, `CoSimModel::can_interpolate_inputs`).
@@ -154,8 +161,16 @@ unsafe fn opt_str(p: fmi2String) -> Option<String> {
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+/// Builds the model of an FMU instance from its resource directory, after checking the GUID the importer passed.
+pub type ModelFactory = fn(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, String>;
+
+/// fmi2Instantiate on a model factory: the body of the exported function `export_fmi2_instantiate!` defines.
+///
+/// # Safety
+/// The arguments are fmi2Instantiate's, as FMI 2.0 requires them (strings NULL or NUL-terminated,
+/// `functions` NULL or valid for reading).
+pub unsafe fn instantiate(
+    factory: ModelFactory,
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -181,7 +196,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             let guid = guid.ok_or("fmuGUID is NULL")?;
             let location = location.ok_or("fmuResourceLocation is NULL")?;
             let path = uri::resource_path(&location)?;
-            let model = crate::fmu::factory::instantiate(&path, &guid)?;
+            let model = factory(&path, &guid)?;
             Ok((name, model, location))
         })();
         match checked {
@@ -202,7 +217,31 @@ pub unsafe extern "C" fn fmi2Instantiate(
         null_mut()
     })
 }
-const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+
+/// Exports `fmi2Instantiate` on a [`ModelFactory`] (the other 33 functions of this module need no model).
+#[macro_export]
+macro_rules! export_fmi2_instantiate {
+    ($factory:path) => {
+        /// fmi2Instantiate (FMI 2.0 §2.1.5) on this crate's model factory, see `fmi::abi::instantiate`.
+        ///
+        /// # Safety
+        /// As `fmi::abi::instantiate`.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instance_name: $crate::fmi::abi::ffi::fmi2String,
+            fmu_type: $crate::fmi::abi::ffi::fmi2Type,
+            fmu_guid: $crate::fmi::abi::ffi::fmi2String,
+            fmu_resource_location: $crate::fmi::abi::ffi::fmi2String,
+            functions: *const $crate::fmi::abi::ffi::fmi2CallbackFunctions,
+            visible: $crate::fmi::abi::ffi::fmi2Boolean,
+            logging_on: $crate::fmi::abi::ffi::fmi2Boolean,
+        ) -> $crate::fmi::abi::ffi::fmi2Component {
+            // SAFETY: the importer's arguments, passed on unchanged under the same contract.
+            unsafe { $crate::fmi::abi::instantiate($factory, instance_name, fmu_type, fmu_guid, fmu_resource_location, functions, visible, logging_on) }
+        }
+        const _: $crate::fmi::abi::ffi::fmi2InstantiateTYPE = Some(fmi2Instantiate);
+    };
+}
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {

@@ -1,5 +1,6 @@
 //! Which model an FMU instance runs: built from the FMU's resources at fmi2Instantiate, after the GUID the
-//! importer passed is checked against the one this binary derives from those resources.
+//! importer passed is checked against the one this binary derives from those resources. This crate's
+//! `fmi2Instantiate` is exported here, on [`instantiate`].
 
 use crate::fmi::model::CoSimModel;
 use crate::fmu::resources::ResourceFiles;
@@ -17,3 +18,5 @@ pub fn instantiate(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, 
     }
     Ok(model)
 }
+
+crate::export_fmi2_instantiate!(instantiate);

@@ -8,6 +8,8 @@
 //! (e.g. the static loads that set the design ride height), so every FMU of a split is built from one file.
 
 use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use crate::fmi::state_bytes::{StateReader, StateWriter};
+use crate::fmi::table::{Slot, ValueReferences};
 use crate::fmu::vehicle_fmu::{flag_keys, input_var, output_var, param_var};
 use crate::model::corner::Corner;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
@@ -29,6 +31,7 @@ pub struct SubsystemFmu {
     road_spec: Option<toml::Table>,
     resources: PathBuf,
     vars: Vec<Variable>,
+    vrs: ValueReferences,
     flat_keys: Vec<String>,
     params: VehicleParams,
     param_values: Vec<f64>,
@@ -59,11 +62,12 @@ impl SubsystemFmu {
             nominal: None,
         });
         let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0)?;
-        let inputs: Vec<f64> = sub.inputs().iter().map(|p| p.start).collect();
-        vars.extend(sub.inputs().iter().map(|p| input_var(&p.name, p.unit, &p.description, p.start)));
+        let inputs: Vec<f64> = sub.inputs().iter().map(|p| p.start.unwrap_or(0.0)).collect();
+        vars.extend(sub.inputs().iter().map(input_var));
         let ports = sub.output_ports();
         vars.extend(ports.iter().map(output_var));
         Ok(Self {
+            vrs: ValueReferences::of(&vars)?,
             kind,
             corner,
             flat_keys: flat.iter().map(|f| f.key.clone()).collect(),
@@ -100,10 +104,6 @@ impl SubsystemFmu {
         build(kind, corner, v, road, speed)
     }
 
-    fn n_params(&self) -> usize {
-        self.flat_keys.len() + 1
-    }
-
     fn refresh_outputs(&mut self) {
         if self.outputs_valid {
             return;
@@ -137,36 +137,37 @@ impl CoSimModel for SubsystemFmu {
             return Err(format!("{} = {value}: not a finite number", self.vars[vr].name));
         }
         let np = self.flat_keys.len();
-        if vr < np {
-            params::set_flat(&mut self.params, &self.flat_keys[vr], value)?;
-            self.param_values[vr] = value;
-        } else if vr == np {
-            if !(0.0..=100.0).contains(&value) {
-                return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+        match self.vrs.slot(vr) {
+            Slot::Parameter(i) if i < np => {
+                params::set_flat(&mut self.params, &self.flat_keys[i], value)?;
+                self.param_values[i] = value;
             }
-            self.initial_speed = value;
-        } else if vr < self.n_params() + self.inputs.len() {
-            let i = vr - self.n_params();
-            self.inputs[i] = value;
-            self.outputs_valid = false;
-        } else {
-            return Err(format!("{} is an output", self.vars[vr].name));
+            Slot::Parameter(_) => {
+                if !(0.0..=100.0).contains(&value) {
+                    return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+                }
+                self.initial_speed = value;
+            }
+            Slot::Input(i) => {
+                self.inputs[i] = value;
+                self.outputs_valid = false;
+            }
+            Slot::Output(_) => return Err(format!("{} is an output", self.vars[vr].name)),
         }
         Ok(())
     }
 
     fn get_value(&mut self, vr: usize) -> Result<f64, String> {
         let np = self.flat_keys.len();
-        if vr < np {
-            Ok(self.param_values[vr])
-        } else if vr == np {
-            Ok(self.initial_speed)
-        } else if vr < self.n_params() + self.inputs.len() {
-            Ok(self.inputs[vr - self.n_params()])
-        } else {
-            self.refresh_outputs();
-            Ok(self.outputs[vr - self.n_params() - self.inputs.len()])
-        }
+        Ok(match self.vrs.slot(vr) {
+            Slot::Parameter(i) if i < np => self.param_values[i],
+            Slot::Parameter(_) => self.initial_speed,
+            Slot::Input(i) => self.inputs[i],
+            Slot::Output(i) => {
+                self.refresh_outputs();
+                self.outputs[i]
+            }
+        })
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
@@ -190,63 +191,44 @@ impl CoSimModel for SubsystemFmu {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        let mut b = Vec::new();
-        b.extend_from_slice(STATE_MAGIC);
-        b.extend_from_slice(&STATE_VERSION.to_le_bytes());
-        let mut vals: Vec<f64> = self.param_values.clone();
-        vals.push(self.initial_speed);
-        vals.extend(&self.inputs);
+        let mut w = StateWriter::new(STATE_MAGIC, STATE_VERSION);
+        w.put_all(&self.param_values);
+        w.put(self.initial_speed);
+        w.put_all(&self.inputs);
         match &self.sim {
-            None => vals.push(0.0),
+            None => w.put(0.0),
             Some(sim) => {
-                vals.push(1.0);
-                vals.push(sim.t);
-                vals.extend(&sim.x);
-                vals.extend(sim.sub.memory());
+                w.put(1.0);
+                w.put(sim.t);
+                w.put_all(&sim.x);
+                w.put_all(&sim.sub.memory());
             }
         }
-        for v in vals {
-            b.extend_from_slice(&v.to_le_bytes());
-        }
-        b
+        w.finish()
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() < 8 || &bytes[0..4] != STATE_MAGIC {
-            return Err("not a wheelload subsystem state".into());
-        }
-        let version = u32::from_le_bytes(bytes[4..8].try_into().unwrap());
-        if version != STATE_VERSION {
-            return Err(format!("state format version {version}, this FMU reads {STATE_VERSION}"));
-        }
-        if !(bytes.len() - 8).is_multiple_of(8) {
-            return Err("state size is not a whole number of values".into());
-        }
-        let vals: Vec<f64> = bytes[8..].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
-        let (np, ni) = (self.flat_keys.len(), self.inputs.len());
-        let fixed = np + 1 + ni + 1;
-        if vals.len() < fixed {
-            return Err("state too short".into());
-        }
+        let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "subsystem")?;
+        let values = r.take(self.flat_keys.len())?.to_vec();
         let mut params = self.base.params.clone();
-        for (k, v) in self.flat_keys.iter().zip(&vals[..np]) {
+        for (k, v) in self.flat_keys.iter().zip(&values) {
             params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
         }
+        let initial_speed = r.next()?;
+        let inputs = r.take(self.inputs.len())?.to_vec();
+        let running = r.next()? != 0.0;
         self.params = params;
-        self.param_values = vals[..np].to_vec();
-        self.initial_speed = vals[np];
-        self.inputs.copy_from_slice(&vals[np + 1..np + 1 + ni]);
+        self.param_values = values;
+        self.initial_speed = initial_speed;
+        self.inputs = inputs;
         self.outputs_valid = false;
-        if vals[fixed - 1] == 0.0 {
+        if !running {
             self.sim = None;
             return Ok(());
         }
         let mut sim = self.build_sim()?;
-        let rest = &vals[fixed..];
         let (nx, nm) = (sim.x.len(), sim.sub.memory().len());
-        if rest.len() != 1 + nx + nm {
-            return Err(format!("state holds {} model values, this model has {}", rest.len(), 1 + nx + nm));
-        }
+        let rest = r.rest(1 + nx + nm)?;
         sim.t = rest[0];
         sim.x.copy_from_slice(&rest[1..1 + nx]);
         sim.sub.set_memory(&rest[1 + nx..])?;

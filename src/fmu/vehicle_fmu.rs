@@ -16,18 +16,19 @@
 //! derivatives set here).
 
 use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use crate::fmi::state_bytes::{StateReader, StateWriter};
+use crate::fmi::table::{Slot, ValueReferences};
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::params::{self, FlatParam};
-use crate::ports::Port;
+use crate::ports::{input_table, InputValues, Port};
 use crate::sim::assembly::{layout, InputRamp, Inputs, SteeringInput, VehicleModel};
+use crate::sim::inputs::{self, InputUse};
 use crate::sim::simulation::Simulation;
 use std::path::Path;
 
-/// Number of input variables (see the module doc).
-const N_INPUTS: usize = 8;
 /// FMU-specific parameters after the vehicle's.
 const FMU_PARAMS: [(&str, &str, &str); 3] = [
     ("fmu.initial_speed", "m/s", "forward speed at the start, rolling straight at design ride height"),
@@ -44,14 +45,16 @@ pub struct VehicleFmu {
     road_spec: Option<toml::Table>,
     resources: std::path::PathBuf,
     vars: Vec<Variable>,
+    vrs: ValueReferences,
     flat_keys: Vec<String>,
     /// Current values of the vehicle parameters (flattened), the FMU parameters and the inputs.
     params: VehicleParams,
     param_values: Vec<f64>,
     fmu_params: [f64; 3],
-    inputs: [f64; N_INPUTS],
+    /// The inputs in table order (`sim::inputs::read`).
+    inputs: Vec<f64>,
     /// First time derivatives of the inputs (1/s times their unit), 0 = held.
-    input_rates: [f64; N_INPUTS],
+    input_rates: Vec<f64>,
     n_outputs: usize,
     sim: Option<Simulation>,
     outputs: Vec<f64>,
@@ -112,21 +115,13 @@ impl VehicleFmu {
                 nominal: None,
             });
         }
-        let inputs: [(&str, &str, &str); 4] = [
-            ("driver.sw_angle", "rad", "steering-wheel angle, + left (steering mode 0)"),
-            ("driver.sw_torque", "N.m", "driver's steering-wheel torque (steering mode 1)"),
-            ("driver.drive_torque", "N.m", "total drive torque at the driven wheels"),
-            ("driver.brake_torque", "N.m", "total brake torque at the wheels, >= 0"),
-        ];
-        for (name, unit, doc) in inputs {
-            vars.push(input_var(name, unit, doc, 0.0));
-        }
-        for c in Corner::ALL {
-            vars.push(input_var(&format!("road.{}.height", c.name()), "m", "road height under the wheel (external road only)", 0.0));
-        }
+        let input_ports = input_table(|src| inputs::read(src, InputUse::default()));
+        vars.extend(input_ports.iter().map(input_var));
+        let n_inputs = input_ports.len();
         let ports = output_ports(&base)?;
         vars.extend(ports.iter().map(output_var));
         Ok(Self {
+            vrs: ValueReferences::of(&vars)?,
             flat_keys: flat.iter().map(|f| f.key.clone()).collect(),
             param_values: flat.iter().map(|f| f.value).collect(),
             params,
@@ -135,8 +130,8 @@ impl VehicleFmu {
             resources: resources.to_path_buf(),
             vars,
             fmu_params: fmu_starts,
-            inputs: [0.0; N_INPUTS],
-            input_rates: [0.0; N_INPUTS],
+            inputs: input_ports.iter().map(|p| p.start.unwrap_or(0.0)).collect(),
+            input_rates: vec![0.0; n_inputs],
             n_outputs: ports.len(),
             sim: None,
             outputs: Vec::new(),
@@ -144,21 +139,11 @@ impl VehicleFmu {
         })
     }
 
-    fn n_params(&self) -> usize {
-        self.flat_keys.len() + FMU_PARAMS.len()
-    }
-
     /// The model inputs `s` seconds after the current communication point (values extrapolated by their rates).
     fn inputs_after(&self, s: f64) -> Inputs {
-        let u: [f64; N_INPUTS] = std::array::from_fn(|i| self.inputs[i] + self.input_rates[i] * s);
-        let torque_mode = self.fmu_params[1] == 1.0;
-        Inputs {
-            steer: if torque_mode { u[1] } else { u[0] },
-            steer_rate: 0.0,
-            drive_torque: u[2],
-            brake_torque: u[3],
-            road_height: if self.fmu_params[2] == 1.0 { Some([u[4], u[5], u[6], u[7]]) } else { None },
-        }
+        let u: Vec<f64> = self.inputs.iter().zip(&self.input_rates).map(|(v, r)| v + r * s).collect();
+        let using = InputUse { torque_steering: self.fmu_params[1] == 1.0, external_road: self.fmu_params[2] == 1.0 };
+        inputs::read(&mut InputValues::new(&u), using)
     }
 
     fn current_inputs(&self) -> Inputs {
@@ -221,18 +206,19 @@ impl VehicleFmu {
     }
 }
 
-pub(crate) fn input_var(name: &str, unit: &str, doc: &str, start: f64) -> Variable {
+/// An input of the port table as an FMI variable.
+pub(crate) fn input_var(p: &Port) -> Variable {
     Variable {
-        name: name.to_string(),
+        name: p.name.clone(),
         causality: Causality::Input,
         variability: Variability::Continuous,
         var_type: VarType::Real,
-        unit: unit.to_string(),
-        description: doc.to_string(),
-        start: Some(start),
-        min: None,
-        max: None,
-        nominal: nominal_for_unit(unit),
+        unit: p.unit.clone(),
+        description: p.description.clone(),
+        start: Some(p.start.unwrap_or(0.0)),
+        min: p.min,
+        max: p.max,
+        nominal: nominal_for_unit(&p.unit),
     }
 }
 
@@ -295,44 +281,46 @@ impl CoSimModel for VehicleFmu {
     }
 
     fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String> {
-        let np = self.flat_keys.len();
         if !value.is_finite() {
             return Err(format!("{} = {value}: not a finite number", self.vars[vr].name));
         }
-        if vr < np {
-            params::set_flat(&mut self.params, &self.flat_keys[vr], value)?;
-            self.param_values[vr] = value;
-        } else if vr < self.n_params() {
-            let i = vr - np;
-            if i == 1 && value != 0.0 && value != 1.0 {
-                return Err(format!("fmu.steering_mode = {value}: 0 (angle) or 1 (torque)"));
+        let np = self.flat_keys.len();
+        match self.vrs.slot(vr) {
+            Slot::Parameter(i) if i < np => {
+                params::set_flat(&mut self.params, &self.flat_keys[i], value)?;
+                self.param_values[i] = value;
             }
-            if i == 0 && !(0.0..=100.0).contains(&value) {
-                return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+            Slot::Parameter(i) => {
+                let i = i - np;
+                if i == 1 && value != 0.0 && value != 1.0 {
+                    return Err(format!("fmu.steering_mode = {value}: 0 (angle) or 1 (torque)"));
+                }
+                if i == 0 && !(0.0..=100.0).contains(&value) {
+                    return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+                }
+                self.fmu_params[i] = value;
             }
-            self.fmu_params[i] = value;
-        } else if vr < self.n_params() + N_INPUTS {
-            self.inputs[vr - self.n_params()] = value;
-            self.input_rates[vr - self.n_params()] = 0.0;
-            self.outputs_valid = false;
-        } else {
-            return Err(format!("{} is an output", self.vars[vr].name));
+            Slot::Input(i) => {
+                self.inputs[i] = value;
+                self.input_rates[i] = 0.0;
+                self.outputs_valid = false;
+            }
+            Slot::Output(_) => return Err(format!("{} is an output", self.vars[vr].name)),
         }
         Ok(())
     }
 
     fn get_value(&mut self, vr: usize) -> Result<f64, String> {
         let np = self.flat_keys.len();
-        if vr < np {
-            Ok(self.param_values[vr])
-        } else if vr < self.n_params() {
-            Ok(self.fmu_params[vr - np])
-        } else if vr < self.n_params() + N_INPUTS {
-            Ok(self.inputs[vr - self.n_params()])
-        } else {
-            self.refresh_outputs();
-            Ok(self.outputs[vr - self.n_params() - N_INPUTS])
-        }
+        Ok(match self.vrs.slot(vr) {
+            Slot::Parameter(i) if i < np => self.param_values[i],
+            Slot::Parameter(i) => self.fmu_params[i - np],
+            Slot::Input(i) => self.inputs[i],
+            Slot::Output(i) => {
+                self.refresh_outputs();
+                self.outputs[i]
+            }
+        })
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
@@ -379,7 +367,7 @@ impl CoSimModel for VehicleFmu {
     }
 
     fn set_input_derivative(&mut self, vr: usize, value: f64) -> Result<(), String> {
-        let i = vr.checked_sub(self.n_params()).filter(|i| *i < N_INPUTS).ok_or_else(|| format!("{} is not an input", self.vars[vr].name))?;
+        let Slot::Input(i) = self.vrs.slot(vr) else { return Err(format!("{} is not an input", self.vars[vr].name)) };
         self.input_rates[i] = value;
         Ok(())
     }
@@ -390,86 +378,52 @@ impl CoSimModel for VehicleFmu {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        let mut b = Vec::new();
-        b.extend_from_slice(STATE_MAGIC);
-        b.extend_from_slice(&STATE_VERSION.to_le_bytes());
-        let mut put = |x: f64| b.extend_from_slice(&x.to_le_bytes());
-        for v in &self.param_values {
-            put(*v);
-        }
-        for v in self.fmu_params {
-            put(v);
-        }
-        for v in self.inputs {
-            put(v);
-        }
-        for v in self.input_rates {
-            put(v);
-        }
+        let mut w = StateWriter::new(STATE_MAGIC, STATE_VERSION);
+        w.put_all(&self.param_values);
+        w.put_all(&self.fmu_params);
+        w.put_all(&self.inputs);
+        w.put_all(&self.input_rates);
         match &self.sim {
-            None => put(0.0),
+            None => w.put(0.0),
             Some(sim) => {
-                put(1.0);
-                put(sim.t);
-                put(sim.yaw_unwrapped);
-                for f in sim.disc.held.iter().flatten() {
-                    put(*f);
-                }
-                for f in sim.disc.effects.to_vec() {
-                    put(f);
-                }
-                for x in &sim.x {
-                    put(*x);
-                }
+                w.put(1.0);
+                w.put(sim.t);
+                w.put(sim.yaw_unwrapped);
+                w.put_all(sim.disc.held.as_flattened());
+                w.put_all(&sim.disc.effects.to_vec());
+                w.put_all(&sim.x);
             }
         }
-        b
+        w.finish()
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() < 8 || &bytes[0..4] != STATE_MAGIC {
-            return Err("not a wheelload vehicle state".into());
-        }
-        let version = u32::from_le_bytes(bytes[4..8].try_into().unwrap());
-        if version != STATE_VERSION {
-            return Err(format!("state format version {version}, this FMU reads {STATE_VERSION}"));
-        }
-        let body = &bytes[8..];
-        if !body.len().is_multiple_of(8) {
-            return Err("state size is not a whole number of values".into());
-        }
-        let vals: Vec<f64> = body.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
-        let np = self.flat_keys.len();
-        let fixed = np + FMU_PARAMS.len() + 2 * N_INPUTS + 1;
-        if vals.len() < fixed {
-            return Err("state too short".into());
-        }
+        let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "vehicle")?;
+        let values = r.take(self.flat_keys.len())?.to_vec();
         let mut params = self.base.params.clone();
-        for (k, v) in self.flat_keys.iter().zip(&vals[..np]) {
+        for (k, v) in self.flat_keys.iter().zip(&values) {
             params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
         }
+        let fmu_params = r.take(FMU_PARAMS.len())?.to_vec();
+        let inputs = r.take(self.inputs.len())?.to_vec();
+        let rates = r.take(self.inputs.len())?.to_vec();
+        let running = r.next()? != 0.0;
         self.params = params;
-        self.param_values = vals[..np].to_vec();
-        self.fmu_params.copy_from_slice(&vals[np..np + 3]);
-        self.inputs.copy_from_slice(&vals[np + 3..np + 3 + N_INPUTS]);
-        self.input_rates.copy_from_slice(&vals[np + 3 + N_INPUTS..np + 3 + 2 * N_INPUTS]);
+        self.param_values = values;
+        self.fmu_params.copy_from_slice(&fmu_params);
+        self.inputs = inputs;
+        self.input_rates = rates;
         self.outputs_valid = false;
-        if vals[fixed - 1] == 0.0 {
+        if !running {
             self.sim = None;
             return Ok(());
         }
         let mut sim = self.build_sim()?;
-        let rest = &vals[fixed..];
         let ne = EffectState::LEN;
-        let need = 2 + 12 + ne + layout::LEN;
-        if rest.len() != need {
-            return Err(format!("state holds {} model values, this model has {need}", rest.len()));
-        }
+        let rest = r.rest(2 + 12 + ne + layout::LEN)?;
         sim.t = rest[0];
         sim.yaw_unwrapped = rest[1];
-        for (i, f) in rest[2..14].iter().enumerate() {
-            sim.disc.held[i / 3][i % 3] = *f;
-        }
+        sim.disc.held.as_flattened_mut().copy_from_slice(&rest[2..14]);
         sim.disc.effects = EffectState::from_slice(&rest[14..14 + ne]).ok_or("state: effect memory")?;
         sim.x.copy_from_slice(&rest[14 + ne..]);
         self.sim = Some(sim);

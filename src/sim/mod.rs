@@ -1,6 +1,8 @@
 //! Assembly, integration, manoeuvres, recording.
 pub mod assembly;
+pub mod inputs;
 pub mod integrator;
+pub mod interface;
 pub mod maneuver;
 pub mod metrics;
 pub mod outputs;

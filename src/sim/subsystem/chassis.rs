@@ -5,42 +5,40 @@
 //!   m_s (v̇ + ω×v) = m_s g + F_aero + Σ F_i,   I ω̇ + ω×(I ω) = Σ M_i,   q̇ = ½ q ⊗ (0, ω).
 //! States: position (world), attitude quaternion, v, ω (the full vehicle's first 13 states).
 
-use super::corner::BODY_SIGNALS;
-use super::{input, InputPort, Kind, Subsystem};
+use super::{Kind, Subsystem};
 use crate::model::body;
 use crate::model::corner::Corner;
-use crate::ports::OutputSink;
+use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port};
 use crate::sim::assembly::{layout, VehicleModel, GRAVITY};
+use crate::sim::interface::{BODY_MOTION, CORNER_WRENCH};
+use crate::sim::outputs::{put_cg_acceleration, put_euler_angles};
 use nalgebra::{Matrix3, Vector3};
 
 pub struct ChassisSubsystem {
     model: VehicleModel,
-    inputs: Vec<InputPort>,
+    inputs: Vec<Port>,
     x0: Vec<f64>,
     inertia_inv: Matrix3<f64>,
 }
 
 impl ChassisSubsystem {
     pub fn new(model: VehicleModel, initial_speed: f64) -> Self {
-        let mut inputs = Vec::new();
-        for c in Corner::ALL {
-            let load = model.design[c.index()].static_load;
-            for (q, unit) in [("force.x", "N"), ("force.y", "N"), ("force.z", "N"), ("moment.x", "N.m"), ("moment.y", "N.m"), ("moment.z", "N.m")] {
-                let start = if q == "force.z" { load - model.unsprung_mass(c.index()) * GRAVITY } else { 0.0 };
-                inputs.push(input(
-                    format!("corner.{}.{q}", c.name()),
-                    unit,
-                    "wrench of the corner on the body, body axes, about the body reference point",
-                    start,
-                ));
-            }
-        }
         let x0 = model.initial_state(initial_speed, 0.0)[..layout::CORNER0].to_vec();
         let inertia_inv = model.p.body.inertia().try_inverse().unwrap_or_else(Matrix3::identity);
-        Self { model, inputs, x0, inertia_inv }
+        let mut sub = Self { model, inputs: Vec::new(), x0, inertia_inv };
+        sub.inputs = input_table(|src| sub.read(src));
+        sub
     }
 
-    /// (v̇, ω̇) in body axes and the CG acceleration at state x for corner wrenches u.
+    /// Reads the corners' wrenches on the body in table order (their starts: each corner's sprung static load).
+    fn read(&self, src: &mut dyn InputSource) -> [[f64; 6]; 4] {
+        Corner::ALL.map(|c| {
+            let sprung = self.model.design[c.index()].static_load - self.model.unsprung_mass(c.index()) * GRAVITY;
+            std::array::from_fn(|k| src.get(&CORNER_WRENCH[k], Some(c), if k == 2 { sprung } else { 0.0 }))
+        })
+    }
+
+    /// (v̇, ω̇) in body axes at state x for the corner wrenches in u.
     fn accelerations(&self, x: &[f64], u: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         use layout::*;
         let p = &self.model.p.body;
@@ -51,10 +49,9 @@ impl ChassisSubsystem {
         let mut f = g_b * p.mass + p.drag(&v) - w.cross(&v) * p.mass;
         let inertia = p.inertia();
         let mut m = -w.cross(&(inertia * w));
-        for k in 0..4 {
-            let o = 6 * k;
-            f += Vector3::new(u[o], u[o + 1], u[o + 2]);
-            m += Vector3::new(u[o + 3], u[o + 4], u[o + 5]);
+        for c in self.read(&mut InputValues::new(u)) {
+            f += Vector3::new(c[0], c[1], c[2]);
+            m += Vector3::new(c[3], c[4], c[5]);
         }
         (f / p.mass, self.inertia_inv * m)
     }
@@ -67,7 +64,7 @@ impl Subsystem for ChassisSubsystem {
     fn corner(&self) -> Option<Corner> {
         None
     }
-    fn inputs(&self) -> &[InputPort] {
+    fn inputs(&self) -> &[Port] {
         &self.inputs
     }
     fn initial_state(&self) -> Vec<f64> {
@@ -92,42 +89,17 @@ impl Subsystem for ChassisSubsystem {
     fn outputs(&self, x: &[f64], u: &[f64], out: &mut dyn OutputSink) {
         use layout::*;
         let (v_dot, w_dot) = self.accelerations(x, u);
-        let values = [
-            x[POS],
-            x[POS + 1],
-            x[POS + 2],
-            x[QUAT],
-            x[QUAT + 1],
-            x[QUAT + 2],
-            x[QUAT + 3],
-            x[VEL],
-            x[VEL + 1],
-            x[VEL + 2],
-            x[OMEGA],
-            x[OMEGA + 1],
-            x[OMEGA + 2],
-            v_dot.x,
-            v_dot.y,
-            v_dot.z,
-            w_dot.x,
-            w_dot.y,
-            w_dot.z,
-        ];
-        for (&(name, unit, doc), v) in BODY_SIGNALS.iter().zip(values) {
-            // Names are "body.<quantity>": the sink takes the group and the quantity apart.
-            out.put("body", None, &name[5..], unit, doc, v);
+        // The body's motion in `BODY_MOTION` order: position, quaternion, velocity, angular velocity (the first 13
+        // states) and their derivatives.
+        let motion = x[..OMEGA + 3].iter().copied().chain(v_dot.iter().copied()).chain(w_dot.iter().copied());
+        for (d, v) in BODY_MOTION.iter().zip(motion) {
+            out.port(d, None, v);
         }
         let (roll, pitch, yaw) = body::euler_angles(&body::attitude(&x[QUAT..QUAT + 4]));
         let v = Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
         let w = Vector3::new(x[OMEGA], x[OMEGA + 1], x[OMEGA + 2]);
-        let a = v_dot + w.cross(&v);
-        out.put("body", None, "roll", "rad", "roll angle (ISO 8855)", roll);
-        out.put("body", None, "pitch", "rad", "pitch angle (ISO 8855)", pitch);
-        out.put("body", None, "yaw", "rad", "yaw angle (ISO 8855), in (−π, π]", yaw);
-        out.put("body", None, "ax", "m/s2", "CG acceleration, body x", a.x);
-        out.put("body", None, "ay", "m/s2", "CG acceleration, body y", a.y);
-        out.put("body", None, "az", "m/s2", "CG acceleration, body z", a.z);
-        out.put("body", None, "sideslip", "rad", "sideslip angle at the CG", v.y.atan2(v.x.abs().max(0.1)));
+        put_euler_angles(out, roll, pitch, yaw);
+        put_cg_acceleration(out, &(v_dot + w.cross(&v)), &v);
     }
     fn step(&self) -> f64 {
         self.model.step

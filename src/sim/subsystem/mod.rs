@@ -95,25 +95,13 @@ impl Kind {
     }
 }
 
-/// One input port: name, unit, description and start value.
-#[derive(Debug, Clone, PartialEq)]
-pub struct InputPort {
-    pub name: String,
-    pub unit: &'static str,
-    pub description: String,
-    pub start: f64,
-}
-
-pub(crate) fn input(name: String, unit: &'static str, description: &str, start: f64) -> InputPort {
-    InputPort { name, unit, description: description.to_string(), start }
-}
-
 /// A continuous subsystem: states integrated by [`runner::SubsystemSim`] with the inputs held over a
 /// communication step; `tau` is the time since the start of that step (for extrapolating positions).
 pub trait Subsystem: Send {
     fn kind(&self) -> Kind;
     fn corner(&self) -> Option<Corner>;
-    fn inputs(&self) -> &[InputPort];
+    /// The input table (`ports`): read by each subsystem's own `read`, in that order, with start values.
+    fn inputs(&self) -> &[Port];
     /// The initial continuous state.
     fn initial_state(&self) -> Vec<f64>;
     fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]);
@@ -136,7 +124,7 @@ impl dyn Subsystem {
     pub fn output_ports(&self) -> Vec<Port> {
         let mut c = PortCollector::default();
         let x = self.initial_state();
-        let u: Vec<f64> = self.inputs().iter().map(|p| p.start).collect();
+        let u: Vec<f64> = self.inputs().iter().map(|p| p.start.unwrap_or(0.0)).collect();
         self.outputs(&x, &u, &mut c);
         c.0
     }

@@ -16,7 +16,7 @@ pub struct SubsystemSim {
 impl SubsystemSim {
     pub fn new(sub: Box<dyn Subsystem>, method: Method) -> Self {
         let x = sub.initial_state();
-        let u = sub.inputs().iter().map(|p| p.start).collect();
+        let u = sub.inputs().iter().map(|p| p.start.unwrap_or(0.0)).collect();
         let rk = ExplicitRk::new(x.len(), method);
         Self { sub, x, t: 0.0, u, rk }
     }

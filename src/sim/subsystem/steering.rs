@@ -5,35 +5,54 @@
 //! g(x_r) ẋ_r, rack travel and force, steering-wheel torque. States: rack travel and rate (and, unused in angle
 //! mode, the steering-wheel angle and rate, kept for the layout); memory: the steering effects'.
 
-use super::{input, InputPort, Kind, Subsystem};
+use super::{Kind, Subsystem};
 use crate::model::corner::Corner;
 use crate::model::effects::{Effect, EffectState};
-use crate::ports::OutputSink;
+use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port, PortDecl};
 use crate::sim::assembly::VehicleModel;
+use crate::sim::interface::{BODY_MOTION, BODY_V, KINGPIN_MOMENT, STEER_ANGLE, STEER_ANGLE_RATE};
+use crate::sim::outputs::{put_steering, SteeringChannels};
+
+/// The steering subsystem is angle-driven only (the full vehicle's also takes a torque, by its steering mode).
+const SW_ANGLE: PortDecl = PortDecl::new("driver", "sw_angle", "rad", "steering-wheel angle, + left");
 
 pub struct SteeringSubsystem {
     model: VehicleModel,
-    inputs: Vec<InputPort>,
+    inputs: Vec<Port>,
+    initial_speed: f64,
     effects: EffectState,
 }
 
 const FRONTS: [Corner; 2] = [Corner::FL, Corner::FR];
 
+/// The steering's inputs, as `read` gives them.
+struct SteeringIn {
+    sw_angle: f64,
+    /// Front left and right kingpin moments (N m).
+    kingpin: [f64; 2],
+    speed: f64,
+}
+
 impl SteeringSubsystem {
     pub fn new(model: VehicleModel, initial_speed: f64) -> Self {
-        let mut inputs = vec![input("driver.sw_angle".into(), "rad", "steering-wheel angle, + left", 0.0)];
-        for c in FRONTS {
-            inputs.push(input(format!("wheel.{}.kingpin_moment", c.name()), "N.m", "kingpin moment from the contact wrench", 0.0));
-        }
-        inputs.push(input("body.vx".into(), "m/s", "vehicle speed (speed-dependent assist)", initial_speed));
         let effects = model.initial_effects();
-        Self { model, inputs, effects }
+        let mut sub = Self { model, inputs: Vec::new(), initial_speed, effects };
+        sub.inputs = input_table(|src| sub.read(src));
+        sub
+    }
+
+    /// Reads the inputs in table order.
+    fn read(&self, src: &mut dyn InputSource) -> SteeringIn {
+        let sw_angle = src.get(&SW_ANGLE, None, 0.0);
+        let kingpin = FRONTS.map(|c| src.get(&KINGPIN_MOMENT, Some(c), 0.0));
+        let speed = src.get(&BODY_MOTION[BODY_V], None, self.initial_speed);
+        SteeringIn { sw_angle, kingpin, speed }
     }
 
     /// The tyres' force on the rack: kingpin moments through the steer curves (N).
-    fn rack_force(&self, rack: f64, u: &[f64]) -> f64 {
+    fn rack_force(&self, rack: f64, u: &SteeringIn) -> f64 {
         let st = &self.model.p.steering;
-        FRONTS.iter().enumerate().map(|(k, c)| u[1 + k] * st.wheel_angle(rack, c.side()).1).sum()
+        FRONTS.iter().enumerate().map(|(k, c)| u.kingpin[k] * st.wheel_angle(rack, c.side()).1).sum()
     }
 }
 
@@ -44,44 +63,44 @@ impl Subsystem for SteeringSubsystem {
     fn corner(&self) -> Option<Corner> {
         None
     }
-    fn inputs(&self) -> &[InputPort] {
+    fn inputs(&self) -> &[Port] {
         &self.inputs
     }
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0; 4]
     }
     fn derivatives(&self, x: &[f64], u: &[f64], _tau: f64, dx: &mut [f64]) {
+        let u = self.read(&mut InputValues::new(u));
         let s = [x[0], x[1], x[2], x[3]];
-        let (d, _) = self.model.steering_derivatives(s, (u[0], 0.0), self.rack_force(x[0], u), &self.effects, self.model.step);
+        let (d, _) = self.model.steering_derivatives(s, (u.sw_angle, 0.0), self.rack_force(x[0], &u), &self.effects, self.model.step);
         dx.copy_from_slice(&d);
     }
     fn after_step(&mut self, x: &mut [f64], u: &[f64], h: f64) {
+        let u = self.read(&mut InputValues::new(u));
         // Angle-driven: the steering-wheel states follow the input (as in the full vehicle).
-        x[2] = u[0];
-        self.model.update_steering_effects([x[0], x[1], u[0], 0.0], u[3], h, &mut self.effects);
+        x[2] = u.sw_angle;
+        self.model.update_steering_effects([x[0], x[1], u.sw_angle, 0.0], u.speed, h, &mut self.effects);
     }
     fn outputs(&self, x: &[f64], u: &[f64], out: &mut dyn OutputSink) {
+        let u = self.read(&mut InputValues::new(u));
         let st = &self.model.p.steering;
         for c in FRONTS {
             let (delta, g) = st.wheel_angle(x[0], c.side());
-            out.put("steer", Some(c), "angle", "rad", "rack share of the road-wheel angle, + left", delta);
-            out.put("steer", Some(c), "angle_rate", "rad/s", "its rate", g * x[1]);
+            out.port(&STEER_ANGLE, Some(c), delta);
+            out.port(&STEER_ANGLE_RATE, Some(c), g * x[1]);
         }
         let s = [x[0], x[1], x[2], x[3]];
-        let (_, t_tb) = self.model.steering_derivatives(s, (u[0], 0.0), self.rack_force(x[0], u), &self.effects, self.model.step);
-        out.put("steer", None, "sw_angle", "rad", "steering-wheel angle, + left", u[0]);
-        out.put("steer", None, "sw_torque", "N.m", "steering-wheel (torsion-bar) torque", t_tb);
-        out.put("steer", None, "rack", "m", "rack travel, + steers left", x[0]);
-        out.put("steer", None, "rack_rate", "m/s", "rack velocity", x[1]);
-        out.put("steer", None, "rack_force", "N", "rack force from the tyres (kingpin moments through the steer curve)", self.rack_force(x[0], u));
-        out.put(
-            "steer",
-            None,
-            "assist_torque",
-            "N.m",
-            "power-assist torque at the pinion (steering_assist effect)",
-            self.model.p.effects.steering_assist.active() * self.effects.steering_assist,
-        );
+        let rack_force = self.rack_force(x[0], &u);
+        let (_, t_tb) = self.model.steering_derivatives(s, (u.sw_angle, 0.0), rack_force, &self.effects, self.model.step);
+        let channels = SteeringChannels {
+            sw_angle: u.sw_angle,
+            sw_torque: t_tb,
+            rack: x[0],
+            rack_rate: x[1],
+            rack_force,
+            assist_torque: self.model.p.effects.steering_assist.active() * self.effects.steering_assist,
+        };
+        put_steering(out, &channels);
     }
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()
