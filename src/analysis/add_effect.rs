@@ -12,8 +12,9 @@ use crate::analysis::candidates::{added_effect_keys, library, typical_amplitude}
 use crate::analysis::drift;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
+use crate::analysis::keys::free_by_key;
 use crate::analysis::metrics::rms;
-use crate::analysis::problem::{free_by_key, problem};
+use crate::analysis::problem::problem;
 use crate::analysis::staging;
 use crate::model::vehicle::Vehicle;
 use serde::Serialize;

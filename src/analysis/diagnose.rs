@@ -1,5 +1,4 @@
-//! Which physical effect is missing? Orthogonalised Sensitivity Ranking (OSR) for suspension-bench and vehicle
-//! experiments (docs/diagnosis.md §0–§2; problems in `bench_problem` and `vehicle_problem`).
+//! Which physical effect is missing? Orthogonalised Sensitivity Ranking (OSR) for the experiments of every rig (docs/diagnosis.md §0–§2; the problems in `analysis::problem`).
 //!
 //! Algorithm (docs/diagnosis.md §1, "Recommended algorithm"):
 //! 1. Baseline θ0 = spring rate `axle.<front|rear>.spring.rate` of the corner's axle and a scale on every
@@ -62,7 +61,8 @@ use crate::analysis::candidates::{added_effect_keys, separating, typical_amplitu
 use crate::analysis::drift;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
-use crate::analysis::problem::{free_by_key, problem};
+use crate::analysis::keys::free_by_key;
+use crate::analysis::problem::problem;
 use nalgebra::DMatrix;
 use serde::Serialize;
 use statrs::distribution::{ChiSquared, ContinuousCDF};

@@ -20,7 +20,7 @@
 //! form), both axles share the hysteresis parameters, the pad radius of the rig is fixed (0.3 m).
 
 use crate::analysis::fit::{fit, FitResult, FreeParam};
-use crate::analysis::problem::free_by_key;
+use crate::analysis::keys::free_by_key;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::record::Record;

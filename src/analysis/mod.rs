@@ -10,7 +10,6 @@
 //! - [`kc_fit`]: a corner's K&C curves, compliances and K&C hysteresis from a kc_rig record, in one shot.
 pub mod add_effect;
 pub mod bench_fit;
-pub mod bench_problem;
 pub mod candidates;
 pub mod compare;
 pub mod diagnose;
@@ -20,6 +19,7 @@ pub mod fancher_fit;
 pub mod fit;
 pub mod iso18571;
 pub mod kc_fit;
+pub mod keys;
 pub mod metrics;
 pub mod plot;
 pub mod problem;
@@ -29,4 +29,3 @@ pub mod spectrum;
 pub mod staging;
 pub mod study;
 pub mod synthetic;
-pub mod vehicle_problem;

@@ -3,11 +3,15 @@
 //! and what they precompute ([`BuiltEffects`](super::BuiltEffects)), the dispatch of every site's terms in
 //! catalogue order, access by name and the list of descriptors. The list itself is in `effects/mod.rs`.
 
-/// See the module doc. Each `Type` implements `Effect`; `name` is its descriptor's name and its key under
-/// `effects.` (a unit test checks that they agree).
+/// See the module doc. `name: Type` declares the module `name` (the effect's file `effects/name.rs`) whose
+/// `Type` implements `Effect`; `name` is its descriptor's name and its key under `effects.` (a unit test checks
+/// that they agree).
 #[macro_export]
 macro_rules! effect_catalogue {
-    ($( $name:ident : $ty:ty ),* $(,)?) => {
+    ($( $name:ident : $ty:ident ),* $(,)?) => {
+        $( pub mod $name; )*
+        $( pub use $name::$ty; )*
+
         /// The effect catalogue's parameters: one group per effect, `[effects.<name>]` in vehicle files.
         #[derive(Debug, Clone, Default, PartialEq)]
         pub struct EffectsParams {

@@ -11,47 +11,35 @@
 //! the diagnosis's candidate lists and the parameters each subsystem FMU exposes.
 //!
 //! Adding an effect: a file here with its parameter group, descriptor and `Effect` impl (terms through the
-//! hooks of [`effect::Effect`]), and one line in the catalogue. `DamperAsymmetry` (`damper_asymmetry.rs`) is the
-//! smallest complete example.
+//! hooks of [`effect::Effect`]), and one line `file_name: TypeName,` in the catalogue below (which declares the
+//! module too). `DamperAsymmetry` (`damper_asymmetry.rs`) is the smallest complete example.
 
-pub mod bump_stop;
-pub mod carcass;
-pub mod carcass_hysteresis;
 mod catalogue;
-pub mod damper_asymmetry;
 pub mod descriptor;
 pub mod effect;
 pub mod fancher;
-pub mod force_transfer;
 pub mod friction;
-pub mod kc_hysteresis;
-pub mod kingpin_friction;
 pub mod memory;
-pub mod rack_friction;
-pub mod steering_assist;
-pub mod steering_freeplay;
-pub mod strut_friction;
-pub mod tire_relaxation;
-pub mod top_mount;
 
 pub use descriptor::{Component, Descriptor, LookAlike, Probe, Screening, SignMeaning};
 pub use effect::{BuildContext, CornerMotion, Effect, RackMotion, Switch};
 use memory::Memory;
 
+// The catalogue: one line per effect, in the order of the `[effects]` table (and so of the FMU's variables).
 crate::effect_catalogue! {
-    strut_friction: strut_friction::StrutFriction,
-    bump_stop: bump_stop::BumpStop,
-    damper_asymmetry: damper_asymmetry::DamperAsymmetry,
-    top_mount: top_mount::TopMount,
-    tire_relaxation: tire_relaxation::TireRelaxation,
-    kingpin_friction: kingpin_friction::KingpinFriction,
-    rack_friction: rack_friction::RackFriction,
-    steering_assist: steering_assist::SteeringAssist,
-    steering_freeplay: steering_freeplay::SteeringFreeplay,
-    kc_hysteresis: kc_hysteresis::KcHysteresis,
-    carcass: carcass::Carcass,
-    carcass_hysteresis: carcass_hysteresis::CarcassHysteresis,
-    force_transfer: force_transfer::ForceTransfer,
+    strut_friction: StrutFriction,
+    bump_stop: BumpStop,
+    damper_asymmetry: DamperAsymmetry,
+    top_mount: TopMount,
+    tire_relaxation: TireRelaxation,
+    kingpin_friction: KingpinFriction,
+    rack_friction: RackFriction,
+    steering_assist: SteeringAssist,
+    steering_freeplay: SteeringFreeplay,
+    kc_hysteresis: KcHysteresis,
+    carcass: Carcass,
+    carcass_hysteresis: CarcassHysteresis,
+    force_transfer: ForceTransfer,
 }
 
 /// The descriptor of the effect of that name.

@@ -19,7 +19,8 @@ use crate::analysis::compare::simulate_with;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::kc_fit;
-use crate::analysis::problem::{free_by_key, EffectAt, RigProblem};
+use crate::analysis::keys::free_by_key;
+use crate::analysis::problem::{EffectAt, RigProblem};
 use crate::model::vehicle::Vehicle;
 
 pub struct VehicleProblem<'a> {

@@ -2,16 +2,18 @@
 //! re-tunes first, the model's response for parameters θ with optionally one effect of the catalogue at an
 //! amplitude and further parameters by key, and the error measure reported. `diagnose` and `fit` work on any
 //! [`RigProblem`]; [`problem`] is the one place that picks the rig's.
-//! - suspension bench: `bench_problem` (the bench force; spring rate and damper scale);
-//! - K&C, tyre and steering rigs and the vehicle: `vehicle_problem` (the compared channels scaled by their
-//!   ranges and stacked).
+//! - suspension bench: [`bench`] (the bench force; spring rate and damper scale);
+//! - K&C, tyre and steering rigs and the vehicle: [`vehicle`] (the compared channels scaled by their ranges
+//!   and stacked).
 
-use crate::analysis::bench_problem::Bench;
+pub mod bench;
+pub mod vehicle;
+
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
-use crate::analysis::vehicle_problem::VehicleProblem;
 use crate::model::vehicle::Vehicle;
-use crate::params;
+use bench::Bench;
+use vehicle::VehicleProblem;
 
 /// An effect at an amplitude, by name.
 pub type EffectAt<'a> = Option<(&'a str, f64)>;
@@ -44,14 +46,4 @@ pub fn problem<'a>(exp: &'a Experiment, off: &[&str]) -> Result<Box<dyn RigProbl
         Rig::SuspensionBench => Box::new(Bench::from_experiment(exp, base)?),
         Rig::Vehicle | Rig::KcRig | Rig::TireRig | Rig::SteeringRig => Box::new(VehicleProblem::from_experiment(exp, base)?),
     })
-}
-
-/// Start value and bounds of a parameter by key (its table's physical bounds); the start is moved strictly
-/// inside the bounds, as the transformed LM needs.
-pub fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, String> {
-    let mut p = v.params.clone();
-    let flat = params::flatten(&mut p);
-    let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
-    let p = FreeParam::new(key, f.value, f.meta.min, f.meta.max);
-    Ok(FreeParam { start: p.inside(f.value), ..p })
 }
