@@ -1,11 +1,15 @@
 //! wheelload: a characteristics-based (K&C) full-vehicle model of the dynamic loads at each wheel centre.
 //!
-//! Layout (see DESIGN.md in the shared folder):
+//! Layout (docs/architecture.md):
 //! - [`params`]: the parameter table mechanism (one declaration per parameter: key, unit, bounds, default, doc).
 //! - [`ports`]: the port table (inputs, outputs, parameters, states) that the CLI, the CSV writer and the FMU share.
 //! - [`rig`]: the kinds of experiment (test rigs and the vehicle), shared by the effect descriptors and the analysis.
 //! - [`model`]: the physics components (body, suspension, tire, steering, driveline, road).
 //! - [`sim`]: assembly of the full vehicle, the integrator, manoeuvres and drivers, recording.
+// `!(x > 0.0)` is how this crate rejects NaN together with the out-of-range values; `partial_cmp` spelled out
+// would hide that intent, not show it.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod analysis;
 pub mod cli;
 pub mod fmi;

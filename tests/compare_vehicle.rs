@@ -88,7 +88,7 @@ fn vehicle_rig_follows_the_measured_speed_through_a_braking() {
     assert!(nrmse("body.ax") < 0.05 && nrmse("wheel.FL.Fz") < 0.05, "a_x {}, Fz {}", nrmse("body.ax"), nrmse("wheel.FL.Fz"));
     // The measured speed and the drive torques are two ways to drive the same axle: not both.
     std::fs::write(&exp, text.replace("drive = [\"body.vx\"]", "drive = [\"body.vx\", \"driver.drive_torque\", \"driver.brake_torque\"]")).unwrap();
-    let err = compare_experiment(&exp).err().expect("both speed drives is an error");
+    let err = compare_experiment(&exp).expect_err("both speed drives is an error");
     assert!(err.contains("body.vx") && err.contains("not both"), "{err}");
     let _ = std::fs::remove_dir_all(&d);
 }

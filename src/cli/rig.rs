@@ -46,7 +46,7 @@ pub fn run(a: &Args) -> Result<(), String> {
 
 fn simulate_rig(a: &Args) -> Result<(), String> {
     let speed = a.speed.unwrap_or(0.0);
-    if !(a.rack_stiffness.is_finite() && a.rack_stiffness >= 0.0) || !speed.is_finite() || speed < 0.0 {
+    if !(a.rack_stiffness.is_finite() && a.rack_stiffness >= 0.0 && speed.is_finite() && speed >= 0.0) {
         return Err(format!("--rack-stiffness {} / --speed {speed}: must be finite and not negative", a.rack_stiffness));
     }
     let corner = Corner::parse(a.corner).ok_or_else(|| format!("--corner {}: one of FL FR RL RR", a.corner))?;

@@ -169,6 +169,7 @@ pub type ModelFactory = fn(resources: &Path, guid: &str) -> Result<Box<dyn CoSim
 /// # Safety
 /// The arguments are fmi2Instantiate's, as FMI 2.0 requires them (strings NULL or NUL-terminated,
 /// `functions` NULL or valid for reading).
+#[allow(clippy::too_many_arguments)] // fmi2Instantiate's seven and the factory
 pub unsafe fn instantiate(
     factory: ModelFactory,
     instanceName: fmi2String,

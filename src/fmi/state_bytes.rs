@@ -58,7 +58,7 @@ impl StateReader {
         Ok(&self.values[self.at - n..self.at])
     }
 
-    pub fn next(&mut self) -> Result<f64, String> {
+    pub fn value(&mut self) -> Result<f64, String> {
         Ok(self.take(1)?[0])
     }
 

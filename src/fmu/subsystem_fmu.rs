@@ -214,9 +214,9 @@ impl CoSimModel for SubsystemFmu {
         for (k, v) in self.flat_keys.iter().zip(&values) {
             params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
         }
-        let initial_speed = r.next()?;
+        let initial_speed = r.value()?;
         let inputs = r.take(self.inputs.len())?.to_vec();
-        let running = r.next()? != 0.0;
+        let running = r.value()? != 0.0;
         self.params = params;
         self.param_values = values;
         self.initial_speed = initial_speed;

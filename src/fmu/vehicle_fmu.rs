@@ -407,7 +407,7 @@ impl CoSimModel for VehicleFmu {
         let fmu_params = r.take(FMU_PARAMS.len())?.to_vec();
         let inputs = r.take(self.inputs.len())?.to_vec();
         let rates = r.take(self.inputs.len())?.to_vec();
-        let running = r.next()? != 0.0;
+        let running = r.value()? != 0.0;
         self.params = params;
         self.param_values = values;
         self.fmu_params.copy_from_slice(&fmu_params);

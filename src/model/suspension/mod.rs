@@ -46,38 +46,43 @@ params! {
 impl AxleParams {
     /// The rear twist-beam axle of the default C-segment car (docs/physics.md §3.1, §4.2).
     pub fn default_rear() -> Self {
-        let mut a = Self::default();
-        a.track = 1.53;
-        a.unsprung_mass = 32.0;
-        a.wheel_mass = 20.0;
-        // Wheel rate 20 N/mm with motion ratio 0.65: spring 47.3 N/mm.
-        a.spring.rate = 47300.0;
-        a.spring.motion_ratio = 0.65;
-        a.damper.motion_ratio = 0.85;
-        // About 85 % of the front damper forces at the damper (docs/physics.md §3.1), scaled for the motion ratio.
-        a.damper.force = vec![-2300.0, -1150.0, -550.0, 0.0, 240.0, 460.0, 930.0];
-        // Twist beam: about 200 Nm/deg roll stiffness from the beam (rate = K_φ / t²).
-        a.anti_roll_bar_rate = 4900.0;
-        a.kinematics = KinematicsParams {
-            static_toe: 0.0017,
-            toe_gradient: 0.017,
-            toe_curvature: 0.0,
-            static_camber: -0.0175,
-            camber_gradient: -0.05,
-            camber_curvature: 0.0,
-            half_track_gradient: 0.20,
-            half_track_curvature: 0.0,
-            recession_gradient: -0.15,
-            recession_curvature: 0.0,
-            spin_gradient: 0.30,
-        };
-        a.compliance.toe_per_lateral_force = 8.7e-7;
-        a.compliance.toe_per_longitudinal_force = 0.0;
-        a.compliance.steer_per_aligning_torque = 3.5e-6;
-        a.compliance.camber_per_lateral_force = 5.2e-6;
-        a.compliance.lateral_per_lateral_force = 6.0e-7;
-        a.compliance.longitudinal_per_longitudinal_force = 4.0e-6;
-        a
+        Self {
+            track: 1.53,
+            unsprung_mass: 32.0,
+            wheel_mass: 20.0,
+            // Wheel rate 20 N/mm with motion ratio 0.65: spring 47.3 N/mm.
+            spring: SpringParams { rate: 47300.0, motion_ratio: 0.65, ..SpringParams::default() },
+            damper: DamperParams {
+                motion_ratio: 0.85,
+                // About 85 % of the front damper forces at the damper (docs/physics.md §3.1), scaled for the motion ratio.
+                force: vec![-2300.0, -1150.0, -550.0, 0.0, 240.0, 460.0, 930.0],
+                ..DamperParams::default()
+            },
+            // Twist beam: about 200 Nm/deg roll stiffness from the beam (rate = K_φ / t²).
+            anti_roll_bar_rate: 4900.0,
+            kinematics: KinematicsParams {
+                static_toe: 0.0017,
+                toe_gradient: 0.017,
+                toe_curvature: 0.0,
+                static_camber: -0.0175,
+                camber_gradient: -0.05,
+                camber_curvature: 0.0,
+                half_track_gradient: 0.20,
+                half_track_curvature: 0.0,
+                recession_gradient: -0.15,
+                recession_curvature: 0.0,
+                spin_gradient: 0.30,
+            },
+            compliance: ComplianceParams {
+                toe_per_lateral_force: 8.7e-7,
+                toe_per_longitudinal_force: 0.0,
+                steer_per_aligning_torque: 3.5e-6,
+                camber_per_lateral_force: 5.2e-6,
+                lateral_per_lateral_force: 6.0e-7,
+                longitudinal_per_longitudinal_force: 4.0e-6,
+            },
+            ..Self::default()
+        }
     }
 
     pub fn spin_inertia(&self) -> f64 {

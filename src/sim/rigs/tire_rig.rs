@@ -171,13 +171,12 @@ impl<'a> TireRig<'a> {
             let (p, q) = (pad[i], pad[j]);
             Pad { z: (q.z - p.z) / dt, x: (q.x - p.x) / dt, y: (q.y - p.y) / dt, yaw: (q.yaw - p.yaw) / dt }
         };
-        for k in 0..n {
+        for (k, &p0) in pad.iter().enumerate() {
             let pd = rate(k);
-            out.push(self.eval(&x, &hyst, &pad[k], &pd).sample);
+            out.push(self.eval(&x, &hyst, &p0, &pd).sample);
             if k + 1 == n {
                 break;
             }
-            let p0 = pad[k];
             let h0 = hyst;
             rk.step(&mut x, dt, |stage, y, d| {
                 let c = [0.0, 0.5, 0.5, 1.0][stage.min(3)] * dt;
