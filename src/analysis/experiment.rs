@@ -6,6 +6,8 @@
 //! vehicle = "car.toml"              # optional: the embedded default car
 //! set = ["effects.strut_friction.enabled=true"]   # optional `--set` overrides on the vehicle
 //! measurements = "meas.csv"         # CSV with a `time` column (Record format)
+//! delimiter = ";"                   # optional: the CSV's field delimiter (one ASCII character, "\t" for tab);
+//!                                   # default: `,`, `;` or tab, found from the header line
 //! corner = "FL"                     # suspension_bench, kc_rig, tire_rig
 //! rack_stiffness = 30000.0          # steering_rig only (N/m, the tyres' stand-in at the rack); speed = 10.0 (m/s;
 //!                                   # tire_rig: the flat-track's belt speed, default 0 = the standing pad)
@@ -61,6 +63,9 @@ pub struct ExperimentSpec {
     #[serde(default)]
     pub set: Vec<String>,
     pub measurements: String,
+    /// Field delimiter of the measurement CSV (one ASCII character); None: found from its header line.
+    #[serde(default)]
+    pub delimiter: Option<String>,
     #[serde(default)]
     pub corner: Option<String>,
     #[serde(default)]
@@ -218,8 +223,15 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             return Err(format!("{f}: channels.{name}: not a drive or compare channel"));
         }
     }
+    let delimiter = match spec.delimiter.as_deref() {
+        None => None,
+        Some(d) => match d.as_bytes() {
+            [b] if b.is_ascii() && !matches!(b, b'"' | b'\n' | b'\r') => Some(*b),
+            _ => return Err(format!("{f}: delimiter: {d:?} is not one ASCII character other than a quote or a line break")),
+        },
+    };
     let mpath = resolve(&spec.measurements);
-    let raw = Record::read_csv(&mpath).map_err(|e| format!("{f}: measurements: {e}"))?;
+    let raw = Record::read_csv_with(&mpath, delimiter).map_err(|e| format!("{f}: measurements: {e}"))?;
     let mut names: Vec<String> = spec.drive.clone();
     for c in &spec.compare {
         if !names.contains(c) {

@@ -1,12 +1,23 @@
-//! Time-history record: named channels sampled at common instants, with CSV read and write.
+//! Time-history record: named channels sampled at common instants, with CSV read and write (the `csv` crate).
 //!
 //! Format (DESIGN.md, "Conventions"): a header line of channel names, the first column named `time` (s), then one
-//! line per sample, comma separated. Values are SI (rad, m/s, N ...); units are not stored in the file, the channel
-//! name is the key. On reading, an optional second line whose first cell is not a number (e.g. `s,rad/s,N`) is taken
-//! as a units row; the `time` column may be anywhere. Numbers are written in Rust's shortest round-trip form (`{:?}`,
-//! e.g. `0.1`, `1e-7`, `-3.25`, `NaN`, `inf`), so `read_csv(write_csv(r)) == r` bit for bit (a NaN comes back as the canonical NaN).
-//! Writing goes to a temporary file in the target directory which is then renamed: an error leaves no partial output.
-//! Limits: the whole record is held in memory; no quoting (names must not contain commas or line breaks).
+//! line per sample. Values are SI (rad, m/s, N ...); units are not stored in the file, the channel name is the key.
+//!
+//! Writing: comma separated, `\n` line ends; a name holding a comma, a quote or a line break is quoted (`"a,b"`, an
+//! inner quote doubled). Numbers are written in Rust's shortest round-trip form (`{:?}`, e.g. `0.1`, `1e-7`,
+//! `-3.25`, `NaN`, `inf`), so `read_csv(write_csv(r)) == r` bit for bit (names, time and values; a NaN comes back as
+//! the canonical NaN). Writing goes to a temporary file in the target directory which is then renamed: an error
+//! leaves no partial output.
+//!
+//! Reading: RFC 4180 quoting, a leading UTF-8 byte-order mark dropped, `\n` or `\r\n` line ends, empty lines
+//! skipped, white space around a cell trimmed. The delimiter is given ([`Record::read_csv_with`]) or found from the
+//! header line ([`sniff_delimiter`]: of `,`, `;` and tab, the one that splits the header into the most fields and
+//! the first data line into as many). An optional second line whose first cell is not a number (e.g. `s,rad/s,N`)
+//! is taken as a units row; the `time` column may be anywhere; a column name given twice is an error. Errors name
+//! the file and the 1-based line.
+//! Limits: the whole record is held in memory; numbers need a decimal point (`0.5`, not `0,5`, also in
+//! `;`-separated files); names lose surrounding white space.
+use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -95,44 +106,109 @@ impl Record {
 
     /// Write as CSV (temporary file in the same directory, then rename).
     pub fn write_csv(&self, path: &Path) -> Result<(), RecordError> {
-        let mut text = String::with_capacity(32 * (self.names.len() + 1) * (self.len() + 1));
-        text.push_str("time");
-        for n in &self.names {
-            text.push(',');
-            text.push_str(n);
-        }
-        text.push('\n');
-        for (t, row) in self.time.iter().zip(&self.rows) {
-            let _ = write!(text, "{t:?}");
-            for v in row {
-                let _ = write!(text, ",{v:?}");
+        write_atomic_with(path, |f| {
+            let mut w = csv::WriterBuilder::new().from_writer(f);
+            w.write_record(std::iter::once("time").chain(self.names.iter().map(String::as_str)))?;
+            let mut cell = String::with_capacity(32);
+            for (t, row) in self.time.iter().zip(&self.rows) {
+                for v in std::iter::once(t).chain(row) {
+                    cell.clear();
+                    let _ = write!(cell, "{v:?}");
+                    w.write_field(&cell)?;
+                }
+                w.write_record(None::<&[u8]>)?;
             }
-            text.push('\n');
-        }
-        write_atomic(path, text.as_bytes())
+            w.flush()
+        })
     }
 
-    /// Read a CSV written by [`Record::write_csv`] or any CSV with a header line and a `time` column.
+    /// Read a CSV written by [`Record::write_csv`] or any CSV with a header line and a `time` column, its delimiter
+    /// found from the header (see the module doc).
     pub fn read_csv(path: &Path) -> Result<Record, RecordError> {
+        Self::read_csv_with(path, None)
+    }
+
+    /// As [`Record::read_csv`] with the delimiter given (`Some(b';')`) or found from the header (`None`).
+    pub fn read_csv_with(path: &Path, delimiter: Option<u8>) -> Result<Record, RecordError> {
         let text = std::fs::read_to_string(path).map_err(|source| RecordError::Io { path: path.to_path_buf(), source })?;
-        parse_csv(&text, path)
+        parse_csv_with(&text, path, delimiter)
     }
 }
 
-/// Parse CSV text; `path` is only used in error messages.
+/// Delimiters [`sniff_delimiter`] chooses from, the first preferred on a tie.
+pub const DELIMITERS: [u8; 3] = [b',', b';', b'\t'];
+
+fn reader(text: &str, delimiter: u8) -> csv::Reader<&[u8]> {
+    csv::ReaderBuilder::new().delimiter(delimiter).has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes())
+}
+
+/// A line of white space only (the csv reader itself skips lines that are empty).
+fn is_blank(r: &csv::StringRecord) -> bool {
+    r.len() == 1 && r[0].is_empty()
+}
+
+/// The delimiter of a CSV text (without byte-order mark): of [`DELIMITERS`], the one that splits the first
+/// non-empty line (the header) into the most fields while splitting the next one into as many; when none
+/// does, the one giving the header the most fields; `,` for a single column.
+pub fn sniff_delimiter(text: &str) -> u8 {
+    let mut best = (DELIMITERS[0], false, 0);
+    for d in DELIMITERS {
+        let mut counts = reader(text, d).into_records().filter_map(Result::ok).filter(|r| !is_blank(r)).take(2).map(|r| r.len());
+        let Some(header) = counts.next() else { return DELIMITERS[0] };
+        let consistent = counts.next().is_none_or(|n| n == header);
+        if (consistent, header) > (best.1, best.2) {
+            best = (d, consistent, header);
+        }
+    }
+    best.0
+}
+
+/// The 1-based line of a record from its position, counted in `text` (positions ascending). The reader's own
+/// position points before the empty lines it skipped, so they are stepped over first.
+fn line_counter(text: &str) -> impl FnMut(Option<&csv::Position>) -> usize + '_ {
+    let (mut at, mut line) = (0, 1);
+    move |pos| {
+        let Some(pos) = pos else { return line };
+        let bytes = text.as_bytes();
+        let mut start = (pos.byte() as usize).clamp(at, bytes.len());
+        while start < bytes.len() && matches!(bytes[start], b'\r' | b'\n') {
+            start += 1;
+        }
+        line += bytes[at..start].iter().filter(|&&b| b == b'\n').count();
+        at = start;
+        line
+    }
+}
+
+/// Parse CSV text, its delimiter found from the header; `path` is only used in error messages.
 pub fn parse_csv(text: &str, path: &Path) -> Result<Record, RecordError> {
+    parse_csv_with(text, path, None)
+}
+
+/// Parse CSV text with the delimiter given or (`None`) found from the header; `path` is only used in error messages.
+pub fn parse_csv_with(text: &str, path: &Path, delimiter: Option<u8>) -> Result<Record, RecordError> {
     let err = |line: usize, msg: String| RecordError::Parse { path: path.to_path_buf(), line, msg };
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-    let (hl, header) = lines.next().ok_or_else(|| err(1, "empty file, expected a header line of channel names".into()))?;
-    let header: Vec<&str> = header.split(',').map(str::trim).collect();
-    let tcol = header.iter().position(|h| *h == "time").ok_or_else(|| err(hl + 1, "no `time` column in the header".into()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let delimiter = delimiter.unwrap_or_else(|| sniff_delimiter(text));
+    let mut line_of = line_counter(text);
+    let mut records = reader(text, delimiter).into_records().filter(|r| !r.as_ref().is_ok_and(is_blank)).map(|r| match r {
+        Ok(r) => Ok((line_of(r.position()), r)),
+        Err(e) => Err(err(line_of(e.position()), e.to_string())),
+    });
+    let (hl, header) = records.next().transpose()?.ok_or_else(|| err(1, "empty file, expected a header line of channel names".into()))?;
+    let header: Vec<&str> = header.iter().collect();
+    let mut seen = HashSet::new();
+    if let Some(dup) = header.iter().find(|h| !seen.insert(**h)) {
+        return Err(err(hl, format!("column `{dup}` appears more than once in the header")));
+    }
+    let tcol = header.iter().position(|h| *h == "time").ok_or_else(|| err(hl, "no `time` column in the header".into()))?;
     let names: Vec<String> = header.iter().enumerate().filter(|(j, _)| *j != tcol).map(|(_, h)| h.to_string()).collect();
     let mut rec = Record { names, units: vec![String::new(); header.len() - 1], time: Vec::new(), rows: Vec::new() };
     let mut first = true;
-    for (ln, line) in lines {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+    for r in records {
+        let (ln, cells) = r?;
         if cells.len() != header.len() {
-            return Err(err(ln + 1, format!("{} fields, the header has {}", cells.len(), header.len())));
+            return Err(err(ln, format!("{} fields, the header has {}", cells.len(), header.len())));
         }
         if first && cells[0].parse::<f64>().is_err() {
             // units row
@@ -144,7 +220,7 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Record, RecordError> {
         let mut row = Vec::with_capacity(cells.len() - 1);
         let mut t = 0.0;
         for (j, c) in cells.iter().enumerate() {
-            let v: f64 = c.parse().map_err(|_| err(ln + 1, format!("column `{}`: `{}` is not a number", header[j], c)))?;
+            let v: f64 = c.parse().map_err(|_| err(ln, format!("column `{}`: `{}` is not a number", header[j], c)))?;
             if j == tcol {
                 t = v;
             } else {
@@ -159,6 +235,12 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Record, RecordError> {
 
 /// Write bytes to `path` through a temporary file in the same directory and a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RecordError> {
+    write_atomic_with(path, |f| f.write_all(bytes))
+}
+
+/// Write to `path` through a temporary file in the same directory, filled by `write`, and a rename; on any error
+/// the temporary file is removed and `path` is left as it was.
+pub fn write_atomic_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>) -> Result<(), RecordError> {
     let io = |source| RecordError::Io { path: path.to_path_buf(), source };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -168,7 +250,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RecordError> {
     let tmp = dir.join(format!(".{}.{}.tmp", fname.to_string_lossy(), std::process::id()));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
+        write(&mut f)?;
         f.sync_all()?;
         std::fs::rename(&tmp, path)
     })();
