@@ -1,7 +1,8 @@
 //! Residual spectrum and its coherence with the inputs (diagnosis.md §0: "where it fails" in frequency): Welch
 //! estimates with a Hann window and 50 % overlap.
 //!
-//! For segments x_m of L samples (a power of two), window w, U = Σ w²: X_m(f_j) = Σ_k w_k x_m[k] e^{−2πijk/L},
+//! For segments x_m of L samples (a power of two), window w, U = Σ w²: X_m(f_j) = Σ_k w_k x_m[k] e^{−2πijk/L}
+//! (unscaled, j = 0 … L/2, by the real-input forward FFT of `realfft`),
 //! one-sided auto and cross spectral densities P_xy(f_j) = (2 dt/(U M)) Σ_m X_m(f_j) conj(Y_m(f_j)) (factor 1
 //! at f = 0 and Nyquist), f_j = j/(L dt), and the magnitude-squared coherence γ²_xy = |P_xy|²/(P_xx P_yy) ∈ [0, 1].
 //! Significance: for a residual independent of the input, P(γ² > 1 − α^{1/(M_eff−1)}) = α (Carter, Knapp &
@@ -11,7 +12,8 @@
 //! Limits: L = the largest power of two with at least 8 segments (≥ 16 samples); the mean of each segment is
 //! removed (so f = 0 says nothing); no prewhitening.
 
-use crate::model::road::fft::fft_in_place;
+use realfft::num_complex::Complex;
+use realfft::RealFftPlanner;
 use serde::Serialize;
 
 /// One-sided spectra of a set of signals sampled together, from the same Welch segments.
@@ -19,8 +21,8 @@ struct Segments {
     len: usize,
     count: usize,
     dt: f64,
-    /// Per signal, per segment: the windowed transform (re, im) up to Nyquist.
-    transforms: Vec<Vec<(Vec<f64>, Vec<f64>)>>,
+    /// Per signal, per segment: the windowed transform X_m(f_j), j = 0 … L/2.
+    transforms: Vec<Vec<Vec<Complex<f64>>>>,
     window_power: f64,
 }
 
@@ -48,6 +50,8 @@ impl Segments {
         let count = (n - len) / hop + 1;
         let w = hann(len);
         let window_power = w.iter().map(|v| v * v).sum();
+        let forward = RealFftPlanner::<f64>::new().plan_fft_forward(len);
+        let mut scratch = forward.make_scratch_vec();
         let transforms = signals
             .iter()
             .map(|x| {
@@ -55,12 +59,10 @@ impl Segments {
                     .map(|m| {
                         let seg = &x[m * hop..m * hop + len];
                         let mean = seg.iter().sum::<f64>() / len as f64;
-                        let mut re: Vec<f64> = seg.iter().zip(&w).map(|(v, w)| (v - mean) * w).collect();
-                        let mut im = vec![0.0; len];
-                        fft_in_place(&mut re, &mut im, -1.0);
-                        re.truncate(len / 2 + 1);
-                        im.truncate(len / 2 + 1);
-                        (re, im)
+                        let mut windowed: Vec<f64> = seg.iter().zip(&w).map(|(v, w)| (v - mean) * w).collect();
+                        let mut x = forward.make_output_vec();
+                        forward.process_with_scratch(&mut windowed, &mut x, &mut scratch).expect("buffers from the plan");
+                        x
                     })
                     .collect()
             })
@@ -79,10 +81,9 @@ impl Segments {
             .map(|j| {
                 let (mut re, mut im) = (0.0, 0.0);
                 for m in 0..self.count {
-                    let (xr, xi) = (self.transforms[a][m].0[j], self.transforms[a][m].1[j]);
-                    let (yr, yi) = (self.transforms[b][m].0[j], self.transforms[b][m].1[j]);
-                    re += xr * yr + xi * yi;
-                    im += xi * yr - xr * yi;
+                    let (x, y) = (self.transforms[a][m][j], self.transforms[b][m][j]);
+                    re += x.re * y.re + x.im * y.im;
+                    im += x.im * y.re - x.re * y.im;
                 }
                 let edge = if j == 0 || j == self.len / 2 { 0.5 } else { 1.0 };
                 (re * scale * edge, im * scale * edge)

@@ -15,9 +15,12 @@
 //! (w ≠ 1), see [`rms_closed_form`].
 //!
 //! Implementation: at build time the sum is evaluated exactly on a uniform grid of N = 2^m points
-//! (the smallest power of two with L/N ≤ `dx`, so the real step is ≤ `dx`) by one inverse FFT per
-//! track; at run time `height` interpolates linearly between grid points, O(1) (two loads, no
-//! search). Linear interpolation attenuates a harmonic by ≈ 1 − (π n dx)²/6 at most, 0.1 % at
+//! (the smallest power of two with L/N ≤ `dx`, so the real step is ≤ `dx`) by one complex-to-real
+//! inverse FFT per track (`realfft`): z_j = Σ_{k=0}^{N−1} X_k e^{+2πijk/N}, unscaled, from the half
+//! spectrum X_k = (A_k/2) e^{iφ_k} (X_{N−k} its conjugate), which is Σ_k A_k cos(2πkj/N + φ_k), the
+//! profile at s = jL/N (n_max·dx ≤ 0.25 keeps every k ≤ N/4, below the Nyquist bin). At run time
+//! `height` interpolates linearly between grid points, O(1) (two loads, no search). Linear
+//! interpolation attenuates a harmonic by ≈ 1 − (π n dx)²/6 at most, 0.1 % at
 //! n = 3.3 cycle/m, dx = 0.01 m.
 //!
 //! Tracks (ISO 8855: left is y > 0): y ≥ +y_blend → left profile, y ≤ −y_blend → right profile,
@@ -49,7 +52,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Deserialize;
 
-use super::fft::fft_in_place;
+use realfft::num_complex::Complex;
+use realfft::RealFftPlanner;
+
 use super::{Road, RoadError};
 
 /// ISO 8608 reference spatial frequency n0 (cycle/m).
@@ -403,17 +408,16 @@ impl Iso8608Road {
             })
             .collect();
 
+        let inverse = RealFftPlanner::<f64>::new().plan_fft_inverse(n_grid);
         let synth = |phi: &[f64]| -> Vec<f64> {
-            let mut re = vec![0.0; n_grid];
-            let mut im = vec![0.0; n_grid];
+            let mut half = inverse.make_input_vec();
             for (i, (&a, &p)) in amp.iter().zip(phi).enumerate() {
-                let (s, c) = p.sin_cos();
-                re[k_lo + i] = a * c;
-                im[k_lo + i] = a * s;
+                half[k_lo + i] = Complex::from_polar(0.5 * a, p);
             }
-            fft_in_place(&mut re, &mut im, 1.0);
-            re.push(re[0]);
-            re
+            let mut z = inverse.make_output_vec();
+            inverse.process(&mut half, &mut z).expect("buffers from the plan, no Nyquist term");
+            z.push(z[0]);
+            z
         };
         let mut left = synth(&phi_l);
         let mut right = synth(&phi_r);
@@ -519,6 +523,33 @@ impl Road for Iso8608Road {
             let t = (y + b) / (2.0 * b);
             let (l, r) = (Self::sample(&self.left, i, f), Self::sample(&self.right, i, f));
             r + t * (l - r)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grid is the harmonic sum of the module doc, evaluated directly with the same amplitudes and phases.
+    #[test]
+    fn grid_is_the_direct_harmonic_sum() {
+        let spec = Iso8608Spec { length: 40.0, dx: 0.05, seed: 11, ..Iso8608Spec::class(Iso8608Class::D) };
+        let road = Iso8608Road::new(&spec).unwrap();
+        let n = road.left.len() - 1;
+        assert_eq!(n, 1024);
+        let (dn, gd) = (1.0 / spec.length, spec.resolved_gd_n0().unwrap());
+        let ks: Vec<usize> = (2..=133).collect(); // n_min = 1/20, n_max = 1/0.3 cycle/m at L = 40 m
+        assert_eq!(ks.len(), road.harmonics());
+        let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
+        let phi_l: Vec<f64> = ks.iter().map(|_| 2.0 * PI * rng.random::<f64>()).collect();
+        let phi_r: Vec<f64> = ks.iter().map(|_| 2.0 * PI * rng.random::<f64>()).collect();
+        for (grid, phi) in [(&road.left, &phi_l), (&road.right, &phi_r)] {
+            for (j, g) in grid.iter().enumerate() {
+                let s = j as f64 * spec.length / n as f64;
+                let z: f64 = ks.iter().zip(phi).map(|(&k, p)| (2.0 * psd(k as f64 * dn, gd, 2.0) * dn).sqrt() * (2.0 * PI * k as f64 * dn * s + p).cos()).sum();
+                assert!((g - z).abs() < 1e-12 * road.discrete_rms(), "j = {j}: {g} vs {z}");
+            }
         }
     }
 }

@@ -28,7 +28,6 @@
 //! than the steps of rectangular bumps and track edges); the friction scaling is 1 on every kind.
 
 pub mod crg;
-pub(crate) mod fft;
 pub mod iso8608;
 pub mod obstacles;
 
