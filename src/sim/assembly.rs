@@ -15,23 +15,23 @@
 //! angular acceleration (carrier axes; carrier ω̇ ≈ body ω̇, plus the spin acceleration) drive the ring. The 12
 //! ring states per corner are always in the state vector (after the steering) and stay exactly 0 at a = 0.
 
-use crate::model::body::{self, BodyParams};
+use crate::model::body::BodyParams;
 use crate::model::corner::Corner;
 use crate::model::effects::{BuildContext, BuiltEffects, CornerMotion, Effect, EffectState, RackMotion};
 use crate::model::road::Road;
-use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
 use crate::model::suspension::spring::Spring;
 use crate::model::suspension::AxleParams;
-use crate::model::tire::contact::{self, ContactResult, ContactSettings, NormalForce, RoadSample, WheelKinematics};
+use crate::model::tire::contact::{ContactResult, ContactSettings, RoadSample, WheelKinematics};
 use crate::model::tire::enveloping::Cams;
 use crate::model::tire::magic_formula::MagicFormula;
-use crate::model::tire::ring::{CarcassWrench, RimMotion, Ring, RingHysteresis, Wrench};
+use crate::model::tire::ring::{RimMotion, Ring, RingHysteresis};
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::sim::integrator::Method;
 
 pub mod corner;
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+mod evaluate;
+use nalgebra::{Matrix3, Vector3};
 
 pub const GRAVITY: f64 = 9.81;
 
@@ -374,204 +374,6 @@ impl VehicleModel {
     /// The tyre contact settings (relaxation, low-speed damping, …) the corners use.
     pub fn contact_settings(&self) -> &ContactSettings {
         &self.settings
-    }
-
-    /// Evaluates the derivatives `dx` of state `x` and fills `ev` with everything the outputs need.
-    /// `disc` is the discrete state of the step (held forces, effect memory), `h` the step it is taken over.
-    #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(&self, x: &[f64], inp: &Inputs, disc: &Discrete, h: f64, road: &dyn Road, dx: &mut [f64], ev: &mut Eval) {
-        let held = &disc.held;
-        use layout::*;
-        let p = &self.p;
-        let q = body::attitude(&x[QUAT..QUAT + 4]);
-        let rot: Matrix3<f64> = *q.to_rotation_matrix().matrix();
-        let pos = Vector3::new(x[POS], x[POS + 1], x[POS + 2]);
-        let v = Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
-        let w = Vector3::new(x[OMEGA], x[OMEGA + 1], x[OMEGA + 2]);
-        let g_b = rot.transpose() * Vector3::new(0.0, 0.0, -GRAVITY);
-        let st: &SteeringParams = &p.steering;
-        let rack = x[RACK];
-        let rack_rate = x[RACK_RATE];
-
-        // Per-corner kinematics, contact and suspension forces.
-        let body_motion = corner::BodyMotion { pos, rot, v, w };
-        let mut r_c = [Vector3::zeros(); 4];
-        let mut e_c = [Vector3::zeros(); 4];
-        let mut c_c = [Vector3::zeros(); 4];
-        let mut f_b = [Vector3::zeros(); 4];
-        let mut m_b = [Vector3::zeros(); 4];
-        let mut q_z = [0.0; 4];
-        let mut carrier_bs = [Matrix3::identity(); 4];
-        let mut ring_io: [Option<([f64; 12], CarcassWrench, Wrench)>; 4] = [None; 4];
-        let mut rack_moment_sum = 0.0;
-        for c in Corner::ALL {
-            let i = c.index();
-            let side = c.side();
-            let z = x[corner(i, TRAVEL)];
-            let zd = x[corner(i, TRAVEL_RATE)];
-            let spin = x[corner(i, SPIN)];
-            let (delta, d_delta) = if c.is_front() { st.wheel_angle(rack, side) } else { (0.0, 0.0) };
-            let pose = self.corner_pose(i, &body_motion, z, zd, spin, delta, d_delta * rack_rate, &held[i], disc.effects.kc_total(i));
-            let mut kin = pose.kin;
-            let carrier_w = pose.carrier_w;
-            carrier_bs[i] = pose.carrier_b;
-            let rg = &self.rings[i];
-            let live = !rg.is_rigid();
-            let xr: [f64; 12] = std::array::from_fn(|k| x[ring(i, k)]);
-            if live {
-                // Contact at the ring: centre, velocity, spin axis and rates shifted by the ring's pose.
-                let pose = rg.contact_pose(&xr);
-                let cv = |a: [f64; 3]| carrier_w * Vector3::new(a[0], a[1], a[2]);
-                kin.centre += cv(pose.offset);
-                kin.velocity += cv(pose.velocity);
-                kin.axis_y = cv(rg.spin_axis(&xr));
-                kin.carrier_rate += cv([pose.rate[0], 0.0, pose.rate[2]]);
-                kin.spin += pose.rate[1];
-            }
-            let road_sample = match inp.road_height {
-                Some(h) => RoadSample { height: h[i], grad: [0.0, 0.0], tilt: [0.0, 0.0] },
-                None => self.road_under(i, road, &kin),
-            };
-            let u = x[corner(i, RELAX_U)];
-            let vv = x[corner(i, RELAX_V)];
-            let normal = if live { NormalForce::Ring(rg) } else { NormalForce::TyreFile };
-            let ct = contact::evaluate_with(&self.tires[i], &self.settings, &kin, &road_sample, u, vv, normal);
-            dx[corner(i, RELAX_U)] = ct.du;
-            dx[corner(i, RELAX_V)] = ct.dv;
-
-            // Wrench at the wheel centre (world).
-            let (mut wc_force, mut wc_moment) = corner::centre_wrench(&ct, &kin.centre);
-            if live {
-                // Contact wrench about the ring's evaluation centre in carrier axes → carcass → rim wrench.
-                let fc = carrier_w.transpose() * wc_force;
-                let mc = carrier_w.transpose() * wc_moment;
-                let wr: Wrench = [fc.x, fc.y, fc.z, mc.x, mc.y, mc.z];
-                let cw = rg.carcass(&xr, &disc.effects.carcass[i]);
-                let rw = rg.rim_wrench(&xr, &cw, &wr);
-                wc_force = carrier_w * Vector3::new(rw[0], rw[1], rw[2]);
-                wc_moment = carrier_w * Vector3::new(rw[3], rw[4], rw[5]);
-                ring_io[i] = Some((xr, cw, wr));
-            }
-            let zp = x[corner(c.partner().index(), TRAVEL)];
-            let loads = self.corner_loads(
-                i,
-                &body_motion,
-                &pose,
-                &ct,
-                (wc_force, wc_moment),
-                (z, zd),
-                zp,
-                spin,
-                (inp.drive_torque, inp.brake_torque),
-                &disc.effects,
-                h,
-            );
-            dx[corner(i, SPIN)] = loads.spin_accel;
-            q_z[i] = loads.travel_force;
-            r_c[i] = pose.r;
-            e_c[i] = pose.e;
-            c_c[i] = pose.velocity_terms(&body_motion, zd);
-            f_b[i] = loads.force_b;
-            m_b[i] = loads.moment_b;
-            rack_moment_sum += loads.kingpin_moment * d_delta;
-
-            let ce = &mut ev.corners[i];
-            ce.contact = ct;
-            ce.centre = kin.centre;
-            ce.carrier = carrier_w;
-            ce.wc_force = wc_force;
-            ce.wc_moment = wc_moment;
-            ce.toe = -side * (pose.steer - delta);
-            ce.camber = -side * pose.inclination;
-            ce.road_wheel_angle = pose.steer;
-            ce.spring_force = loads.spring_force;
-            ce.damper_force = loads.damper_force;
-            ce.arb_force = loads.arb_force;
-            ce.effects_force = loads.effects_force;
-            ce.spin_accel = loads.spin_accel;
-            ce.kingpin_moment = loads.kingpin_moment;
-        }
-
-        // Mass matrix and right-hand side (Kane's equations; see the module doc).
-        let ms = p.body.mass;
-        let inertia = p.body.inertia();
-        // Block form M = [A B; Bᵀ D] with D diagonal (one travel per corner): eliminate the travels
-        // (Schur complement, A − B D⁻¹ Bᵀ is 6×6 SPD), solve by Cholesky, then back-substitute z̈.
-        let mut a_blk = SMatrix::<f64, 6, 6>::zeros();
-        let mut b_blk = SMatrix::<f64, 6, 4>::zeros();
-        let mut d = [0.0; 4];
-        let mut r2 = [0.0; 4];
-        let f_aero = p.body.drag(&v);
-        let mut f_v = g_b * ms + f_aero - w.cross(&v) * ms;
-        let mut m_w = -w.cross(&(inertia * w));
-        let mut i_w = inertia;
-        let mut m_tot = ms;
-        for i in 0..4 {
-            let mu = self.unsprung_mass(i);
-            let (r, e, cc) = (r_c[i], e_c[i], c_c[i]);
-            let sk = skew(&r);
-            let rxe = r.cross(&e);
-            m_tot += mu;
-            i_w -= sk * sk * mu;
-            // v̇ row: −m [r]× ω̇ ; ω row: m [r]× v̇
-            let mut block = a_blk.fixed_view_mut::<3, 3>(0, 3);
-            block -= sk * mu;
-            let mut block = a_blk.fixed_view_mut::<3, 3>(3, 0);
-            block += sk * mu;
-            b_blk.fixed_view_mut::<3, 1>(0, i).copy_from(&(e * mu));
-            b_blk.fixed_view_mut::<3, 1>(3, i).copy_from(&(rxe * mu));
-            d[i] = mu * e.dot(&e);
-            let f_i = f_b[i] + g_b * mu;
-            f_v += f_i - cc * mu;
-            m_w += r.cross(&f_i) + m_b[i] - r.cross(&cc) * mu;
-            r2[i] = q_z[i] + mu * e.dot(&g_b) - mu * e.dot(&cc);
-        }
-        a_blk.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * m_tot));
-        a_blk.fixed_view_mut::<3, 3>(3, 3).copy_from(&i_w);
-        let mut r1 = SVector::<f64, 6>::zeros();
-        r1.fixed_rows_mut::<3>(0).copy_from(&f_v);
-        r1.fixed_rows_mut::<3>(3).copy_from(&m_w);
-        for i in 0..4 {
-            let col = b_blk.column(i).into_owned();
-            a_blk -= col * col.transpose() / d[i];
-            r1 -= col * (r2[i] / d[i]);
-        }
-        let a1 = a_blk.cholesky().map(|ch| ch.solve(&r1)).unwrap_or_else(|| SVector::from_element(f64::NAN));
-        let z_acc: [f64; 4] = std::array::from_fn(|i| (r2[i] - b_blk.column(i).dot(&a1)) / d[i]);
-        let v_dot = Vector3::new(a1[0], a1[1], a1[2]);
-        let w_dot = Vector3::new(a1[3], a1[4], a1[5]);
-
-        let pos_dot = rot * v;
-        dx[POS..POS + 3].copy_from_slice(pos_dot.as_slice());
-        dx[QUAT..QUAT + 4].copy_from_slice(&body::attitude_rate(&x[QUAT..QUAT + 4], &w));
-        dx[VEL..VEL + 3].copy_from_slice(v_dot.as_slice());
-        dx[OMEGA..OMEGA + 3].copy_from_slice(w_dot.as_slice());
-        for i in 0..4 {
-            dx[corner(i, TRAVEL)] = x[corner(i, TRAVEL_RATE)];
-            dx[corner(i, TRAVEL_RATE)] = z_acc[i];
-            // c_i already holds ω×v and the velocity-dependent terms.
-            ev.corners[i].accel = v_dot + w_dot.cross(&r_c[i]) + c_c[i] + e_c[i] * z_acc[i];
-            match &ring_io[i] {
-                None => dx[ring(i, 0)..ring(i, 0) + PER_RING].iter_mut().for_each(|d| *d = 0.0),
-                Some((xr, cw, wr)) => {
-                    let cb = carrier_bs[i].transpose();
-                    let sf = cb * (ev.corners[i].accel - g_b);
-                    let aa = cb * w_dot + Vector3::new(0.0, ev.corners[i].spin_accel, 0.0);
-                    let rim = RimMotion { specific_force: [sf.x, sf.y, sf.z], angular_accel: [aa.x, aa.y, aa.z], spin: x[corner(i, SPIN)] };
-                    let d = self.rings[i].derivatives(xr, cw, wr, &rim);
-                    dx[ring(i, 0)..ring(i, 0) + PER_RING].copy_from_slice(&d);
-                }
-            }
-        }
-        ev.body_accel = v_dot + w.cross(&v);
-        ev.omega_dot = w_dot;
-
-        // Steering: rack, and the steering wheel when it is torque-driven.
-        let (d, t_tb) = self.steering_derivatives([rack, rack_rate, x[SW_ANGLE], x[SW_RATE]], (inp.steer, inp.steer_rate), rack_moment_sum, &disc.effects, h);
-        dx[RACK..RACK + 4].copy_from_slice(&d);
-        ev.sw_torque = t_tb;
-        ev.assist_torque = disc.effects.steering_assist;
-        ev.rack_force_tyres = rack_moment_sum;
     }
 
     /// Derivatives of the steering states (rack, rack rate, steering-wheel angle, its rate) and the
