@@ -1,4 +1,4 @@
-//! The kinds of experiment (DESIGN.md "Rigs and experiments"): the test rigs and the vehicle on a manoeuvre.
+//! The kinds of experiment (docs/architecture.md §7): the test rigs and the vehicle on a manoeuvre.
 //! Vocabulary shared by the effect descriptors (which records reveal an effect), the experiment files and the
 //! analysis; the rigs themselves are in `sim::rigs`.
 

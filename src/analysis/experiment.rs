@@ -1,4 +1,4 @@
-//! Experiment files (DESIGN.md "Rigs and experiments"): which rig, vehicle and measurement CSV, which channels
+//! Experiment files (docs/architecture.md §7): which rig, vehicle and measurement CSV, which channels
 //! drive the model and which are compared, and how non-canonical CSV columns and units map to canonical SI names.
 //!
 //! ```toml

@@ -1,5 +1,5 @@
 //! Bounded nonlinear least squares on the `levenberg-marquardt` crate (MINPACK `lmder` port), with parameter
-//! uncertainty (DESIGN.md "Analysis": fit; docs/diagnosis.md §3).
+//! uncertainty (docs/architecture.md §8; docs/diagnosis.md §3).
 //!
 //! Problem: minimise S(x) = Σ_i r_i(x)² over physical parameters x_j ∈ [min_j, max_j].
 //!

@@ -1,5 +1,5 @@
 //! Scorecard of one compared channel, model against measurement on a common uniform time base
-//! (docs/diagnosis.md §2 item 1, §4; DESIGN.md "Analysis").
+//! (docs/diagnosis.md §2 item 1, §4; docs/architecture.md §8).
 //!
 //! - NRMSE = RMS(model − meas) / (max(meas) − min(meas)).
 //! - Max error = max |model − meas|; peak error = (peak_model − peak_meas)/peak_meas with peak = max |x − static|.

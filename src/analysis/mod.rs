@@ -1,4 +1,4 @@
-//! Analysis pipeline: compare, locate, diagnose, fit, report (DESIGN.md "Analysis"). Each stage is a function
+//! Analysis pipeline: compare, locate, diagnose, fit, report (docs/architecture.md §8). Each stage is a function
 //! of data, usable from the CLI and from tests.
 //!
 //! - [`fit`]: bounded Levenberg–Marquardt least squares with parameter uncertainty (generic).

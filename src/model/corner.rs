@@ -1,4 +1,4 @@
-//! The four corners and their naming (DESIGN.md: `FL FR RL RR`).
+//! The four corners and their naming (docs/architecture.md §3: `FL FR RL RR`).
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Corner {

@@ -1,6 +1,6 @@
 //! Time-history record: named channels sampled at common instants, with CSV read and write (the `csv` crate).
 //!
-//! Format (DESIGN.md, "Conventions"): a header line of channel names, the first column named `time` (s), then one
+//! Format (docs/architecture.md §3): a header line of channel names, the first column named `time` (s), then one
 //! line per sample. Values are SI (rad, m/s, N ...); units are not stored in the file, the channel name is the key.
 //!
 //! Writing: comma separated, `\n` line ends; a name holding a comma, a quote or a line break is quoted (`"a,b"`, an

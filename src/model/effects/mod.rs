@@ -1,4 +1,4 @@
-//! Effects: the thesis's key-link models as named, switchable physical mechanisms (DESIGN.md "Effects").
+//! Effects: the thesis's key-link models as named, switchable physical mechanisms (docs/architecture.md §6).
 //!
 //! Each effect is one file here: its parameters (a `params!` group with the switch `enabled` and one
 //! `amplitude` whose zero gives exactly the model without it; all of them vehicle-file keys, `--set` keys and

@@ -1,7 +1,7 @@
 //! One corner's kinematics and loads: the part of the vehicle's evaluation that depends only on the body's
 //! motion, the corner's own states and the tyre. The full vehicle calls these for its four corners inside one
 //! evaluation; the corner subsystem FMU calls the same functions with the body's motion as inputs (one model,
-//! two packagings, DESIGN.md).
+//! two packagings, docs/architecture.md §1).
 
 use super::{axle, VehicleModel, GRAVITY};
 use crate::model::corner::Corner;

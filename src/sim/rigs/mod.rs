@@ -1,4 +1,4 @@
-//! Rigs: test set-ups with prescribed inputs and measured outputs (DESIGN.md "Rigs and experiments").
+//! Rigs: test set-ups with prescribed inputs and measured outputs (docs/architecture.md §7).
 pub mod kc_rig;
 pub mod steering_rig;
 pub mod suspension_bench;

@@ -1,6 +1,6 @@
 //! Subsystems of the vehicle for supplier–OEM exchange: the tyre, a corner (suspension, wheel spin, brakes),
 //! the steering and the chassis (body), each a continuous model with its own states, inputs and outputs, built
-//! from the same `VehicleModel` functions the full vehicle evaluates (DESIGN.md, "one model, two packagings").
+//! from the same `VehicleModel` functions the full vehicle evaluates (docs/architecture.md §1).
 //! `fmu::subsystem_fmu` wraps one as an FMU, `fmu::ssp` writes the system that reconnects them.
 //!
 //! # Interface
