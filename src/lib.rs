@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod cli;
+pub mod error;
 pub mod fmi;
 pub mod fmu;
 pub mod model;

@@ -5,6 +5,41 @@
 
 use std::fmt::Write as _;
 
+/// What can be wrong with a parameter or a parameter file; each names the dotted key.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    #[error("{key} = {value} is outside its physical range [{min}, {max}] {unit}")]
+    OutOfRange { key: String, value: f64, min: f64, max: f64, unit: &'static str },
+    #[error("{key} is a switch: 0 or 1, not {value}")]
+    NotASwitch { key: String, value: f64 },
+    #[error("unknown parameter '{0}' (`wheelload params` lists them all)")]
+    Unknown(String),
+    #[error("unknown text parameter '{0}'")]
+    UnknownText(String),
+    /// A key in a file that no parameter has.
+    #[error("unknown key '{0}'")]
+    UnknownKey(String),
+    #[error("{key}: expected {expected}, found {found}")]
+    WrongType { key: String, expected: String, found: &'static str },
+    /// A relation between parameters that single bounds cannot express (`Params::check`).
+    #[error("{0}")]
+    Relation(String),
+    /// Everything wrong in one file, in tree order.
+    #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))]
+    Several(Vec<ParamError>),
+}
+
+/// For the layers that report errors as messages.
+impl From<ParamError> for String {
+    fn from(e: ParamError) -> String {
+        e.to_string()
+    }
+}
+
+fn out_of_range(key: &str, value: f64, meta: &Meta) -> ParamError {
+    ParamError::OutOfRange { key: key.to_string(), value, min: meta.min, max: meta.max, unit: meta.unit }
+}
+
 /// What is known about a parameter besides its value.
 #[derive(Debug, Clone, Copy)]
 pub struct Meta {
@@ -29,7 +64,8 @@ pub trait Visitor {
 /// A parameter group (a component's parameters, or a whole vehicle).
 pub trait Params {
     fn visit(&mut self, v: &mut dyn Visitor);
-    /// Checks relations between parameters that single bounds cannot express (e.g. a table's abscissae rising).
+    /// Checks relations between parameters that single bounds cannot express (e.g. a table's abscissae rising);
+    /// the message names the keys (it becomes a [`ParamError::Relation`]).
     fn check(&self) -> Result<(), String> {
         Ok(())
     }
@@ -147,18 +183,18 @@ pub fn flatten(p: &mut dyn Params) -> Vec<FlatParam> {
 }
 
 /// Sets one flattened parameter (`key` or `key[i]`) from a number; the error names the key and the bounds.
-pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), String> {
+pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamError> {
     struct S<'a> {
         path: Path,
         key: &'a str,
         value: f64,
         found: bool,
-        err: Option<String>,
+        err: Option<ParamError>,
     }
     impl S<'_> {
         fn check(&mut self, k: &str, meta: &Meta) -> bool {
             if !self.value.is_finite() || self.value < meta.min || self.value > meta.max {
-                self.err = Some(format!("{k} = {} is outside its physical range [{}, {}] {}", self.value, meta.min, meta.max, meta.unit));
+                self.err = Some(out_of_range(k, self.value, meta));
                 return false;
             }
             true
@@ -201,7 +237,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), String>
                 if self.value == 0.0 || self.value == 1.0 {
                     *value = self.value == 1.0;
                 } else {
-                    self.err = Some(format!("{} is a switch: 0 or 1, not {}", self.key, self.value));
+                    self.err = Some(ParamError::NotASwitch { key: self.key.to_string(), value: self.value });
                 }
             }
         }
@@ -213,13 +249,13 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), String>
         return Err(e);
     }
     if !s.found {
-        return Err(format!("unknown parameter '{key}' (`wheelload params` lists them all)"));
+        return Err(ParamError::Unknown(key.to_string()));
     }
-    p.check()
+    p.check().map_err(ParamError::Relation)
 }
 
 /// Sets a text parameter by key.
-pub fn set_text(p: &mut dyn Params, key: &str, value: &str) -> Result<(), String> {
+pub fn set_text(p: &mut dyn Params, key: &str, value: &str) -> Result<(), ParamError> {
     struct S<'a> {
         path: Path,
         key: &'a str,
@@ -248,19 +284,19 @@ pub fn set_text(p: &mut dyn Params, key: &str, value: &str) -> Result<(), String
     if s.found {
         Ok(())
     } else {
-        Err(format!("unknown text parameter '{key}'"))
+        Err(ParamError::UnknownText(key.to_string()))
     }
 }
 
 /// Reads a parameter tree from a TOML table. Every key must be known and every value within bounds; keys
 /// absent from the file keep their defaults (so a vehicle file may hold only what differs from the default).
 /// Errors name the dotted key.
-pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> {
+pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), ParamError> {
     struct R<'a> {
         path: Path,
         stack: Vec<Option<&'a toml::Table>>,
         seen: Vec<Vec<String>>,
-        errors: Vec<String>,
+        errors: Vec<ParamError>,
     }
     impl<'a> R<'a> {
         fn current(&self) -> Option<&'a toml::Table> {
@@ -277,12 +313,12 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
                 toml::Value::Float(f) => *f,
                 toml::Value::Integer(i) => *i as f64,
                 other => {
-                    self.errors.push(format!("{k}: expected a number in {}, found {}", meta.unit, other.type_str()));
+                    self.errors.push(ParamError::WrongType { key: k.to_string(), expected: format!("a number in {}", meta.unit), found: other.type_str() });
                     return None;
                 }
             };
             if !x.is_finite() || x < meta.min || x > meta.max {
-                self.errors.push(format!("{k} = {x} is outside its physical range [{}, {}] {}", meta.min, meta.max, meta.unit));
+                self.errors.push(out_of_range(k, x, meta));
                 return None;
             }
             Some(x)
@@ -294,7 +330,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
             let sub = match self.get(key) {
                 Some(toml::Value::Table(t)) => Some(t),
                 Some(other) => {
-                    self.errors.push(format!("{k}: expected a table, found {}", other.type_str()));
+                    self.errors.push(ParamError::WrongType { key: k, expected: "a table".into(), found: other.type_str() });
                     None
                 }
                 None => None,
@@ -309,7 +345,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
             if let Some(t) = t {
                 for k in t.keys() {
                     if !seen.contains(k) {
-                        self.errors.push(format!("unknown key '{}'", self.path.key(k)));
+                        self.errors.push(ParamError::UnknownKey(self.path.key(k)));
                     }
                 }
             }
@@ -338,7 +374,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
                             *value = out;
                         }
                     }
-                    other => self.errors.push(format!("{k}: expected an array of numbers, found {}", other.type_str())),
+                    other => self.errors.push(ParamError::WrongType { key: k, expected: "an array of numbers".into(), found: other.type_str() }),
                 }
             }
         }
@@ -348,7 +384,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
                     toml::Value::Boolean(b) => *value = *b,
                     other => {
                         let k = self.path.key(key);
-                        self.errors.push(format!("{k}: expected true or false, found {}", other.type_str()))
+                        self.errors.push(ParamError::WrongType { key: k, expected: "true or false".into(), found: other.type_str() })
                     }
                 }
             }
@@ -359,7 +395,7 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
                     toml::Value::String(s) => *value = s.clone(),
                     other => {
                         let k = self.path.key(key);
-                        self.errors.push(format!("{k}: expected a string, found {}", other.type_str()))
+                        self.errors.push(ParamError::WrongType { key: k, expected: "a string".into(), found: other.type_str() })
                     }
                 }
             }
@@ -371,13 +407,14 @@ pub fn from_toml(p: &mut dyn Params, table: &toml::Table) -> Result<(), String> 
     let seen = r.seen.pop().unwrap();
     for k in table.keys() {
         if !seen.contains(k) {
-            r.errors.push(format!("unknown key '{k}'"));
+            r.errors.push(ParamError::UnknownKey(k.clone()));
         }
     }
-    if !r.errors.is_empty() {
-        return Err(r.errors.join("; "));
+    match r.errors.len() {
+        0 => p.check().map_err(ParamError::Relation),
+        1 => Err(r.errors.remove(0)),
+        _ => Err(ParamError::Several(r.errors)),
     }
-    p.check()
 }
 
 /// Writes the tree as a TOML document, every parameter preceded by its description, unit and bounds.
@@ -491,9 +528,10 @@ mod tests {
     fn unknown_keys_and_bounds_are_named() {
         let table: toml::Table = "m = -1.0\nbogus = 1\n[inner]\nkk = 2".parse().unwrap();
         let err = from_toml(&mut Outer::default(), &table).unwrap_err();
-        assert!(err.contains("m = -1"), "{err}");
-        assert!(err.contains("unknown key 'bogus'"), "{err}");
-        assert!(err.contains("unknown key 'inner.kk'"), "{err}");
+        let ParamError::Several(all) = &err else { panic!("{err}") };
+        assert!(matches!(&all[0], ParamError::OutOfRange { key, value, .. } if key == "m" && *value == -1.0), "{err}");
+        assert!(all.contains(&ParamError::UnknownKey("inner.kk".into())) && all.contains(&ParamError::UnknownKey("bogus".into())), "{err}");
+        assert!(err.to_string().contains("m = -1 is outside its physical range [0.1, 100] kg"), "{err}");
     }
 
     #[test]
@@ -505,6 +543,7 @@ mod tests {
         set_flat(&mut o, "inner.pts[2]", 4.0).unwrap();
         assert_eq!(o.inner.pts[1], 4.0);
         assert!(set_flat(&mut o, "inner.pts[3]", 1.0).is_err());
-        assert!(set_flat(&mut o, "inner.k", 11.0).unwrap_err().contains("outside"));
+        assert!(matches!(set_flat(&mut o, "inner.k", 11.0), Err(ParamError::OutOfRange { max: 10.0, .. })));
+        assert_eq!(set_flat(&mut o, "on", 0.5), Err(ParamError::NotASwitch { key: "on".into(), value: 0.5 }));
     }
 }

@@ -250,7 +250,7 @@ fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), String> {
             return Ok(());
         }
         if failed.len() == pending.len() {
-            return Err(last_err.unwrap_or_default());
+            return Err(last_err.map(String::from).unwrap_or_default());
         }
         pending = failed;
     }
@@ -284,7 +284,7 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
             if let BenchParam::Key(k) = &sp.param {
                 if let Some(rest) = k.strip_prefix("effects.") {
                     let effect = rest.split('.').next().unwrap_or_default();
-                    vehicle.set_value(&format!("effects.{effect}.enabled"), 1.0).map_err(ctx)?;
+                    vehicle.set_value(&format!("effects.{effect}.enabled"), 1.0).map_err(|e| ctx(e.into()))?;
                 }
             }
         }

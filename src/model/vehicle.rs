@@ -12,6 +12,7 @@ use crate::model::steering::SteeringParams;
 use crate::model::suspension::AxleParams;
 use crate::model::tire::enveloping::EnvelopingParams;
 use crate::params;
+use crate::params::ParamError;
 use std::path::{Path, PathBuf};
 
 params! {
@@ -75,6 +76,36 @@ pub const DEFAULT_TIRE: &str = include_str!("../../vehicles/default_tire.tir");
 /// The embedded default vehicle file (documented TOML, generated from the parameter table and checked by a test).
 pub const DEFAULT_VEHICLE: &str = include_str!("../../vehicles/default.toml");
 
+/// What can be wrong with a vehicle file or a change to it; each names the file, key or path, and keeps what it
+/// wraps as its source (`crate::error::chain` prints them on one line).
+#[derive(Debug, thiserror::Error)]
+pub enum VehicleError {
+    #[error("{}: cannot read vehicle file", path.display())]
+    Read { path: PathBuf, source: std::io::Error },
+    #[error("{file}")]
+    Toml { file: String, source: toml::de::Error },
+    /// Something wrong inside the named file.
+    #[error("{file}")]
+    In { file: String, source: Box<VehicleError> },
+    #[error("tire.file: {}", path.display())]
+    TireRead { path: PathBuf, source: std::io::Error },
+    #[error("tire.file: tyre file {} not found", .0.display())]
+    TireMissing(PathBuf),
+    #[error("--set {0}: expected key=value")]
+    Assignment(String),
+    #[error("--set {key}: '{value}' is not a number")]
+    NotANumber { key: String, value: String },
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+/// For the layers that report errors as messages: the whole chain.
+impl From<VehicleError> for String {
+    fn from(e: VehicleError) -> String {
+        crate::error::chain(&e)
+    }
+}
+
 /// A vehicle ready to build: parameters plus the tyre property text they refer to.
 #[derive(Debug, Clone)]
 pub struct Vehicle {
@@ -93,53 +124,53 @@ impl Vehicle {
     }
 
     /// Reads a vehicle file; the error names the file and the key.
-    pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read vehicle file: {e}", path.display()))?;
+    pub fn load(path: &Path) -> Result<Self, VehicleError> {
+        let text = std::fs::read_to_string(path).map_err(|source| VehicleError::Read { path: path.to_path_buf(), source })?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Self::from_toml_str(&text, &path.display().to_string(), Some(base))
     }
 
-    pub fn from_toml_str(text: &str, source: &str, base_dir: Option<PathBuf>) -> Result<Self, String> {
+    pub fn from_toml_str(text: &str, source: &str, base_dir: Option<PathBuf>) -> Result<Self, VehicleError> {
         let mut v = Self::parse_params(text, source, base_dir)?;
-        v.reload_tire().map_err(|e| format!("{source}: tire.file: {e}"))?;
+        v.reload_tire().map_err(|e| VehicleError::In { file: source.to_string(), source: Box::new(e) })?;
         Ok(v)
     }
 
     /// A vehicle whose tyre text is already at hand (e.g. both read from an FMU's resources).
-    pub fn from_parts(text: &str, source: &str, tire_text: &str, tire_source: &str) -> Result<Self, String> {
+    pub fn from_parts(text: &str, source: &str, tire_text: &str, tire_source: &str) -> Result<Self, VehicleError> {
         let mut v = Self::parse_params(text, source, None)?;
         v.tire_text = tire_text.to_string();
         v.tire_source = tire_source.to_string();
         Ok(v)
     }
 
-    fn parse_params(text: &str, source: &str, base_dir: Option<PathBuf>) -> Result<Self, String> {
-        let table: toml::Table = text.parse().map_err(|e| format!("{source}: {e}"))?;
+    fn parse_params(text: &str, source: &str, base_dir: Option<PathBuf>) -> Result<Self, VehicleError> {
+        let table: toml::Table = text.parse().map_err(|e| VehicleError::Toml { file: source.to_string(), source: e })?;
         let mut params = VehicleParams::default();
-        params::from_toml(&mut params, &table).map_err(|e| format!("{source}: {e}"))?;
+        params::from_toml(&mut params, &table).map_err(|e| VehicleError::In { file: source.to_string(), source: Box::new(e.into()) })?;
         Ok(Self { params, tire_text: String::new(), tire_source: String::new(), base_dir })
     }
 
     /// Reads the tyre file named by `tire.file` (the embedded default when it is the default name and no file
     /// of that name exists next to the vehicle file).
-    pub fn reload_tire(&mut self) -> Result<(), String> {
+    pub fn reload_tire(&mut self) -> Result<(), VehicleError> {
         let name = self.params.tire.file.clone();
         let candidate = self.base_dir.as_ref().map(|d| d.join(&name)).unwrap_or_else(|| PathBuf::from(&name));
         if candidate.is_file() {
-            self.tire_text = std::fs::read_to_string(&candidate).map_err(|e| format!("{}: {e}", candidate.display()))?;
+            self.tire_text = std::fs::read_to_string(&candidate).map_err(|source| VehicleError::TireRead { path: candidate.clone(), source })?;
             self.tire_source = candidate.display().to_string();
         } else if name == TireParams::default().file {
             self.tire_text = DEFAULT_TIRE.to_string();
             self.tire_source = "embedded default_tire.tir".into();
         } else {
-            return Err(format!("tyre file {} not found", candidate.display()));
+            return Err(VehicleError::TireMissing(candidate));
         }
         Ok(())
     }
 
     /// Applies `key=value` overrides (the CLI's `--set`).
-    pub fn set(&mut self, assignment: &str) -> Result<(), String> {
-        let (k, v) = assignment.split_once('=').ok_or_else(|| format!("--set {assignment}: expected key=value"))?;
+    pub fn set(&mut self, assignment: &str) -> Result<(), VehicleError> {
+        let (k, v) = assignment.split_once('=').ok_or_else(|| VehicleError::Assignment(assignment.to_string()))?;
         let (k, v) = (k.trim(), v.trim());
         if k == "tire.file" || k == "name" {
             params::set_text(&mut self.params, k, v)?;
@@ -148,25 +179,25 @@ impl Vehicle {
         let x: f64 = match v {
             "true" => 1.0,
             "false" => 0.0,
-            _ => v.parse().map_err(|_| format!("--set {k}: '{v}' is not a number"))?,
+            _ => v.parse().map_err(|_| VehicleError::NotANumber { key: k.to_string(), value: v.to_string() })?,
         };
-        self.set_value(k, x)
+        Ok(self.set_value(k, x)?)
     }
 
     /// Sets one real parameter, switch (0/1) or table element (`key[i]`) by its key; the error names the key and
     /// its bounds.
-    pub fn set_value(&mut self, key: &str, value: f64) -> Result<(), String> {
+    pub fn set_value(&mut self, key: &str, value: f64) -> Result<(), ParamError> {
         params::set_flat(&mut self.params, key, value)
     }
 
     /// Switches the named effect on at `amplitude` (checked against the amplitude's bounds).
-    pub fn set_effect(&mut self, name: &str, amplitude: f64) -> Result<(), String> {
+    pub fn set_effect(&mut self, name: &str, amplitude: f64) -> Result<(), ParamError> {
         self.set_value(&format!("effects.{name}.enabled"), 1.0)?;
         self.set_value(&format!("effects.{name}.amplitude"), amplitude)
     }
 
     /// Switches the named effect off.
-    pub fn disable_effect(&mut self, name: &str) -> Result<(), String> {
+    pub fn disable_effect(&mut self, name: &str) -> Result<(), ParamError> {
         self.set_value(&format!("effects.{name}.enabled"), 0.0)
     }
 

@@ -1,0 +1,18 @@
+//! Errors: each layer has its own error type (`params::ParamError`, `model::vehicle::VehicleError`,
+//! `model::tire::tir::TireError`, `sim::record::RecordError`, `sim::maneuver::ManeuverError`, ...), whose
+//! variants say what they add (the file, the key) and keep the error they wrap as their `source`. The command
+//! line prints the whole chain on one line, outermost first, as [`chain`] joins it.
+
+use std::error::Error;
+
+/// An error and its sources, joined by ": " (`file.toml: tire.file: tyre file x.tir not found`).
+pub fn chain(e: &dyn Error) -> String {
+    let mut out = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        out.push_str(": ");
+        out.push_str(&s.to_string());
+        source = s.source();
+    }
+    out
+}
