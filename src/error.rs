@@ -1,7 +1,8 @@
 //! Errors: each layer has its own error type (`params::ParamError`, `model::vehicle::VehicleError`,
 //! `model::tire::tir::TireError`, `sim::record::RecordError`, `sim::maneuver::ManeuverError`, ...), whose
-//! variants say what they add (the file, the key) and keep the error they wrap as their `source`. The command
-//! line prints the whole chain on one line, outermost first, as [`chain`] joins it.
+//! variants say what they add (the file, the key); what they wrap is either part of their message or their
+//! `source`, never both. The command line prints the whole chain on one line, outermost first, as [`chain`]
+//! joins it.
 
 use std::error::Error;
 

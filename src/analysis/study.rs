@@ -54,7 +54,7 @@ pub fn run_study(vehicle: &Vehicle, m: &Maneuver, base: &Path, effects: &[String
         for e in effects {
             v.set_value(&format!("effects.{e}.enabled"), if on.contains(&e) { 1.0 } else { 0.0 }).map_err(|err| format!("effect '{e}': {err}"))?;
         }
-        run(&v, m, base, &opt)
+        Ok(run(&v, m, base, &opt)?)
     };
     progress("all effects on");
     let all: Vec<&String> = effects.iter().collect();

@@ -213,7 +213,7 @@ fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> 
         ("tire.vertical_damping_scale", t.vertical_damping_scale * (1.0 + damping)),
         ("tire.vertical_stiffness_scale", t.vertical_stiffness_scale * (1.0 + stiffness)),
     ];
-    VehicleModel::new(&truth(base, &mismatch, hidden)?, SteeringInput::Angle)
+    Ok(VehicleModel::new(&truth(base, &mismatch, hidden)?, SteeringInput::Angle)?)
 }
 
 impl TireData<'_> {

@@ -27,6 +27,7 @@ use crate::model::tire::enveloping::Cams;
 use crate::model::tire::magic_formula::MagicFormula;
 use crate::model::tire::ring::{RimMotion, Ring, RingHysteresis};
 use crate::model::vehicle::{Vehicle, VehicleParams};
+use crate::sim::error::SimError;
 use crate::sim::integrator::Method;
 
 pub mod corner;
@@ -222,18 +223,18 @@ fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
 
 /// The step actually integrated: the largest step divided by the smallest whole number that keeps the ring
 /// carcass's highest mode inside the method's stability bound (see `tire::ring`, "Integration").
-fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result<f64, String> {
+fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result<f64, SimError> {
     let Some(ring) = ring else { return Ok(largest) };
     let limit = ring
         .max_step(method.imaginary_axis_bound())
-        .ok_or_else(|| format!("effects.carcass: solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages()))?;
+        .ok_or_else(|| SimError::part("effects.carcass", format!("solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages())))?;
     Ok(largest / (largest / limit).ceil().max(1.0))
 }
 
 impl VehicleModel {
-    pub fn new(v: &Vehicle, steering_input: SteeringInput) -> Result<Self, String> {
+    pub fn new(v: &Vehicle, steering_input: SteeringInput) -> Result<Self, SimError> {
         let p = v.params.clone();
-        let (mf, notes) = MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map_err(|e| e.to_string())?;
+        let (mf, notes) = MagicFormula::from_tir_str(&v.tire_text, &v.tire_source)?;
         let mf = if p.tire.vertical_stiffness_scale != 1.0 { mf.with_vertical_stiffness_scaled(p.tire.vertical_stiffness_scale) } else { mf };
         let left_file = matches!(mf.tyre_side(), crate::model::tire::magic_formula::Side::Left);
         let mirrored = mf.mirrored();
@@ -241,30 +242,34 @@ impl VehicleModel {
         let mut springs = Vec::new();
         let mut dampers = Vec::new();
         for c in Corner::ALL {
-            springs.push(Spring::new(&axle(&p, c).spring)?);
             let axle_name = if c.is_front() { "front" } else { "rear" };
-            dampers.push(Damper::new(&axle(&p, c).damper).map_err(|e| format!("axle.{axle_name}.damper: {e}"))?);
+            springs.push(Spring::new(&axle(&p, c).spring).map_err(|e| SimError::part(format!("axle.{axle_name}.spring"), e))?);
+            dampers.push(Damper::new(&axle(&p, c).damper).map_err(|e| SimError::part(format!("axle.{axle_name}.damper"), e))?);
         }
-        let dampers: [Damper; 4] = dampers.try_into().map_err(|_| "corner count")?;
-        let built_effects = p.effects.build(&BuildContext { dampers: &dampers })?;
+        let four = |what: &str| SimError::Refused(format!("{what}: one per corner"));
+        let dampers: [Damper; 4] = dampers.try_into().map_err(|_| four("dampers"))?;
+        let springs: [Spring; 4] = springs.try_into().map_err(|_| four("springs"))?;
+        // The effects' own errors name their keys.
+        let built_effects = p.effects.build(&BuildContext { dampers: &dampers }).map_err(SimError::Refused)?;
         let nominal_relaxation = mf.relaxation_lengths(mf.nominal_load(), 0.0);
         let a_ring = p.effects.carcass.active();
         let mut ring_p = p.effects.carcass.ring.with_hysteresis_scaled(p.effects.carcass_hysteresis.active());
         if a_ring != 0.0 {
-            ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| format!("effects.carcass.ring: {e}"))?;
+            ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| SimError::part("effects.carcass.ring", e))?;
         }
-        let ring = Ring::new(&ring_p, a_ring).map_err(|e| format!("effects.carcass: {e}"))?;
-        let method = Method::from_order(p.solver.order)?;
+        let ring = Ring::new(&ring_p, a_ring).map_err(|e| SimError::part("effects.carcass", e))?;
+        let method = Method::from_order(p.solver.order).map_err(SimError::Refused)?;
         let step = integration_step(p.solver.step, method, (a_ring != 0.0).then_some(&ring))?;
         if a_ring != 0.0 {
             for c in Corner::ALL {
                 let ax = axle(&p, c);
                 let sh = ring.inertia_share();
                 if sh.mass >= ax.wheel_mass || sh.inertia[1] >= ax.wheel_spin_inertia {
-                    return Err(format!(
-                        "effects.carcass: free ring ({:.2} kg, {:.3} kg m2) must be lighter than the wheel ({} kg, {} kg m2)",
+                    let reason = format!(
+                        "free ring ({:.2} kg, {:.3} kg m2) must be lighter than the wheel ({} kg, {} kg m2)",
                         sh.mass, sh.inertia[1], ax.wheel_mass, ax.wheel_spin_inertia
-                    ));
+                    );
+                    return Err(SimError::part("effects.carcass", reason));
                 }
             }
         }
@@ -286,7 +291,7 @@ impl VehicleModel {
             },
             p,
             tires,
-            springs: springs.try_into().map_err(|_| "corner count")?,
+            springs,
             dampers,
             design: [CornerDesign::default(); 4],
             steering_input,

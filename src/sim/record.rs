@@ -25,8 +25,8 @@ use std::path::{Path, PathBuf};
 /// Errors of CSV reading and writing; each names the file and, for content errors, the line (1-based).
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
-    #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: {cause}")]
+    Io { path: PathBuf, cause: std::io::Error },
     #[error("{path}:{line}: {msg}")]
     Parse { path: PathBuf, line: usize, msg: String },
 }
@@ -130,7 +130,7 @@ impl Record {
 
     /// As [`Record::read_csv`] with the delimiter given (`Some(b';')`) or found from the header (`None`).
     pub fn read_csv_with(path: &Path, delimiter: Option<u8>) -> Result<Record, RecordError> {
-        let text = std::fs::read_to_string(path).map_err(|source| RecordError::Io { path: path.to_path_buf(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|cause| RecordError::Io { path: path.to_path_buf(), cause })?;
         parse_csv_with(&text, path, delimiter)
     }
 }
@@ -241,7 +241,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RecordError> {
 /// Write to `path` through a temporary file in the same directory, filled by `write`, and a rename; on any error
 /// the temporary file is removed and `path` is left as it was.
 pub fn write_atomic_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>) -> Result<(), RecordError> {
-    let io = |source| RecordError::Io { path: path.to_path_buf(), source };
+    let io = |cause| RecordError::Io { path: path.to_path_buf(), cause };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),

@@ -16,18 +16,19 @@
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{InputRamp, Inputs, SteeringInput, VehicleModel};
+use crate::sim::error::SimError;
 use crate::sim::maneuver::{Driver, DriverCommand, InputsWithinStep, Maneuver, SteeringMode, VehicleInfo, VehicleView};
 use crate::sim::record::Record;
 use crate::sim::simulation::Simulation;
 use std::path::Path;
 
 /// Builds the road a manoeuvre names (flat when it names none).
-pub fn build_road(m: &Maneuver, base_dir: &Path) -> Result<Box<dyn Road>, String> {
+pub fn build_road(m: &Maneuver, base_dir: &Path) -> Result<Box<dyn Road>, SimError> {
     match &m.road {
         None => Ok(Box::new(FlatRoad)),
         Some(t) => {
-            let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("[road]: {e}"))?;
-            spec.build(base_dir).map_err(|e| format!("[road]: {e}"))
+            let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e: toml::de::Error| SimError::RoadSpec(e.to_string()))?;
+            Ok(spec.build(base_dir)?)
         }
     }
 }
@@ -70,12 +71,12 @@ pub struct RunOptions {
 }
 
 /// Simulates a manoeuvre and records every output channel.
-pub fn run(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<Record, String> {
+pub fn run(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<Record, SimError> {
     run_with_info(vehicle, m, base_dir, opt).map(|(r, _)| r)
 }
 
 /// As [`run`], also returning the vehicle summary the driver and the metrics use.
-pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<(Record, VehicleInfo), String> {
+pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<(Record, VehicleInfo), SimError> {
     let mode = match m.steering_mode {
         SteeringMode::Angle => SteeringInput::Angle,
         SteeringMode::Torque => SteeringInput::Torque,
@@ -83,7 +84,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
     let model = VehicleModel::new(vehicle, mode)?;
     let info = vehicle_info(&model);
     let road = build_road(m, base_dir)?;
-    let mut driver: Box<dyn Driver> = m.driver(&info, base_dir).map_err(|e| e.to_string())?;
+    let mut driver: Box<dyn Driver> = m.driver(&info, base_dir)?;
     let mut sim = Simulation::new(model, road, m.initial_speed);
     let h = sim.step_size();
     let n_steps = (m.duration / h).round() as usize;
@@ -133,7 +134,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
         // A held step's end is its start, not the input at the next step: carry only a ramp's.
         carried = (m.inputs_within_step == InputsWithinStep::Ramp).then_some(ramp.end);
         if !sim.is_finite() {
-            return Err(format!("the simulation diverged at t = {:.4} s (a state became NaN or infinite)", sim.t));
+            return Err(SimError::Diverged { t: sim.t });
         }
         if k % 1000 == 0 {
             bar.set_position(k as u64);

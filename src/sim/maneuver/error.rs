@@ -10,8 +10,8 @@ pub enum ManeuverError {
     /// A value outside its allowed range, or inconsistent fields.
     #[error("{file}: field `{field}`: {msg}")]
     Invalid { file: String, field: String, msg: String },
-    #[error("{file}: {source}")]
-    Io { file: String, source: std::io::Error },
+    #[error("{file}: {cause}")]
+    Io { file: String, cause: std::io::Error },
     #[error(transparent)]
     Record(#[from] RecordError),
     #[error("`{name}` is neither a built-in manoeuvre ({list}) nor a readable file")]
