@@ -58,8 +58,9 @@
 //! - `coefficients`: the model's data: the coefficients as read (named after the file's keys), the
 //!   load-independent products precomputed from them, [`Side`], [`MfVersion`], and the accessors of
 //!   what was read;
-//! - `tir_sections`: reading a `.tir` file into the coefficients ([`MagicFormula::from_tir`]) with the
-//!   notes on the fallbacks taken; `unused_keys`: the notes on what the file has and the model does not use;
+//! - `tir_sections`: reading a `.tir` file into the coefficients ([`MagicFormula::from_tir`]), one routine per
+//!   section, with the notes on the fallbacks taken; `unused_keys`: the notes on what the file has and the
+//!   model does not use;
 //! - `forces`: the pure-slip and combined-slip force and moment equations ([`MagicFormula::forces`]);
 //! - `characteristics`: slip and cornering stiffness, curve shifts, relaxation lengths, peak friction;
 //! - `vertical`: vertical force from the deflection, static deflection, effective rolling radius;
