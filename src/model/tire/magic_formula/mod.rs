@@ -50,9 +50,9 @@
 //! - Guards: B = K/(C D + eps sgn(C D)), Ky' = Ky + eps sgn(Ky) with eps = 1e-6 (N), PKY2 + 1e-12;
 //!   Fz <= 0 gives zero.
 //!
-//! Cost: everything that does not depend on the slip state is precomputed in `from_tir`; `forces`
-//! allocates nothing and evaluates each transcendental once (measured time per call in
-//! `tests/tire_files.rs`, `timing_forces`).
+//! Cost: everything that does not depend on the slip state is precomputed when the model is built (`build`,
+//! which `from_tir`, `mirrored` and the `with_*` variants call); `forces` allocates nothing and evaluates each
+//! transcendental once (measured time per call in `tests/tire_files.rs`, `timing_forces`).
 //!
 //! Files:
 //! - `coefficients`: the model's data: the coefficients as read (named after the file's keys), the
@@ -65,9 +65,6 @@
 //! - `characteristics`: slip and cornering stiffness, curve shifts, relaxation lengths, peak friction;
 //! - `vertical`: vertical force from the deflection, static deflection, effective rolling radius;
 //! - `variants`: the same tyre with another vertical stiffness or pressure, or mirrored to the other side.
-
-// `!(x > 0.0)` is used on purpose: it also catches NaN.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod characteristics;
 mod coefficients;

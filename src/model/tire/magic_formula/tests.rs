@@ -84,9 +84,7 @@ fn combined_reduces_to_pure_at_zero_other_slip() {
             }
             for k in [-0.2, -0.05, 0.0, 0.03, 0.3] {
                 let f = m.forces(&SlipState { fz, kappa: k, alpha: 0.0, gamma: 0.0, vx: 20.0 });
-                let c = &m.c;
                 // at alpha = 0, Gxa = 1 exactly (alpha_s = SHxa)
-                let _ = c;
                 assert!((f.fx - m.pure_fx(fz, k, 0.0)).abs() < 1e-9 * fz);
             }
         }
