@@ -34,4 +34,15 @@ impl Rig {
             Rig::Vehicle => "vehicle",
         }
     }
+
+    /// The experiment in words, for reports.
+    pub fn title(self) -> &'static str {
+        match self {
+            Rig::SuspensionBench => "suspension bench",
+            Rig::KcRig => "K&C rig",
+            Rig::TireRig => "tyre rig",
+            Rig::SteeringRig => "steering rig",
+            Rig::Vehicle => "vehicle test",
+        }
+    }
 }

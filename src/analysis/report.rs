@@ -118,12 +118,9 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     let mut s = String::from(
         "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}</style></head><body>",
     );
-    let what = match e.spec.rig {
-        Rig::SuspensionBench => "suspension bench".to_string(),
-        Rig::KcRig => "K&C rig".to_string(),
-        Rig::TireRig => "tyre rig".to_string(),
-        Rig::SteeringRig => "steering rig".to_string(),
-        Rig::Vehicle => format!("vehicle test, manoeuvre {}", e.spec.maneuver.as_deref().unwrap_or("?")),
+    let what = match &e.spec.maneuver {
+        Some(m) if e.spec.rig == Rig::Vehicle => format!("{}, manoeuvre {m}", e.spec.rig.title()),
+        _ => e.spec.rig.title().to_string(),
     };
     let _ = write!(
         s,
