@@ -158,8 +158,8 @@ fn experiment_delimiter_reaches_the_reader() {
         assert!((z[10] - 1e-3).abs() < 1e-15 && (f[10] + 10.0).abs() < 1e-12, "{} {}", z[10], f[10]);
     }
     // a wrong delimiter given is used as given: the columns are not found
-    let e = exp("delimiter = \",\"").unwrap_err();
+    let e = wheelload::error::chain(&exp("delimiter = \",\"").unwrap_err());
     assert!(e.contains("no `time` column") || e.contains("no column"), "{e}");
     let e = exp("delimiter = \";;\"").unwrap_err();
-    assert!(e.contains("delimiter") && e.contains("one ASCII character"), "{e}");
+    assert!(matches!(&e, experiment::ExperimentError::Field { field, .. } if field == "delimiter") && e.to_string().contains("one ASCII character"), "{e}");
 }

@@ -97,6 +97,41 @@ fn d_gap() -> usize {
     10
 }
 
+/// What can be wrong with an experiment: its file, a field, the vehicle it names, its measurements. Each names
+/// the file and the field, column or sample.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    #[error("{}: cannot read experiment file: {cause}", path.display())]
+    Read { path: PathBuf, cause: std::io::Error },
+    /// TOML syntax, an unknown key, a missing field or a wrong type (the message names the key).
+    #[error("{file}: {message}")]
+    Toml { file: String, message: String },
+    #[error("{file}: {field}: {problem}")]
+    Field { file: String, field: String, problem: String },
+    #[error("{file}: {field}")]
+    Vehicle { file: String, field: &'static str, source: crate::model::vehicle::VehicleError },
+    #[error("{file}: measurements: {cause}")]
+    Measurements { file: String, cause: crate::sim::record::RecordError },
+    /// The measured data (time, gaps, columns).
+    #[error("{file}: {problem}")]
+    Data { file: String, problem: String },
+}
+
+/// For the layers that report errors as messages: the whole chain.
+impl From<ExperimentError> for String {
+    fn from(e: ExperimentError) -> String {
+        crate::error::chain(&e)
+    }
+}
+
+fn field(file: &str, field: &str, problem: String) -> ExperimentError {
+    ExperimentError::Field { file: file.to_string(), field: field.to_string(), problem }
+}
+
+fn data(file: &str, problem: String) -> ExperimentError {
+    ExperimentError::Data { file: file.to_string(), problem }
+}
+
 /// A loaded experiment: resolved vehicle, cleaned measurement (canonical names, SI, uniform step) and notes.
 #[derive(Clone, Debug)]
 pub struct Experiment {
@@ -133,105 +168,105 @@ pub fn unit_factor(u: &str) -> Option<f64> {
 }
 
 /// Reads and checks an experiment file.
-pub fn load(path: &Path) -> Result<Experiment, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read experiment file: {e}", path.display()))?;
+pub fn load(path: &Path) -> Result<Experiment, ExperimentError> {
+    let text = std::fs::read_to_string(path).map_err(|cause| ExperimentError::Read { path: path.to_path_buf(), cause })?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     from_toml_str(&text, path, &base)
 }
 
 /// As [`load`], from text; `file` is used in messages, `base_dir` resolves relative paths.
-pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experiment, String> {
-    let f = file.display();
-    let spec: ExperimentSpec = toml::from_str(text).map_err(|e| format!("{f}: {}", e.to_string().trim_end()))?;
+pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experiment, ExperimentError> {
+    let f = file.display().to_string();
+    let spec: ExperimentSpec = toml::from_str(text).map_err(|e| ExperimentError::Toml { file: f.clone(), message: e.to_string().trim_end().to_string() })?;
     let resolve = |p: &str| if Path::new(p).is_absolute() { PathBuf::from(p) } else { base_dir.join(p) };
     let mut vehicle = match &spec.vehicle {
         None => Vehicle::default_car(),
-        Some(v) => Vehicle::load(&resolve(v)).map_err(|e| format!("{f}: vehicle: {e}"))?,
+        Some(v) => Vehicle::load(&resolve(v)).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "vehicle", source: cause })?,
     };
     for s in &spec.set {
-        vehicle.set(s).map_err(|e| format!("{f}: set: {e}"))?;
+        vehicle.set(s).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "set", source: cause })?;
     }
     if spec.drive.is_empty() {
-        return Err(format!("{f}: drive: needs at least one channel"));
+        return Err(field(&f, "drive", format!("needs at least one channel")));
     }
     if spec.compare.is_empty() {
-        return Err(format!("{f}: compare: needs at least one channel"));
+        return Err(field(&f, "compare", format!("needs at least one channel")));
     }
     if !spec.basquin_exponent.is_finite() || spec.basquin_exponent <= 0.0 {
-        return Err(format!("{f}: basquin_exponent: must be > 0"));
+        return Err(field(&f, "basquin_exponent", format!("must be > 0")));
     }
     let corner = match spec.rig {
         Rig::SuspensionBench => {
-            let c = spec.corner.as_deref().ok_or_else(|| format!("{f}: corner: required for rig = \"suspension_bench\""))?;
-            let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"suspension_bench\"")))?;
+            let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             if spec.drive.len() != 1 {
-                return Err(format!("{f}: drive: the suspension bench takes exactly one travel channel"));
+                return Err(field(&f, "drive", format!("the suspension bench takes exactly one travel channel")));
             }
             Some(c)
         }
         Rig::KcRig => {
-            let c = spec.corner.as_deref().ok_or_else(|| format!("{f}: corner: required for rig = \"kc_rig\""))?;
-            let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"kc_rig\"")))?;
+            let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             let n = c.name();
             let inputs = [format!("susp.{n}.travel"), format!("tire.{n}.Fx"), format!("tire.{n}.Fy"), format!("tire.{n}.Mz")];
             if spec.drive.first() != Some(&inputs[0]) || spec.drive.iter().any(|d| !inputs.contains(d)) {
-                return Err(format!("{f}: drive: the kc_rig takes susp.{n}.travel first, then any of tire.{n}.Fx, .Fy, .Mz"));
+                return Err(field(&f, "drive", format!("the kc_rig takes susp.{n}.travel first, then any of tire.{n}.Fx, .Fy, .Mz")));
             }
             let outputs = crate::sim::rigs::kc_rig::OUTPUTS.map(|q| format!("wheel.{n}.{q}"));
             if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(c)) {
-                return Err(format!("{f}: compare: '{c}' is not a kc_rig output (wheel.{n}.toe, .camber, .lateral, .longitudinal)"));
+                return Err(field(&f, "compare", format!("'{c}' is not a kc_rig output (wheel.{n}.toe, .camber, .lateral, .longitudinal)")));
             }
             Some(c)
         }
         Rig::TireRig => {
-            let c = spec.corner.as_deref().ok_or_else(|| format!("{f}: corner: required for rig = \"tire_rig\""))?;
-            let c = Corner::parse(c).ok_or_else(|| format!("{f}: corner: '{c}' is not FL, FR, RL or RR"))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"tire_rig\"")))?;
+            let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             if let Some(d) = spec.drive.iter().find(|d| !["pad.z", "pad.x", "pad.y", "pad.yaw"].contains(&d.as_str())) {
-                return Err(format!("{f}: drive: '{d}' is not a tyre-rig input (pad.z, pad.x, pad.y, pad.yaw)"));
+                return Err(field(&f, "drive", format!("'{d}' is not a tyre-rig input (pad.z, pad.x, pad.y, pad.yaw)")));
             }
             let outputs = crate::sim::rigs::tire_rig::WRENCH.map(|q| format!("wheel.{}.{q}", c.name()));
             if let Some(x) = spec.compare.iter().find(|x| !outputs.contains(x)) {
-                return Err(format!("{f}: compare: '{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name()));
+                return Err(field(&f, "compare", format!("'{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name())));
             }
             if !spec.speed.is_none_or(|v| v.is_finite() && v >= 0.0) {
-                return Err(format!("{f}: speed: the flat-track's belt speed must be finite and ≥ 0 m/s"));
+                return Err(field(&f, "speed", format!("the flat-track's belt speed must be finite and ≥ 0 m/s")));
             }
             Some(c)
         }
         Rig::SteeringRig => {
             if spec.drive.first().map(String::as_str) != Some("steer.sw_angle") || spec.drive.iter().skip(1).any(|d| d != "steer.rack_load") {
-                return Err(format!("{f}: drive: the steering rig takes steer.sw_angle, then optionally steer.rack_load"));
+                return Err(field(&f, "drive", format!("the steering rig takes steer.sw_angle, then optionally steer.rack_load")));
             }
             let outputs = crate::sim::rigs::steering_rig::OUTPUTS.map(|o| o.0);
             if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(&c.as_str())) {
-                return Err(format!("{f}: compare: '{c}' is not a steering-rig output ({})", outputs.join(", ")));
+                return Err(field(&f, "compare", format!("'{c}' is not a steering-rig output ({})", outputs.join(", "))));
             }
             if !(spec.rack_stiffness.is_finite() && spec.rack_stiffness >= 0.0) || spec.speed.is_some_and(|v| !v.is_finite()) {
-                return Err(format!("{f}: rack_stiffness must be ≥ 0 N/m and speed finite"));
+                return Err(field(&f, "rack_stiffness", "must be ≥ 0 N/m and speed finite".to_string()));
             }
             None
         }
         Rig::Vehicle => {
             if spec.maneuver.is_none() {
-                return Err(format!("{f}: maneuver: required for rig = \"vehicle\""));
+                return Err(field(&f, "maneuver", format!("required for rig = \"vehicle\"")));
             }
             None
         }
     };
     for name in spec.channels.keys() {
         if !spec.drive.contains(name) && !spec.compare.contains(name) {
-            return Err(format!("{f}: channels.{name}: not a drive or compare channel"));
+            return Err(field(&f, &format!("channels.{name}"), format!("not a drive or compare channel")));
         }
     }
     let delimiter = match spec.delimiter.as_deref() {
         None => None,
         Some(d) => match d.as_bytes() {
             [b] if b.is_ascii() && !matches!(b, b'"' | b'\n' | b'\r') => Some(*b),
-            _ => return Err(format!("{f}: delimiter: {d:?} is not one ASCII character other than a quote or a line break")),
+            _ => return Err(field(&f, "delimiter", format!("{d:?} is not one ASCII character other than a quote or a line break"))),
         },
     };
     let mpath = resolve(&spec.measurements);
-    let raw = Record::read_csv_with(&mpath, delimiter).map_err(|e| format!("{f}: measurements: {e}"))?;
+    let raw = Record::read_csv_with(&mpath, delimiter).map_err(|cause| ExperimentError::Measurements { file: f.clone(), cause })?;
     let mut names: Vec<String> = spec.drive.clone();
     for c in &spec.compare {
         if !names.contains(c) {
@@ -243,8 +278,8 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
         let map = spec.channels.get(n).cloned().unwrap_or_default();
         let col = map.column.clone().unwrap_or_else(|| n.clone());
         let unit = map.unit.clone().unwrap_or_default();
-        let k = unit_factor(&unit).ok_or_else(|| format!("{f}: channels.{n}.unit: unknown unit '{unit}'"))?;
-        let x = raw.channel(&col).ok_or_else(|| format!("{}: no column '{col}' (channel {n} of {f})", mpath.display()))?;
+        let k = unit_factor(&unit).ok_or_else(|| field(&f, &format!("channels.{n}.unit"), format!("unknown unit '{unit}'")))?;
+        let x = raw.channel(&col).ok_or_else(|| data(&mpath.display().to_string(), format!("no column '{col}' (channel {n} of {f})")))?;
         cols.push(x.into_iter().map(|v| v * k).collect::<Vec<f64>>());
     }
     let mut notes = Vec::new();
@@ -267,21 +302,21 @@ pub fn clean(
     max_gap: usize,
     file: &str,
     notes: &mut Vec<String>,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), ExperimentError> {
     let n = time.len();
     if n < 50 {
-        return Err(format!("{file}: {n} samples; at least 50 are needed"));
+        return Err(data(file, format!("{n} samples; at least 50 are needed")));
     }
     for k in 0..n {
         if !time[k].is_finite() {
-            return Err(format!("{file}: time is not finite at sample {} (data line {})", k + 1, k + 1));
+            return Err(data(file, format!("time is not finite at sample {} (data line {})", k + 1, k + 1)));
         }
         if k > 0 && time[k] <= time[k - 1] {
-            return Err(format!("{file}: time is not strictly increasing at sample {} ({} after {})", k + 1, time[k], time[k - 1]));
+            return Err(data(file, format!("time is not strictly increasing at sample {} ({} after {})", k + 1, time[k], time[k - 1])));
         }
     }
     if time[n - 1] - time[0] < 1.0 {
-        return Err(format!("{file}: the record lasts {:.3} s; at least 1 s is needed", time[n - 1] - time[0]));
+        return Err(data(file, format!("the record lasts {:.3} s; at least 1 s is needed", time[n - 1] - time[0])));
     }
     for (c, name) in cols.iter_mut().zip(names) {
         let mut k = 0;
@@ -297,10 +332,10 @@ pub fn clean(
             }
             let len = k - s;
             if s == 0 || k == n {
-                return Err(format!("{file}: channel {name}: {len} non-finite samples at the {} of the record", if s == 0 { "start" } else { "end" }));
+                return Err(data(file, format!("channel {name}: {len} non-finite samples at the {} of the record", if s == 0 { "start" } else { "end" })));
             }
             if len > max_gap {
-                return Err(format!("{file}: channel {name}: gap of {len} non-finite samples from t = {} s (max_gap = {max_gap})", time[s]));
+                return Err(data(file, format!("channel {name}: gap of {len} non-finite samples from t = {} s (max_gap = {max_gap})", time[s])));
             }
             let (t0, t1, y0, y1) = (time[s - 1], time[k], c[s - 1], c[k]);
             for j in s..k {
