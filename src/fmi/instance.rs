@@ -26,14 +26,12 @@
 
 use super::logging::{Category, Logger};
 use super::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use super::registry;
 use super::snapshot::{fingerprint, InstancePart, Snapshot};
 use super::status::Status;
 
 #[cfg(test)]
 mod tests;
-
-/// Marks a live instance (checked on every fmi2Component).
-pub(crate) const INSTANCE_MAGIC: u64 = 0x574C_464D_5532_494E; // "WLFMU2IN"
 
 /// The states of FMI 2.0 CS Fig. 9 (`Stepping` = slaveInitialized, `StepFailed` after fmi2Discard).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -123,10 +121,9 @@ type Res<T> = Result<T, Failure>;
 
 use MachineState as S;
 
-/// One FMU instance (what an fmi2Component points to, as a `Box<Instance>`).
-#[repr(C)]
+/// One FMU instance (what an fmi2Component points to, as a `Box<Instance>` recorded in
+/// [`registry::INSTANCES`]).
 pub struct Instance {
-    magic: u64,
     name: String,
     model: Box<dyn CoSimModel>,
     fingerprint: u64,
@@ -155,7 +152,6 @@ impl Instance {
     pub fn new(name: &str, model: Box<dyn CoSimModel>, logger: Logger) -> Instance {
         let fingerprint = fingerprint(model.variables());
         Instance {
-            magic: INSTANCE_MAGIC,
             name: name.to_string(),
             model,
             fingerprint,
@@ -168,18 +164,11 @@ impl Instance {
         }
     }
 
-    /// Whether `p` points to a live instance (best effort: reads the first 8 bytes).
-    ///
-    /// # Safety
-    /// `p` must be NULL or point to at least 8 readable bytes.
-    pub unsafe fn is_live(p: *const Instance) -> bool {
-        !p.is_null() && p.align_offset(8) == 0 && unsafe { std::ptr::addr_of!((*p).magic).read() } == INSTANCE_MAGIC
-    }
-
-    /// Marks the instance dead (before it is freed), so that use after fmi2FreeInstance is detected.
-    pub fn kill(&mut self) {
-        self.log_event("fmi2FreeInstance: freed");
-        self.magic = 0;
+    /// Whether `p` is a live instance: one that abi.rs handed to C (fmi2Instantiate) and did not free. Only
+    /// looks the address up in [`registry::INSTANCES`]; `p` is never read, so it may be anything (NULL, freed,
+    /// foreign).
+    pub fn is_live(p: *const Instance) -> bool {
+        registry::INSTANCES.is_live(p)
     }
 
     pub fn name(&self) -> &str {
@@ -679,10 +668,11 @@ impl Instance {
         self.finish("fmi2SerializedFMUstateSize", r)
     }
 
-    /// fmi2SerializeFMUstate: `out` must be exactly fmi2SerializedFMUstateSize bytes.
-    pub fn serialize_fmu_state(&mut self, s: &Snapshot, out: &mut [u8]) -> Status {
-        let r = self.require(&Self::STATE_STATES).and_then(|_| s.serialize_into(out).map_err(Failure::misuse));
-        self.status_of("fmi2SerializeFMUstate", r)
+    /// fmi2SerializeFMUstate: the bytes, for a buffer of `size` bytes, which must be exactly
+    /// fmi2SerializedFMUstateSize (abi.rs copies them into the importer's buffer).
+    pub fn serialize_fmu_state(&mut self, s: &Snapshot, size: usize) -> Result<Vec<u8>, Status> {
+        let r = self.require(&Self::STATE_STATES).and_then(|_| s.serialize(size).map_err(Failure::misuse));
+        self.finish("fmi2SerializeFMUstate", r)
     }
 
     /// fmi2DeSerializeFMUstate: parses and checks that the state fits this instance's model.

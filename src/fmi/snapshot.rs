@@ -20,9 +20,8 @@
 
 use super::instance::MachineState;
 use super::model::{Causality, VarType, Variability, Variable};
+use super::registry;
 
-/// Marks a live snapshot allocated by this layer (checked on every `fmi2FMUstate` pointer).
-pub(crate) const SNAPSHOT_MAGIC: u64 = 0x574C_5354_4154_4531; // "WLSTATE1"
 pub const FORMAT_MAGIC: &[u8; 5] = b"WLFMU";
 pub const FORMAT_VERSION: u32 = 1;
 const HEADER_LEN: usize = 67;
@@ -41,45 +40,37 @@ pub struct InstancePart {
     pub last_successful_time: f64,
 }
 
-/// What an `fmi2FMUstate` points to (a `Box<Snapshot>`).
-#[repr(C)]
+/// What an `fmi2FMUstate` points to (a `Box<Snapshot>` recorded in [`registry::FMU_STATES`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
-    magic: u64,
     pub instance: InstancePart,
     pub model: Vec<u8>,
 }
 
 impl Snapshot {
     pub fn new(instance: InstancePart, model: Vec<u8>) -> Snapshot {
-        Snapshot { magic: SNAPSHOT_MAGIC, instance, model }
+        Snapshot { instance, model }
     }
 
-    /// Whether `p` points to a live snapshot of this layer (best effort: reads the first 8 bytes).
-    ///
-    /// # Safety
-    /// `p` must be NULL or point to at least 8 readable, 8-aligned bytes.
-    pub unsafe fn is_live(p: *const Snapshot) -> bool {
-        !p.is_null() && p.align_offset(8) == 0 && unsafe { std::ptr::addr_of!((*p).magic).read() } == SNAPSHOT_MAGIC
-    }
-
-    /// Marks the snapshot dead (before it is freed), so that a second free is detected.
-    pub fn kill(&mut self) {
-        self.magic = 0;
+    /// Whether `p` is a live FMU state: one that abi.rs handed to C (fmi2GetFMUstate, fmi2DeSerializeFMUstate)
+    /// and did not free. Only looks the address up in [`registry::FMU_STATES`]; `p` is never read, so it may be
+    /// anything (NULL, freed, foreign, an instance).
+    pub fn is_live(p: *const Snapshot) -> bool {
+        registry::FMU_STATES.is_live(p)
     }
 
     pub fn serialized_len(&self) -> usize {
         HEADER_LEN + self.model.len()
     }
 
-    /// Writes the byte format into `out`, which must be exactly [`Snapshot::serialized_len`] long.
-    pub fn serialize_into(&self, out: &mut [u8]) -> Result<(), String> {
-        if out.len() != self.serialized_len() {
-            return Err(format!("size = {} but the serialized FMU state is {} bytes (see fmi2SerializedFMUstateSize)", out.len(), self.serialized_len()));
+    /// The byte format, for a buffer of `size` bytes, which must be exactly [`Snapshot::serialized_len`].
+    pub fn serialize(&self, size: usize) -> Result<Vec<u8>, String> {
+        if size != self.serialized_len() {
+            return Err(format!("size = {size} but the serialized FMU state is {} bytes (see fmi2SerializedFMUstateSize)", self.serialized_len()));
         }
         let i = &self.instance;
         let flags = (i.terminated as u8) | (i.stop_time.is_some() as u8) << 1 | (i.tolerance.is_some() as u8) << 2 | (i.experiment_set as u8) << 3;
-        let mut w = Vec::with_capacity(out.len());
+        let mut w = Vec::with_capacity(size);
         w.extend_from_slice(FORMAT_MAGIC);
         w.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         w.extend_from_slice(&i.fingerprint.to_le_bytes());
@@ -90,8 +81,8 @@ impl Snapshot {
         }
         w.extend_from_slice(&(self.model.len() as u64).to_le_bytes());
         w.extend_from_slice(&self.model);
-        out.copy_from_slice(&w);
-        Ok(())
+        debug_assert_eq!(w.len(), size);
+        Ok(w)
     }
 
     /// Parses the byte format.
@@ -188,9 +179,7 @@ mod tests {
     }
 
     fn bytes(s: &Snapshot) -> Vec<u8> {
-        let mut b = vec![0; s.serialized_len()];
-        s.serialize_into(&mut b).unwrap();
-        b
+        s.serialize(s.serialized_len()).unwrap()
     }
 
     #[test]
@@ -224,16 +213,20 @@ mod tests {
         let mut bad_flags = b.clone();
         bad_flags[18] |= 0x80;
         assert!(Snapshot::deserialize(&bad_flags).unwrap_err().contains("flags"));
-        let mut out = vec![0; s.serialized_len() + 1];
-        assert!(s.serialize_into(&mut out).unwrap_err().contains("size"));
+        assert!(s.serialize(s.serialized_len() + 1).unwrap_err().contains("size"));
     }
 
     #[test]
     fn liveness() {
-        let mut s = Box::new(sample());
-        assert!(unsafe { Snapshot::is_live(&*s) });
-        s.kill();
-        assert!(!unsafe { Snapshot::is_live(&*s) });
-        assert!(!unsafe { Snapshot::is_live(std::ptr::null()) });
+        let not_handed_out = Box::new(sample());
+        assert!(!Snapshot::is_live(&*not_handed_out), "a Snapshot is live only once handed to C");
+        let p = registry::FMU_STATES.into_raw(Box::new(sample()));
+        assert!(Snapshot::is_live(p));
+        assert!(!Snapshot::is_live(p.cast::<u8>().wrapping_add(8).cast()));
+        // SAFETY: p is live and no reference to it is used.
+        let back = unsafe { registry::FMU_STATES.take(p) }.expect("live");
+        assert!(!Snapshot::is_live(p), "taken back (still allocated in `back`, so the address is not reused)");
+        assert_eq!(*back, sample());
+        assert!(!Snapshot::is_live(std::ptr::null()));
     }
 }

@@ -380,8 +380,8 @@ fn serialize_into_a_new_instance_continues_bit_identically() {
     run(&mut a, 17, 0.007);
     let snap = a.get_fmu_state().unwrap();
     let n = a.serialized_fmu_state_size(&snap).unwrap();
-    let mut bytes = vec![0u8; n];
-    assert_eq!(a.serialize_fmu_state(&snap, &mut bytes), Status::Ok);
+    let bytes = a.serialize_fmu_state(&snap, n).unwrap();
+    assert_eq!(bytes.len(), n);
     assert_eq!(&bytes[..5], b"WLFMU");
     let expected = run(&mut a, 30, 0.007);
 
@@ -399,10 +399,9 @@ fn serialization_rejections() {
     let mut a = running(None);
     let snap = a.get_fmu_state().unwrap();
     let n = a.serialized_fmu_state_size(&snap).unwrap();
-    let mut short = vec![0u8; n - 1];
-    assert_eq!(a.serialize_fmu_state(&snap, &mut short), Status::Error);
-    let mut bytes = vec![0u8; n];
-    assert_eq!(a.serialize_fmu_state(&snap, &mut bytes), Status::Ok);
+    assert_eq!(a.serialize_fmu_state(&snap, n - 1).err(), Some(Status::Error));
+    assert!(last_msg(&a).contains(&format!("size = {} but the serialized FMU state is {n} bytes", n - 1)), "{}", last_msg(&a));
+    let bytes = a.serialize_fmu_state(&snap, n).unwrap();
     let mut bad = bytes.clone();
     bad[1] = b'X';
     assert_eq!(a.deserialize_fmu_state(&bad).err(), Some(Status::Error));
