@@ -9,6 +9,9 @@
 // `!(x > 0.0)` is how this crate rejects NaN together with the out-of-range values; `partial_cmp` spelled out
 // would hide that intent, not show it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Every `unsafe` block says why it is sound (the FMI layer, `fmi::abi`, is where they are), and no unsafe
+// operation hides in an `unsafe fn` without a block of its own.
+#![deny(clippy::undocumented_unsafe_blocks, unsafe_op_in_unsafe_fn)]
 
 pub mod analysis;
 pub mod cli;
