@@ -109,9 +109,9 @@ pub enum ExperimentError {
     #[error("{file}: {field}: {problem}")]
     Field { file: String, field: String, problem: String },
     #[error("{file}: {field}")]
-    Vehicle { file: String, field: &'static str, source: crate::model::vehicle::VehicleError },
+    Vehicle { file: String, field: &'static str, source: Box<crate::model::vehicle::VehicleError> },
     #[error("{file}: measurements: {cause}")]
-    Measurements { file: String, cause: crate::sim::record::RecordError },
+    Measurements { file: String, cause: Box<crate::sim::record::RecordError> },
     /// The measured data (time, gaps, columns).
     #[error("{file}: {problem}")]
     Data { file: String, problem: String },
@@ -124,12 +124,12 @@ impl From<ExperimentError> for String {
     }
 }
 
-fn field(file: &str, field: &str, problem: String) -> ExperimentError {
-    ExperimentError::Field { file: file.to_string(), field: field.to_string(), problem }
+fn field(file: &str, field: &str, problem: impl Into<String>) -> ExperimentError {
+    ExperimentError::Field { file: file.to_string(), field: field.to_string(), problem: problem.into() }
 }
 
-fn data(file: &str, problem: String) -> ExperimentError {
-    ExperimentError::Data { file: file.to_string(), problem }
+fn data(file: &str, problem: impl Into<String>) -> ExperimentError {
+    ExperimentError::Data { file: file.to_string(), problem: problem.into() }
 }
 
 /// A loaded experiment: resolved vehicle, cleaned measurement (canonical names, SI, uniform step) and notes.
@@ -181,31 +181,31 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
     let resolve = |p: &str| if Path::new(p).is_absolute() { PathBuf::from(p) } else { base_dir.join(p) };
     let mut vehicle = match &spec.vehicle {
         None => Vehicle::default_car(),
-        Some(v) => Vehicle::load(&resolve(v)).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "vehicle", source: cause })?,
+        Some(v) => Vehicle::load(&resolve(v)).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "vehicle", source: Box::new(cause) })?,
     };
     for s in &spec.set {
-        vehicle.set(s).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "set", source: cause })?;
+        vehicle.set(s).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "set", source: Box::new(cause) })?;
     }
     if spec.drive.is_empty() {
-        return Err(field(&f, "drive", format!("needs at least one channel")));
+        return Err(field(&f, "drive", "needs at least one channel"));
     }
     if spec.compare.is_empty() {
-        return Err(field(&f, "compare", format!("needs at least one channel")));
+        return Err(field(&f, "compare", "needs at least one channel"));
     }
     if !spec.basquin_exponent.is_finite() || spec.basquin_exponent <= 0.0 {
-        return Err(field(&f, "basquin_exponent", format!("must be > 0")));
+        return Err(field(&f, "basquin_exponent", "must be > 0"));
     }
     let corner = match spec.rig {
         Rig::SuspensionBench => {
-            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"suspension_bench\"")))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", "required for rig = \"suspension_bench\""))?;
             let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             if spec.drive.len() != 1 {
-                return Err(field(&f, "drive", format!("the suspension bench takes exactly one travel channel")));
+                return Err(field(&f, "drive", "the suspension bench takes exactly one travel channel"));
             }
             Some(c)
         }
         Rig::KcRig => {
-            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"kc_rig\"")))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", "required for rig = \"kc_rig\""))?;
             let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             let n = c.name();
             let inputs = [format!("susp.{n}.travel"), format!("tire.{n}.Fx"), format!("tire.{n}.Fy"), format!("tire.{n}.Mz")];
@@ -219,7 +219,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             Some(c)
         }
         Rig::TireRig => {
-            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", format!("required for rig = \"tire_rig\"")))?;
+            let c = spec.corner.as_deref().ok_or_else(|| field(&f, "corner", "required for rig = \"tire_rig\""))?;
             let c = Corner::parse(c).ok_or_else(|| field(&f, "corner", format!("'{c}' is not FL, FR, RL or RR")))?;
             if let Some(d) = spec.drive.iter().find(|d| !["pad.z", "pad.x", "pad.y", "pad.yaw"].contains(&d.as_str())) {
                 return Err(field(&f, "drive", format!("'{d}' is not a tyre-rig input (pad.z, pad.x, pad.y, pad.yaw)")));
@@ -229,33 +229,33 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
                 return Err(field(&f, "compare", format!("'{x}' is not a tyre-rig output (wheel.{}.Fx … .Mz)", c.name())));
             }
             if !spec.speed.is_none_or(|v| v.is_finite() && v >= 0.0) {
-                return Err(field(&f, "speed", format!("the flat-track's belt speed must be finite and ≥ 0 m/s")));
+                return Err(field(&f, "speed", "the flat-track's belt speed must be finite and ≥ 0 m/s"));
             }
             Some(c)
         }
         Rig::SteeringRig => {
             if spec.drive.first().map(String::as_str) != Some("steer.sw_angle") || spec.drive.iter().skip(1).any(|d| d != "steer.rack_load") {
-                return Err(field(&f, "drive", format!("the steering rig takes steer.sw_angle, then optionally steer.rack_load")));
+                return Err(field(&f, "drive", "the steering rig takes steer.sw_angle, then optionally steer.rack_load"));
             }
             let outputs = crate::sim::rigs::steering_rig::OUTPUTS.map(|o| o.0);
             if let Some(c) = spec.compare.iter().find(|c| !outputs.contains(&c.as_str())) {
                 return Err(field(&f, "compare", format!("'{c}' is not a steering-rig output ({})", outputs.join(", "))));
             }
             if !(spec.rack_stiffness.is_finite() && spec.rack_stiffness >= 0.0) || spec.speed.is_some_and(|v| !v.is_finite()) {
-                return Err(field(&f, "rack_stiffness", "must be ≥ 0 N/m and speed finite".to_string()));
+                return Err(field(&f, "rack_stiffness", "must be ≥ 0 N/m and speed finite"));
             }
             None
         }
         Rig::Vehicle => {
             if spec.maneuver.is_none() {
-                return Err(field(&f, "maneuver", format!("required for rig = \"vehicle\"")));
+                return Err(field(&f, "maneuver", "required for rig = \"vehicle\""));
             }
             None
         }
     };
     for name in spec.channels.keys() {
         if !spec.drive.contains(name) && !spec.compare.contains(name) {
-            return Err(field(&f, &format!("channels.{name}"), format!("not a drive or compare channel")));
+            return Err(field(&f, &format!("channels.{name}"), "not a drive or compare channel"));
         }
     }
     let delimiter = match spec.delimiter.as_deref() {
@@ -266,7 +266,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
         },
     };
     let mpath = resolve(&spec.measurements);
-    let raw = Record::read_csv_with(&mpath, delimiter).map_err(|cause| ExperimentError::Measurements { file: f.clone(), cause })?;
+    let raw = Record::read_csv_with(&mpath, delimiter).map_err(|cause| ExperimentError::Measurements { file: f.clone(), cause: Box::new(cause) })?;
     let mut names: Vec<String> = spec.drive.clone();
     for c in &spec.compare {
         if !names.contains(c) {
