@@ -90,7 +90,7 @@ pub fn write_member(
     let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
     let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
     let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
-    package::write_fmu(&files, "wheelload", &desc, 0.001, binary, out)
+    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, binary, out)?)
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.

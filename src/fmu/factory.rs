@@ -3,18 +3,22 @@
 //! `fmi2Instantiate` is exported here, on [`instantiate`].
 
 use crate::fmi::model::CoSimModel;
+use crate::fmu::error::FmuError;
 use crate::fmu::resources::ResourceFiles;
 use std::path::Path;
 
+/// The model of the FMU whose resources are in `resources`, if its GUID is `guid` (the `fmi::abi::ModelFactory`:
+/// its message is what fmi2Instantiate logs).
 pub fn instantiate(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, String> {
+    Ok(model(resources, guid)?)
+}
+
+fn model(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, FmuError> {
     let files = ResourceFiles::read(resources)?;
     let model = files.model(resources)?;
     let expected = files.guid(model.variables());
     if expected != guid {
-        return Err(format!(
-            "GUID mismatch: the importer passed {guid}, this binary and its resources give {expected} \
-             (modelDescription.xml and binary/resources do not belong together)"
-        ));
+        return Err(FmuError::Guid { given: guid.to_string(), expected });
     }
     Ok(model)
 }

@@ -8,6 +8,7 @@
 use crate::fmi::abi::COSIMULATION_CAPABILITIES;
 use crate::fmi::logging::LOG_CATEGORIES;
 use crate::fmi::model::{Causality, VarType, Variability, Variable};
+use crate::fmu::error::FmuError;
 use crate::fmu::units;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -31,29 +32,29 @@ fn attr_num(x: f64) -> String {
 
 pub(crate) type W = Writer<Vec<u8>>;
 
-pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), FmuError> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
     }
-    w.write_event(Event::Empty(e)).map_err(|e| e.to_string())
+    w.write_event(Event::Empty(e)).map_err(FmuError::xml)
 }
 
-pub(crate) fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+pub(crate) fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) -> Result<(), FmuError> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
     }
-    w.write_event(Event::Start(e)).map_err(|e| e.to_string())
+    w.write_event(Event::Start(e)).map_err(FmuError::xml)
 }
 
-pub(crate) fn close(w: &mut W, name: &str) -> Result<(), String> {
-    w.write_event(Event::End(BytesEnd::new(name))).map_err(|e| e.to_string())
+pub(crate) fn close(w: &mut W, name: &str) -> Result<(), FmuError> {
+    w.write_event(Event::End(BytesEnd::new(name))).map_err(FmuError::xml)
 }
 
-pub fn write(d: &Description, vars: &[Variable]) -> Result<String, String> {
+pub fn write(d: &Description, vars: &[Variable]) -> Result<String, FmuError> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(|e| e.to_string())?;
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(FmuError::xml)?;
     open(
         &mut w,
         "fmiModelDescription",
@@ -185,7 +186,7 @@ pub fn write(d: &Description, vars: &[Variable]) -> Result<String, String> {
     }
     close(&mut w, "ModelStructure")?;
     close(&mut w, "fmiModelDescription")?;
-    let mut s = String::from_utf8(w.into_inner()).map_err(|e| e.to_string())?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(FmuError::xml)?;
     s.push('\n');
     Ok(s)
 }

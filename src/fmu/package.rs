@@ -3,6 +3,7 @@
 //! file and renamed, so a failed export leaves no partial FMU.
 
 use crate::fmi::model::{Causality, Variable};
+use crate::fmu::error::FmuError;
 use crate::fmu::model_description::{self, Description};
 use crate::fmu::resources::ResourceFiles;
 use std::io::Write;
@@ -66,7 +67,7 @@ fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable], k
 }
 
 /// The model description of a set of resources (the XML the snapshot test compares).
-pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64) -> Result<(String, String, usize, Vec<Variable>), String> {
+pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64) -> Result<(String, String, usize, Vec<Variable>), FmuError> {
     let dir = std::env::temp_dir();
     let model = files.model(&dir)?;
     let vars = model.variables().to_vec();
@@ -85,9 +86,9 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
 }
 
 /// Writes `out` (an .fmu) from resources and the FMU binary (the crate's cdylib).
-pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binary: &Path, out: &Path) -> Result<Exported, String> {
+pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binary: &Path, out: &Path) -> Result<Exported, FmuError> {
     let (xml, guid, n, vars) = describe(files, name, description, step)?;
-    let so = std::fs::read(binary).map_err(|e| format!("FMU binary {}: {e} (build it with `cargo build --release`)", binary.display()))?;
+    let so = std::fs::read(binary).map_err(|e| FmuError::Binary(format!("FMU binary {}: {e} (build it with `cargo build --release`)", binary.display())))?;
     let suffix = if cfg!(target_os = "windows") {
         "dll"
     } else if cfg!(target_os = "macos") {
@@ -106,30 +107,31 @@ pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64
 
 /// Writes a zip of `entries` (path in the archive, bytes) to a temporary file beside `out` and renames it, so a
 /// failed write leaves no partial archive (FMUs and SSPs).
-pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
+pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Result<(), FmuError> {
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("zip"), std::process::id()));
-    let result = (|| -> Result<(), String> {
-        let f = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    let zip_err = |e: &dyn std::fmt::Display| FmuError::Zip { path: tmp.clone(), problem: e.to_string() };
+    let result = (|| -> Result<(), FmuError> {
+        let f = std::fs::File::create(&tmp).map_err(|cause| FmuError::Io { path: tmp.clone(), cause })?;
         let mut z = zip::ZipWriter::new(f);
         let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         for (path, bytes) in entries {
-            z.start_file(path.as_str(), opt).map_err(|e| e.to_string())?;
-            z.write_all(bytes).map_err(|e| e.to_string())?;
+            z.start_file(path.as_str(), opt).map_err(|e| zip_err(&e))?;
+            z.write_all(bytes).map_err(|e| zip_err(&e))?;
         }
-        z.finish().map_err(|e| e.to_string())?;
+        z.finish().map_err(|e| zip_err(&e))?;
         Ok(())
     })();
     if let Err(e) = result {
         let _ = std::fs::remove_file(&tmp);
         return Err(e);
     }
-    std::fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))
+    std::fs::rename(&tmp, out).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })
 }
 
 /// Where the FMU binary (the crate's cdylib) is: `$WHEELLOAD_FMU_BINARY`, else next to the running executable
 /// (or one level up, for test executables in target/<profile>/deps).
-pub fn find_binary() -> Result<PathBuf, String> {
+pub fn find_binary() -> Result<PathBuf, FmuError> {
     if let Ok(p) = std::env::var("WHEELLOAD_FMU_BINARY") {
         return Ok(PathBuf::from(p));
     }
@@ -140,7 +142,7 @@ pub fn find_binary() -> Result<PathBuf, String> {
     } else {
         "libwheelload.so"
     };
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let exe = std::env::current_exe().map_err(|e| FmuError::Binary(format!("the running executable: {e}")))?;
     let mut dir = exe.parent().map(Path::to_path_buf);
     for _ in 0..2 {
         if let Some(d) = &dir {
@@ -152,5 +154,8 @@ pub fn find_binary() -> Result<PathBuf, String> {
             dir = d.parent().map(Path::to_path_buf);
         }
     }
-    Err(format!("cannot find the FMU binary {name} next to {}: build with `cargo build --release` or set WHEELLOAD_FMU_BINARY", exe.display()))
+    Err(FmuError::Binary(format!(
+        "cannot find the FMU binary {name} next to {}: build with `cargo build --release` or set WHEELLOAD_FMU_BINARY",
+        exe.display()
+    )))
 }

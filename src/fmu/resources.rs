@@ -5,6 +5,7 @@
 //! The exporter writes these files and the binary reads the same bytes, so the GUID both derive agrees.
 
 use crate::fmi::model::{CoSimModel, Variable};
+use crate::fmu::error::FmuError;
 use crate::fmu::guid;
 use crate::fmu::subsystem_fmu::SubsystemFmu;
 use crate::fmu::vehicle_fmu::VehicleFmu;
@@ -21,20 +22,24 @@ pub const ROAD: &str = "road.toml";
 /// The files of a vehicle FMU's resources, as (name, bytes).
 pub struct ResourceFiles(pub Vec<(String, Vec<u8>)>);
 
+fn resource(name: &str, problem: impl std::fmt::Display) -> FmuError {
+    FmuError::Resource { name: name.to_string(), problem: problem.to_string() }
+}
+
 impl ResourceFiles {
-    pub fn for_vehicle(vehicle: &Vehicle, road: Option<&toml::Table>) -> Result<Self, String> {
+    pub fn for_vehicle(vehicle: &Vehicle, road: Option<&toml::Table>) -> Result<Self, FmuError> {
         Self::with_config(vehicle, road, "kind = \"vehicle\"\n")
     }
 
     /// Resources of a subsystem FMU: the whole vehicle file (its neighbours' design data), the tyre file and,
     /// for a tyre, its road.
-    pub fn for_subsystem(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>) -> Result<Self, String> {
+    pub fn for_subsystem(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
         let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
         let road = if kind == Kind::Tire { road } else { None };
         Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}", kind.name()))
     }
 
-    fn with_config(vehicle: &Vehicle, road: Option<&toml::Table>, config: &str) -> Result<Self, String> {
+    fn with_config(vehicle: &Vehicle, road: Option<&toml::Table>, config: &str) -> Result<Self, FmuError> {
         let mut v = vehicle.clone();
         v.params.tire.file = TIRE.to_string();
         let mut files = vec![
@@ -43,19 +48,19 @@ impl ResourceFiles {
             (TIRE.to_string(), vehicle.tire_text.clone().into_bytes()),
         ];
         if let Some(r) = road {
-            files.push((ROAD.to_string(), toml::to_string(r).map_err(|e| e.to_string())?.into_bytes()));
+            files.push((ROAD.to_string(), toml::to_string(r).map_err(|e| resource(ROAD, e))?.into_bytes()));
         }
         Ok(Self(files))
     }
 
-    pub fn read(dir: &Path) -> Result<Self, String> {
+    pub fn read(dir: &Path) -> Result<Self, FmuError> {
         let mut files = Vec::new();
         for name in [CONFIG, VEHICLE, TIRE, ROAD] {
             let p = dir.join(name);
             match std::fs::read(&p) {
                 Ok(b) => files.push((name.to_string(), b)),
                 Err(_) if name == ROAD => {}
-                Err(e) => return Err(format!("{}: {e}", p.display())),
+                Err(cause) => return Err(FmuError::Io { path: p, cause }),
             }
         }
         Ok(Self(files))
@@ -65,29 +70,29 @@ impl ResourceFiles {
         self.0.iter().find(|(n, _)| n == name).map(|(_, b)| b.as_slice())
     }
 
-    fn text(&self, name: &str) -> Result<&str, String> {
-        let b = self.get(name).ok_or_else(|| format!("resources: {name} is missing"))?;
-        std::str::from_utf8(b).map_err(|_| format!("resources: {name} is not UTF-8"))
+    fn text(&self, name: &str) -> Result<&str, FmuError> {
+        let b = self.get(name).ok_or_else(|| resource(name, "missing"))?;
+        std::str::from_utf8(b).map_err(|_| resource(name, "not UTF-8"))
     }
 
     /// Builds the model these files describe. `dir` resolves relative paths (CRG road files).
-    pub fn model(&self, dir: &Path) -> Result<Box<dyn CoSimModel>, String> {
-        let config: toml::Table = self.text(CONFIG)?.parse().map_err(|e| format!("resources {CONFIG}: {e}"))?;
+    pub fn model(&self, dir: &Path) -> Result<Box<dyn CoSimModel>, FmuError> {
+        let config: toml::Table = self.text(CONFIG)?.parse().map_err(|e| resource(CONFIG, e))?;
         let vehicle = Vehicle::from_parts(self.text(VEHICLE)?, &format!("resources {VEHICLE}"), self.text(TIRE)?, &format!("resources {TIRE}"))?;
         let road = match self.get(ROAD) {
-            Some(_) => Some(self.text(ROAD)?.parse::<toml::Table>().map_err(|e| format!("resources {ROAD}: {e}"))?),
+            Some(_) => Some(self.text(ROAD)?.parse::<toml::Table>().map_err(|e| resource(ROAD, e))?),
             None => None,
         };
         let kind = config.get("kind").and_then(|k| k.as_str());
         if kind == Some("vehicle") {
-            return Ok(Box::new(VehicleFmu::new(vehicle, road, dir)?));
+            return Ok(Box::new(VehicleFmu::new(vehicle, road, dir).map_err(FmuError::Model)?));
         }
-        let kind = kind.and_then(Kind::parse).ok_or_else(|| format!("resources {CONFIG}: unknown model kind {kind:?}"))?;
+        let kind = kind.and_then(Kind::parse).ok_or_else(|| resource(CONFIG, format!("unknown model kind {kind:?}")))?;
         let corner = match config.get("corner").and_then(|c| c.as_str()) {
-            Some(c) => Some(Corner::parse(c).ok_or_else(|| format!("resources {CONFIG}: unknown corner {c:?}"))?),
+            Some(c) => Some(Corner::parse(c).ok_or_else(|| resource(CONFIG, format!("unknown corner {c:?}")))?),
             None => None,
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir)?))
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir).map_err(FmuError::Model)?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).

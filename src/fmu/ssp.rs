@@ -6,6 +6,7 @@
 //! parameter bindings itself: pass `read_ssv(ssp, 'resources/parameters.ssv')` as its `parameter_set`.
 
 use crate::fmi::model::{Causality, VarType, Variable};
+use crate::fmu::error::FmuError;
 use crate::fmu::model_description::{close, empty, open, W};
 use crate::fmu::package::write_zip_atomic;
 use crate::sim::subsystem::connections;
@@ -34,7 +35,7 @@ impl Component {
     }
 }
 
-fn connector(w: &mut W, name: &str, kind: &str, unit: &str) -> Result<(), String> {
+fn connector(w: &mut W, name: &str, kind: &str, unit: &str) -> Result<(), FmuError> {
     open(w, "ssd:Connector", &[("name", name.to_string()), ("kind", kind.to_string())])?;
     let attrs: Vec<(&str, String)> = if unit.is_empty() { vec![] } else { vec![("unit", unit.to_string())] };
     empty(w, "ssc:Real", &attrs)?;
@@ -42,10 +43,10 @@ fn connector(w: &mut W, name: &str, kind: &str, unit: &str) -> Result<(), String
 }
 
 /// SystemStructure.ssd for the components; `outputs` are component outputs also exposed by the system.
-pub fn system_structure(name: &str, components: &[Component], outputs: &[String], stop_time: f64) -> Result<String, String> {
+pub fn system_structure(name: &str, components: &[Component], outputs: &[String], stop_time: f64) -> Result<String, FmuError> {
     let table: Vec<(String, Vec<String>, Vec<String>)> =
         components.iter().map(|c| (c.name.clone(), c.names(Causality::Input), c.names(Causality::Output))).collect();
-    let conns = connections(&table)?;
+    let conns = connections(&table).map_err(FmuError::Model)?;
     let unit_of = |n: &str| components.iter().flat_map(|c| c.vars.iter()).find(|v| v.name == n).map(|v| v.unit.clone()).unwrap_or_default();
     let mut system_inputs: Vec<String> = Vec::new();
     for ((from, n), _) in &conns {
@@ -54,7 +55,7 @@ pub fn system_structure(name: &str, components: &[Component], outputs: &[String]
         }
     }
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(|e| e.to_string())?;
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(FmuError::xml)?;
     open(
         &mut w,
         "ssd:SystemStructureDescription",
@@ -93,21 +94,21 @@ pub fn system_structure(name: &str, components: &[Component], outputs: &[String]
         empty(&mut w, "ssd:Connection", &attrs)?;
     }
     for n in outputs {
-        let src = table.iter().find(|(_, _, outs)| outs.contains(n)).ok_or_else(|| format!("system output {n}: no component has it"))?;
+        let src = table.iter().find(|(_, _, outs)| outs.contains(n)).ok_or_else(|| FmuError::Model(format!("system output {n}: no component has it")))?;
         empty(&mut w, "ssd:Connection", &[("startElement", src.0.clone()), ("startConnector", n.clone()), ("endConnector", n.clone())])?;
     }
     close(&mut w, "ssd:Connections")?;
     close(&mut w, "ssd:System")?;
     empty(&mut w, "ssd:DefaultExperiment", &[("startTime", "0".into()), ("stopTime", format!("{stop_time:?}"))])?;
     close(&mut w, "ssd:SystemStructureDescription")?;
-    String::from_utf8(w.into_inner()).map_err(|e| e.to_string())
+    String::from_utf8(w.into_inner()).map_err(FmuError::xml)
 }
 
 /// The parameter set: every Real parameter of every component at its start value, plus `overrides`
 /// (`(component, parameter, value)`).
-pub fn parameter_values(components: &[Component], overrides: &[(String, String, f64)]) -> Result<String, String> {
+pub fn parameter_values(components: &[Component], overrides: &[(String, String, f64)]) -> Result<String, FmuError> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(|e| e.to_string())?;
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(FmuError::xml)?;
     open(&mut w, "ssv:ParameterSet", &[("version", "1.0".into()), ("name", "parameters".into()), ("xmlns:ssv", NS_SSV.into())])?;
     open(&mut w, "ssv:Parameters", &[])?;
     for c in components {
@@ -124,11 +125,11 @@ pub fn parameter_values(components: &[Component], overrides: &[(String, String, 
     }
     close(&mut w, "ssv:Parameters")?;
     close(&mut w, "ssv:ParameterSet")?;
-    String::from_utf8(w.into_inner()).map_err(|e| e.to_string())
+    String::from_utf8(w.into_inner()).map_err(FmuError::xml)
 }
 
 /// Writes the .ssp (zip) atomically: SSD, parameter set and the FMUs.
-pub fn write_ssp(out: &Path, ssd: &str, ssv: &str, components: &[Component]) -> Result<(), String> {
+pub fn write_ssp(out: &Path, ssd: &str, ssv: &str, components: &[Component]) -> Result<(), FmuError> {
     let sources: Vec<String> = components.iter().map(|c| c.source()).collect();
     let mut entries: Vec<(String, &[u8])> = vec![("SystemStructure.ssd".into(), ssd.as_bytes()), (PARAMETERS.into(), ssv.as_bytes())];
     entries.extend(sources.into_iter().zip(components).map(|(src, c)| (src, c.fmu.as_slice())));

@@ -2,6 +2,7 @@
 //! Notation: factors separated by a space or '.', one optional '/', integer exponents written after the symbol
 //! (`kg m2`, `N.m`, `m/s2`, `Nm s/rad`). An unknown symbol is an error naming it, so no variable can reach
 //! the XML with an undefined unit.
+use crate::fmu::error::FmuError;
 
 /// Exponents of kg, m, s, A, K, mol, cd, rad.
 pub type Exponents = [i32; 8];
@@ -31,7 +32,7 @@ fn factor(tok: &str) -> Result<Exponents, String> {
 }
 
 /// Base-unit exponents of a unit string ("" is dimensionless).
-pub fn exponents(unit: &str) -> Result<Exponents, String> {
+pub fn exponents(unit: &str) -> Result<Exponents, FmuError> {
     let mut total = [0; 8];
     let (num, den) = match unit.split_once('/') {
         Some((n, d)) => (n, d),
@@ -39,7 +40,7 @@ pub fn exponents(unit: &str) -> Result<Exponents, String> {
     };
     for (part, sign) in [(num, 1), (den, -1)] {
         for tok in part.split([' ', '.', '*']).filter(|t| !t.is_empty()) {
-            let f = factor(tok).map_err(|e| format!("unit '{unit}': {e}"))?;
+            let f = factor(tok).map_err(|problem| FmuError::Unit { unit: unit.to_string(), problem })?;
             for k in 0..8 {
                 total[k] += sign * f[k];
             }
