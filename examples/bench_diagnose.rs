@@ -1,6 +1,6 @@
 //! Benchmark: diagnose plus the refit with the named effect on a 60 s suspension-bench record at 1 kHz
 //! (generated with a hidden strut friction, 3 % spring mismatch, 1 % noise). Best of three.
-//! Run: `cargo run --release --example bench_diagnose` (figures go into README).
+//! Run: `cargo run --release --example bench_diagnose` (figures in docs/validation.md).
 
 use std::time::Instant;
 use wheelload::analysis::add_effect::fit_with_effect;

@@ -1,6 +1,6 @@
 //! Benchmark: real-time factor of every built-in manoeuvre on one core at the default step, and how much the
 //! wheel loads change against a quarter of that step (RMS difference over the channel's range, worst channel).
-//! Run: `cargo run --release --example bench_maneuvers` (figures go into README).
+//! Run: `cargo run --release --example bench_maneuvers` (figures in docs/validation.md).
 
 use std::time::Instant;
 use wheelload::model::vehicle::Vehicle;

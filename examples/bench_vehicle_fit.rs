@@ -2,7 +2,7 @@
 //! at 80 km/h, recorded every 6 ms with a hidden kingpin friction, 5 % yaw-inertia and −3 % steer-gain mismatch,
 //! 1 % noise on yaw rate, a_y, steering torque and front wheel loads): the two base parameters, the friction
 //! amplitude and three further keys. Best of three; prints the wall time and the fitted values.
-//! Run: `cargo run --release --example bench_vehicle_fit` (figures go into README).
+//! Run: `cargo run --release --example bench_vehicle_fit` (figures in docs/validation.md).
 
 use std::time::Instant;
 use wheelload::analysis::add_effect::{fit_with_effect, report};

@@ -26,7 +26,7 @@ fn demo_names_the_hidden_effect_and_the_error_falls() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(v["diagnosis"]["candidates"][0]["name"], "strut_friction");
-    // The fields a CI gate reads (README, JSON fields): the winner, its look-alikes, the unseeable candidates.
+    // The fields a CI gate reads (docs/json.md): the winner, its look-alikes, the unseeable candidates.
     assert_eq!(v["diagnosis"]["winner"]["name"], "strut_friction");
     assert!(v["diagnosis"]["winner"]["look_alikes"].as_array().is_some_and(|a| a.is_empty()), "{}", v["diagnosis"]["winner"]);
     assert!(v["diagnosis"]["not_identifiable"].is_array() && v["diagnosis"]["verdict"].as_str().unwrap().starts_with("missing effect: strut_friction"));

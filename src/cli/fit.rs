@@ -55,7 +55,7 @@ fn kc(a: &Args, corner: Corner) -> Result<(), String> {
     write_vehicle(a.out, &fit.vehicle)
 }
 
-/// The JSON fields of one LM fit (README "JSON fields": fit).
+/// The JSON fields of one LM fit (docs/json.md: fit).
 fn fit_json(r: &crate::analysis::fit::FitResult) -> serde_json::Value {
     serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination})
 }
