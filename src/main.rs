@@ -71,9 +71,10 @@ enum Command {
         #[arg(long)]
         vehicle: Option<PathBuf>,
     },
-    /// Run a rig with prescribed inputs (suspension_bench: corner fixed at the body, wheel centre moved).
+    /// Run a rig with prescribed inputs: suspension_bench (corner fixed at the body, wheel centre moved), kc_rig,
+    /// steering_rig or tire_rig (standing pad, or a flat-track with --speed).
     Rig {
-        /// Rig name: suspension_bench.
+        /// Rig name: suspension_bench, kc_rig, steering_rig or tire_rig.
         name: String,
         #[arg(long)]
         vehicle: Option<PathBuf>,
@@ -192,7 +193,7 @@ enum Command {
         json: Option<PathBuf>,
     },
     /// Rank the catalogue's effects by the share of the residual each explains after the base parameters
-    /// re-tune (orthogonalised sensitivities), confirm the best by a refit (suspension-bench experiments).
+    /// re-tune (orthogonalised sensitivities), confirm the best by a refit (an experiment of any rig).
     Diagnose {
         experiment: PathBuf,
         #[arg(long)]

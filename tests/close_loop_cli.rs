@@ -99,3 +99,32 @@ fn export_and_rig_write_their_json() {
     let force = v["channels"].as_array().unwrap().iter().find(|c| c["name"] == "bench.force").expect("bench.force");
     assert!(force["max"].as_f64().unwrap() > force["min"].as_f64().unwrap());
 }
+
+#[test]
+fn a_candidate_failing_two_identifiability_guards_is_listed_once() {
+    // A noise-free slow triangle of a car with strut friction: the damper asymmetry is absorbed by the damper
+    // re-tune (κ < 0.1) and would also stay below the noise at its typical size; it is one name in the JSON.
+    let d = scratch("not-identifiable-once");
+    let rig = wheelload()
+        .args(["rig", "suspension_bench", "--program", "triangle", "--set", "effects.strut_friction.enabled=true", "--out"])
+        .arg(d.join("tri.csv"))
+        .output()
+        .unwrap();
+    assert!(rig.status.success(), "{}", String::from_utf8_lossy(&rig.stderr));
+    let exp = d.join("e.toml");
+    std::fs::write(
+        &exp,
+        "rig = \"suspension_bench\"\nmeasurements = \"tri.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n",
+    )
+    .unwrap();
+    let out = wheelload().arg("diagnose").arg(&exp).arg("--json").arg(d.join("d.json")).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(d.join("d.json")).unwrap()).unwrap();
+    let names: Vec<&str> = v["not_identifiable"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    let mut unique = names.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(names.len(), unique.len(), "{names:?}");
+    assert!(names.contains(&"damper_asymmetry"), "{names:?}");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -359,6 +359,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
         let amplitude_std = if stn2 > 0.0 { (noise_var / stn2 * n as f64 / n_eff).sqrt() } else { f64::NAN };
         cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, amplitude_std, kappa, lm, flags });
     }
+    // A candidate can fail two identifiability guards; it is listed once (its pushes are consecutive).
+    not_identifiable.dedup();
     flag_collinear(&mut cands, &tildes);
     cands.sort_by(|a, b| b.err.total_cmp(&a.err));
     let eligible = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected"));
