@@ -6,7 +6,7 @@
 //! Rebound: below −z_r a stiff linear stop k_r·(−z − z_r). Force at the wheel, positive pushing the wheel down.
 //! Both scale with the amplitude; amplitude 0 or travel inside the free range gives exactly zero force.
 
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Screening};
 use crate::model::table::Table1;
 use crate::params;
 use crate::rig::Rig;
@@ -31,14 +31,7 @@ impl Effect for BumpStop {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::SuspensionBench],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &["stop.jounce_clearance", "stop.hysteresis", "stop.rebound_clearance"],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { shape: &["stop.jounce_clearance", "stop.hysteresis", "stop.rebound_clearance"], ..Screening::linear(&[Rig::SuspensionBench], 0.2) }),
     };
     type Memory = ();
     /// The bumper's force–compression table.

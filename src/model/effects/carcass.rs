@@ -5,7 +5,7 @@
 //! the ring) is above 0; the ring's 12 states per corner are in the continuous state, its Dahl memory here.
 //! Not in the split packaging (its states couple tyre and corner).
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::model::tire::ring::{RingHysteresis, RingParams};
 use crate::params;
 use crate::rig::Rig;
@@ -30,14 +30,7 @@ impl Effect for Carcass {
         acts_in: &[Component::Tire, Component::Corner],
         split: false,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::TireRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening::linear(&[Rig::TireRig], 0.2)),
     };
     /// The ring's Dahl hysteresis memory per corner.
     type Memory = [RingHysteresis; 4];

@@ -4,7 +4,7 @@
 //! default: the ring's data include it. Structural (`Ring` is built with the scaled hysteresis); no memory of
 //! its own (the carcass holds the Dahl states).
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -28,14 +28,7 @@ impl Effect for CarcassHysteresis {
         acts_in: &[Component::Tire],
         split: false,
         acts_with: Some("carcass"),
-        screening: Some(Screening {
-            revealed_by: &[Rig::TireRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening::linear(&[Rig::TireRig], 0.2)),
     };
     type Memory = ();
     type Built = ();

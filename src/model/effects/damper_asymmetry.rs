@@ -4,7 +4,7 @@
 //!
 //! The smallest complete effect: parameters, descriptor, one term at one site.
 
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Probe, Screening, SignMeaning};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Screening, SignMeaning};
 use crate::params;
 use crate::rig::Rig;
 
@@ -27,14 +27,7 @@ impl Effect for DamperAsymmetry {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::SuspensionBench],
-            probe: Probe::Linear(100.0),
-            sign: Some(SignMeaning { positive: "Δc > 0, extra compression damping", negative: "Δc < 0, less compression damping than the table" }),
-            stick_slip: false,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { sign: Some(SignMeaning { positive: "Δc > 0, extra compression damping", negative: "Δc < 0, less compression damping than the table" }), ..Screening::linear(&[Rig::SuspensionBench], 100.0) }),
     };
     type Memory = ();
     type Built = ();

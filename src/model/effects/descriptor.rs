@@ -57,6 +57,15 @@ pub struct Screening {
     pub look_alikes: &'static [LookAlike],
 }
 
+impl Screening {
+    /// A candidate of the diagnosis of records of `rigs`, probed by a linear step in its amplitude; the rest at
+    /// their plain values (a positive amplitude, a smooth response, no shape parameters, no look-alikes), to be
+    /// changed with struct update syntax.
+    pub const fn linear(rigs: &'static [Rig], step: f64) -> Self {
+        Screening { revealed_by: rigs, probe: Probe::Linear(step), sign: None, stick_slip: false, shape: &[], look_alikes: &[] }
+    }
+}
+
 /// Everything about an effect but its parameters and equations.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Descriptor {

@@ -5,7 +5,7 @@
 //! (anti-squat). Structural: `sim::assembly::corner` applies the amplitude in the corner's loads; a = 0 puts
 //! roll and pitch centres at the ground. On by default: part of the core model. No memory.
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -31,14 +31,7 @@ impl Effect for ForceTransfer {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::Vehicle],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening::linear(&[Rig::Vehicle], 0.2)),
     };
     type Memory = ();
     type Built = ();

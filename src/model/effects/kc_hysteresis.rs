@@ -6,7 +6,7 @@
 //! over a step like the compliance; updated after each step from the travel and from the held contact forces.
 //! Not in the split packaging.
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -122,14 +122,7 @@ impl Effect for KcHysteresis {
         acts_in: &[Component::Corner],
         split: false,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::KcRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &["beta", "beta_force"],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { shape: &["beta", "beta_force"], ..Screening::linear(&[Rig::KcRig], 0.2) }),
     };
     type Memory = KcMemory;
     type Built = ();

@@ -4,7 +4,7 @@
 //! steering rig's tie-rod force carries it), where the rack's own friction does not.
 
 use super::friction::LuGreParams;
-use super::{BuildContext, Component, Descriptor, Effect, LookAlike, Probe, RackMotion, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, LookAlike, RackMotion, Screening};
 use crate::model::steering::SteeringParams;
 use crate::params;
 use crate::rig::Rig;
@@ -47,15 +47,13 @@ impl Effect for KingpinFriction {
         split: true,
         acts_with: None,
         screening: Some(Screening {
-            revealed_by: &[Rig::Vehicle, Rig::SteeringRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
             stick_slip: true,
             shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
             look_alikes: &[LookAlike {
                 other: Some("rack_friction"),
                 separate_by: "the tie-rod force (steer.tie_rod_force on the steering rig: it carries the kingpins' friction, not the rack's) or a kingpin's rotation against the rack (at the rack both are dry friction on its travel)",
             }],
+            ..Screening::linear(&[Rig::Vehicle, Rig::SteeringRig], 0.2)
         }),
     };
     /// Bristle deflection per front kingpin, left then right (rad).

@@ -3,7 +3,7 @@
 //! rods.
 
 use super::friction::LuGreParams;
-use super::{BuildContext, Component, Descriptor, Effect, Probe, RackMotion, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, RackMotion, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -27,14 +27,7 @@ impl Effect for RackFriction {
         acts_in: &[Component::Steering],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::Vehicle, Rig::SteeringRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: true,
-            shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"], ..Screening::linear(&[Rig::Vehicle, Rig::SteeringRig], 0.2) }),
     };
     /// Bristle deflection (m).
     type Memory = f64;

@@ -13,7 +13,7 @@
 //! last one: the relief valve), the assist force is A_p·Δp at the rack, i.e. T* = sgn(T_tb)·A_p·Δp·r_p at the
 //! pinion; no speed gain (constant-flow pump); the lag τ is then the hydraulics' (hoses, oil compliance).
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, RackMotion, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, RackMotion, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -37,14 +37,7 @@ impl Effect for SteeringAssist {
         acts_in: &[Component::Steering],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::Vehicle, Rig::SteeringRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &["eps.dead_band", "eps.motor_lag"],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { shape: &["eps.dead_band", "eps.motor_lag"], ..Screening::linear(&[Rig::Vehicle, Rig::SteeringRig], 0.2) }),
     };
     /// The motor's torque after its lag (N m).
     type Memory = f64;

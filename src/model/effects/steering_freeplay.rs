@@ -28,14 +28,7 @@ impl Effect for SteeringFreeplay {
         acts_with: None,
         // The response to a lash is far from linear in it: the secant over a fraction of the typical lash points
         // the wrong way once the torsion-bar rate has re-tuned, so it is probed over the whole typical lash.
-        screening: Some(Screening {
-            revealed_by: &[Rig::SteeringRig],
-            probe: Probe::Secant,
-            sign: None,
-            stick_slip: true,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening { probe: Probe::Secant, stick_slip: true, ..Screening::linear(&[Rig::SteeringRig], 0.0) }),
     };
     type Memory = ();
     type Built = ();

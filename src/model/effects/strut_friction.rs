@@ -3,7 +3,7 @@
 //! Force at the wheel F = a·MR_d·F_LuGre(v = MR_d ż) (+ pushes the wheel down), bristle updated after each step.
 
 use super::friction::LuGreParams;
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Probe, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -27,20 +27,13 @@ impl Effect for StrutFriction {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::SuspensionBench],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: true,
-            shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
-            look_alikes: &[
+        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"], look_alikes: &[
                 LookAlike {
                     other: Some("damper_asymmetry"),
                     separate_by: "sweeps at several amplitudes and frequencies (friction is rate-independent, asymmetry grows with compression speed)",
                 },
                 LookAlike { other: Some("bump_stop"), separate_by: "small-stroke cycles inside the jounce clearance (only friction acts there)" },
-            ],
-        }),
+            ], ..Screening::linear(&[Rig::SuspensionBench], 0.2) }),
     };
     /// Bristle deflection per corner (m, at the damper).
     type Memory = [f64; 4];

@@ -3,7 +3,7 @@
 //! σ_nom their value at the nominal load; a = 0 keeps the nominal-load lengths (the base model), 1 is the
 //! file's load dependence. Structural: `tire::contact` reads the amplitude (`ContactSettings`); no memory.
 
-use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
+use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -26,14 +26,7 @@ impl Effect for TireRelaxation {
         acts_in: &[Component::Tire],
         split: true,
         acts_with: None,
-        screening: Some(Screening {
-            revealed_by: &[Rig::Vehicle, Rig::TireRig],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
-            shape: &[],
-            look_alikes: &[],
-        }),
+        screening: Some(Screening::linear(&[Rig::Vehicle, Rig::TireRig], 0.2)),
     };
     type Memory = ();
     type Built = ();

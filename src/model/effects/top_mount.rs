@@ -28,7 +28,7 @@
 //! Residual signature: damper force too large and early at high frequency; error grows with frequency and with
 //! the damper force, ≈ F_d'(v)·Ḟ/k_t; zero in quasi-static strokes.
 
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Probe, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
 use crate::model::corner::Corner;
 use crate::model::suspension::damper::Damper;
 use crate::params;
@@ -55,15 +55,12 @@ impl Effect for TopMount {
         split: true,
         acts_with: None,
         screening: Some(Screening {
-            revealed_by: &[Rig::SuspensionBench],
-            probe: Probe::Linear(0.2),
-            sign: None,
-            stick_slip: false,
             shape: &["mount.stiffness", "mount.damping", "mount.clearance"],
             look_alikes: &[LookAlike {
                 other: None,
                 separate_by: "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)",
             }],
+            ..Screening::linear(&[Rig::SuspensionBench], 0.2)
         }),
     };
     /// Mount deflection per corner (m, along the damper, + compressed).
