@@ -233,7 +233,9 @@ fn main() -> ExitCode {
         Command::Params { vehicle } => cli::params(vehicle.as_deref().map(Path::new)),
         Command::Effects => cli::effects(),
         Command::Diagnose { experiment, json } => cli::diagnose(&experiment, json.as_deref()),
-        Command::Compare { experiment, json } => wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}")),
+        Command::Compare { experiment, json } => {
+            wheelload::analysis::compare::compare_command(&experiment, json.as_deref()).map(|report| print!("{report}")).map_err(Into::into)
+        }
         Command::Fit { rig, add: Some(effect), free, staged, out, json, .. } => {
             cli::close_loop::fit_experiment(Path::new(&rig), Some(&effect), &free, staged, out.as_deref(), json.as_deref())
         }
@@ -241,7 +243,7 @@ fn main() -> ExitCode {
             cli::close_loop::fit_experiment(Path::new(&rig), None, &free, staged, out.as_deref(), json.as_deref())
         }
         Command::Fit { staged: true, rig, .. } => {
-            Err(format!("fit {rig}: --staged is for experiment files (the suspension bench fit is staged by its --static and --dynamic records)"))
+            Err(format!("fit {rig}: --staged is for experiment files (the suspension bench fit is staged by its --static and --dynamic records)").into())
         }
         Command::Fit { rig, vehicle, set, corner, quasi_static, dynamic, input, no_hysteresis, out, json, .. } => cli::fit::run(&cli::fit::Args {
             rig: &rig,
@@ -283,7 +285,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", wheelload::error::chain(&e));
             ExitCode::FAILURE
         }
     }

@@ -18,7 +18,7 @@ pub fn floor() -> f64 {
 
 /// The experiment a generator (`synthetic::*Data::write`) writes for the default car, loaded; its scratch
 /// directory is removed again.
-pub fn generated(name: &str, write: impl FnOnce(&Vehicle, &Path) -> Result<PathBuf, String>) -> Experiment {
+pub fn generated(name: &str, write: impl FnOnce(&Vehicle, &Path) -> Result<PathBuf, wheelload::analysis::error::AnalysisError>) -> Experiment {
     let d = std::env::temp_dir().join(format!("wheelload_diagnose_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     let e = experiment::load(&write(&Vehicle::default_car(), &d).unwrap()).unwrap();

@@ -168,7 +168,7 @@ fn mapped_units_give_the_si_metrics() {
 
 fn err(d: &Path, csv: &str, extra: &str) -> String {
     std::fs::write(d.join("meas.csv"), csv).unwrap();
-    compare_experiment(&experiment(d, extra)).unwrap_err()
+    wheelload::error::chain(&compare_experiment(&experiment(d, extra)).unwrap_err())
 }
 
 fn csv_rows(n: usize, time: impl Fn(usize) -> f64, header: &str) -> String {

@@ -52,7 +52,7 @@ fn vehicle_rig_replays_the_measured_steering() {
         "rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [\"wheel.FL.Fz\"]\ncompare = [\"driver.sw_angle\"]\n",
     )
     .unwrap();
-    let e = compare_experiment(&d.join("bad.toml")).unwrap_err();
+    let e = wheelload::error::chain(&compare_experiment(&d.join("bad.toml")).unwrap_err());
     assert!(e.contains("cannot be driven by 'wheel.FL.Fz'"), "{e}");
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -88,7 +88,7 @@ fn vehicle_rig_follows_the_measured_speed_through_a_braking() {
     assert!(nrmse("body.ax") < 0.05 && nrmse("wheel.FL.Fz") < 0.05, "a_x {}, Fz {}", nrmse("body.ax"), nrmse("wheel.FL.Fz"));
     // The measured speed and the drive torques are two ways to drive the same axle: not both.
     std::fs::write(&exp, text.replace("drive = [\"body.vx\"]", "drive = [\"body.vx\", \"driver.drive_torque\", \"driver.brake_torque\"]")).unwrap();
-    let err = compare_experiment(&exp).expect_err("both speed drives is an error");
+    let err = wheelload::error::chain(&compare_experiment(&exp).expect_err("both speed drives is an error"));
     assert!(err.contains("body.vx") && err.contains("not both"), "{err}");
     let _ = std::fs::remove_dir_all(&d);
 }

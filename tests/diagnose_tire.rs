@@ -105,7 +105,7 @@ fn fit_free_identifies_the_rings_vertical_mode_from_the_sweep() {
     assert!((z - 0.06).abs() < 0.05 * 0.06, "damping ratio {z} ± {sz}");
     assert!(a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
     // Without a key to free there is nothing to identify: a clear error, not a silent no-op.
-    let err = wheelload::analysis::add_effect::fit_free(&e, &[]).unwrap_err();
+    let err = wheelload::error::chain(&wheelload::analysis::add_effect::fit_free(&e, &[]).unwrap_err());
     assert!(err.contains("--free"), "{err}");
 }
 

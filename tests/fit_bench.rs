@@ -119,28 +119,28 @@ fn bench_csv_round_trip_and_errors() {
     assert_eq!(back.force, rec.force);
     assert!((back.dt - 1e-3).abs() < 1e-12);
     // Wrong corner: the error names the file and the missing column.
-    let e = BenchRecord::from_csv(&path, Corner::RL).unwrap_err();
+    let e = wheelload::error::chain(&BenchRecord::from_csv(&path, Corner::RL).unwrap_err());
     assert!(e.contains("bench.csv") && e.contains("susp.RL.travel"), "{e}");
     // Non-uniform time.
     let mut r = Record::new(&["susp.FR.travel", "bench.force"], &[]);
     for (k, t) in [0.0, 0.001, 0.002, 0.0035, 0.0045].iter().enumerate() {
         r.push(*t, &[k as f64 * 1e-3, 0.0]);
     }
-    let e = BenchRecord::from_record(&r, Corner::FR, "x.csv").unwrap_err();
+    let e = wheelload::error::chain(&BenchRecord::from_record(&r, Corner::FR, "x.csv").unwrap_err());
     assert!(e.contains("x.csv") && e.contains("non-uniform"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 
     // A stage without records, an unknown key and a start on its bound are errors naming stage and key.
     let recs = BenchRecords { quasi_static: vec![rec], dynamic: vec![] };
-    let e = fit_bench(&base(), Corner::FR, &recs, &[Stage::dynamic_default()]).unwrap_err();
+    let e = wheelload::error::chain(&fit_bench(&base(), Corner::FR, &recs, &[Stage::dynamic_default()]).unwrap_err());
     assert!(e.contains("'dynamic'") && e.contains("no Dynamic records"), "{e}");
     let bad = Stage { free: vec![StageParam::key("axle.front.spring.rat")], ..Stage::static_default(Corner::FR) };
-    let e = fit_bench(&base(), Corner::FR, &recs, &[bad]).unwrap_err();
+    let e = wheelload::error::chain(&fit_bench(&base(), Corner::FR, &recs, &[bad]).unwrap_err());
     assert!(e.contains("axle.front.spring.rat"), "{e}");
     let zero = Stage {
         free: vec![StageParam { param: BenchParam::Key("effects.strut_friction.lugre.coulomb".into()), start: Some(0.0), bounds: None }],
         ..Stage::static_default(Corner::FR)
     };
-    let e = fit_bench(&base(), Corner::FR, &recs, &[zero]).unwrap_err();
+    let e = wheelload::error::chain(&fit_bench(&base(), Corner::FR, &recs, &[zero]).unwrap_err());
     assert!(e.contains("coulomb") && e.contains("bound"), "{e}");
 }

@@ -119,7 +119,7 @@ fn one_shot_converges_from_a_poor_start() {
         assert!((g - w).abs() < 4.0 * s, "height[{j}] {g} vs {w} ± {s}");
     }
     // Errors: mismatched lengths and an impossible settle distance.
-    assert!(fit_one_shot(&x[..10], &y, &start, BETA).unwrap_err().contains("10 x samples"));
-    let e = fit_step_by_step(&x, &y, 2, 2, 1.0).unwrap_err();
+    assert!(wheelload::error::chain(&fit_one_shot(&x[..10], &y, &start, BETA).unwrap_err()).contains("10 x samples"));
+    let e = wheelload::error::chain(&fit_step_by_step(&x, &y, 2, 2, 1.0).unwrap_err());
     assert!(e.contains("too few"), "{e}");
 }

@@ -9,7 +9,7 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr_free::normal;
-use wheelload::analysis::fit::{fit, FreeParam};
+use wheelload::analysis::fit::{fit, FitError, FreeParam};
 
 /// Standard normal samples by Box–Muller (rand 0.9 without rand_distr).
 mod rand_distr_free {
@@ -115,18 +115,19 @@ fn undefined_residuals_at_trial_points_are_refused_steps() {
     // Undefined at the start: an error, not a result.
     let mut never = |_: &[f64]| None;
     let e = fit(&params, &mut never).unwrap_err();
-    assert!(e.contains("undefined at the start"), "{e}");
+    assert_eq!(e, FitError::UndefinedStart);
 }
 
 #[test]
 fn bad_parameter_lists_are_errors_naming_the_parameter() {
     let mut res = |p: &[f64]| Some(vec![p[0] - 1.0]);
-    assert!(fit(&[], &mut res).unwrap_err().contains("no free parameters"));
+    assert_eq!(fit(&[], &mut res).unwrap_err(), FitError::NoParameters);
     let e = fit(&[FreeParam::new("spring", 5.0, 0.0, 2.0)], &mut res).unwrap_err();
-    assert!(e.contains("'spring'") && e.contains("outside"), "{e}");
+    assert!(matches!(&e, FitError::Parameter { name, problem } if name == "spring" && problem.contains("outside")), "{e}");
     let e = fit(&[FreeParam::positive("fc", 0.0)], &mut res).unwrap_err();
-    assert!(e.contains("'fc'") && e.contains("bound"), "{e}");
+    assert!(matches!(&e, FitError::Parameter { name, problem } if name == "fc" && problem.contains("bound")), "{e}");
     let mut two = |p: &[f64]| Some(vec![p[0] - 1.0]);
     let e = fit(&[FreeParam::free("u", 0.0), FreeParam::free("v", 0.0)], &mut two).unwrap_err();
-    assert!(e.contains("1 residuals for 2"), "{e}");
+    assert_eq!(e, FitError::TooFewResiduals { residuals: 1, parameters: 2 });
+    assert!(e.to_string().contains("1 residuals for 2 free parameters"), "{e}");
 }

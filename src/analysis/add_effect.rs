@@ -10,6 +10,7 @@
 
 use crate::analysis::candidates::{added_effect_keys, library, typical_amplitude};
 use crate::analysis::drift;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::analysis::keys::free_by_key;
@@ -47,16 +48,16 @@ pub struct AddedFit {
     pub model_after: Vec<f64>,
 }
 
-pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> Result<AddedFit, String> {
+pub fn fit_with_effect(exp: &Experiment, effect: &str, free_keys: &[String]) -> Result<AddedFit, AnalysisError> {
     refit(exp, Some(effect), free_keys)
 }
 
 /// `fit EXPERIMENT --free KEY ...` without `--add`: the base parameters and the given keys refitted, no effect
 /// added; the effects the experiment's vehicle has stay on (e.g. the carcass, to identify its stiffnesses and
 /// damping on a tyre rig).
-pub fn fit_free(exp: &Experiment, free_keys: &[String]) -> Result<AddedFit, String> {
+pub fn fit_free(exp: &Experiment, free_keys: &[String]) -> Result<AddedFit, AnalysisError> {
     if free_keys.is_empty() {
-        return Err(format!("{}: fit: name the parameters to identify with --free KEY (or add an effect with --add EFFECT)", exp.file.display()));
+        return Err(format!("{}: fit: name the parameters to identify with --free KEY (or add an effect with --add EFFECT)", exp.file.display()).into());
     }
     refit(exp, None, free_keys)
 }
@@ -64,18 +65,18 @@ pub fn fit_free(exp: &Experiment, free_keys: &[String]) -> Result<AddedFit, Stri
 /// `fit EXPERIMENT --staged`: as `fit_with_effect` / `fit_free`, but the static parameters first on the
 /// record's quasi-static part, then the dynamic ones on the whole record with the static ones held
 /// (`analysis::staging`).
-pub fn fit_staged(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, String> {
+pub fn fit_staged(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, AnalysisError> {
     if effect.is_none() && free_keys.is_empty() {
-        return Err(format!("{}: fit: name the parameters to identify with --free KEY (or add an effect with --add EFFECT)", exp.file.display()));
+        return Err(format!("{}: fit: name the parameters to identify with --free KEY (or add an effect with --add EFFECT)", exp.file.display()).into());
     }
     refit_with(exp, effect, free_keys, true)
 }
 
-fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, String> {
+fn refit(exp: &Experiment, effect: Option<&str>, free_keys: &[String]) -> Result<AddedFit, AnalysisError> {
     refit_with(exp, effect, free_keys, false)
 }
 
-fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], staged: bool) -> Result<AddedFit, String> {
+fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], staged: bool) -> Result<AddedFit, AnalysisError> {
     let f = exp.file.display();
     let off: Vec<&str> = effect.into_iter().collect();
     let s = problem(exp, &off)?;
@@ -136,9 +137,9 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         p.start = p.inside(*v);
     }
     let full = |x: &[f64]| s.response(&x[..nb], added(x), &extra(x));
-    let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), String> {
+    let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), AnalysisError> {
         if staged {
-            fit_in_stages(exp, start, &full, &resid, s.segments()).map_err(|e| format!("{f}: staged refit with {what}: {e}"))
+            Ok(fit_in_stages(exp, start, &full, &resid, s.segments()).map_err(|e| format!("{f}: staged refit with {what}: {e}"))?)
         } else {
             let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
             Ok((r, Vec::new(), 0.0))
@@ -214,12 +215,12 @@ fn fit_in_stages(
     model: &dyn Fn(&[f64]) -> Option<Vec<f64>>,
     resid: &dyn Fn(&[f64]) -> Vec<f64>,
     segments: usize,
-) -> Result<(FitResult, Vec<String>, f64), String> {
+) -> Result<(FitResult, Vec<String>, f64), AnalysisError> {
     let inputs: Vec<Vec<f64>> = exp.spec.drive.iter().filter_map(|d| exp.meas.channel(d)).collect();
     let mask = staging::quasi_static_mask(&inputs);
     let share = mask.iter().filter(|q| **q).count() as f64 / mask.len().max(1) as f64;
     if !(0.05..=0.95).contains(&share) {
-        return Err(format!("the record has {:.0} % quasi-static samples (inputs' acceleration below 20 % of its peak for runs of 2 % of the record); a staged fit needs both parts", 100.0 * share));
+        return Err(format!("the record has {:.0} % quasi-static samples (inputs' acceleration below 20 % of its peak for runs of 2 % of the record); a staged fit needs both parts", 100.0 * share).into());
     }
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
     let y0 = model(&start).ok_or("the start does not run")?;
@@ -230,7 +231,7 @@ fn fit_in_stages(
     let is_static: Vec<bool> = jac.iter().map(|c| staging::is_static(c.as_slice(), &mask)).collect();
     let n_t = mask.len();
     // One stage over the parameters `which`, the others fixed at `at`, on the samples `keep`.
-    let stage = |which: &[usize], at: &[f64], keep: &dyn Fn(usize) -> bool| -> Result<Option<FitResult>, String> {
+    let stage = |which: &[usize], at: &[f64], keep: &dyn Fn(usize) -> bool| -> Result<Option<FitResult>, AnalysisError> {
         if which.is_empty() {
             return Ok(None);
         }

@@ -33,10 +33,11 @@
 //! travel signals need low-pass filtering first); the LuGre pre-sliding deflection and Stribeck velocity stay
 //! at their vehicle values unless made free keys.
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
-use crate::params;
+use crate::params::{self, ParamError};
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::record::Record;
 use crate::sim::rigs::suspension_bench;
@@ -64,43 +65,43 @@ pub struct BenchRecord {
 }
 
 impl BenchRecord {
-    pub fn new(travel: Vec<f64>, force: Vec<f64>, dt: f64, source: &str) -> Result<Self, String> {
+    pub fn new(travel: Vec<f64>, force: Vec<f64>, dt: f64, source: &str) -> Result<Self, AnalysisError> {
         if travel.len() != force.len() {
-            return Err(format!("{source}: {} travel samples but {} force samples", travel.len(), force.len()));
+            return Err(format!("{source}: {} travel samples but {} force samples", travel.len(), force.len()).into());
         }
         if travel.len() < 3 {
-            return Err(format!("{source}: {} samples, need at least 3", travel.len()));
+            return Err(format!("{source}: {} samples, need at least 3", travel.len()).into());
         }
         if !(dt > 0.0 && dt.is_finite()) {
-            return Err(format!("{source}: sample time {dt} s must be positive"));
+            return Err(format!("{source}: sample time {dt} s must be positive").into());
         }
         if let Some(k) = travel.iter().zip(&force).position(|(z, f)| !z.is_finite() || !f.is_finite()) {
-            return Err(format!("{source}: sample {k} is not finite"));
+            return Err(format!("{source}: sample {k} is not finite").into());
         }
         Ok(Self { travel, force, dt, source: source.to_string() })
     }
 
     /// From a record with `time`, `susp.<corner>.travel` and `bench.force` columns (uniform time step).
-    pub fn from_record(rec: &Record, corner: Corner, source: &str) -> Result<Self, String> {
+    pub fn from_record(rec: &Record, corner: Corner, source: &str) -> Result<Self, AnalysisError> {
         let tname = travel_channel(corner);
         let travel = rec.channel(&tname).ok_or_else(|| format!("{source}: no column '{tname}' (m)"))?;
         let force = rec.channel(FORCE_CHANNEL).ok_or_else(|| format!("{source}: no column '{FORCE_CHANNEL}' (N)"))?;
         let t = &rec.time;
         if t.len() < 3 {
-            return Err(format!("{source}: {} samples, need at least 3", t.len()));
+            return Err(format!("{source}: {} samples, need at least 3", t.len()).into());
         }
         let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
         if dt.is_nan() || dt <= 0.0 {
-            return Err(format!("{source}: time does not increase"));
+            return Err(format!("{source}: time does not increase").into());
         }
         if let Some(k) = t.windows(2).position(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt + 1e-12) {
-            return Err(format!("{source}: non-uniform time at data row {} (t = {} s): resample to a fixed step", k + 2, t[k + 1]));
+            return Err(format!("{source}: non-uniform time at data row {} (t = {} s): resample to a fixed step", k + 2, t[k + 1]).into());
         }
         Self::new(travel, force, dt, source)
     }
 
     /// Reads a bench CSV (see the module doc for the columns); errors name the file.
-    pub fn from_csv(path: &Path, corner: Corner) -> Result<Self, String> {
+    pub fn from_csv(path: &Path, corner: Corner) -> Result<Self, AnalysisError> {
         let rec = Record::read_csv(path).map_err(|e| e.to_string())?;
         Self::from_record(&rec, corner, &path.display().to_string())
     }
@@ -116,7 +117,7 @@ impl BenchRecord {
     }
 
     /// The bench force of `vehicle` for a travel history (synthetic record; noise is the caller's).
-    pub fn simulate(vehicle: &Vehicle, corner: Corner, travel: Vec<f64>, dt: f64, source: &str) -> Result<Self, String> {
+    pub fn simulate(vehicle: &Vehicle, corner: Corner, travel: Vec<f64>, dt: f64, source: &str) -> Result<Self, AnalysisError> {
         let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
         let force = suspension_bench::run(&model, corner, &travel, dt);
         Self::new(travel, force, dt, source)
@@ -235,7 +236,7 @@ fn axle_name(c: Corner) -> &'static str {
 
 /// Applies `key=value` assignments; ones that fail only because of a relation with a later one
 /// (e.g. coulomb above the old stiction) are retried after the others.
-fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), String> {
+fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), AnalysisError> {
     let mut pending: Vec<&(String, f64)> = assignments.iter().collect();
     loop {
         let mut failed = Vec::new();
@@ -250,22 +251,18 @@ fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), String> {
             return Ok(());
         }
         if failed.len() == pending.len() {
-            return Err(last_err.map(String::from).unwrap_or_default());
+            return Err(last_err.map(String::from).unwrap_or_default().into());
         }
         pending = failed;
     }
 }
 
-fn flat_value(v: &mut Vehicle, key: &str) -> Result<(f64, params::Meta), String> {
-    params::flatten(&mut v.params)
-        .into_iter()
-        .find(|p| p.key == key)
-        .map(|p| (p.value, p.meta))
-        .ok_or_else(|| format!("unknown parameter '{key}' (`wheelload params` lists them all)"))
+fn flat_value(v: &mut Vehicle, key: &str) -> Result<(f64, params::Meta), ParamError> {
+    params::flatten(&mut v.params).into_iter().find(|p| p.key == key).map(|p| (p.value, p.meta)).ok_or_else(|| ParamError::Unknown(key.to_string()))
 }
 
 /// Runs the stages in order from `base`; see the module doc.
-pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages: &[Stage]) -> Result<BenchFit, String> {
+pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages: &[Stage]) -> Result<BenchFit, AnalysisError> {
     let mut vehicle = base.clone();
     let mut offset = 0.0;
     let mut results = Vec::new();
@@ -277,7 +274,7 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
             Data::All => records.quasi_static.iter().chain(&records.dynamic).collect(),
         };
         if recs.is_empty() {
-            return Err(ctx(format!("no {:?} records", stage.data)));
+            return Err(ctx(format!("no {:?} records", stage.data)).into());
         }
         // Switch on the effects whose parameters are free.
         for sp in &stage.free {
@@ -305,7 +302,7 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
         for sp in &stage.free {
             let (name, current, min, max) = match &sp.param {
                 BenchParam::Key(k) => {
-                    let (v, meta) = flat_value(&mut vehicle, k).map_err(ctx)?;
+                    let (v, meta) = flat_value(&mut vehicle, k).map_err(|e| ctx(e.into()))?;
                     (k.clone(), v, meta.min, meta.max)
                 }
                 BenchParam::DamperScale => (format!("{damper_key}[*] scale"), 1.0, 0.0, f64::INFINITY),
@@ -353,9 +350,9 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
             }
             Some(r)
         };
-        let result = fit(&free, &mut residual).map_err(ctx)?;
+        let result = fit(&free, &mut residual).map_err(|e| ctx(e.into()))?;
         let (a, off) = assignments(&result.values);
-        apply(&mut vehicle, &a).map_err(ctx)?;
+        apply(&mut vehicle, &a).map_err(|e| ctx(e.into()))?;
         offset = off;
         results.push(result);
     }

@@ -13,6 +13,7 @@
 //!   equal bins spanning the data; bins with fewer than 10 samples are masked (null).
 //!
 //! Limits: one map per compared channel, over the first drive channel only; no spectra, loops or attribution yet.
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{self, interp, Experiment, Rig};
 use crate::analysis::metrics::{channel_metrics, range, rms_diff, ChannelMetrics, MetricOptions};
 use crate::analysis::spectrum::{residual_spectrum, ResidualSpectrum};
@@ -80,12 +81,12 @@ pub struct Comparison {
 }
 
 /// Model channels on the measurement instants, by name (drive and compare channels that the model has).
-pub fn simulate(e: &Experiment) -> Result<Record, String> {
+pub fn simulate(e: &Experiment) -> Result<Record, AnalysisError> {
     simulate_with(e, &e.vehicle)
 }
 
 /// [`simulate`] for another vehicle (identification, the refitted vehicle of a report).
-pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, String> {
+pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, AnalysisError> {
     let f = e.file.display();
     match e.spec.rig {
         Rig::SuspensionBench => {
@@ -95,7 +96,7 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
             let force = suspension_bench::run(&model, corner, &travel, e.dt);
             for c in &e.spec.compare {
                 if c != "bench.force" {
-                    return Err(format!("{f}: compare: the suspension bench outputs only bench.force, not '{c}'"));
+                    return Err(format!("{f}: compare: the suspension bench outputs only bench.force, not '{c}'").into());
                 }
             }
             let mut r = Record::new(&["bench.force"], &["N"]);
@@ -150,7 +151,7 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
 }
 
 /// A vehicle experiment's compared channels for another vehicle (identification).
-pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, String> {
+pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -> Result<Record, AnalysisError> {
     let f = e.file.display();
     let name = e.spec.maneuver.as_deref().unwrap_or_default();
     let local = e.base_dir.join(name);
@@ -162,11 +163,11 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     const DRIVES: [&str; 5] = ["driver.sw_angle", "driver.sw_torque", "driver.drive_torque", "driver.brake_torque", "body.vx"];
     for d in &e.spec.drive {
         if !DRIVES.contains(&d.as_str()) {
-            return Err(format!("{f}: drive: the vehicle rig cannot be driven by '{d}' ({})", DRIVES.join(", ")));
+            return Err(format!("{f}: drive: the vehicle rig cannot be driven by '{d}' ({})", DRIVES.join(", ")).into());
         }
     }
     if has("driver.sw_angle") && has("driver.sw_torque") {
-        return Err(format!("{f}: drive: give driver.sw_angle or driver.sw_torque, not both"));
+        return Err(format!("{f}: drive: give driver.sw_angle or driver.sw_torque, not both").into());
     }
     for (n, mode) in [("driver.sw_angle", SteeringMode::Angle), ("driver.sw_torque", SteeringMode::Torque)] {
         if has(n) {
@@ -175,16 +176,16 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
         }
     }
     if has("driver.drive_torque") != has("driver.brake_torque") {
-        return Err(format!("{f}: drive: driver.drive_torque and driver.brake_torque go together"));
+        return Err(format!("{f}: drive: driver.drive_torque and driver.brake_torque go together").into());
     }
     if has("body.vx") && has("driver.drive_torque") {
-        return Err(format!("{f}: drive: give the measured speed body.vx or the drive and brake torques, not both"));
+        return Err(format!("{f}: drive: give the measured speed body.vx or the drive and brake torques, not both").into());
     }
     if let Some(v) = has("body.vx").then(|| ch("body.vx")).flatten() {
         // The measured speed: the run starts at its first value and the speed driver follows it (a slightly
         // negative reading at standstill is a sensor's zero: the driver has no reverse, it holds the car).
         if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
-            return Err(format!("{f}: body.vx: {bad} m/s: a measured speed must be finite"));
+            return Err(format!("{f}: body.vx: {bad} m/s: a measured speed must be finite").into());
         }
         m.initial_speed = v[0].max(0.0);
         m.speed = SpeedSpec::follow(time.clone(), v);
@@ -356,7 +357,7 @@ pub fn residual_map(x_channel: &str, x: &[f64], dt: f64, residual: &[f64]) -> Re
 }
 
 /// Compares a loaded experiment against a model record on the same instants.
-pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, String> {
+pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, AnalysisError> {
     let opt = MetricOptions { basquin_exponent: e.spec.basquin_exponent, ..MetricOptions::default() };
     let all = events(e);
     let drive = e.meas.channel(&e.spec.drive[0]).ok_or("no drive channel")?;
@@ -377,7 +378,7 @@ pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, Str
         let meas = e.meas.channel(c).ok_or_else(|| format!("measurement has no channel '{c}'"))?;
         let sim = model.channel(c).ok_or_else(|| format!("model has no channel '{c}'"))?;
         if sim.len() != meas.len() {
-            return Err(format!("model channel '{c}' has {} samples, the measurement {}", sim.len(), meas.len()));
+            return Err(format!("model channel '{c}' has {} samples, the measurement {}", sim.len(), meas.len()).into());
         }
         let metrics = channel_metrics(c, &meas, &sim, &opt);
         let residual: Vec<f64> = sim.iter().zip(&meas).map(|(a, b)| a - b).collect();
@@ -392,7 +393,7 @@ pub fn compare_records(e: &Experiment, model: &Record) -> Result<Comparison, Str
 }
 
 /// Loads, simulates and compares.
-pub fn compare_experiment(path: &Path) -> Result<Comparison, String> {
+pub fn compare_experiment(path: &Path) -> Result<Comparison, AnalysisError> {
     let e = experiment::load(path)?;
     let model = simulate(&e)?;
     compare_records(&e, &model)
@@ -452,7 +453,7 @@ pub fn report(c: &Comparison) -> String {
 }
 
 /// `wheelload compare EXPERIMENT [--json FILE]`: the printed report; the JSON is written atomically.
-pub fn compare_command(experiment: &Path, json: Option<&Path>) -> Result<String, String> {
+pub fn compare_command(experiment: &Path, json: Option<&Path>) -> Result<String, AnalysisError> {
     let c = compare_experiment(experiment)?;
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&c).map_err(|e| format!("{}: {e}", p.display()))?;

@@ -59,6 +59,7 @@
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
 use crate::analysis::candidates::{added_effect_keys, separating, typical_amplitude, CandidateEffect};
 use crate::analysis::drift;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::keys::free_by_key;
@@ -160,7 +161,7 @@ pub fn effective_samples(r: &[f64]) -> f64 {
 }
 
 /// Runs OSR on an experiment of any rig (see the module doc).
-pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, String> {
+pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
     let file = exp.file.display().to_string();
     // Candidates are the rig's effects the vehicle does not have yet; those it has stay in the baseline (a
     // second round after `fit --add` looks for the next effect), their amplitudes re-tuned with the base
@@ -259,7 +260,7 @@ pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> Inp
 }
 
 /// The orthogonalised sensitivity ranking of the module doc on a problem.
-pub fn osr(pb: &Problem) -> Result<Diagnosis, String> {
+pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let f = pb.file;
     let (y, free) = (pb.y, pb.base);
     let n = y.len();

@@ -21,6 +21,7 @@
 //! recursion starts on the midline at the first sample, as `fancher::run` does; noise on x (spurious reversals)
 //! is not modelled: filter x first.
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::fit::{covariance, fit, FitResult, FreeParam};
 use crate::analysis::metrics::rms;
 use crate::model::effects::fancher::{self, Envelopes};
@@ -41,12 +42,12 @@ fn names(m: usize, k: usize) -> Vec<String> {
     n
 }
 
-fn check_data(x: &[f64], y: &[f64]) -> Result<(), String> {
+fn check_data(x: &[f64], y: &[f64]) -> Result<(), AnalysisError> {
     if x.len() != y.len() {
-        return Err(format!("fancher fit: {} x samples but {} y samples", x.len(), y.len()));
+        return Err(format!("fancher fit: {} x samples but {} y samples", x.len(), y.len()).into());
     }
     if let Some(i) = x.iter().zip(y).position(|(a, b)| !a.is_finite() || !b.is_finite()) {
-        return Err(format!("fancher fit: sample {i} is not finite"));
+        return Err(format!("fancher fit: sample {i} is not finite").into());
     }
     Ok(())
 }
@@ -56,7 +57,7 @@ fn residual_of(env: &Envelopes, beta: f64, x: &[f64], y: &[f64]) -> Vec<f64> {
 }
 
 /// One-shot fit of all coefficients and β from `start` (degrees are the start's lengths − 1).
-pub fn fit_one_shot(x: &[f64], y: &[f64], start: &Envelopes, beta_start: f64) -> Result<FancherFit, String> {
+pub fn fit_one_shot(x: &[f64], y: &[f64], start: &Envelopes, beta_start: f64) -> Result<FancherFit, AnalysisError> {
     check_data(x, y)?;
     let (m, k) = (start.mid.len(), start.height.len());
     if m == 0 || k == 0 {
@@ -79,10 +80,10 @@ pub fn fit_one_shot(x: &[f64], y: &[f64], start: &Envelopes, beta_start: f64) ->
 
 /// Step-by-step fit: envelopes of degrees `mid_degree`, `height_degree` from the samples at least `settle`
 /// (x units) past a reversal, then β by a 1-D fit started at settle/3.
-pub fn fit_step_by_step(x: &[f64], y: &[f64], mid_degree: usize, height_degree: usize, settle: f64) -> Result<FancherFit, String> {
+pub fn fit_step_by_step(x: &[f64], y: &[f64], mid_degree: usize, height_degree: usize, settle: f64) -> Result<FancherFit, AnalysisError> {
     check_data(x, y)?;
     if settle.is_nan() || settle <= 0.0 {
-        return Err(format!("fancher step-by-step: settle distance {settle} must be positive"));
+        return Err(format!("fancher step-by-step: settle distance {settle} must be positive").into());
     }
     let (m, k) = (mid_degree + 1, height_degree + 1);
     // (1) classify the settled samples.
@@ -113,7 +114,7 @@ pub fn fit_step_by_step(x: &[f64], y: &[f64], mid_degree: usize, height_degree: 
     if n_up < k.max(1) || n_lo < k.max(1) || rows.len() < m + k + 1 {
         return Err(format!(
             "fancher step-by-step: {n_up} rising and {n_lo} falling samples are {settle} past a reversal; too few for degrees {mid_degree}/{height_degree} (lower the settle distance)"
-        ));
+        ).into());
     }
     let a = DMatrix::from_fn(rows.len(), m + k, |r, c| {
         let (xi, _, s) = rows[r];

@@ -273,29 +273,56 @@ fn termination_text(t: &TerminationReason) -> String {
     }
 }
 
-fn check_params(params: &[FreeParam]) -> Result<(), String> {
+/// For the layers that report errors as messages.
+impl From<FitError> for String {
+    fn from(e: FitError) -> String {
+        e.to_string()
+    }
+}
+
+/// Why a fit cannot start.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FitError {
+    #[error("fit: no free parameters")]
+    NoParameters,
+    /// A free parameter's start or bounds (empty, not numbers, start outside or on a bound); names it.
+    #[error("fit: parameter '{name}': {problem}")]
+    Parameter { name: String, problem: String },
+    #[error("fit: parameter '{0}' is listed twice")]
+    Twice(String),
+    #[error("fit: the residual is undefined at the start values")]
+    UndefinedStart,
+    #[error("fit: residual {index} is {value} at the start values")]
+    NonFiniteStart { index: usize, value: f64 },
+    #[error("fit: {residuals} residuals for {parameters} free parameters (need N >= p)")]
+    TooFewResiduals { residuals: usize, parameters: usize },
+    #[error("fit: the residual is undefined at the final point")]
+    UndefinedEnd,
+}
+
+fn check_params(params: &[FreeParam]) -> Result<(), FitError> {
     if params.is_empty() {
-        return Err("fit: no free parameters".into());
+        return Err(FitError::NoParameters);
     }
     for p in params {
-        let n = &p.name;
+        let bad = |problem: String| Err(FitError::Parameter { name: p.name.clone(), problem });
         if p.min.is_nan() || p.max.is_nan() || !p.start.is_finite() {
-            return Err(format!("fit: parameter '{n}': start {} and bounds [{}, {}] must be numbers", p.start, p.min, p.max));
+            return bad(format!("start {} and bounds [{}, {}] must be numbers", p.start, p.min, p.max));
         }
         if p.min >= p.max {
-            return Err(format!("fit: parameter '{n}': empty bounds [{}, {}] (a fixed parameter is not free)", p.min, p.max));
+            return bad(format!("empty bounds [{}, {}] (a fixed parameter is not free)", p.min, p.max));
         }
         if p.start < p.min || p.start > p.max {
-            return Err(format!("fit: parameter '{n}': start {} is outside its bounds [{}, {}]", p.start, p.min, p.max));
+            return bad(format!("start {} is outside its bounds [{}, {}]", p.start, p.min, p.max));
         }
         if p.start == p.min || p.start == p.max {
-            return Err(format!("fit: parameter '{n}': start {} is on its bound of [{}, {}]; start strictly inside", p.start, p.min, p.max));
+            return bad(format!("start {} is on its bound of [{}, {}]; start strictly inside", p.start, p.min, p.max));
         }
     }
     let mut names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
     names.sort_unstable();
     if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
-        return Err(format!("fit: parameter '{}' is listed twice", w[0]));
+        return Err(FitError::Twice(w[0].to_string()));
     }
     Ok(())
 }
@@ -306,12 +333,12 @@ fn rms(r: &DVector<f64>) -> f64 {
 
 /// Fits the free parameters with the default [`FitOptions`]. `residual` maps physical parameter values (in the
 /// order of `params`) to the residual vector (model − measurement), or None where it is undefined.
-pub fn fit(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>) -> Result<FitResult, String> {
+pub fn fit(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>) -> Result<FitResult, FitError> {
     fit_with(params, residual, &FitOptions::default())
 }
 
 /// [`fit`] with explicit tolerances.
-pub fn fit_with(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, opt: &FitOptions) -> Result<FitResult, String> {
+pub fn fit_with(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, opt: &FitOptions) -> Result<FitResult, FitError> {
     check_params(params)?;
     let p = params.len();
     let tr: Vec<Transform> = params.iter().map(Transform::of).collect();
@@ -323,13 +350,13 @@ pub fn fit_with(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option
         Problem { tr: tr.clone(), q: q0.clone(), r: None, m: 0, norm0: 0.0, q_scale, fd_step: opt.fd_step, f: RefCell::new(residual), evals: Cell::new(0) };
     // Start: the residual must be defined; it fixes N.
     problem.evals.set(1);
-    let r0 = (problem.f.borrow_mut())(&x0).ok_or("fit: the residual is undefined at the start values")?;
+    let r0 = (problem.f.borrow_mut())(&x0).ok_or(FitError::UndefinedStart)?;
     if let Some(i) = r0.iter().position(|v| !v.is_finite()) {
-        return Err(format!("fit: residual {i} is {} at the start values", r0[i]));
+        return Err(FitError::NonFiniteStart { index: i, value: r0[i] });
     }
     let m = r0.len();
     if m < p {
-        return Err(format!("fit: {m} residuals for {p} free parameters (need N >= p)"));
+        return Err(FitError::TooFewResiduals { residuals: m, parameters: p });
     }
     let r0 = DVector::from_vec(r0);
     problem.m = m;
@@ -348,7 +375,7 @@ pub fn fit_with(params: &[FreeParam], residual: &mut dyn FnMut(&[f64]) -> Option
     if problem.r.is_none() {
         problem.set_params(&qf);
     }
-    let rf = problem.r.clone().ok_or("fit: the residual is undefined at the final point")?;
+    let rf = problem.r.clone().ok_or(FitError::UndefinedEnd)?;
     let rms_after = rms(&rf);
 
     // Jacobian in physical units at the final point (forward differences, inward at a bound).

@@ -19,6 +19,7 @@
 //! the final Jacobian (`analysis::fit`). Limits: the loop heights are constant along the travel (the effect's
 //! form), both axles share the hysteresis parameters, the pad radius of the rig is fixed (0.3 m).
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::analysis::keys::free_by_key;
 use crate::model::corner::Corner;
@@ -44,7 +45,7 @@ pub struct KcRecord {
 impl KcRecord {
     /// Reads `susp.<c>.travel` (required), `tire.<c>.Fx/Fy/Mz` (optional, N and N m) and any of
     /// `wheel.<c>.toe/camber` (rad), `wheel.<c>.lateral/longitudinal` (m).
-    pub fn from_csv(path: &Path, corner: Corner) -> Result<Self, String> {
+    pub fn from_csv(path: &Path, corner: Corner) -> Result<Self, AnalysisError> {
         let ctx = |e: String| format!("{}: {e}", path.display());
         let rec = Record::read_csv(path).map_err(|e| ctx(e.to_string()))?;
         let c = corner.name();
@@ -54,11 +55,11 @@ impl KcRecord {
         let inputs = (0..rec.len()).map(|k| KcInput { travel: travel[k], fx: fx[k], fy: fy[k], mz: mz[k] }).collect();
         let measured = CHANNELS.map(|q| rec.channel(&format!("wheel.{c}.{q}")));
         if measured.iter().all(|m| m.is_none()) {
-            return Err(ctx(format!("no measured channel: give at least one of wheel.{c}.toe, .camber, .lateral, .longitudinal")));
+            return Err(ctx(format!("no measured channel: give at least one of wheel.{c}.toe, .camber, .lateral, .longitudinal")).into());
         }
         let r = KcRecord { inputs, measured };
         if let Some((q, k)) = r.first_non_finite() {
-            return Err(ctx(format!("{q} is not finite at sample {k}")));
+            return Err(ctx(format!("{q} is not finite at sample {k}")).into());
         }
         Ok(r)
     }
@@ -160,7 +161,7 @@ fn free_keys(r: &KcRecord, corner: Corner, hysteresis: bool) -> Vec<String> {
 
 /// Fits the corner's K&C parameters to the record, starting from `base`; `hysteresis` frees the K&C hysteresis
 /// effect (switched on) with the curves.
-pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: bool) -> Result<KcFit, String> {
+pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: bool) -> Result<KcFit, AnalysisError> {
     let mut start = base.clone();
     if hysteresis {
         start.set_effect("kc_hysteresis", 1.0)?;
@@ -169,13 +170,13 @@ pub fn fit_kc(base: &Vehicle, corner: Corner, record: &KcRecord, hysteresis: boo
     if keys.is_empty() {
         return Err("kc fit: the record excites nothing to fit (travel range under 1 mm and no pad forces)".into());
     }
-    let free: Vec<FreeParam> = keys.iter().map(|k| free_by_key(&start, k)).collect::<Result<_, String>>()?;
+    let free: Vec<FreeParam> = keys.iter().map(|k| free_by_key(&start, k)).collect::<Result<_, AnalysisError>>()?;
     let ranges: Vec<Option<f64>> = record
         .measured
         .iter()
         .map(|m| m.as_ref().map(|m| (m.iter().cloned().fold(f64::MIN, f64::max) - m.iter().cloned().fold(f64::MAX, f64::min)).max(1e-12)))
         .collect();
-    let vehicle_at = |theta: &[f64]| -> Result<Vehicle, String> {
+    let vehicle_at = |theta: &[f64]| -> Result<Vehicle, AnalysisError> {
         let mut v = start.clone();
         for (k, x) in keys.iter().zip(theta) {
             v.set_value(k, *x)?;

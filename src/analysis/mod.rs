@@ -14,6 +14,7 @@ pub mod candidates;
 pub mod compare;
 pub mod diagnose;
 pub mod drift;
+pub mod error;
 pub mod experiment;
 pub mod fancher_fit;
 pub mod fit;

@@ -1,5 +1,6 @@
 //! Inline SVG line charts with plotters (no fonts, no network): overlays of time histories for HTML pages.
 
+use crate::analysis::error::AnalysisError;
 use plotters::prelude::*;
 
 /// The range of the values with 5 % padding (a unit range when they are all equal).
@@ -17,17 +18,17 @@ fn padded_range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// An SVG chart of several named series over a common time axis.
-pub fn overlay(title: &str, unit: &str, t: &[f64], series: &[(&str, &[f64])]) -> Result<String, String> {
+pub fn overlay(title: &str, unit: &str, t: &[f64], series: &[(&str, &[f64])]) -> Result<String, AnalysisError> {
     let curves: Vec<(&str, &[f64], &[f64])> = series.iter().map(|(n, y)| (*n, t, *y)).collect();
     lines(title, "time [s]", unit, (900, 300), &curves)
 }
 
 /// An SVG chart of several named (x, y) curves (e.g. force against travel loops).
-pub fn xy(title: &str, x_unit: &str, y_unit: &str, curves: &[(&str, &[f64], &[f64])]) -> Result<String, String> {
+pub fn xy(title: &str, x_unit: &str, y_unit: &str, curves: &[(&str, &[f64], &[f64])]) -> Result<String, AnalysisError> {
     lines(title, x_unit, y_unit, (450, 360), curves)
 }
 
-fn lines(title: &str, x_desc: &str, y_desc: &str, size: (u32, u32), curves: &[(&str, &[f64], &[f64])]) -> Result<String, String> {
+fn lines(title: &str, x_desc: &str, y_desc: &str, size: (u32, u32), curves: &[(&str, &[f64], &[f64])]) -> Result<String, AnalysisError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();

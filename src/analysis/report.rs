@@ -7,6 +7,7 @@
 use crate::analysis::add_effect::AddedFit;
 use crate::analysis::compare::{compare_records, simulate_with, Comparison, ResidualMap};
 use crate::analysis::diagnose::Diagnosis;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::plot;
 use crate::sim::record::Record;
@@ -103,7 +104,7 @@ fn spectrum_table(given: &Comparison, after: Option<&Comparison>) -> String {
 const OVERLAID_CHANNELS: usize = 6;
 
 /// The page. `model_given` is the model as given on the measurement instants (`compare::simulate`).
-pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: Option<&AddedFit>) -> Result<String, String> {
+pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: Option<&AddedFit>) -> Result<String, AnalysisError> {
     let given = compare_records(e, model_given)?;
     // The model after the refit, on the measurement instants: the bench force the refit computed (it holds the
     // bench's force offset too), or the fitted vehicle driven through the manoeuvre again.

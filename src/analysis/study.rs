@@ -2,6 +2,7 @@
 //! switched off, all else equal; for every wheel-centre load channel the change of peak, RMS (about the
 //! mean) and rainflow pseudo-damage (Basquin exponent k) when the effect is removed.
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::rainflow;
 use crate::model::vehicle::Vehicle;
 use crate::sim::maneuver::Maneuver;
@@ -47,9 +48,9 @@ fn stats(x: &[f64]) -> (f64, f64) {
     (peak, rms)
 }
 
-pub fn run_study(vehicle: &Vehicle, m: &Maneuver, base: &Path, effects: &[String], basquin: f64, progress: &dyn Fn(&str)) -> Result<Study, String> {
+pub fn run_study(vehicle: &Vehicle, m: &Maneuver, base: &Path, effects: &[String], basquin: f64, progress: &dyn Fn(&str)) -> Result<Study, AnalysisError> {
     let opt = RunOptions { sample_rate: None, progress: false };
-    let with = |on: &[&String]| -> Result<Record, String> {
+    let with = |on: &[&String]| -> Result<Record, AnalysisError> {
         let mut v = vehicle.clone();
         for e in effects {
             v.set_value(&format!("effects.{e}.enabled"), if on.contains(&e) { 1.0 } else { 0.0 }).map_err(|err| format!("effect '{e}': {err}"))?;

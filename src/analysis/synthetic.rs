@@ -9,6 +9,7 @@
 //! Suspension bench ([`BenchData`]): spring rate and damper forces off, a slow triangle to 70 mm (beyond the
 //! 60 mm jounce clearance) plus sine sweeps at 5 and 20 mm (0.5 Hz to `sweep_to`, 8 Hz by default).
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::metrics::range;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
@@ -41,7 +42,7 @@ impl Default for BenchData<'_> {
 }
 
 /// The truth of a generated record: `base` with the `mismatch` values set, then the `hidden` settings.
-fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Vehicle, String> {
+fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Vehicle, AnalysisError> {
     let mut v = base.clone();
     for (k, x) in mismatch {
         v.set_value(k, *x)?;
@@ -69,7 +70,7 @@ pub fn add_noise_and_drift(c: &mut [f64], noise: f64, drift: f64, rng: &mut impl
 }
 
 /// Writes the record as `dir/meas.csv` and the experiment `text` as `dir/exp.toml`; returns the latter.
-fn write_files(dir: &Path, rec: &Record, text: &str) -> Result<PathBuf, String> {
+fn write_files(dir: &Path, rec: &Record, text: &str) -> Result<PathBuf, AnalysisError> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
     let p = dir.join("exp.toml");
@@ -92,7 +93,7 @@ pub fn travel(dt: f64, sweep_to: f64) -> Vec<f64> {
 
 impl BenchData<'_> {
     /// Writes `meas.csv` and `exp.toml` (FL corner of `base`) into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         let front = &base.params.axle.front;
         let mut mismatch = vec![("axle.front.spring.rate".to_string(), front.spring.rate * (1.0 + self.spring_mismatch))];
         mismatch.extend(front.damper.force.iter().enumerate().map(|(j, f)| (format!("axle.front.damper.force[{}]", j + 1), f * (1.0 + self.damper_mismatch))));
@@ -137,7 +138,7 @@ impl Default for KcData<'_> {
 
 impl KcData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         use crate::sim::rigs::kc_rig::{self, KcInput};
         let k = &base.params.axle.front.kinematics;
         let mismatch = [
@@ -207,7 +208,7 @@ impl Default for TireData<'_> {
 
 /// The model of a generated tyre record's truth: `base` with its vertical damping and stiffness scales off by
 /// `damping` and `stiffness` (relative) and the `hidden` settings.
-fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> Result<VehicleModel, String> {
+fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> Result<VehicleModel, AnalysisError> {
     let t = &base.params.tire;
     let mismatch = [
         ("tire.vertical_damping_scale", t.vertical_damping_scale * (1.0 + damping)),
@@ -218,7 +219,7 @@ fn tire_truth(base: &Vehicle, damping: f64, stiffness: f64, hidden: &[&str]) -> 
 
 impl TireData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         use crate::sim::rigs::tire_rig::{Pad, TireRig};
         let model = tire_truth(base, self.damping_mismatch, self.stiffness_mismatch, self.hidden)?;
         let rig = TireRig::new(&model, Corner::FL);
@@ -273,7 +274,7 @@ impl Default for FlatTrackData<'_> {
 
 impl FlatTrackData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         use crate::sim::rigs::tire_rig::TireRig;
         let model = tire_truth(base, self.damping_mismatch, self.stiffness_mismatch, self.hidden)?;
         let rig = TireRig::new(&model, Corner::FL).rolling(self.belt_speed);
@@ -318,7 +319,7 @@ impl VehicleData<'_> {
     pub const DRIVE: [&'static str; 3] = ["driver.sw_angle", "driver.drive_torque", "driver.brake_torque"];
 
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         use crate::sim::maneuver;
         use crate::sim::run::{run, RunOptions};
         let p = &base.params;
@@ -373,7 +374,7 @@ impl Default for SteeringData<'_> {
 
 impl SteeringData<'_> {
     /// Writes `meas.csv` and `exp.toml` into `dir`; returns the experiment file.
-    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, String> {
+    pub fn write(&self, base: &Vehicle, dir: &Path) -> Result<PathBuf, AnalysisError> {
         use crate::sim::rigs::steering_rig;
         let s = &base.params.steering;
         let mismatch = [

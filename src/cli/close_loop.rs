@@ -1,6 +1,7 @@
 //! Closing the loop on an experiment: `fit EXPERIMENT --add EFFECT`, `report EXPERIMENT` and `demo` (the whole
 //! story on an embedded data set with a hidden effect).
 
+use super::CliError;
 use crate::analysis::add_effect::{self, AddedFit};
 use crate::analysis::compare::{compare_records, simulate};
 use crate::analysis::diagnose::{self, Diagnosis};
@@ -12,17 +13,17 @@ use crate::sim::record::write_atomic;
 use std::path::Path;
 
 /// Writes `value` as pretty JSON atomically when a path is given (every command's `--json`).
-pub(super) fn write_json(path: Option<&Path>, value: &serde_json::Value) -> Result<(), String> {
+pub(super) fn write_json(path: Option<&Path>, value: &serde_json::Value) -> Result<(), CliError> {
     if let Some(p) = path {
-        let text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
-        write_atomic(p, text.as_bytes()).map_err(|e| e.to_string())?;
+        let text = serde_json::to_string_pretty(value)?;
+        write_atomic(p, text.as_bytes())?;
     }
     Ok(())
 }
 
 /// `wheelload fit EXPERIMENT [--add EFFECT] [--free KEY ...] [--staged] [--out vehicle.toml] [--json FILE]`
 /// (without `--add`, at least one `--free`).
-pub fn fit_experiment(path: &Path, effect: Option<&str>, free: &[String], staged: bool, out: Option<&Path>, json: Option<&Path>) -> Result<(), String> {
+pub fn fit_experiment(path: &Path, effect: Option<&str>, free: &[String], staged: bool, out: Option<&Path>, json: Option<&Path>) -> Result<(), CliError> {
     let e = experiment::load(path)?;
     let a = match effect {
         _ if staged => add_effect::fit_staged(&e, effect, free)?,
@@ -30,22 +31,22 @@ pub fn fit_experiment(path: &Path, effect: Option<&str>, free: &[String], staged
         None => add_effect::fit_free(&e, free)?,
     };
     print!("{}", add_effect::report(&a));
-    write_json(json, &serde_json::to_value(&a).map_err(|e| e.to_string())?)?;
+    write_json(json, &serde_json::to_value(&a)?)?;
     if let Some(o) = out {
         write_vehicle(&a, o)?;
     }
     Ok(())
 }
 
-fn write_vehicle(a: &AddedFit, out: &Path) -> Result<(), String> {
+fn write_vehicle(a: &AddedFit, out: &Path) -> Result<(), CliError> {
     let mut v = a.vehicle.clone();
-    write_atomic(out, v.to_documented_toml().as_bytes()).map_err(|e| e.to_string())?;
+    write_atomic(out, v.to_documented_toml().as_bytes())?;
     println!("updated vehicle file: {}", out.display());
     Ok(())
 }
 
 /// Diagnosis, then the refit with `add` (or with the diagnosed winner), then the page.
-fn story(e: &Experiment, add: Option<&str>) -> Result<(Diagnosis, Option<AddedFit>, String), String> {
+fn story(e: &Experiment, add: Option<&str>) -> Result<(Diagnosis, Option<AddedFit>, String), CliError> {
     let d = diagnose::diagnose(e)?;
     let effect = add.map(str::to_string).or_else(|| d.winner.as_ref().map(|w| w.name.clone()));
     let a = match effect {
@@ -57,10 +58,10 @@ fn story(e: &Experiment, add: Option<&str>) -> Result<(Diagnosis, Option<AddedFi
 }
 
 /// `wheelload report EXPERIMENT --out report.html [--add EFFECT] [--json FILE]`.
-pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&Path>) -> Result<(), String> {
+pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&Path>) -> Result<(), CliError> {
     let e = experiment::load(path)?;
     let (d, a, page) = story(&e, add)?;
-    write_atomic(out, page.as_bytes()).map_err(|e| e.to_string())?;
+    write_atomic(out, page.as_bytes())?;
     println!("verdict: {}\nreport written: {}", d.verdict, out.display());
     write_json(json, &serde_json::json!({ "diagnosis": d, "refit": a }))
 }
@@ -68,8 +69,8 @@ pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&
 /// `wheelload demo [--out DIR] [--json FILE]`: exports the default FMU, then on a bench record generated
 /// with a hidden strut friction (plus a 3 % stiffer spring, 5 % stronger damper, 1 % noise and a slow drift) runs compare,
 /// diagnose, the refit with the named effect and the report, printing the figures.
-pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(CliError::file(dir))?;
     let bar = indicatif::ProgressBar::new(6);
     bar.set_style(indicatif::ProgressStyle::with_template("{msg:40} [{bar:30}] {pos}/{len}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
     let step = |msg: &str| {
@@ -89,7 +90,7 @@ pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), String> {
     let (d, a, page) = story(&e, None)?;
     step("writing the report");
     let report_path = dir.join("report.html");
-    write_atomic(&report_path, page.as_bytes()).map_err(|e| e.to_string())?;
+    write_atomic(&report_path, page.as_bytes())?;
     if let Some(a) = &a {
         write_vehicle(a, &dir.join("fitted_vehicle.toml"))?;
     }

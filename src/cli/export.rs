@@ -1,6 +1,7 @@
 //! `wheelload export`: the full vehicle as an FMI 2.0 co-simulation FMU; with `--subsystem`, one subsystem
 //! (tire, corner, steering, chassis) per FMU; with `--split`, all ten and an SSP that reconnects them.
 
+use super::CliError;
 use crate::fmu::package;
 use crate::fmu::resources::ResourceFiles;
 use crate::fmu::ssp;
@@ -22,21 +23,21 @@ pub struct Args<'a> {
     pub json: Option<&'a Path>,
 }
 
-pub fn run(a: &Args) -> Result<(), String> {
+pub fn run(a: &Args) -> Result<(), CliError> {
     let (fmus, ssp) = export(a)?;
     let Some(j) = a.json else { return Ok(()) };
     let list: Vec<_> = fmus.iter().map(|e| serde_json::json!({ "path": e.path, "guid": e.guid, "variables": e.n_variables })).collect();
-    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": list, "ssp": ssp })).map_err(|e| e.to_string())?;
-    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": list, "ssp": ssp }))?;
+    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(CliError::from)
 }
 
 /// Writes what the arguments ask for; returns the FMUs written and the SSP, if any.
-fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), String> {
+fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliError> {
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
     let road = match a.road_from {
         None => None,
         Some(m) => {
-            let (m, _) = maneuver::load(m).map_err(|e| e.to_string())?;
+            let (m, _) = maneuver::load(m)?;
             Some(m.road.ok_or_else(|| format!("manoeuvre '{}' has no [road] table", m.name))?)
         }
     };
@@ -55,7 +56,7 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), String>
     let kind = Kind::parse(kind).ok_or_else(|| format!("--subsystem {kind}: one of tire, corner, steering, chassis"))?;
     let corners: Vec<Option<Corner>> = if !kind.per_corner() {
         if !a.corners.is_empty() {
-            return Err(format!("--corner: the {} subsystem is not per wheel", kind.name()));
+            return Err(format!("--corner: the {} subsystem is not per wheel", kind.name()).into());
         }
         vec![None]
     } else if a.corners.is_empty() {
@@ -68,7 +69,7 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), String>
         println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
         return Ok((vec![e], None));
     }
-    std::fs::create_dir_all(a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    std::fs::create_dir_all(a.out).map_err(CliError::file(a.out))?;
     let mut out = Vec::new();
     for c in corners {
         let path = a.out.join(format!("{}.fmu", kind.instance(c)));
@@ -86,7 +87,7 @@ pub fn write_member(
     corner: Option<Corner>,
     binary: &Path,
     out: &Path,
-) -> Result<package::Exported, String> {
+) -> Result<package::Exported, CliError> {
     let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
     let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
     let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
@@ -94,15 +95,15 @@ pub fn write_member(
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
-pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), String> {
+pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
     let mut exported = Vec::new();
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(CliError::file(dir))?;
     let mut components = Vec::new();
     for (kind, corner) in split_members() {
         let name = kind.instance(corner);
         let path = dir.join(format!("{name}.fmu"));
         let e = write_member(vehicle, road, kind, corner, binary, &path)?;
-        let fmu = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let fmu = std::fs::read(&path).map_err(CliError::file(&path))?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
         components.push(ssp::Component { name, fmu, vars: e.variables.clone() });
         exported.push(e);

@@ -4,6 +4,7 @@
 //! `wheelload fit kc_rig --input FILE`: the corner's K&C curves, compliances and K&C hysteresis in one shot
 //! (`analysis::kc_fit`).
 
+use super::CliError;
 use crate::analysis::bench_fit::{fit_bench, BenchRecord, BenchRecords, Stage};
 use crate::analysis::kc_fit::{fit_kc, KcRecord};
 use crate::model::corner::Corner;
@@ -22,7 +23,7 @@ pub struct Args<'a> {
     pub json: Option<&'a Path>,
 }
 
-pub fn run(a: &Args) -> Result<(), String> {
+pub fn run(a: &Args) -> Result<(), CliError> {
     let corner = Corner::parse(a.corner).ok_or_else(|| format!("--corner {}: one of FL FR RL RR", a.corner))?;
     match a.rig {
         "suspension_bench" => bench(a, corner),
@@ -30,11 +31,12 @@ pub fn run(a: &Args) -> Result<(), String> {
         other => Err(format!(
             "fit: rig '{other}' is not supported (suspension_bench, kc_rig), nor is it an experiment file; records of the \
              tire_rig, steering_rig or a vehicle go through an experiment TOML: `wheelload fit exp.toml --free KEY [--add EFFECT]`"
-        )),
+        )
+        .into()),
     }
 }
 
-fn kc(a: &Args, corner: Corner) -> Result<(), String> {
+fn kc(a: &Args, corner: Corner) -> Result<(), CliError> {
     let input = a.input.ok_or("fit kc_rig: give --input FILE.csv (a kc_rig record)")?;
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
     let record = KcRecord::from_csv(input, corner)?;
@@ -60,22 +62,24 @@ fn fit_json(r: &crate::analysis::fit::FitResult) -> serde_json::Value {
     serde_json::json!({"names": r.names, "values": r.values, "std_dev": r.std_dev, "rms_before": r.rms_before, "rms_after": r.rms_after, "evaluations": r.evaluations, "termination": r.termination})
 }
 
-fn write_vehicle(out: Option<&Path>, vehicle: &crate::model::vehicle::Vehicle) -> Result<(), String> {
+fn write_vehicle(out: Option<&Path>, vehicle: &crate::model::vehicle::Vehicle) -> Result<(), CliError> {
     if let Some(out) = out {
         let mut v = vehicle.clone();
         let text = v.to_documented_toml();
-        crate::sim::record::write_atomic(out, text.as_bytes()).map_err(|e| e.to_string())?;
+        crate::sim::record::write_atomic(out, text.as_bytes())?;
         println!("updated vehicle file: {}", out.display());
     }
     Ok(())
 }
 
-fn bench(a: &Args, corner: Corner) -> Result<(), String> {
+fn bench(a: &Args, corner: Corner) -> Result<(), CliError> {
     if a.quasi_static.is_empty() && a.dynamic.is_empty() {
         return Err("give --static FILE.csv (slow triangle wave) and/or --dynamic FILE.csv (sine sweeps)".into());
     }
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
-    let read = |files: &[std::path::PathBuf]| -> Result<Vec<BenchRecord>, String> { files.iter().map(|f| BenchRecord::from_csv(f, corner)).collect() };
+    let read = |files: &[std::path::PathBuf]| -> Result<Vec<BenchRecord>, CliError> {
+        files.iter().map(|f| BenchRecord::from_csv(f, corner)).collect::<Result<_, _>>().map_err(CliError::from)
+    };
     let records = BenchRecords { quasi_static: read(a.quasi_static)?, dynamic: read(a.dynamic)? };
     let mut stages = Vec::new();
     if !records.quasi_static.is_empty() {

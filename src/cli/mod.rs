@@ -2,17 +2,20 @@
 //! and writes no partial output.
 
 pub mod close_loop;
+pub mod error;
 pub mod export;
 pub mod fit;
 pub mod rig;
 pub mod simulate;
 pub mod study;
 
+pub use error::CliError;
+
 use crate::model::vehicle::Vehicle;
 use std::path::Path;
 
 /// The vehicle a command works on: a file or the embedded default, with `--set` overrides.
-pub fn load_vehicle(path: Option<&Path>, sets: &[String]) -> Result<Vehicle, String> {
+pub fn load_vehicle(path: Option<&Path>, sets: &[String]) -> Result<Vehicle, CliError> {
     let mut v = match path {
         Some(p) => Vehicle::load(p)?,
         None => Vehicle::default_car(),
@@ -24,30 +27,30 @@ pub fn load_vehicle(path: Option<&Path>, sets: &[String]) -> Result<Vehicle, Str
 }
 
 /// What the tyre file holds that the model does not use (printed so nothing is silently ignored).
-pub fn tire_notes(v: &Vehicle) -> Result<Vec<String>, String> {
-    crate::model::tire::magic_formula::MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map(|(_, notes)| notes).map_err(|e| e.to_string())
+pub fn tire_notes(v: &Vehicle) -> Result<Vec<String>, CliError> {
+    crate::model::tire::magic_formula::MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map(|(_, notes)| notes).map_err(CliError::from)
 }
 
-pub fn params(path: Option<&Path>) -> Result<(), String> {
+pub fn params(path: Option<&Path>) -> Result<(), CliError> {
     let mut v = load_vehicle(path, &[])?;
     print!("{}", v.to_documented_toml());
     Ok(())
 }
 
 /// `wheelload diagnose`: which effect of the catalogue the model lacks, for an experiment.
-pub fn diagnose(experiment: &Path, json: Option<&Path>) -> Result<(), String> {
+pub fn diagnose(experiment: &Path, json: Option<&Path>) -> Result<(), CliError> {
     let exp = crate::analysis::experiment::load(experiment)?;
     let d = crate::analysis::diagnose::diagnose(&exp)?;
     print!("{}", crate::analysis::diagnose::report(&d));
     if let Some(j) = json {
-        let text = serde_json::to_string_pretty(&d).map_err(|e| e.to_string())?;
-        crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
+        let text = serde_json::to_string_pretty(&d)?;
+        crate::sim::record::write_atomic(j, text.as_bytes())?;
     }
     Ok(())
 }
 
 /// `wheelload effects`: the catalogue, with each effect's keys.
-pub fn effects() -> Result<(), String> {
+pub fn effects() -> Result<(), CliError> {
     use crate::model::effects::{Component, CATALOGUE};
     let mut p = crate::model::vehicle::VehicleParams::default();
     let flat = crate::params::flatten(&mut p);
@@ -81,7 +84,7 @@ pub fn effects() -> Result<(), String> {
     Ok(())
 }
 
-pub fn maneuvers(show: Option<&str>) -> Result<(), String> {
+pub fn maneuvers(show: Option<&str>) -> Result<(), CliError> {
     let list = crate::sim::maneuver::builtin();
     match show {
         Some(name) => {
@@ -90,7 +93,7 @@ pub fn maneuvers(show: Option<&str>) -> Result<(), String> {
         }
         None => {
             for (name, text) in &list {
-                let m = crate::sim::maneuver::Maneuver::from_toml(text, name).map_err(|e| e.to_string())?;
+                let m = crate::sim::maneuver::Maneuver::from_toml(text, name)?;
                 println!("{name:<22} {}", m.description);
             }
             println!("\n`wheelload maneuvers NAME` prints one as a file to copy and change.");

@@ -1,5 +1,6 @@
 //! `wheelload rig NAME`: a rig with prescribed inputs from a CSV time history or a built-in program.
 
+use super::CliError;
 use crate::model::corner::Corner;
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::record::Record;
@@ -24,10 +25,10 @@ pub struct Args<'a> {
     pub json: Option<&'a Path>,
 }
 
-pub fn run(a: &Args) -> Result<(), String> {
+pub fn run(a: &Args) -> Result<(), CliError> {
     simulate_rig(a)?;
     let Some(j) = a.json else { return Ok(()) };
-    let rec = Record::read_csv(a.out).map_err(|e| e.to_string())?;
+    let rec = Record::read_csv(a.out)?;
     let channels: Vec<_> = rec
         .names
         .iter()
@@ -40,14 +41,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         .collect();
     let dt = if rec.time.len() > 1 { rec.time[1] - rec.time[0] } else { 0.0 };
     let v = serde_json::json!({ "rig": a.name, "file": a.out, "samples": rec.len(), "dt": dt, "channels": channels });
-    let text = serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?;
-    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())
+    let text = serde_json::to_string_pretty(&v)?;
+    crate::sim::record::write_atomic(j, text.as_bytes()).map_err(CliError::from)
 }
 
-fn simulate_rig(a: &Args) -> Result<(), String> {
+fn simulate_rig(a: &Args) -> Result<(), CliError> {
     let speed = a.speed.unwrap_or(0.0);
     if !(a.rack_stiffness.is_finite() && a.rack_stiffness >= 0.0 && speed.is_finite() && speed >= 0.0) {
-        return Err(format!("--rack-stiffness {} / --speed {speed}: must be finite and not negative", a.rack_stiffness));
+        return Err(format!("--rack-stiffness {} / --speed {speed}: must be finite and not negative", a.rack_stiffness).into());
     }
     let corner = Corner::parse(a.corner).ok_or_else(|| format!("--corner {}: one of FL FR RL RR", a.corner))?;
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
@@ -57,10 +58,10 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             let dt = 1e-3;
             let (time, travel) = match (a.input, a.program) {
                 (Some(f), None) => {
-                    let rec = Record::read_csv(f).map_err(|e| e.to_string())?;
-                    let z = rec.channel(&travel_name).ok_or_else(|| format!("{}: no column '{travel_name}' (m)", f.display()))?;
+                    let rec = Record::read_csv(f)?;
+                    let z = rec.channel(&travel_name).ok_or_else(|| CliError::input(f)(format!("no column '{travel_name}' (m)")))?;
                     let t = rec.time.clone();
-                    uniform_step(&t).map_err(|e| format!("{}: {e}", f.display()))?;
+                    uniform_step(&t).map_err(CliError::input(f))?;
                     (t, z)
                 }
                 (None, Some(p)) => {
@@ -76,7 +77,7 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             for k in 0..time.len() {
                 rec.push(time[k], &[travel[k], force[k]]);
             }
-            rec.write_csv(a.out).map_err(|e| e.to_string())?;
+            rec.write_csv(a.out)?;
             println!("suspension_bench {}: {} samples -> {}", corner.name(), time.len(), a.out.display());
             Ok(())
         }
@@ -85,13 +86,13 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             let dt = 1e-3;
             let inputs: Vec<(f64, KcInput)> = match (a.input, a.program) {
                 (Some(f), None) => {
-                    let rec = Record::read_csv(f).map_err(|e| e.to_string())?;
-                    uniform_step(&rec.time).map_err(|e| format!("{}: {e}", f.display()))?;
-                    let col = |q: &str, required: bool| -> Result<Vec<f64>, String> {
+                    let rec = Record::read_csv(f)?;
+                    uniform_step(&rec.time).map_err(CliError::input(f))?;
+                    let col = |q: &str, required: bool| -> Result<Vec<f64>, CliError> {
                         match rec.channel(q) {
                             Some(v) => Ok(v),
                             None if !required => Ok(vec![0.0; rec.len()]),
-                            None => Err(format!("{}: no column '{q}'", f.display())),
+                            None => Err(CliError::input(f)(format!("no column '{q}'"))),
                         }
                     };
                     let z = col(&format!("susp.{c}.travel"), true)?;
@@ -108,7 +109,7 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
                     .enumerate()
                     .map(|(k, f)| (k as f64 * dt, KcInput { fy: f, ..Default::default() }))
                     .collect(),
-                (None, Some(p)) => return Err(format!("unknown kc_rig program '{p}' (bounce, lateral_compliance)")),
+                (None, Some(p)) => return Err(format!("unknown kc_rig program '{p}' (bounce, lateral_compliance)").into()),
                 _ => return Err("give either --input FILE.csv or --program NAME".into()),
             };
             let samples: Vec<KcInput> = inputs.iter().map(|(_, i)| *i).collect();
@@ -122,7 +123,7 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             for ((t, i), o) in inputs.iter().zip(&out) {
                 rec.push(*t, &[i.travel, i.fy, o.toe, o.camber, o.lateral, o.longitudinal]);
             }
-            rec.write_csv(a.out).map_err(|e| e.to_string())?;
+            rec.write_csv(a.out)?;
             println!("kc_rig {c}: {} samples -> {}", out.len(), a.out.display());
             Ok(())
         }
@@ -130,9 +131,9 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             let dt = 1e-3;
             let (time, sw, force) = match (a.input, a.program) {
                 (Some(f), None) => {
-                    let rec = Record::read_csv(f).map_err(|e| e.to_string())?;
-                    uniform_step(&rec.time).map_err(|e| format!("{}: {e}", f.display()))?;
-                    let sw = rec.channel("steer.sw_angle").ok_or_else(|| format!("{}: no column 'steer.sw_angle' (rad)", f.display()))?;
+                    let rec = Record::read_csv(f)?;
+                    uniform_step(&rec.time).map_err(CliError::input(f))?;
+                    let sw = rec.channel("steer.sw_angle").ok_or_else(|| CliError::input(f)("no column 'steer.sw_angle' (rad)".to_string()))?;
                     let force = rec.channel("steer.rack_load").unwrap_or_else(|| vec![0.0; rec.len()]);
                     (rec.time.clone(), sw, force)
                 }
@@ -141,7 +142,7 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
                     let sw = suspension_bench::triangle(std::f64::consts::FRAC_PI_2, std::f64::consts::PI / 6.0, 2.0, dt);
                     ((0..sw.len()).map(|k| k as f64 * dt).collect(), sw.clone(), vec![0.0; sw.len()])
                 }
-                (None, Some(p)) => return Err(format!("unknown steering_rig program '{p}' (sweep)")),
+                (None, Some(p)) => return Err(format!("unknown steering_rig program '{p}' (sweep)").into()),
                 _ => return Err("give either --input FILE.csv or --program NAME".into()),
             };
             let step = if time.len() > 1 { time[1] - time[0] } else { dt };
@@ -153,7 +154,7 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
                 let row: Vec<f64> = std::iter::once(sw[k]).chain(out.row(k)).collect();
                 rec.push(time[k], &row);
             }
-            rec.write_csv(a.out).map_err(|e| e.to_string())?;
+            rec.write_csv(a.out)?;
             println!("steering_rig: {} samples -> {}", time.len(), a.out.display());
             Ok(())
         }
@@ -163,11 +164,11 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
             let rig = TireRig::new(&model, corner).rolling(a.speed.unwrap_or(0.0));
             let (time, pad) = match (a.input, a.program) {
                 (Some(f), None) => {
-                    let rec = Record::read_csv(f).map_err(|e| e.to_string())?;
-                    uniform_step(&rec.time).map_err(|e| format!("{}: {e}", f.display()))?;
+                    let rec = Record::read_csv(f)?;
+                    uniform_step(&rec.time).map_err(CliError::input(f))?;
                     let names = ["pad.z", "pad.x", "pad.y", "pad.yaw"];
                     if names.iter().all(|n| rec.index(n).is_none()) {
-                        return Err(format!("{}: none of the columns {} (m, m, m, rad)", f.display(), names.join(", ")));
+                        return Err(CliError::input(f)(format!("none of the columns {} (m, m, m, rad)", names.join(", "))));
                     }
                     let col = |q: &str| rec.channel(q).unwrap_or_else(|| vec![0.0; rec.len()]);
                     let (z, x, y, yaw) = (col("pad.z"), col("pad.x"), col("pad.y"), col("pad.yaw"));
@@ -210,12 +211,12 @@ fn simulate_rig(a: &Args) -> Result<(), String> {
                 row.extend_from_slice(&o.contact);
                 rec.push(time[k], &row);
             }
-            rec.write_csv(a.out).map_err(|e| e.to_string())?;
+            rec.write_csv(a.out)?;
             let note = if model.ring(corner).is_rigid() { " (carcass effect off: rigid tyre; --set effects.carcass.enabled=true)" } else { "" };
             println!("tire_rig {c}: {} samples -> {}{note}", time.len(), a.out.display());
             Ok(())
         }
-        other => Err(format!("unknown rig '{other}' (available: suspension_bench, kc_rig, steering_rig, tire_rig)")),
+        other => Err(format!("unknown rig '{other}' (available: suspension_bench, kc_rig, steering_rig, tire_rig)").into()),
     }
 }
 

@@ -1,6 +1,7 @@
 //! `wheelload simulate`: one manoeuvre, every output channel to CSV, the manoeuvre's metrics to the terminal
 //! (and JSON).
 
+use super::CliError;
 use crate::sim::maneuver;
 use crate::sim::metrics;
 use crate::sim::run::{self, RunOptions};
@@ -16,14 +17,14 @@ pub struct Args<'a> {
     pub progress: bool,
 }
 
-pub fn run(a: &Args) -> Result<(), String> {
+pub fn run(a: &Args) -> Result<(), CliError> {
     if let Some(r) = a.sample_rate {
         if !(r.is_finite() && r > 0.0) {
-            return Err(format!("--sample-rate {r}: must be a positive number of samples per second"));
+            return Err(format!("--sample-rate {r}: must be a positive number of samples per second").into());
         }
     }
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
-    let (m, base) = maneuver::load(a.maneuver).map_err(|e| e.to_string())?;
+    let (m, base) = maneuver::load(a.maneuver)?;
     let t0 = std::time::Instant::now();
     for note in crate::cli::tire_notes(&vehicle)? {
         eprintln!("note: {}: {note}", vehicle.tire_source);
@@ -49,10 +50,10 @@ pub fn run(a: &Args) -> Result<(), String> {
             1e3 * m.driver_sample_time
         );
     }
-    let metrics = metrics::compute(&m, &rec, &info).map_err(|e| e.to_string())?;
-    rec.write_csv(a.out).map_err(|e| e.to_string())?;
+    let metrics = metrics::compute(&m, &rec, &info)?;
+    rec.write_csv(a.out)?;
     if let Some(j) = a.json {
-        metrics.write_json(j).map_err(|e| e.to_string())?;
+        metrics.write_json(j)?;
     }
     println!(
         "{}: {:.1} s simulated in {:.2} s ({:.0}x real time), {} channels -> {}",

@@ -1,5 +1,6 @@
 //! `wheelload study`: how each key-link effect changes the wheel loads on a manoeuvre (table, JSON, HTML).
 
+use super::CliError;
 use crate::analysis::{plot, study};
 use crate::sim::maneuver;
 use std::path::Path;
@@ -14,9 +15,9 @@ pub struct Args<'a> {
     pub json: Option<&'a Path>,
 }
 
-pub fn run(a: &Args) -> Result<(), String> {
+pub fn run(a: &Args) -> Result<(), CliError> {
     if !(a.basquin.is_finite() && a.basquin > 0.0) {
-        return Err(format!("--basquin {}: must be a positive exponent", a.basquin));
+        return Err(format!("--basquin {}: must be a positive exponent", a.basquin).into());
     }
     let known: Vec<&str> = crate::model::effects::CATALOGUE.iter().map(|e| e.name).collect();
     let effects: Vec<String> = match a.effects {
@@ -25,11 +26,11 @@ pub fn run(a: &Args) -> Result<(), String> {
     };
     for e in &effects {
         if !known.contains(&e.as_str()) {
-            return Err(format!("--effects: unknown effect '{e}' (wheelload effects lists them)"));
+            return Err(format!("--effects: unknown effect '{e}' (wheelload effects lists them)").into());
         }
     }
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
-    let (m, base) = maneuver::load(a.maneuver).map_err(|e| e.to_string())?;
+    let (m, base) = maneuver::load(a.maneuver)?;
     let bar = indicatif::ProgressBar::new((effects.len() + 1) as u64);
     let st = study::run_study(&vehicle, &m, &base, &effects, a.basquin, &|msg| {
         bar.set_message(msg.to_string());
@@ -38,9 +39,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     bar.finish_and_clear();
     print!("{}", st.table(3));
     if let Some(j) = a.json {
-        let text =
-            serde_json::to_string_pretty(&serde_json::json!({ "maneuver": st.maneuver, "basquin": a.basquin, "rows": st.rows })).map_err(|e| e.to_string())?;
-        crate::sim::record::write_atomic(j, text.as_bytes()).map_err(|e| e.to_string())?;
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "maneuver": st.maneuver, "basquin": a.basquin, "rows": st.rows }))?;
+        crate::sim::record::write_atomic(j, text.as_bytes())?;
     }
     if let Some(h) = a.html {
         let mut page = format!(
@@ -65,7 +65,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             page.push_str(&plot::overlay(ch, "N", &t, &series)?);
         }
         page.push_str("</body></html>\n");
-        crate::sim::record::write_atomic(h, page.as_bytes()).map_err(|e| e.to_string())?;
+        crate::sim::record::write_atomic(h, page.as_bytes())?;
         println!("report: {}", h.display());
     }
     Ok(())

@@ -2,6 +2,7 @@
 //! as a function of the base parameters θ = (spring rate of its axle, scale on every force of its damper
 //! table), optionally with one effect of the catalogue at an amplitude and further parameters by key.
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::metrics::nrmse;
@@ -27,10 +28,10 @@ pub struct Bench {
 
 impl Bench {
     /// The problem of a bench experiment on the vehicle `base`: the measured force and the base parameters.
-    pub fn from_experiment(exp: &Experiment, base: Vehicle) -> Result<Bench, String> {
+    pub fn from_experiment(exp: &Experiment, base: Vehicle) -> Result<Bench, AnalysisError> {
         let f = exp.file.display();
         if exp.spec.rig != Rig::SuspensionBench {
-            return Err(format!("{f}: not a rig = \"suspension_bench\" experiment"));
+            return Err(format!("{f}: not a rig = \"suspension_bench\" experiment").into());
         }
         let corner = exp.corner.ok_or_else(|| format!("{f}: no corner"))?;
         let travel = exp.meas.channel(&exp.spec.drive[0]).ok_or_else(|| format!("{f}: no drive channel"))?;
@@ -59,7 +60,7 @@ impl RigProblem for Bench {
     }
 
     /// The vehicle for θ = [spring rate, damper scale], an optional (effect, amplitude) and extra (key, value).
-    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, String> {
+    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, AnalysisError> {
         let mut v = self.base.clone();
         v.set_value(&self.spring_key, theta[0])?;
         for (i, f) in self.damper_table.iter().enumerate() {

@@ -9,6 +9,7 @@
 pub mod bench;
 pub mod vehicle;
 
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::model::vehicle::Vehicle;
@@ -27,7 +28,7 @@ pub trait RigProblem {
     /// The vehicle the problem starts from.
     fn base_vehicle(&self) -> &Vehicle;
     /// The vehicle for base parameters θ, an optional effect at an amplitude and further (key, value).
-    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, String>;
+    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, AnalysisError>;
     /// The model's response for the same; None when that vehicle is invalid or its run fails.
     fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>>;
     /// The error measure reported for a response (NRMSE, pooled over the channels).
@@ -37,7 +38,7 @@ pub trait RigProblem {
 }
 
 /// The experiment's problem, with the effects `off` switched off in its base vehicle.
-pub fn problem<'a>(exp: &'a Experiment, off: &[&str]) -> Result<Box<dyn RigProblem + 'a>, String> {
+pub fn problem<'a>(exp: &'a Experiment, off: &[&str]) -> Result<Box<dyn RigProblem + 'a>, AnalysisError> {
     let mut base = exp.vehicle.clone();
     for name in off {
         base.disable_effect(name).map_err(|e| format!("{}: {e}", exp.file.display()))?;

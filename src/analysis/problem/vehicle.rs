@@ -16,6 +16,7 @@
 //!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track).
 
 use crate::analysis::compare::simulate_with;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::kc_fit;
@@ -33,7 +34,7 @@ pub struct VehicleProblem<'a> {
 
 impl<'a> VehicleProblem<'a> {
     /// The problem of a multi-channel experiment on the vehicle `base_vehicle`.
-    pub fn from_experiment(exp: &'a Experiment, base_vehicle: Vehicle) -> Result<Self, String> {
+    pub fn from_experiment(exp: &'a Experiment, base_vehicle: Vehicle) -> Result<Self, AnalysisError> {
         let f = exp.file.display();
         let mut y = Vec::new();
         let mut scales = Vec::new();
@@ -41,7 +42,7 @@ impl<'a> VehicleProblem<'a> {
             let m = exp.meas.channel(c).ok_or_else(|| format!("{f}: compare: no measured '{c}'"))?;
             let range = m.iter().cloned().fold(f64::MIN, f64::max) - m.iter().cloned().fold(f64::MAX, f64::min);
             if range.is_nan() || range <= 0.0 {
-                return Err(format!("{f}: compare: '{c}' is constant in the record (nothing to identify from)"));
+                return Err(format!("{f}: compare: '{c}' is constant in the record (nothing to identify from)").into());
             }
             scales.push(1.0 / range);
             y.extend(m.iter().map(|v| v / range));
@@ -78,7 +79,7 @@ impl RigProblem for VehicleProblem<'_> {
     }
 
     /// The vehicle for base parameters θ, an optional (effect, amplitude) and extra (key, value).
-    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, String> {
+    fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, AnalysisError> {
         let mut v = self.base_vehicle.clone();
         for (k, x) in extra {
             v.set_value(k, *x)?;

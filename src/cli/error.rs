@@ -1,0 +1,105 @@
+//! What a command can fail on: the layers' own errors, kept with their type, and the command line's own
+//! mistakes (an option that does not fit the command, a name that is not in a list).
+
+use crate::analysis::error::AnalysisError;
+use crate::analysis::experiment::ExperimentError;
+use crate::fmu::error::FmuError;
+use crate::model::tire::tir::TireError;
+use crate::model::vehicle::VehicleError;
+use crate::params::ParamError;
+use crate::sim::error::SimError;
+use crate::sim::maneuver::ManeuverError;
+use crate::sim::metrics::MetricsError;
+use crate::sim::record::RecordError;
+use std::path::PathBuf;
+
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Analysis(Box<AnalysisError>),
+    #[error(transparent)]
+    Experiment(Box<ExperimentError>),
+    #[error(transparent)]
+    Vehicle(Box<VehicleError>),
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    #[error(transparent)]
+    Sim(Box<SimError>),
+    #[error(transparent)]
+    Record(Box<RecordError>),
+    #[error(transparent)]
+    Maneuver(Box<ManeuverError>),
+    #[error(transparent)]
+    Tire(Box<TireError>),
+    #[error(transparent)]
+    Fmu(Box<FmuError>),
+    #[error(transparent)]
+    Metrics(#[from] MetricsError),
+    #[error("cannot write JSON")]
+    Json(#[source] serde_json::Error),
+    /// A file or directory the command reads or creates.
+    #[error("{}", path.display())]
+    File {
+        path: PathBuf,
+        #[source]
+        cause: std::io::Error,
+    },
+    /// A record the command reads that does not hold what it needs (a column, a uniform time).
+    #[error("{}: {problem}", path.display())]
+    Input { path: PathBuf, problem: String },
+    /// The command line itself: an option that does not fit, a name not in its list.
+    #[error("{0}")]
+    Usage(String),
+}
+
+macro_rules! boxed_from {
+    ($($variant:ident($ty:ty)),*) => {
+        $(impl From<$ty> for CliError {
+            fn from(e: $ty) -> Self {
+                CliError::$variant(Box::new(e))
+            }
+        })*
+    };
+}
+boxed_from!(
+    Analysis(AnalysisError),
+    Experiment(ExperimentError),
+    Vehicle(VehicleError),
+    Sim(SimError),
+    Record(RecordError),
+    Maneuver(ManeuverError),
+    Tire(TireError),
+    Fmu(FmuError)
+);
+
+impl From<serde_json::Error> for CliError {
+    fn from(e: serde_json::Error) -> Self {
+        CliError::Json(e)
+    }
+}
+
+impl CliError {
+    /// For `map_err` on a file operation: the path with the system's reason as source.
+    pub fn file(path: &std::path::Path) -> impl FnOnce(std::io::Error) -> CliError + '_ {
+        move |cause| CliError::File { path: path.to_path_buf(), cause }
+    }
+}
+
+impl From<String> for CliError {
+    fn from(message: String) -> Self {
+        CliError::Usage(message)
+    }
+}
+
+impl From<&str> for CliError {
+    fn from(message: &str) -> Self {
+        CliError::Usage(message.to_string())
+    }
+}
+
+impl CliError {
+    /// For `map_err` on a record check: the file and what is wrong with it.
+    pub fn input(path: &std::path::Path) -> impl FnOnce(String) -> CliError + '_ {
+        move |problem| CliError::Input { path: path.to_path_buf(), problem }
+    }
+}
