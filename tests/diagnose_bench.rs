@@ -35,10 +35,25 @@ fn assert_found(dg: &Diagnosis, name: &str) -> f64 {
     let w = dg.winner.as_ref().unwrap_or_else(|| panic!("no winner\n{}", report(dg)));
     assert_eq!(w.name, name);
     assert!(w.delta_bic < -10.0 && w.holdout_ratio < 1.0, "{}", report(dg));
-    assert!(dg.input_q > dg.input_threshold, "the missing effect leaves the residual correlated with the input\n{}", report(dg));
-    assert!(w.nrmse_after <= 0.5 * w.nrmse_before, "{}", report(dg));
-    assert!(w.nrmse_after <= 1.5 * (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt(), "{}", report(dg));
+    assert!(
+        dg.input_q > dg.input_threshold || dg.whiteness_q > wheelload::analysis::diagnose::LB_THRESHOLD,
+        "the missing effect leaves the residual coloured or correlated with the input\n{}",
+        report(dg)
+    );
+    let floor = (NOISE * NOISE + DRIFT * DRIFT / 2.0).sqrt();
+    assert!(removes_most_of_the_excess(w.nrmse_before, w.nrmse_after, floor), "{}", report(dg));
+    assert!(w.nrmse_after <= 1.5 * floor, "{}", report(dg));
+    // The record has no sensor delay: the refit does not read the effect as one.
+    let delay = &dg.sensors.delays[0];
+    assert!(delay.delay_ms.abs() < 4.0 * delay.std_ms + 0.02, "{delay}");
     w.amplitude
+}
+
+/// The refit removes at least three quarters of the error energy above the noise floor. (The re-tuned baseline
+/// includes the sensor delay, which takes a share of a lag such as a top mount's, so "halves the error" is
+/// not what a found effect must do; bringing what lies above the floor down is.)
+fn removes_most_of_the_excess(before: f64, after: f64, floor: f64) -> bool {
+    (after * after - floor * floor) <= 0.25 * (before * before - floor * floor)
 }
 
 #[test]
@@ -85,7 +100,8 @@ fn control_finds_nothing() {
     assert!(dg.whiteness_q < 37.6 && dg.input_q < dg.input_threshold, "{}", report(&dg));
 }
 
-/// `fit --add`: the hidden effect added and refitted at least halves the error and ends near the noise floor.
+/// `fit --add`: the hidden effect added and refitted removes most of the error above the noise floor and ends
+/// near it.
 fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) -> wheelload::analysis::add_effect::AddedFit {
     // The top mount needs the faster sweeps (see `hidden_top_mount_ranked_first`).
     let sweep_to = if effect == "top_mount" { 25.0 } else { 8.0 };
@@ -96,24 +112,31 @@ fn refit_case(name: &str, hidden: &[&str], effect: &str, seed: u64, drift: f64) 
     let a = wheelload::analysis::add_effect::fit_with_effect(&e, effect, &[]).unwrap();
     println!("== {name}\n{}", wheelload::analysis::add_effect::report(&a));
     let _ = std::fs::remove_dir_all(&d);
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned, "{name}: {} -> {}", a.nrmse_retuned, a.nrmse_after);
-    assert!(a.nrmse_after <= 1.5 * (NOISE * NOISE + drift * drift / 2.0).sqrt(), "{name}: {}", a.nrmse_after);
+    let floor = (NOISE * NOISE + drift * drift / 2.0).sqrt();
+    assert!(removes_most_of_the_excess(a.nrmse_retuned, a.nrmse_after, floor), "{name}: {} -> {} (floor {floor})", a.nrmse_retuned, a.nrmse_after);
+    assert!(a.nrmse_after <= 1.5 * floor, "{name}: {}", a.nrmse_after);
     a
+}
+
+/// The refitted amplitude of the effect added.
+fn amplitude(a: &wheelload::analysis::add_effect::AddedFit) -> f64 {
+    let key = format!("effects.{}.amplitude", a.effect);
+    a.values[a.names.iter().position(|n| *n == key).expect("the amplitude is fitted")]
 }
 
 #[test]
 fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
     let a = refit_case("friction", &["effects.strut_friction.enabled=true"], "strut_friction", 21, DRIFT);
-    assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
+    assert!((amplitude(&a) - 1.0).abs() < 0.1, "amplitude {}", amplitude(&a));
     // 800 N s/m: the catalogue's 600 leaves, after the damper scale takes its symmetric half, an error only
     // 1.6–1.9x the floor (measured over seeds 22–29; the drift's phase moves it): too close to "halves" to
     // test it. At 800 the refit halves it on every seed measured (2.3–2.6x).
     let a = refit_case("asymmetry", &["effects.damper_asymmetry.enabled=true", "effects.damper_asymmetry.amplitude=800"], "damper_asymmetry", 22, DRIFT);
-    assert!((a.values[2] - 800.0).abs() < 40.0, "Δc {}", a.values[2]);
+    assert!((amplitude(&a) - 800.0).abs() < 40.0, "Δc {}", amplitude(&a));
     let a = refit_case("top_mount", &["effects.top_mount.enabled=true"], "top_mount", 24, DRIFT);
-    assert!((a.values[2] - 1.0).abs() < 0.15, "mount compliance scale {}", a.values[2]);
+    assert!((amplitude(&a) - 1.0).abs() < 0.15, "mount compliance scale {}", amplitude(&a));
     let a = refit_case("bump", &["effects.bump_stop.enabled=true"], "bump_stop", 23, DRIFT);
-    assert!((a.values[2] - 1.0).abs() < 0.1, "amplitude {}", a.values[2]);
+    assert!((amplitude(&a) - 1.0).abs() < 0.1, "amplitude {}", amplitude(&a));
     // Both base mismatches are recovered on the way (3 % stiffer spring, 5 % stronger damper).
     let k0 = Vehicle::default_car().params.axle.front.spring.rate;
     assert!((a.values[0] / k0 - 1.03).abs() < 0.01, "spring {}", a.values[0] / k0);

@@ -92,8 +92,8 @@ pub fn simulate_with(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle) -
         Rig::SuspensionBench => {
             let corner = e.corner.ok_or("no corner")?;
             let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
-            let travel = e.meas.channel(&e.spec.drive[0]).ok_or("no drive channel")?;
-            let force = suspension_bench::run(&model, corner, &travel, e.dt);
+            let drive = crate::analysis::problem::bench::drive(e)?;
+            let force = suspension_bench::run_with_rate(&model, corner, &drive.value, &drive.rate, e.dt);
             for c in &e.spec.compare {
                 if c != "bench.force" {
                     return Err(format!("{f}: compare: the suspension bench outputs only bench.force, not '{c}'").into());

@@ -58,12 +58,15 @@
 //! orthogonalised sensitivity; Kennedy & O'Hagan, JRSS-B 63 (2001) and Brynjarsdóttir & O'Hagan, Inverse
 //! Problems 30 (2014) for why the discrepancy must be parametric and named.
 use crate::analysis::candidates::{added_effect_keys, separating, typical_amplitude, CandidateEffect};
+use crate::analysis::differentiate::Differentiator;
 use crate::analysis::drift;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
+use crate::analysis::sensors::ChannelDelay;
+use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
 use serde::Serialize;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -105,6 +108,8 @@ pub struct Refit {
     pub delta_bic: f64,
     /// SSE on the held-out samples with the effect, over the baseline's, both fitted without those samples.
     pub holdout_ratio: f64,
+    /// The base parameters as this refit left them.
+    pub base: Vec<BaseValue>,
     /// Refitted candidates the record cannot tell from this one: their fit is worse by less than the evidence
     /// threshold, 10, in ΔBIC counted with the effective samples of this refit's residual.
     pub look_alikes: Vec<String>,
@@ -124,6 +129,34 @@ pub struct Diagnosis {
     /// Candidates this record cannot reveal: not excited, absorbed by the re-tune, or (scoring below the
     /// noise) so small at their typical amplitude that they would stay below it too.
     pub not_identifiable: Vec<String>,
+    /// The base parameters as the baseline re-tune left them: (name, value, σ).
+    pub baseline: Vec<BaseValue>,
+    /// The measurement chain as the record shows it: delays, the drives' differentiation, the drift.
+    pub sensors: Sensors,
+    /// What the catalogue leaves: the best candidate's share, the error against the floor and where the rest
+    /// lives (`analysis::unexplained`); None when a confirmed candidate brings the error within the floor or the
+    /// residual is noise.
+    pub unexplained: Option<Unexplained>,
+}
+
+/// A re-tuned base parameter.
+#[derive(Debug, Clone, Serialize)]
+pub struct BaseValue {
+    pub name: String,
+    pub value: f64,
+    pub std_dev: f64,
+}
+
+/// Sensor nuisances estimated with the baseline (`analysis::sensors`, `analysis::drift`,
+/// `analysis::differentiate`).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Sensors {
+    /// Delays of the compared channels, from the winner's refit when there is one (a missing effect's lag would
+    /// otherwise be read as a delay), else from the baseline.
+    pub delays: Vec<ChannelDelay>,
+    pub drives: Vec<Differentiator>,
+    /// Degree of the drift polynomials the record chose.
+    pub drift_degree: usize,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -141,9 +174,25 @@ pub fn autocorrelation(r: &[f64], lags: usize) -> Vec<f64> {
 
 /// Ljung–Box Q(M) = N(N+2) Σ ρ(τ)²/(N−τ).
 pub fn ljung_box(r: &[f64], m: usize) -> f64 {
+    ljung_box_against(r, m, None)
+}
+
+/// Ljung–Box of `r` against the autocorrelation a known coloured part of it has: with `expected` a realisation
+/// of that part (the drive noise through the model), ρ(τ) − γ_e(τ)/γ_r(0) takes the place of ρ(τ).
+pub fn ljung_box_against(r: &[f64], m: usize, expected: Option<&[f64]>) -> f64 {
     let n = r.len() as f64;
     let rho = autocorrelation(r, m);
-    n * (n + 2.0) * (1..rho.len()).map(|t| rho[t] * rho[t] / (n - t as f64)).sum::<f64>()
+    let known = expected.map(|e| {
+        let scale = variance(e) / variance(r).max(1e-300);
+        autocorrelation(e, m).into_iter().map(|v| v * scale).collect::<Vec<_>>()
+    });
+    let at = |t: usize| rho[t] - known.as_ref().map_or(0.0, |k| k.get(t).copied().unwrap_or(0.0));
+    n * (n + 2.0) * (1..rho.len()).map(|t| at(t) * at(t) / (n - t as f64)).sum::<f64>()
+}
+
+fn variance(x: &[f64]) -> f64 {
+    let m = x.iter().sum::<f64>() / x.len().max(1) as f64;
+    x.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / x.len().max(1) as f64
 }
 
 /// N_eff = N/(1 + 2Σρ(τ)), summing from lag 1 until ρ drops below 0.05 (at most 1000 lags), within [1, N].
@@ -182,7 +231,29 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
     let y = p.measured();
     let holdout = held_out_blocks(y.len(), segments);
     let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
-    osr(&Problem { file: &file, y, base: &free, library: &library, model: &model, score: &score, holdout: &holdout, input: &input, segments })
+    let more_noise = p.with_more_drive_noise();
+    let noisier = more_noise.as_ref().map(|(q, _)| move |x: &[f64], effect: Option<(&str, f64)>| q.response(&x[..nb], effect, &extra(x)));
+    let mut d = osr(&Problem {
+        file: &file,
+        y,
+        base: &free,
+        library: &library,
+        model: &model,
+        score: &score,
+        holdout: &holdout,
+        input: &input,
+        segments,
+        drift_max_degree: p.drift_max_degree(),
+        input_name: &exp.spec.drive[0],
+        dt: exp.dt,
+        noisier: noisier.as_ref().map(|m| m as &ModelFn),
+        added_drive_noise: more_noise.as_ref().map(|(_, n)| n.as_slice()),
+    })?;
+    let base = d.winner.as_ref().map_or(&d.baseline, |w| &w.base);
+    let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
+    d.sensors.delays = p.delays(&values, &std);
+    d.sensors.drives = p.drives();
+    Ok(d)
 }
 
 /// ŷ(θ, optional (effect, amplitude)); None when that model cannot run.
@@ -203,6 +274,15 @@ pub struct Problem<'a> {
     /// cross-correlation test.
     pub input: &'a [f64],
     pub segments: usize,
+    /// Highest degree of drift the record may choose.
+    pub drift_max_degree: usize,
+    /// The drive channel's name and the sample step (to say where an unexplained residual lives).
+    pub input_name: &'a str,
+    pub dt: f64,
+    /// ŷ on the drive with its measured noise added once more (`RigProblem::with_more_drive_noise`), and that
+    /// noise.
+    pub noisier: Option<&'a ModelFn<'a>>,
+    pub added_drive_noise: Option<&'a [f64]>,
 }
 
 /// Held-out samples: every fourth of 40 blocks in each of `segments` equal stacked segments of `n` samples,
@@ -229,6 +309,13 @@ pub struct InputCorrelation {
 }
 
 pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> InputCorrelation {
+    input_correlation_against(r, u, segments, m, None)
+}
+
+/// [`input_correlation`] less the cross-correlation a known part of the residual has with the input: with
+/// `expected` = (a realisation e of that part, the input noise n that made it), r̂(τ) − ê_n(τ) takes the place
+/// of r̂(τ) (a noisy drive correlates with the residual its own noise makes).
+pub fn input_correlation_against(r: &[f64], u: &[f64], segments: usize, m: usize, expected: Option<(&[f64], &[f64])>) -> InputCorrelation {
     let segments = segments.max(1);
     let len = r.len() / segments;
     let n = len.min(u.len());
@@ -251,7 +338,11 @@ pub fn input_correlation(r: &[f64], u: &[f64], segments: usize, m: usize) -> Inp
             if !(var > 0.0) {
                 return 0.0;
             }
-            let rhat = nalgebra::DVector::from_fn(lags, |tau, _| cov(&rc, &uc, tau));
+            let known = |tau: usize| match expected {
+                Some((e, noise)) if e.len() >= s * len + n && noise.len() >= n => cov(&centred(&e[s * len..s * len + n]), &centred(&noise[..n]), tau),
+                _ => 0.0,
+            };
+            let rhat = nalgebra::DVector::from_fn(lags, |tau, _| cov(&rc, &uc, tau) - known(tau));
             kept.iter().map(|&i| eig.eigenvectors.column(i).dot(&rhat).powi(2) / eig.eigenvalues[i]).sum::<f64>() * n as f64 / var
         })
         .fold(0.0, f64::max);
@@ -268,12 +359,17 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let base_model = |x: &[f64]| model(x, None);
     // The slow sensor drift of each channel (`analysis::drift`), less what the base parameters make at their
     // start, is a nuisance estimated with them: every residual below has it removed.
-    let drift = drift::nuisance(y, &base_model, free, pb.segments).ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
+    let start: Vec<f64> = free.iter().map(|p| p.start).collect();
+    let candidate_shapes: Vec<Vec<f64>> = pb.library.iter().filter_map(|l| model(&start, Some((l.name, l.delta)))).collect();
+    let drift = drift::nuisance(y, &base_model, free, pb.segments, pb.drift_max_degree, &candidate_shapes)
+        .ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
 
     // 1. Baseline re-tune.
     let base_fit = fit(free, &mut |x: &[f64]| model(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
     let theta0 = base_fit.values.clone();
+    let baseline: Vec<BaseValue> =
+        free.iter().zip(base_fit.values.iter().zip(&base_fit.std_dev)).map(|(p, (v, s))| BaseValue { name: p.name.clone(), value: *v, std_dev: *s }).collect();
     let y0 = model(&theta0, None).ok_or_else(|| format!("{f}: diagnose: baseline model failed"))?;
     let r = resid(&y0);
     let sse0 = dot(&r, &r);
@@ -291,19 +387,43 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         (sv - &q * c).iter().copied().collect()
     };
 
+    // What the drive's own noise makes a candidate "explain": with the noise added once more, the spurious
+    // correlation of each candidate's sensitivity with the residual that extra noise causes is the bias the
+    // record's noise gives its score (errors in the variables: a series compliance filters the noisy rate).
+    let drive_noise = match pb.noisier {
+        Some(noisier) => {
+            let yn = noisier(&theta0, None).ok_or_else(|| format!("{f}: diagnose: the model on the noisier drive failed"))?;
+            Some((drift.remove(&y0.iter().zip(&yn).map(|(a, b)| a - b).collect::<Vec<_>>()), yn))
+        }
+        None => None,
+    };
+
     // Noise statistics of the residual.
     // The noise tests see the residual without any slow shape (the full drift basis on every channel, separable
     // or not): a slow residual may be drift, and is not counted against whiteness; the candidates' scores keep
     // the slow part of their signatures where the channel's drift cannot be told from its response.
     let slow = drift::DriftBasis::new(n, pb.segments, drift::DRIFT_DEGREE);
     let r_noise = slow.remove(&r);
-    let whiteness_q = ljung_box(&r_noise, LB_LAGS);
-    let InputCorrelation { q: input_q, threshold: input_threshold, dof: input_dof } = input_correlation(&r_noise, pb.input, pb.segments, LB_LAGS);
+    // With a noisy drive, its noise through the model is a coloured part of the residual, correlated with the
+    // measured input: the tests are against the correlations a realisation of it shows, not against none.
+    let e_noise = drive_noise.as_ref().map(|(e, _)| slow.remove(e));
+    let whiteness_q = ljung_box_against(&r_noise, LB_LAGS, e_noise.as_deref());
+    let expected = e_noise.as_deref().zip(pb.added_drive_noise);
+    let InputCorrelation { q: input_q, threshold: input_threshold, dof: input_dof } =
+        input_correlation_against(&r_noise, pb.input, pb.segments, LB_LAGS, expected);
     let n_eff = effective_samples(&r_noise);
     // The sensor noise alone, for the identifiability check: a missing effect's smooth error cancels in the
     // first differences of the residual, white noise does not (von Neumann: E[(r_k − r_{k−1})²] = 2σ²).
     let noise_var = r.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n.max(2) - 1) as f64);
 
+    // Where a residual the catalogue leaves lives, over the drive's value and rate.
+    let drive = crate::analysis::differentiate::derive(pb.input_name, pb.input, pb.dt);
+    let unexplained_of = |res: &[f64], nrmse_before: f64, nrmse_after: f64, share: f64| {
+        let floor = nrmse_after * unexplained::noise_std(res) / crate::analysis::metrics::rms(res).max(1e-300);
+        Unexplained { share, nrmse_before, nrmse_after, floor, region: unexplained::regions(res, pb.input_name, &drive.value, &drive.rate, pb.dt, pb.segments) }
+    };
+
+    let nrmse_before = (pb.score)(&y0);
     // 3–4. Candidate scores.
     let mut cands = Vec::new();
     let mut tildes = Vec::new();
@@ -314,14 +434,25 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         let st = project_out(&s);
         let (sn2, stn2) = (dot(&s, &s), dot(&st, &st));
         let mut flags = Vec::new();
+        let bias = match (&drive_noise, pb.noisier) {
+            (Some((e, yn)), Some(noisier)) if stn2 > 0.0 => {
+                let yjn = noisier(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
+                dot(&project_out(&yjn.iter().zip(yn).map(|(a, b)| (a - b) / l.delta).collect::<Vec<_>>()), e)
+            }
+            _ => 0.0,
+        };
         let (kappa, err, amp) = if sn2 <= 0.0 || stn2 <= 0.0 {
             flags.push("rejected: not identifiable with this data (not excited by this record: zero sensitivity)".to_string());
             not_identifiable.push(l.name.to_string());
             (0.0, 0.0, 0.0)
         } else {
-            let c = dot(&st, &r);
+            let c = dot(&st, &r) - bias;
             ((stn2 / sn2).sqrt(), c * c / (stn2 * rnorm2), c / stn2)
         };
+        if bias != 0.0 {
+            let raw = dot(&st, &r) / stn2;
+            flags.push(format!("drive noise: one-step amplitude {raw:.4} of which {:.4} from the drive's noise", bias / stn2));
+        }
         // N_eff from the residual with this candidate's share removed: a residual coloured by the missing effect
         // itself must not count as coloured noise (it would hide the strongest candidates).
         let n_eff = if amp != 0.0 { effective_samples(&slow.remove(&r.iter().zip(&st).map(|(a, b)| a - amp * b).collect::<Vec<_>>())) } else { n_eff };
@@ -370,10 +501,28 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let screened = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected") && !s.starts_with("rejected: LM"));
 
     // 5. Confirm by refit: every screened candidate once one passes all guards; the lowest ΔBIC wins.
-    let nrmse_before = (pb.score)(&y0);
+    let residual_verdict = |verdict: String| -> (String, Option<Unexplained>) {
+        if verdict == NO_EFFECT {
+            return (verdict, None);
+        }
+        let u = unexplained_of(&r, nrmse_before, nrmse_before, 0.0);
+        (format!("{verdict}: {}", unexplained::verdict(None, &u)), Some(u))
+    };
     if !cands.iter().any(eligible) {
-        let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
-        return Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable });
+        let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
+        return Ok(Diagnosis {
+            candidates: cands,
+            winner: None,
+            verdict,
+            whiteness_q,
+            input_q,
+            input_threshold,
+            input_dof,
+            not_identifiable,
+            baseline,
+            sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
+            unexplained,
+        });
     }
     let nb = free.len();
     let nf = n as f64;
@@ -396,6 +545,11 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             nrmse_after: (pb.score)(&y1),
             delta_bic,
             holdout_ratio: f64::NAN,
+            base: free
+                .iter()
+                .zip(refit.values.iter().zip(&refit.std_dev))
+                .map(|(p, (v, s))| BaseValue { name: p.name.clone(), value: *v, std_dev: *s })
+                .collect(),
             look_alikes: Vec::new(),
         };
         refits.push((k, refit, effective_samples(&r1)));
@@ -444,11 +598,33 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         .ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
     winner.holdout_ratio = h1 / h0.max(1e-300);
     if winner.delta_bic < -10.0 && winner.holdout_ratio < 1.0 {
-        let mut verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
-        if !winner.look_alikes.is_empty() {
-            verdict.push_str(&format!(", or its look-alike {} (this record cannot tell them apart)", winner.look_alikes.join(" or ")));
-        }
-        return Ok(Diagnosis { candidates: cands, winner: Some(winner), verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable });
+        // Named as the missing effect only when its refit brings the error within the floor; else it is what
+        // explains most, and the verdict says what is left and where.
+        let x: Vec<f64> = winner.base.iter().map(|b| b.value).chain([winner.amplitude]).collect();
+        let r1 = resid(&model(&x[..nb], Some((lib.name, winner.amplitude))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?);
+        let (verdict, unexplained) = if unexplained::explained(&r1) {
+            let mut verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
+            if !winner.look_alikes.is_empty() {
+                verdict.push_str(&format!(", or its look-alike {} (this record cannot tell them apart)", winner.look_alikes.join(" or ")));
+            }
+            (verdict, None)
+        } else {
+            let u = unexplained_of(&r1, winner.nrmse_before, winner.nrmse_after, 1.0 - dot(&r1, &r1) / sse0.max(1e-300));
+            (unexplained::verdict(Some(&winner.name), &u), Some(u))
+        };
+        return Ok(Diagnosis {
+            candidates: cands,
+            winner: Some(winner),
+            verdict,
+            whiteness_q,
+            input_q,
+            input_threshold,
+            input_dof,
+            not_identifiable,
+            baseline,
+            sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
+            unexplained,
+        });
     }
     // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.
     let mut cands = cands;
@@ -457,8 +633,20 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     } else {
         format!("not confirmed: the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.delta_bic)
     });
-    let verdict = noise_verdict(whiteness_q, input_q, input_threshold);
-    Ok(Diagnosis { candidates: cands, winner: None, verdict, whiteness_q, input_q, input_threshold, input_dof, not_identifiable })
+    let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
+    Ok(Diagnosis {
+        candidates: cands,
+        winner: None,
+        verdict,
+        whiteness_q,
+        input_q,
+        input_threshold,
+        input_dof,
+        not_identifiable,
+        baseline,
+        sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
+        unexplained,
+    })
 }
 
 /// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their
@@ -505,10 +693,13 @@ fn look_alikes(refits: &[(usize, Refit, f64)], n: f64) -> Vec<(usize, String, f6
         .collect()
 }
 
+/// The verdict of a record the model explains.
+pub const NO_EFFECT: &str = "no missing effect found";
+
 /// The verdict when no candidate is confirmed: what the residual looks like.
 fn noise_verdict(whiteness_q: f64, input_q: f64, input_threshold: f64) -> String {
     if whiteness_q < LB_THRESHOLD && input_q < input_threshold {
-        "no missing effect found".to_string()
+        NO_EFFECT.to_string()
     } else if whiteness_q >= LB_THRESHOLD {
         format!("residual not white (Ljung–Box Q(20) = {whiteness_q:.1} > {LB_THRESHOLD}) but unexplained by the candidate library")
     } else {
@@ -552,6 +743,33 @@ pub fn report(d: &Diagnosis) -> String {
     }
     if !d.not_identifiable.is_empty() {
         s.push_str(&format!("not identifiable with this data: {}\n", d.not_identifiable.join(", ")));
+    }
+    for delay in &d.sensors.delays {
+        s.push_str(&format!("sensor: {delay}\n"));
+    }
+    s.push_str(&format!("drift: Legendre polynomials of degree 0..={} per channel, estimated with the base parameters\n", d.sensors.drift_degree));
+    for drive in &d.sensors.drives {
+        if drive.noise_std > 0.0 {
+            s.push_str(&format!(
+                "drive {}: Savitzky–Golay over {} samples (its content to {:.1} Hz; sensor noise {:.3e} rms)\n",
+                drive.channel,
+                2 * drive.half_window + 1,
+                drive.signal_band_hz,
+                drive.noise_std
+            ));
+        } else {
+            s.push_str(&format!("drive {}: no noise plateau; five-point derivative\n", drive.channel));
+        }
+    }
+    if let Some(u) = &d.unexplained {
+        for r in &u.region {
+            s.push_str(&format!(
+                "unexplained: {} holds {:.0} % of the residual in {:.0} % of the record\n",
+                r.description,
+                100.0 * r.energy_share,
+                100.0 * r.sample_share
+            ));
+        }
     }
     s.push_str(&format!("verdict: {}\n", d.verdict));
     s

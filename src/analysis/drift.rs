@@ -14,7 +14,8 @@
 use crate::analysis::fit::{forward_jacobian, FreeParam};
 use nalgebra::{DMatrix, DVector};
 
-/// Highest degree of the drift polynomials per channel.
+/// Least degree of the drift polynomials per channel (offset, trend and two slower shapes); a record may
+/// choose more (`nuisance`), up to its problem's limit.
 pub const DRIFT_DEGREE: usize = 3;
 
 /// Orthonormal basis of the drift nuisance over a stacked record of `segments` equal channel segments.
@@ -35,11 +36,16 @@ impl DriftBasis {
     /// steer's yaw rate is itself a slow step), a drift there cannot be told from the response, and removing it
     /// would take the model error with it; such channels keep their drift (the whiteness test then says so).
     pub fn for_record(y: &[f64], segments: usize, degree: usize) -> Self {
+        Self::for_record_with(y, segments, degree, degree)
+    }
+
+    /// As `for_record`, the separability judged with the shapes up to `judged` and the basis up to `degree`.
+    pub fn for_record_with(y: &[f64], segments: usize, judged: usize, degree: usize) -> Self {
         let n = y.len();
         let segments = segments.max(1);
         let cols: Vec<DVector<f64>> = (0..segments)
             .filter(|&s| {
-                let slow = orthonormal(&segment_polynomials(n, segments, s, degree)[1..], n);
+                let slow = orthonormal(&segment_polynomials(n, segments, s, judged)[1..], n);
                 let len = n / segments;
                 let seg = &y[s * len..(s + 1) * len];
                 let mean = seg.iter().sum::<f64>() / len.max(1) as f64;
@@ -87,11 +93,85 @@ impl DriftBasis {
 /// The drift nuisance of a stacked `measured` record of `segments` channels for a model ŷ(θ) with parameters
 /// `free`: the drift basis of its separable channels (`for_record`) less what the parameters' sensitivities span
 /// at their start values. None when the model fails.
-pub fn nuisance(measured: &[f64], model: &dyn Fn(&[f64]) -> Option<Vec<f64>>, free: &[FreeParam], segments: usize) -> Option<DriftBasis> {
+/// The degree of the Legendre polynomials runs from [`DRIFT_DEGREE`] up to `max_degree`, chosen by the record
+/// (a BIC with the sensor noise known): on the residual at the start values less what a linearised re-tune of
+/// the parameters and the `candidates` (the model's responses at the start with each candidate effect on)
+/// absorb, a degree is worth its columns k when ‖P⊥ r‖²/σ̂² + k ln N is lowest, σ̂² the noise
+/// variance from the residual's first differences. A drift of 1.3 cycles over a bench record takes degree 7–9,
+/// one of 3.5 cycles 14–16; noise alone keeps the least degree.
+pub fn nuisance(
+    measured: &[f64],
+    model: &dyn Fn(&[f64]) -> Option<Vec<f64>>,
+    free: &[FreeParam],
+    segments: usize,
+    max_degree: usize,
+    candidates: &[Vec<f64>],
+) -> Option<Drift> {
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
     let y = model(&start)?;
     let j = forward_jacobian(model, &start, free, &y)?;
-    Some(DriftBasis::for_record(measured, segments, DRIFT_DEGREE).orthogonal_to(&orthonormal(&j, y.len())))
+    let q = orthonormal(&j, y.len());
+    // The degree is chosen on the residual less the shapes of the parameters and of the candidate effects: a
+    // missing effect's slow part must not pass for drift and raise the degree.
+    let mut kept_out = j.clone();
+    kept_out.extend(candidates.iter().map(|c| DVector::from_iterator(y.len(), c.iter().zip(&y).map(|(a, b)| a - b))));
+    let q_choice = orthonormal(&kept_out, y.len());
+    let basis = |d: usize| DriftBasis::for_record_with(measured, segments, DRIFT_DEGREE, d).orthogonal_to(&q);
+    if max_degree <= DRIFT_DEGREE {
+        return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
+    }
+    let r = DVector::from_iterator(y.len(), measured.iter().zip(&y).map(|(a, b)| a - b));
+    let r = &r - &q_choice * (q_choice.transpose() * &r);
+    let n = r.len().max(2) as f64;
+    let noise = r.as_slice().windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n - 1.0));
+    if !(noise > 0.0) {
+        return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
+    }
+    let criterion = |b: &DriftBasis| {
+        let left = b.remove(r.as_slice());
+        left.iter().map(|v| v * v).sum::<f64>() / noise + b.q.ncols() as f64 * n.ln()
+    };
+    // A degree is allowed only while every parameter's sensitivity stays told from the drift: its share in the
+    // drift's span below cos² = 0.9 (variance inflation 10), or the drift would take the parameter's own shape.
+    let told_apart = |b: &DriftBasis| j.iter().all(|c| (b.q.transpose() * c).norm_squared() <= COLLINEAR * COLLINEAR * c.norm_squared());
+    let mut best = Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE };
+    let mut best_score = criterion(&best.basis);
+    for d in DRIFT_DEGREE + 1..=max_degree {
+        let b = basis(d);
+        if !told_apart(&b) {
+            break;
+        }
+        let score = criterion(&b);
+        if score < best_score {
+            best = Drift { basis: b, degree: d };
+            best_score = score;
+        }
+    }
+    // Worth the collinearity only when it matters: the higher degree must take at least 5 % of the noise's
+    // energy more than the least degree does (a slow shape the least degree nearly captures already is left to
+    // it: on a slow-triangle bench record, degree 7 took 1–2 % more and moved the spring rate by 1.4 %).
+    let least = criterion(&basis(DRIFT_DEGREE)) - (basis(DRIFT_DEGREE).q.ncols() as f64) * n.ln();
+    let chosen = best_score - (best.basis.q.ncols() as f64) * n.ln();
+    if least - chosen < WORTH * n {
+        return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
+    }
+    Some(best)
+}
+
+/// Share of the noise energy a higher drift degree must take beyond the least degree's to be chosen.
+const WORTH: f64 = 0.05;
+
+/// The drift nuisance of a record: its basis and the degree the record chose.
+pub struct Drift {
+    pub basis: DriftBasis,
+    pub degree: usize,
+}
+
+impl std::ops::Deref for Drift {
+    type Target = DriftBasis;
+    fn deref(&self) -> &DriftBasis {
+        &self.basis
+    }
 }
 
 /// An orthonormal basis (thin QR) of the columns, n rows.

@@ -78,7 +78,8 @@ fn write_files(dir: &Path, rec: &Record, text: &str) -> Result<PathBuf, Analysis
     Ok(p)
 }
 
-fn normal(rng: &mut impl Rng) -> f64 {
+/// A standard normal draw (Box–Muller).
+pub fn normal(rng: &mut impl Rng) -> f64 {
     let u1: f64 = rng.random::<f64>().max(1e-300);
     let u2: f64 = rng.random();
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()

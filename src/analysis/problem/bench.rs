@@ -1,22 +1,38 @@
 //! The suspension-bench identification problem of an experiment: the bench force of the experiment's corner
 //! as a function of the base parameters θ = (spring rate of its axle, scale on every force of its damper
-//! table), optionally with one effect of the catalogue at an amplitude and further parameters by key.
+//! table, the force channel's delay against the travel), optionally with one effect of the catalogue at an
+//! amplitude and further parameters by key. The measured travel drives the model through its value and its
+//! rate, both from the record's own Savitzky–Golay window (`analysis::differentiate`); the delay is a sensor
+//! nuisance (`analysis::sensors`): a shift of the response, which is therefore kept for the last few
+//! parameter sets instead of being simulated again when only the delay moves.
 
+use crate::analysis::differentiate::{derive, derive_as, Derived, Differentiator};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::metrics::nrmse;
 use crate::analysis::problem::{EffectAt, RigProblem};
+use crate::analysis::sensors::{delayed, ChannelDelay, MAX_DELAY_MS};
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::rigs::suspension_bench;
+use std::cell::RefCell;
+
+/// Responses kept: the Jacobian perturbs each parameter once from the same point, so the unperturbed response
+/// must survive the two base-parameter perturbations in between.
+const KEPT: usize = 4;
+
+/// The delay parameter's name (ms).
+pub const DELAY_NAME: &str = "bench.force delay (ms)";
 
 pub struct Bench {
     /// The experiment's vehicle (with the effects the caller switched off).
     pub base: Vehicle,
     pub corner: Corner,
+    /// The measured travel as recorded, and smoothed with its rate (`analysis::differentiate`).
     pub travel: Vec<f64>,
+    pub drive: Derived,
     pub dt: f64,
     pub spring_key: String,
     pub damper_key: String,
@@ -24,7 +40,24 @@ pub struct Bench {
     /// The measured bench force (N) and the base parameters.
     pub y: Vec<f64>,
     pub free: Vec<FreeParam>,
+    /// The names of the drive and the compared channel (for the delay's report).
+    drive_name: String,
+    /// Undelayed responses by (θ without the delay, effect, extra), newest last.
+    kept: RefCell<Vec<(Vec<u64>, Vec<f64>)>>,
 }
+
+/// The bench's drive: the experiment's travel channel smoothed and differentiated.
+pub fn drive(exp: &Experiment) -> Result<Derived, AnalysisError> {
+    Ok(derive(&exp.spec.drive[0], &travel(exp)?, exp.dt))
+}
+
+fn travel(exp: &Experiment) -> Result<Vec<f64>, AnalysisError> {
+    let name = exp.spec.drive.first().ok_or_else(|| format!("{}: no drive channel", exp.file.display()))?;
+    Ok(exp.meas.channel(name).ok_or_else(|| format!("{}: no drive channel '{name}'", exp.file.display()))?)
+}
+
+/// Seed of the drive-noise realisation (fixed: a diagnosis is repeatable).
+const DRIVE_NOISE_SEED: u64 = 0x5eed;
 
 impl Bench {
     /// The problem of a bench experiment on the vehicle `base`: the measured force and the base parameters.
@@ -34,15 +67,41 @@ impl Bench {
             return Err(format!("{f}: not a rig = \"suspension_bench\" experiment").into());
         }
         let corner = exp.corner.ok_or_else(|| format!("{f}: no corner"))?;
-        let travel = exp.meas.channel(&exp.spec.drive[0]).ok_or_else(|| format!("{f}: no drive channel"))?;
+        let travel = travel(exp)?;
+        let drive = derive(&exp.spec.drive[0], &travel, exp.dt);
         let y = exp.meas.channel("bench.force").ok_or_else(|| format!("{f}: the bench experiment must compare 'bench.force'"))?;
         let axle = if corner.is_front() { "front" } else { "rear" };
         let a = if corner.is_front() { &exp.vehicle.params.axle.front } else { &exp.vehicle.params.axle.rear };
         let (damper_table, k0) = (a.damper.force.clone(), a.spring.rate);
         let spring_key = format!("axle.{axle}.spring.rate");
         let damper_key = format!("axle.{axle}.damper.force");
-        let free = vec![FreeParam::new(spring_key.clone(), k0, 0.2 * k0, 5.0 * k0), FreeParam::new(format!("{damper_key}[*] scale"), 1.0, 0.05, 20.0)];
-        Ok(Bench { base, corner, travel, dt: exp.dt, spring_key, damper_key, damper_table, y, free })
+        let free = vec![
+            FreeParam::new(spring_key.clone(), k0, 0.2 * k0, 5.0 * k0),
+            FreeParam::new(format!("{damper_key}[*] scale"), 1.0, 0.05, 20.0),
+            FreeParam::new(DELAY_NAME, 0.0, -MAX_DELAY_MS, MAX_DELAY_MS),
+        ];
+        let drive_name = exp.spec.drive[0].clone();
+        Ok(Bench { base, corner, travel, drive, dt: exp.dt, spring_key, damper_key, damper_table, y, free, drive_name, kept: RefCell::new(Vec::new()) })
+    }
+}
+
+impl Bench {
+    /// Everything but the drive and the kept responses.
+    fn clone_parts(&self) -> Bench {
+        Bench {
+            base: self.base.clone(),
+            corner: self.corner,
+            travel: Vec::new(),
+            drive: Derived { value: Vec::new(), rate: Vec::new(), how: self.drive.how.clone() },
+            dt: self.dt,
+            spring_key: self.spring_key.clone(),
+            damper_key: self.damper_key.clone(),
+            damper_table: self.damper_table.clone(),
+            y: self.y.clone(),
+            free: self.free.clone(),
+            drive_name: self.drive_name.clone(),
+            kept: RefCell::new(Vec::new()),
+        }
     }
 }
 
@@ -59,7 +118,8 @@ impl RigProblem for Bench {
         &self.base
     }
 
-    /// The vehicle for θ = [spring rate, damper scale], an optional (effect, amplitude) and extra (key, value).
+    /// The vehicle for θ = [spring rate, damper scale, delay], an optional (effect, amplitude) and extra (key,
+    /// value); the delay belongs to the sensor, not the vehicle.
     fn vehicle(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Result<Vehicle, AnalysisError> {
         let mut v = self.base.clone();
         v.set_value(&self.spring_key, theta[0])?;
@@ -76,9 +136,53 @@ impl RigProblem for Bench {
     }
 
     fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>> {
-        let v = self.vehicle(theta, effect, extra).ok()?;
-        let model = VehicleModel::new(&v, SteeringInput::Angle).ok()?;
-        Some(suspension_bench::run(&model, self.corner, &self.travel, self.dt))
+        let mut key: Vec<u64> = theta[..2].iter().chain(extra.iter().map(|(_, x)| x)).map(|x| x.to_bits()).collect();
+        if let Some((name, a)) = effect {
+            key.extend(name.bytes().map(u64::from));
+            key.push(a.to_bits());
+        }
+        let hit = self.kept.borrow().iter().find(|(k, _)| *k == key).map(|(_, y)| y.clone());
+        let undelayed = match hit {
+            Some(y) => y,
+            None => {
+                let v = self.vehicle(theta, effect, extra).ok()?;
+                let model = VehicleModel::new(&v, SteeringInput::Angle).ok()?;
+                let y = suspension_bench::run_with_rate(&model, self.corner, &self.drive.value, &self.drive.rate, self.dt);
+                let mut kept = self.kept.borrow_mut();
+                if kept.len() == KEPT {
+                    kept.remove(0);
+                }
+                kept.push((key, y.clone()));
+                y
+            }
+        };
+        Some(delayed(&undelayed, self.dt, theta[2] * 1e-3))
+    }
+
+    fn delays(&self, theta: &[f64], std: &[f64]) -> Vec<ChannelDelay> {
+        vec![ChannelDelay { channel: "bench.force".into(), reference: self.drive_name.clone(), delay_ms: theta[2], std_ms: std[2] }]
+    }
+
+    /// Up to about four cycles of a drift over the record.
+    fn drift_max_degree(&self) -> usize {
+        16
+    }
+
+    fn with_more_drive_noise(&self) -> Option<(Box<dyn RigProblem + '_>, Vec<f64>)> {
+        use rand::SeedableRng;
+        let sigma = self.drive.how.noise_std;
+        if !(sigma > 0.0) {
+            return None;
+        }
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(DRIVE_NOISE_SEED);
+        let noise: Vec<f64> = self.travel.iter().map(|_| sigma * crate::analysis::synthetic::normal(&mut rng)).collect();
+        let noisier: Vec<f64> = self.travel.iter().zip(&noise).map(|(z, n)| z + n).collect();
+        let drive = derive_as(&self.drive.how, &noisier, self.dt);
+        Some((Box::new(Bench { travel: noisier, drive, kept: RefCell::new(Vec::new()), ..self.clone_parts() }), noise))
+    }
+
+    fn drives(&self) -> Vec<Differentiator> {
+        vec![self.drive.how.clone()]
     }
 
     fn score(&self, model: &[f64]) -> f64 {

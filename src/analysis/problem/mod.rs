@@ -9,9 +9,11 @@
 pub mod bench;
 pub mod vehicle;
 
+use crate::analysis::differentiate::Differentiator;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
+use crate::analysis::sensors::ChannelDelay;
 use crate::model::vehicle::Vehicle;
 use bench::Bench;
 use vehicle::VehicleProblem;
@@ -35,6 +37,26 @@ pub trait RigProblem {
     fn score(&self, model: &[f64]) -> f64;
     /// How many channel segments `measured` stacks.
     fn segments(&self) -> usize;
+    /// The compared channels' delays among the base parameters θ (with their standard deviations `std`).
+    fn delays(&self, _theta: &[f64], _std: &[f64]) -> Vec<ChannelDelay> {
+        Vec::new()
+    }
+    /// Highest degree of the drift polynomials the record may choose (`analysis::drift::nuisance`): more than the
+    /// least only where the physics' own slow shapes are told from a drift (the bench's spring and damper).
+    fn drift_max_degree(&self) -> usize {
+        crate::analysis::drift::DRIFT_DEGREE
+    }
+    /// The same problem with the drives' measured noise added once more (a fresh realisation of the noise
+    /// `drives` estimates, smoothed by the same window), and that noise on the first drive channel: how much a
+    /// candidate "explains" of the residual only because the drive is noisy (`diagnose`). None where no drive
+    /// is measured with noise.
+    fn with_more_drive_noise(&self) -> Option<(Box<dyn RigProblem + '_>, Vec<f64>)> {
+        None
+    }
+    /// How the measured drive channels were smoothed and differentiated.
+    fn drives(&self) -> Vec<Differentiator> {
+        Vec::new()
+    }
 }
 
 /// The experiment's problem, with the effects `off` switched off in its base vehicle.

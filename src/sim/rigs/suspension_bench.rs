@@ -7,12 +7,17 @@ use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::sim::assembly::VehicleModel;
 
-/// Force at the wheel for each sample of a travel history sampled at `dt` (travel rate by central
-/// differences; the effects' memory advances sample by sample with the rate at the end of each interval, as
-/// the vehicle advances it after each step).
+/// Force at the wheel for each sample of a travel history sampled at `dt` (travel rate by the five-point
+/// derivative, `rigs::rate`: a prescribed, noise-free history; a measured one is differentiated by the analysis,
+/// `analysis::differentiate`, and run with [`run_with_rate`]).
 pub fn run(model: &VehicleModel, corner: Corner, travel: &[f64], dt: f64) -> Vec<f64> {
+    run_with_rate(model, corner, travel, &super::rate(travel, dt), dt)
+}
+
+/// As [`run`], with the travel rate given. The effects' memory advances sample by sample with the rate at the
+/// end of each interval, as the vehicle advances it after each step.
+pub fn run_with_rate(model: &VehicleModel, corner: Corner, travel: &[f64], rate: &[f64], dt: f64) -> Vec<f64> {
     let n = travel.len();
-    let rate = super::rate(travel, dt);
     let mut st = EffectState::default();
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
