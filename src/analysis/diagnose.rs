@@ -418,7 +418,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
 
     // Where a residual the catalogue leaves lives, over the drive's value and rate.
     let drive = crate::analysis::differentiate::derive(pb.input_name, pb.input, pb.dt);
-    let unexplained_of = |res: &[f64], nrmse_before: f64, nrmse_after: f64, share: f64| {
+    // Its NRMSE figures are of the residual with the drift removed (the raw ones move with the drift's degree).
+    let clean_score = |res: &[f64]| (pb.score)(&y.iter().zip(res).map(|(a, e)| a - e).collect::<Vec<_>>());
+    let unexplained_of = |res: &[f64], before: &[f64], share: f64| {
+        let (nrmse_before, nrmse_after) = (clean_score(before), clean_score(res));
         let floor = nrmse_after * unexplained::noise_std(res) / crate::analysis::metrics::rms(res).max(1e-300);
         Unexplained { share, nrmse_before, nrmse_after, floor, region: unexplained::regions(res, pb.input_name, &drive.value, &drive.rate, pb.dt, pb.segments) }
     };
@@ -505,7 +508,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         if verdict == NO_EFFECT {
             return (verdict, None);
         }
-        let u = unexplained_of(&r, nrmse_before, nrmse_before, 0.0);
+        let u = unexplained_of(&r, &r, 0.0);
         (format!("{verdict}: {}", unexplained::verdict(None, &u)), Some(u))
     };
     if !cands.iter().any(eligible) {
@@ -609,7 +612,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             }
             (verdict, None)
         } else {
-            let u = unexplained_of(&r1, winner.nrmse_before, winner.nrmse_after, 1.0 - dot(&r1, &r1) / sse0.max(1e-300));
+            let u = unexplained_of(&r1, &r, 1.0 - dot(&r1, &r1) / sse0.max(1e-300));
             (unexplained::verdict(Some(&winner.name), &u), Some(u))
         };
         return Ok(Diagnosis {

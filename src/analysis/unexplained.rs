@@ -23,7 +23,7 @@ const BAND_ABOVE_MEDIAN: f64 = 3.0;
 pub struct Unexplained {
     /// Share of the baseline residual's energy the best candidate explains (0 when none is confirmed).
     pub share: f64,
-    /// NRMSE before and after the best candidate's refit, and the noise floor's.
+    /// NRMSE before and after the best candidate's refit, and the noise floor's (the sensors' drift removed).
     pub nrmse_before: f64,
     pub nrmse_after: f64,
     pub floor: f64,
