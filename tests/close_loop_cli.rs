@@ -35,6 +35,11 @@ fn demo_names_the_hidden_effect_and_the_error_falls() {
     let page = std::fs::read_to_string(d.join("report.html")).unwrap();
     // Self-contained: inline SVG charts, nothing fetched from a network.
     assert!(page.contains("<svg") && page.contains("strut_friction"));
+    // The measurement chain as the diagnosis read it: the embedded record has no delay (|τ| within 4σ of 0).
+    let delay = &v["diagnosis"]["sensors"]["delays"][0];
+    let (tau, sd) = (delay["delay_ms"].as_f64().unwrap(), delay["std_ms"].as_f64().unwrap());
+    assert!(tau.abs() < 4.0 * sd + 0.02 && delay["channel"] == "bench.force", "{delay}");
+    assert!(page.contains("Sensors and what is left") && page.contains("susp.FL.travel by"), "sensor section missing");
     assert!(!page.contains("src=\"http") && !page.contains("href=\"http") && !page.contains("<script"));
     assert!(d.join("wheelload.fmu").is_file() && d.join("fitted_vehicle.toml").is_file());
 }

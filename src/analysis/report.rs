@@ -157,6 +157,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         );
     }
     s.push_str("</p>");
+    s.push_str(&sensors(diagnosis));
     s.push_str(&metrics_table("Vehicle as given", &given));
     if let Some(c) = &after {
         s.push_str(&metrics_table("With the added effect (refitted)", c));
@@ -251,4 +252,34 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     }
     s.push_str("</body></html>");
     Ok(s)
+}
+
+/// What the record shows of its sensors and what the catalogue leaves (`diagnose`'s `sensors` and `unexplained`).
+fn sensors(d: &Diagnosis) -> String {
+    let mut items: Vec<String> = d.sensors.delays.iter().map(|x| esc(&x.to_string())).collect();
+    items.push(format!("slow drift: Legendre polynomials of degree 0..={} per channel, estimated with the base parameters", d.sensors.drift_degree));
+    for x in &d.sensors.drives {
+        items.push(if x.noise_std > 0.0 {
+            format!(
+                "drive {}: Savitzky–Golay derivative over {} samples (content to {:.1} Hz, sensor noise {:.3e} rms)",
+                esc(&x.channel),
+                2 * x.half_window + 1,
+                x.signal_band_hz,
+                x.noise_std
+            )
+        } else {
+            format!("drive {}: no noise plateau, five-point derivative", esc(&x.channel))
+        });
+    }
+    if let Some(u) = &d.unexplained {
+        for r in &u.region {
+            items.push(format!(
+                "unexplained: {} holds {:.0} % of the residual in {:.0} % of the record",
+                esc(&r.description),
+                100.0 * r.energy_share,
+                100.0 * r.sample_share
+            ));
+        }
+    }
+    format!("<h2>Sensors and what is left</h2><ul>{}</ul>", items.iter().map(|i| format!("<li>{i}</li>")).collect::<String>())
 }
