@@ -17,3 +17,16 @@ pub fn chain(e: &dyn Error) -> String {
     }
     out
 }
+
+/// `From` for each (variant, error type) pair of an error enum whose variant boxes that type (large errors stay
+/// out of the enum's own size).
+macro_rules! boxed_from {
+    ($target:ident: $($variant:ident($ty:ty)),* $(,)?) => {
+        $(impl From<$ty> for $target {
+            fn from(e: $ty) -> Self {
+                $target::$variant(Box::new(e))
+            }
+        })*
+    };
+}
+pub(crate) use boxed_from;

@@ -504,6 +504,24 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let screened = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected") && !s.starts_with("rejected: LM"));
 
     // 5. Confirm by refit: every screened candidate once one passes all guards; the lowest ΔBIC wins.
+    // The outcome, at any of the three exits below, with the residual tests and what the record showed.
+    macro_rules! diagnosis {
+        ($cands:expr, $winner:expr, $verdict:expr, $unexplained:expr) => {
+            Diagnosis {
+                candidates: $cands,
+                winner: $winner,
+                verdict: $verdict,
+                whiteness_q,
+                input_q,
+                input_threshold,
+                input_dof,
+                not_identifiable,
+                baseline,
+                sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
+                unexplained: $unexplained,
+            }
+        };
+    }
     let residual_verdict = |verdict: String| -> (String, Option<Unexplained>) {
         if verdict == NO_EFFECT {
             return (verdict, None);
@@ -513,19 +531,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     };
     if !cands.iter().any(eligible) {
         let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
-        return Ok(Diagnosis {
-            candidates: cands,
-            winner: None,
-            verdict,
-            whiteness_q,
-            input_q,
-            input_threshold,
-            input_dof,
-            not_identifiable,
-            baseline,
-            sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
-            unexplained,
-        });
+        return Ok(diagnosis!(cands, None, verdict, unexplained));
     }
     let nb = free.len();
     let nf = n as f64;
@@ -615,19 +621,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             let u = unexplained_of(&r1, &r, 1.0 - dot(&r1, &r1) / sse0.max(1e-300));
             (unexplained::verdict(Some(&winner.name), &u), Some(u))
         };
-        return Ok(Diagnosis {
-            candidates: cands,
-            winner: Some(winner),
-            verdict,
-            whiteness_q,
-            input_q,
-            input_threshold,
-            input_dof,
-            not_identifiable,
-            baseline,
-            sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
-            unexplained,
-        });
+        return Ok(diagnosis!(cands, Some(winner), verdict, unexplained));
     }
     // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.
     let mut cands = cands;
@@ -637,19 +631,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         format!("not confirmed: the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.delta_bic)
     });
     let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
-    Ok(Diagnosis {
-        candidates: cands,
-        winner: None,
-        verdict,
-        whiteness_q,
-        input_q,
-        input_threshold,
-        input_dof,
-        not_identifiable,
-        baseline,
-        sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
-        unexplained,
-    })
+    Ok(diagnosis!(cands, None, verdict, unexplained))
 }
 
 /// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their

@@ -28,16 +28,7 @@ pub enum AnalysisError {
     Step(String),
 }
 
-macro_rules! boxed_from {
-    ($($variant:ident($ty:ty)),*) => {
-        $(impl From<$ty> for AnalysisError {
-            fn from(e: $ty) -> Self {
-                AnalysisError::$variant(Box::new(e))
-            }
-        })*
-    };
-}
-boxed_from!(Experiment(ExperimentError), Vehicle(VehicleError), Sim(SimError), Record(RecordError));
+crate::error::boxed_from!(AnalysisError: Experiment(ExperimentError), Vehicle(VehicleError), Sim(SimError), Record(RecordError));
 
 impl From<String> for AnalysisError {
     fn from(message: String) -> Self {

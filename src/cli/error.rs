@@ -52,16 +52,8 @@ pub enum CliError {
     Usage(String),
 }
 
-macro_rules! boxed_from {
-    ($($variant:ident($ty:ty)),*) => {
-        $(impl From<$ty> for CliError {
-            fn from(e: $ty) -> Self {
-                CliError::$variant(Box::new(e))
-            }
-        })*
-    };
-}
-boxed_from!(
+crate::error::boxed_from!(
+    CliError:
     Analysis(AnalysisError),
     Experiment(ExperimentError),
     Vehicle(VehicleError),
