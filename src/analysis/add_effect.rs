@@ -85,7 +85,9 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     // The slow sensor drift of each channel is estimated with the parameters (`analysis::drift`, as `diagnose`
     // does): a drifting sensor must not bias them. The NRMSE figures are of the raw residual.
     let start: Vec<f64> = base.iter().map(|p| p.start).collect();
-    let added_shape: Vec<Vec<f64>> = effect.and_then(|e| s.response(&start, Some((e, typical_amplitude(e))), &[])).into_iter().collect();
+    let choose_degree = s.drift_max_degree() > drift::DRIFT_DEGREE;
+    let added_shape: Vec<Vec<f64>> =
+        effect.filter(|_| choose_degree).and_then(|e| s.response(&start, Some((e, typical_amplitude(e))), &[])).into_iter().collect();
     let drift = drift::nuisance(y, &|x: &[f64]| s.response(x, None, &[]), base, s.segments(), s.drift_max_degree(), &added_shape)
         .ok_or_else(|| format!("{f}: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };

@@ -360,7 +360,9 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     // The slow sensor drift of each channel (`analysis::drift`), less what the base parameters make at their
     // start, is a nuisance estimated with them: every residual below has it removed.
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
-    let candidate_shapes: Vec<Vec<f64>> = pb.library.iter().filter_map(|l| model(&start, Some((l.name, l.delta)))).collect();
+    // (The candidates' shapes only matter where the record may choose the drift's degree.)
+    let candidate_shapes: Vec<Vec<f64>> =
+        if pb.drift_max_degree > drift::DRIFT_DEGREE { pb.library.iter().filter_map(|l| model(&start, Some((l.name, l.delta)))).collect() } else { Vec::new() };
     let drift = drift::nuisance(y, &base_model, free, pb.segments, pb.drift_max_degree, &candidate_shapes)
         .ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };

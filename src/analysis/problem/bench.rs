@@ -40,7 +40,7 @@ pub struct Bench {
     /// The measured bench force (N) and the base parameters.
     pub y: Vec<f64>,
     pub free: Vec<FreeParam>,
-    /// The names of the drive and the compared channel (for the delay's report).
+    /// The drive channel's name (the delay's report times the force against it).
     drive_name: String,
     /// Undelayed responses by (θ without the delay, effect, extra), newest last.
     kept: RefCell<Vec<(Vec<u64>, Vec<f64>)>>,
@@ -48,7 +48,8 @@ pub struct Bench {
 
 /// The bench's drive: the experiment's travel channel smoothed and differentiated.
 pub fn drive(exp: &Experiment) -> Result<Derived, AnalysisError> {
-    Ok(derive(&exp.spec.drive[0], &travel(exp)?, exp.dt))
+    let travel = travel(exp)?;
+    Ok(derive(&exp.spec.drive[0], &travel, exp.dt))
 }
 
 fn travel(exp: &Experiment) -> Result<Vec<f64>, AnalysisError> {
