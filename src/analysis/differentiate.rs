@@ -43,6 +43,7 @@ pub struct Differentiator {
 }
 
 /// A channel smoothed and differentiated, with how.
+#[derive(Debug, Clone)]
 pub struct Derived {
     pub value: Vec<f64>,
     pub rate: Vec<f64>,

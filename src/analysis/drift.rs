@@ -127,15 +127,16 @@ pub fn nuisance(
     if !(noise > 0.0) {
         return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
     }
-    let criterion = |b: &DriftBasis| {
-        let left = b.remove(r.as_slice());
-        left.iter().map(|v| v * v).sum::<f64>() / noise + b.q.ncols() as f64 * n.ln()
-    };
+    // What a basis leaves of the residual, in units of the noise variance; the criterion adds ln N per column.
+    let left = |b: &DriftBasis| b.remove(r.as_slice()).iter().map(|v| v * v).sum::<f64>() / noise;
+    let criterion = |b: &DriftBasis| left(b) + b.q.ncols() as f64 * n.ln();
     // A degree is allowed only while every parameter's sensitivity stays told from the drift: its share in the
     // drift's span below cos² = 0.9 (variance inflation 10), or the drift would take the parameter's own shape.
     let told_apart = |b: &DriftBasis| j.iter().all(|c| (b.q.transpose() * c).norm_squared() <= COLLINEAR * COLLINEAR * c.norm_squared());
-    let mut best = Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE };
-    let mut best_score = criterion(&best.basis);
+    let least = basis(DRIFT_DEGREE);
+    let least_left = left(&least);
+    let mut best: Option<(f64, Drift)> = None;
+    let mut best_score = criterion(&least);
     for d in DRIFT_DEGREE + 1..=max_degree {
         let b = basis(d);
         if !told_apart(&b) {
@@ -143,19 +144,17 @@ pub fn nuisance(
         }
         let score = criterion(&b);
         if score < best_score {
-            best = Drift { basis: b, degree: d };
             best_score = score;
+            best = Some((left(&b), Drift { basis: b, degree: d }));
         }
     }
     // Worth the collinearity only when it matters: the higher degree must take at least 5 % of the noise's
     // energy more than the least degree does (a slow shape the least degree nearly captures already is left to
     // it: on a slow-triangle bench record, degree 7 took 1–2 % more and moved the spring rate by 1.4 %).
-    let least = criterion(&basis(DRIFT_DEGREE)) - (basis(DRIFT_DEGREE).q.ncols() as f64) * n.ln();
-    let chosen = best_score - (best.basis.q.ncols() as f64) * n.ln();
-    if least - chosen < WORTH * n {
-        return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
-    }
-    Some(best)
+    Some(match best {
+        Some((chosen_left, chosen)) if least_left - chosen_left >= WORTH * n => chosen,
+        _ => Drift { basis: least, degree: DRIFT_DEGREE },
+    })
 }
 
 /// Share of the noise energy a higher drift degree must take beyond the least degree's to be chosen.

@@ -26,6 +26,7 @@ const KEPT: usize = 4;
 /// The delay parameter's name (ms).
 pub const DELAY_NAME: &str = "bench.force delay (ms)";
 
+#[derive(Clone)]
 pub struct Bench {
     /// The experiment's vehicle (with the effects the caller switched off).
     pub base: Vehicle,
@@ -83,26 +84,6 @@ impl Bench {
         ];
         let drive_name = exp.spec.drive[0].clone();
         Ok(Bench { base, corner, travel, drive, dt: exp.dt, spring_key, damper_key, damper_table, y, free, drive_name, kept: RefCell::new(Vec::new()) })
-    }
-}
-
-impl Bench {
-    /// Everything but the drive and the kept responses.
-    fn clone_parts(&self) -> Bench {
-        Bench {
-            base: self.base.clone(),
-            corner: self.corner,
-            travel: Vec::new(),
-            drive: Derived { value: Vec::new(), rate: Vec::new(), how: self.drive.how.clone() },
-            dt: self.dt,
-            spring_key: self.spring_key.clone(),
-            damper_key: self.damper_key.clone(),
-            damper_table: self.damper_table.clone(),
-            y: self.y.clone(),
-            free: self.free.clone(),
-            drive_name: self.drive_name.clone(),
-            kept: RefCell::new(Vec::new()),
-        }
     }
 }
 
@@ -179,7 +160,7 @@ impl RigProblem for Bench {
         let noise: Vec<f64> = self.travel.iter().map(|_| sigma * crate::analysis::synthetic::normal(&mut rng)).collect();
         let noisier: Vec<f64> = self.travel.iter().zip(&noise).map(|(z, n)| z + n).collect();
         let drive = derive_as(&self.drive.how, &noisier, self.dt);
-        Some((Box::new(Bench { travel: noisier, drive, kept: RefCell::new(Vec::new()), ..self.clone_parts() }), noise))
+        Some((Box::new(Bench { travel: noisier, drive, kept: RefCell::new(Vec::new()), ..self.clone() }), noise))
     }
 
     fn drives(&self) -> Vec<Differentiator> {
