@@ -1,5 +1,6 @@
-//! Errors: each layer has its own error type (`params::ParamError`, `model::vehicle::VehicleError`,
-//! `model::tire::tir::TireError`, `sim::record::RecordError`, `sim::maneuver::ManeuverError`, ...), whose
+//! Errors: each layer has its own error type (`params::ParamError` and `params::RelationError`,
+//! `model::vehicle::VehicleError`, `model::tire::tir::TireError`, `sim::error::SimError`,
+//! `sim::subsystem::SubsystemError`, `fmu::error::RuntimeError`, ...; docs/architecture.md §10), whose
 //! variants say what they add (the file, the key); what they wrap is either part of their message or their
 //! `source`, never both. The command line prints the whole chain on one line, outermost first, as [`chain`]
 //! joins it.

@@ -3,6 +3,7 @@
 //! every use: reading and writing vehicle files, printing the documented defaults, validating bounds, and
 //! (later) exposing every parameter as an FMU variable. Nothing else lists parameter names, so they cannot drift.
 
+use crate::model::table::TableError;
 use std::fmt::Write as _;
 
 /// What can be wrong with a parameter or a parameter file; each names the dotted key.
@@ -23,16 +24,51 @@ pub enum ParamError {
     WrongType { key: String, expected: String, found: &'static str },
     /// A relation between parameters that single bounds cannot express (`Params::check`).
     #[error("{0}")]
-    Relation(String),
+    Relation(RelationError),
     /// Everything wrong in one file, in tree order.
     #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))]
     Several(Vec<ParamError>),
 }
 
-/// For the layers that report errors as messages.
-impl From<ParamError> for String {
-    fn from(e: ParamError) -> String {
-        e.to_string()
+/// A relation between parameters that single bounds cannot express; names the keys, relative to the group that
+/// checked them until [`RelationError::within`] prefixes the group's key.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RelationError {
+    /// One parameter must stay below (or not above) another: `must_be` is "below" or "at most".
+    #[error("{key} = {value} {unit} must be {must_be} {limit_key} = {limit} {unit}")]
+    Order { key: String, value: f64, must_be: &'static str, limit_key: String, limit: f64, unit: &'static str },
+    /// A pair of lists that must make a table.
+    #[error("{key}: {error}")]
+    Table { key: String, error: TableError },
+    /// A table whose ordinates must not fall.
+    #[error("{key} must not fall as {along} rises")]
+    Falls { key: String, along: String },
+    /// A value outside the few its parameter allows.
+    #[error("{key} = {value}: must be {allowed}")]
+    NotAllowed { key: String, value: f64, allowed: &'static str },
+    /// A rule between parameters, in words.
+    #[error("{key}: {rule}")]
+    Rule { key: String, rule: String },
+}
+
+impl RelationError {
+    /// The same error with its keys prefixed by the group's key (`spring.rate` within `axle.front`).
+    pub fn within(self, group: &str) -> Self {
+        let at = |key: String| format!("{group}.{key}");
+        match self {
+            RelationError::Order { key, value, must_be, limit_key, limit, unit } => {
+                RelationError::Order { key: at(key), value, must_be, limit_key: at(limit_key), limit, unit }
+            }
+            RelationError::Table { key, error } => RelationError::Table { key: at(key), error },
+            RelationError::Falls { key, along } => RelationError::Falls { key: at(key), along: at(along) },
+            RelationError::NotAllowed { key, value, allowed } => RelationError::NotAllowed { key: at(key), value, allowed },
+            RelationError::Rule { key, rule } => RelationError::Rule { key: at(key), rule },
+        }
+    }
+
+    /// A table built from the lists `key` and its ordinates, its error named by `key`.
+    pub fn table(key: &str) -> impl FnOnce(TableError) -> Self + '_ {
+        move |error| RelationError::Table { key: key.to_string(), error }
     }
 }
 
@@ -65,8 +101,8 @@ pub trait Visitor {
 pub trait Params {
     fn visit(&mut self, v: &mut dyn Visitor);
     /// Checks relations between parameters that single bounds cannot express (e.g. a table's abscissae rising);
-    /// the message names the keys (it becomes a [`ParamError::Relation`]).
-    fn check(&self) -> Result<(), String> {
+    /// its keys are relative to this group (it becomes a [`ParamError::Relation`]).
+    fn check(&self) -> Result<(), RelationError> {
         Ok(())
     }
 }
@@ -111,7 +147,7 @@ macro_rules! params {
                 $( $crate::params!(@visit v, stringify!($field), &mut self.$field, $kind ( $($arg),* )); )*
             }
             #[allow(unreachable_code)]
-            fn check(&self) -> Result<(), String> {
+            fn check(&self) -> Result<(), $crate::params::RelationError> {
                 $( return ($chk)(self); )?
                 Ok(())
             }

@@ -230,7 +230,11 @@ fn hydraulic_assist_carries_the_rack_force_by_its_valve_curve() {
         "effects.steering_assist.eps.valve_pressure[3]=1e5",
     ]);
     let err = wheelload::sim::assembly::VehicleModel::new(&bad, wheelload::sim::assembly::SteeringInput::Angle).err().expect("refused");
-    assert!(err.to_string().contains("effects.steering_assist.eps: valve curve"), "{err}");
+    let falls = wheelload::params::RelationError::Falls {
+        key: "effects.steering_assist.eps.valve_pressure".into(),
+        along: "effects.steering_assist.eps.valve_torque".into(),
+    };
+    assert!(matches!(&err, wheelload::sim::error::SimError::Relation(e) if *e == falls), "{err}");
 }
 
 #[test]

@@ -73,6 +73,7 @@ impl FmuMember {
 }
 
 impl Member for FmuMember {
+    type Error = fmi::fmi2::Fmi2Error;
     fn name(&self) -> &str {
         &self.name
     }
@@ -82,24 +83,24 @@ impl Member for FmuMember {
     fn output_names(&self) -> Vec<String> {
         self.outputs.iter().map(|v| v.0.clone()).collect()
     }
-    fn set_inputs(&mut self, values: &[f64]) -> Result<(), String> {
+    fn set_inputs(&mut self, values: &[f64]) -> Result<(), Self::Error> {
         let vrs: Vec<u32> = self.inputs.iter().map(|v| v.1).collect();
         self.last_inputs = values.to_vec();
-        self.inst.set_real(&vrs, values).map(|_| ()).map_err(|e| e.to_string())
+        self.inst.set_real(&vrs, values).map(|_| ())
     }
-    fn outputs(&mut self) -> Result<Vec<f64>, String> {
+    fn outputs(&mut self) -> Result<Vec<f64>, Self::Error> {
         let vrs: Vec<u32> = self.outputs.iter().map(|v| v.1).collect();
         let mut out = vec![0.0; vrs.len()];
-        self.inst.get_real(&vrs, &mut out).map_err(|e| e.to_string())?;
+        self.inst.get_real(&vrs, &mut out)?;
         Ok(out)
     }
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn step(&mut self, t: f64, h: f64) -> Result<(), Self::Error> {
         if self.record.is_some() {
             let y = self.outputs()?;
             let u = self.last_inputs.clone();
             self.record.as_mut().unwrap().push((u, y));
         }
-        self.inst.do_step(t, h, true).map(|_| ()).map_err(|e| e.to_string())
+        self.inst.do_step(t, h, true).map(|_| ())
     }
 }
 

@@ -251,7 +251,7 @@ fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), AnalysisE
             return Ok(());
         }
         if failed.len() == pending.len() {
-            return Err(last_err.map(String::from).unwrap_or_default().into());
+            return Err(last_err.expect("a failed assignment left its error").into());
         }
         pending = failed;
     }
@@ -267,14 +267,14 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
     let mut offset = 0.0;
     let mut results = Vec::new();
     for stage in stages {
-        let ctx = |e: String| format!("bench fit, stage '{}': {e}", stage.name);
+        let ctx = |cause: AnalysisError| AnalysisError::BenchStage { stage: stage.name.to_string(), cause: Box::new(cause) };
         let recs: Vec<&BenchRecord> = match stage.data {
             Data::QuasiStatic => records.quasi_static.iter().collect(),
             Data::Dynamic => records.dynamic.iter().collect(),
             Data::All => records.quasi_static.iter().chain(&records.dynamic).collect(),
         };
         if recs.is_empty() {
-            return Err(ctx(format!("no {:?} records", stage.data)).into());
+            return Err(ctx(format!("no {:?} records", stage.data).into()));
         }
         // Switch on the effects whose parameters are free.
         for sp in &stage.free {
@@ -352,7 +352,7 @@ pub fn fit_bench(base: &Vehicle, corner: Corner, records: &BenchRecords, stages:
         };
         let result = fit(&free, &mut residual).map_err(|e| ctx(e.into()))?;
         let (a, off) = assignments(&result.values);
-        apply(&mut vehicle, &a).map_err(|e| ctx(e.into()))?;
+        apply(&mut vehicle, &a).map_err(ctx)?;
         offset = off;
         results.push(result);
     }

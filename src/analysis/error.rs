@@ -23,6 +23,13 @@ pub enum AnalysisError {
     Record(Box<RecordError>),
     #[error(transparent)]
     Fit(#[from] FitError),
+    /// A stage of a bench fit that failed, its cause as the source.
+    #[error("bench fit, stage '{stage}'")]
+    BenchStage {
+        stage: String,
+        #[source]
+        cause: Box<AnalysisError>,
+    },
     /// A step of the analysis that cannot go on; the message names the file and the step.
     #[error("{0}")]
     Step(String),
@@ -39,12 +46,5 @@ impl From<String> for AnalysisError {
 impl From<&str> for AnalysisError {
     fn from(message: &str) -> Self {
         AnalysisError::Step(message.to_string())
-    }
-}
-
-/// For the layers that report errors as messages: the whole chain.
-impl From<AnalysisError> for String {
-    fn from(e: AnalysisError) -> String {
-        crate::error::chain(&e)
     }
 }

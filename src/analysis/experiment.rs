@@ -117,13 +117,6 @@ pub enum ExperimentError {
     Data { file: String, problem: String },
 }
 
-/// For the layers that report errors as messages: the whole chain.
-impl From<ExperimentError> for String {
-    fn from(e: ExperimentError) -> String {
-        crate::error::chain(&e)
-    }
-}
-
 fn field(file: &str, field: &str, problem: impl Into<String>) -> ExperimentError {
     ExperimentError::Field { file: file.to_string(), field: field.to_string(), problem: problem.into() }
 }

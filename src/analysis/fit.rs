@@ -273,13 +273,6 @@ fn termination_text(t: &TerminationReason) -> String {
     }
 }
 
-/// For the layers that report errors as messages.
-impl From<FitError> for String {
-    fn from(e: FitError) -> String {
-        e.to_string()
-    }
-}
-
 /// Why a fit cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum FitError {

@@ -13,6 +13,23 @@ use crate::sim::metrics::MetricsError;
 use crate::sim::record::RecordError;
 use std::path::PathBuf;
 
+/// What a rig's input record lacks.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InputProblem {
+    /// `unit` is "" when the column's unit goes without saying.
+    #[error("no column '{column}'{}", if unit.is_empty() { String::new() } else { format!(" ({unit})") })]
+    NoColumn { column: String, unit: &'static str },
+    #[error("none of the columns {} ({units})", columns.join(", "))]
+    NoneOf { columns: Vec<&'static str>, units: &'static str },
+    #[error("fewer than two samples")]
+    TooFewSamples,
+    #[error("time does not increase")]
+    TimeNotIncreasing,
+    /// `row` counts the samples from 1.
+    #[error("non-uniform time at row {row} (t = {t}): resample to a fixed step")]
+    NonUniformTime { row: usize, t: f64 },
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     #[error(transparent)]
@@ -46,7 +63,7 @@ pub enum CliError {
     },
     /// A record the command reads that does not hold what it needs (a column, a uniform time).
     #[error("{}: {problem}", path.display())]
-    Input { path: PathBuf, problem: String },
+    Input { path: PathBuf, problem: InputProblem },
     /// The command line itself: an option that does not fit, a name not in its list.
     #[error("{0}")]
     Usage(String),
@@ -91,7 +108,7 @@ impl From<&str> for CliError {
 
 impl CliError {
     /// For `map_err` on a record check: the file and what is wrong with it.
-    pub fn input(path: &std::path::Path) -> impl FnOnce(String) -> CliError + '_ {
+    pub fn input(path: &std::path::Path) -> impl FnOnce(InputProblem) -> CliError + '_ {
         move |problem| CliError::Input { path: path.to_path_buf(), problem }
     }
 }

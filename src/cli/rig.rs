@@ -1,5 +1,6 @@
 //! `wheelload rig NAME`: a rig with prescribed inputs from a CSV time history or a built-in program.
 
+use super::error::InputProblem;
 use super::CliError;
 use crate::model::corner::Corner;
 use crate::sim::assembly::{SteeringInput, VehicleModel};
@@ -59,7 +60,7 @@ fn simulate_rig(a: &Args) -> Result<(), CliError> {
             let (time, travel) = match (a.input, a.program) {
                 (Some(f), None) => {
                     let rec = Record::read_csv(f)?;
-                    let z = rec.channel(&travel_name).ok_or_else(|| CliError::input(f)(format!("no column '{travel_name}' (m)")))?;
+                    let z = rec.channel(&travel_name).ok_or_else(|| CliError::input(f)(InputProblem::NoColumn { column: travel_name.clone(), unit: "m" }))?;
                     let t = rec.time.clone();
                     uniform_step(&t).map_err(CliError::input(f))?;
                     (t, z)
@@ -92,7 +93,7 @@ fn simulate_rig(a: &Args) -> Result<(), CliError> {
                         match rec.channel(q) {
                             Some(v) => Ok(v),
                             None if !required => Ok(vec![0.0; rec.len()]),
-                            None => Err(CliError::input(f)(format!("no column '{q}'"))),
+                            None => Err(CliError::input(f)(InputProblem::NoColumn { column: q.to_string(), unit: "" })),
                         }
                     };
                     let z = col(&format!("susp.{c}.travel"), true)?;
@@ -133,7 +134,9 @@ fn simulate_rig(a: &Args) -> Result<(), CliError> {
                 (Some(f), None) => {
                     let rec = Record::read_csv(f)?;
                     uniform_step(&rec.time).map_err(CliError::input(f))?;
-                    let sw = rec.channel("steer.sw_angle").ok_or_else(|| CliError::input(f)("no column 'steer.sw_angle' (rad)".to_string()))?;
+                    let sw = rec
+                        .channel("steer.sw_angle")
+                        .ok_or_else(|| CliError::input(f)(InputProblem::NoColumn { column: "steer.sw_angle".into(), unit: "rad" }))?;
                     let force = rec.channel("steer.rack_load").unwrap_or_else(|| vec![0.0; rec.len()]);
                     (rec.time.clone(), sw, force)
                 }
@@ -168,7 +171,7 @@ fn simulate_rig(a: &Args) -> Result<(), CliError> {
                     uniform_step(&rec.time).map_err(CliError::input(f))?;
                     let names = ["pad.z", "pad.x", "pad.y", "pad.yaw"];
                     if names.iter().all(|n| rec.index(n).is_none()) {
-                        return Err(CliError::input(f)(format!("none of the columns {} (m, m, m, rad)", names.join(", "))));
+                        return Err(CliError::input(f)(InputProblem::NoneOf { columns: names.to_vec(), units: "m, m, m, rad" }));
                     }
                     let col = |q: &str| rec.channel(q).unwrap_or_else(|| vec![0.0; rec.len()]);
                     let (z, x, y, yaw) = (col("pad.z"), col("pad.x"), col("pad.y"), col("pad.yaw"));
@@ -221,16 +224,16 @@ fn simulate_rig(a: &Args) -> Result<(), CliError> {
 }
 
 /// The rig needs a uniform sample time; the error says where it is not.
-fn uniform_step(t: &[f64]) -> Result<(), String> {
+fn uniform_step(t: &[f64]) -> Result<(), InputProblem> {
     if t.len() < 2 {
-        return Err("fewer than two samples".into());
+        return Err(InputProblem::TooFewSamples);
     }
     let h = t[1] - t[0];
     if !(h > 0.0) {
-        return Err("time does not increase".into());
+        return Err(InputProblem::TimeNotIncreasing);
     }
     if let Some(k) = t.windows(2).position(|w| ((w[1] - w[0]) - h).abs() > 1e-6 * h.max(1e-9) + 1e-12) {
-        return Err(format!("non-uniform time at row {} (t = {}): resample to a fixed step", k + 2, t[k + 1]));
+        return Err(InputProblem::NonUniformTime { row: k + 2, t: t[k + 1] });
     }
     Ok(())
 }

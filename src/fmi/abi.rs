@@ -52,7 +52,7 @@
 
 use super::instance::{Instance, StatusKind};
 use super::logging::Logger;
-use super::model::CoSimModel;
+use super::model::{CoSimModel, ModelError};
 use super::registry::{FMU_STATES, INSTANCES};
 use super::snapshot::Snapshot;
 use super::status::Status;
@@ -237,7 +237,21 @@ unsafe fn opt_str(p: fmi2String) -> Option<String> {
 }
 
 /// Builds the model of an FMU instance from its resource directory, after checking the GUID the importer passed.
-pub type ModelFactory = fn(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, String>;
+pub type ModelFactory = fn(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, ModelError>;
+
+/// Why fmi2Instantiate returns NULL (logged with its chain).
+#[derive(Debug, thiserror::Error)]
+enum InstantiateError {
+    #[error("{0}")]
+    Null(&'static str),
+    #[error("fmuType = {fmu_type}: this FMU supports only fmi2CoSimulation (1)")]
+    NotCoSimulation { fmu_type: fmi2Type },
+    #[error(transparent)]
+    Uri(#[from] uri::UriError),
+    /// The model factory's error (the resources, the GUID, the model's build), with its chain.
+    #[error("{}", crate::error::chain(.0.as_ref()))]
+    Model(ModelError),
+}
 
 /// fmi2Instantiate on a model factory: the body of the exported function `export_fmi2_instantiate!` defines.
 ///
@@ -266,14 +280,14 @@ pub unsafe fn instantiate(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let mut logger = Logger::from_callbacks(name.as_deref().unwrap_or(""), functions, loggingOn != 0);
         let checked = (|| {
-            let name = name.clone().filter(|n| !n.trim().is_empty()).ok_or("instanceName is NULL or blank")?;
+            let name = name.clone().filter(|n| !n.trim().is_empty()).ok_or(InstantiateError::Null("instanceName is NULL or blank"))?;
             if fmuType != fmi2Type_fmi2CoSimulation {
-                return Err(format!("fmuType = {fmuType}: this FMU supports only fmi2CoSimulation (1)"));
+                return Err(InstantiateError::NotCoSimulation { fmu_type: fmuType });
             }
-            let guid = guid.ok_or("fmuGUID is NULL")?;
-            let location = location.ok_or("fmuResourceLocation is NULL")?;
+            let guid = guid.ok_or(InstantiateError::Null("fmuGUID is NULL"))?;
+            let location = location.ok_or(InstantiateError::Null("fmuResourceLocation is NULL"))?;
             let path = uri::resource_path(&location)?;
-            let model = factory(&path, &guid)?;
+            let model = factory(&path, &guid).map_err(InstantiateError::Model)?;
             Ok((name, model, location))
         })();
         match checked {
@@ -283,7 +297,7 @@ pub unsafe fn instantiate(
                 into_component(inst)
             }
             Err(e) => {
-                logger.error(&format!("fmi2Instantiate: {e}"));
+                logger.error(&format!("fmi2Instantiate: {}", crate::error::chain(&e)));
                 null_mut()
             }
         }

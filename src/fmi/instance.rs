@@ -25,7 +25,7 @@
 //! - Strings: the models have no String variables; fmi2GetString/SetString accept only nvr = 0.
 
 use super::logging::{Category, Logger};
-use super::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use super::model::{Causality, CoSimModel, ModelError, StepError, VarType, Variability, Variable};
 use super::registry;
 use super::snapshot::{fingerprint, InstancePart, Snapshot};
 use super::status::Status;
@@ -107,14 +107,19 @@ struct Failure {
 
 impl Failure {
     /// A misuse: fmi2Error, state unchanged.
-    fn misuse(msg: impl Into<String>) -> Failure {
-        Failure { status: Status::Error, msg: msg.into(), enter: None }
+    fn misuse(msg: impl std::fmt::Display) -> Failure {
+        Failure { status: Status::Error, msg: msg.to_string(), enter: None }
     }
 
     /// A model failure: fmi2Error, state Error.
-    fn model(msg: impl Into<String>) -> Failure {
-        Failure { status: Status::Error, msg: msg.into(), enter: Some(MachineState::Error) }
+    fn model(msg: impl std::fmt::Display) -> Failure {
+        Failure { status: Status::Error, msg: msg.to_string(), enter: Some(MachineState::Error) }
     }
+}
+
+/// A model's error with its sources, as the log shows it.
+fn chained(e: &ModelError) -> String {
+    crate::error::chain(e.as_ref())
 }
 
 type Res<T> = Result<T, Failure>;
@@ -303,7 +308,7 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Status {
         let r = self.require(&[S::InitializationMode]).and_then(|_| {
             let t0 = self.experiment.start_time;
-            self.model.initialize(t0).map_err(|e| Failure::model(format!("model initialisation failed: {e}")))?;
+            self.model.initialize(t0).map_err(|e| Failure::model(format!("model initialisation failed: {}", chained(&e))))?;
             self.time = t0;
             self.last_successful_time = t0;
             self.terminated = false;
@@ -326,7 +331,7 @@ impl Instance {
     /// fmi2Reset: back to Instantiated with all start values.
     pub fn reset(&mut self) -> Status {
         let r = self.require(&[S::Instantiated, S::InitializationMode, S::Stepping, S::StepFailed, S::Terminated, S::Error]).and_then(|_| {
-            self.model.reset().map_err(|e| Failure::model(format!("model reset failed: {e}")))?;
+            self.model.reset().map_err(|e| Failure::model(format!("model reset failed: {}", chained(&e))))?;
             self.state = S::Instantiated;
             self.experiment = NO_EXPERIMENT;
             self.time = 0.0;
@@ -378,9 +383,9 @@ impl Instance {
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
-            self.model
-                .set_value(vr as usize, v)
-                .map_err(|e| Failure::misuse(format!("value reference {vr} ('{}') = {v} rejected: {e}", self.model.variables()[vr as usize].name)))?;
+            self.model.set_value(vr as usize, v).map_err(|e| {
+                Failure::misuse(format!("value reference {vr} ('{}') = {v} rejected: {}", self.model.variables()[vr as usize].name, chained(&e)))
+            })?;
         }
         self.trace(|| format!("set {vrs:?} = {values:?}"));
         Ok(())
@@ -398,7 +403,7 @@ impl Instance {
             *o = self
                 .model
                 .get_value(vr as usize)
-                .map_err(|e| Failure::misuse(format!("value reference {vr} ('{}'): {e}", self.model.variables()[vr as usize].name)))?;
+                .map_err(|e| Failure::misuse(format!("value reference {vr} ('{}'): {}", self.model.variables()[vr as usize].name, chained(&e))))?;
         }
         Ok(())
     }
@@ -508,7 +513,7 @@ impl Instance {
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
-            self.model.set_input_derivative(vr as usize, v).map_err(Failure::misuse)?;
+            self.model.set_input_derivative(vr as usize, v).map_err(|e| Failure::misuse(chained(&e)))?;
         }
         self.trace(|| format!("input derivatives {vrs:?} = {values:?}"));
         Ok(())
@@ -557,11 +562,11 @@ impl Instance {
                 self.time = t;
                 Err(Failure {
                     status: Status::Discard,
-                    msg: format!("step from t = {t} with h = {h} discarded, simulation ended: {m}"),
+                    msg: format!("step from t = {t} with h = {h} discarded, simulation ended: {}", chained(&m)),
                     enter: Some(S::StepFailed),
                 })
             }
-            Err(StepError::Error(m)) => Err(Failure::model(format!("step from t = {t} with h = {h} failed: {m}"))),
+            Err(StepError::Error(m)) => Err(Failure::model(format!("step from t = {t} with h = {h} failed: {}", chained(&m)))),
         }
     }
 
@@ -649,7 +654,7 @@ impl Instance {
     /// fmi2SetFMUstate: restores model, times, experiment and machine state.
     pub fn set_fmu_state(&mut self, s: &Snapshot) -> Status {
         let r = self.require(&Self::STATE_STATES).and_then(|_| self.check_fits(s)).and_then(|_| {
-            self.model.restore_state(&s.model).map_err(|e| Failure::model(format!("the model rejected the FMU state: {e}")))?;
+            self.model.restore_state(&s.model).map_err(|e| Failure::model(format!("the model rejected the FMU state: {}", chained(&e))))?;
             let p = &s.instance;
             self.state = p.machine;
             self.terminated = p.terminated;

@@ -97,6 +97,21 @@ fn to_cstring(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).expect("NULs replaced")
 }
 
+/// fmi2SetDebugLogging categories this FMU does not define (its message lists the ones it does).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnknownCategories(pub Vec<String>);
+
+impl std::error::Error for UnknownCategories {}
+
+impl std::fmt::Display for UnknownCategories {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let quoted: Vec<String> = self.0.iter().map(|n| format!("'{n}'")).collect();
+        let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+        let plural = if self.0.len() == 1 { "y" } else { "ies" };
+        write!(f, "unknown log categor{plural} {} (known: {})", quoted.join(", "), known.join(", "))
+    }
+}
+
 impl Logger {
     /// Logs through the importer's callbacks (copied by value; `logger` may be NULL).
     pub fn from_callbacks(instance_name: &str, functions: c::fmi2CallbackFunctions, logging_on: bool) -> Logger {
@@ -135,18 +150,17 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging (see the module doc). Err names the unknown categories; nothing changes then.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), UnknownCategories> {
         let mut bits = 0u8;
         let mut unknown = Vec::new();
         for name in categories {
             match Category::from_name(name) {
                 Some(c) => bits |= c.bit(),
-                None => unknown.push(format!("'{name}'")),
+                None => unknown.push(name.to_string()),
             }
         }
         if !unknown.is_empty() {
-            let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
-            return Err(format!("unknown log categor{} {} (known: {})", if unknown.len() == 1 { "y" } else { "ies" }, unknown.join(", "), known.join(", ")));
+            return Err(UnknownCategories(unknown));
         }
         match (on, categories.is_empty()) {
             (true, true) => {
@@ -235,7 +249,9 @@ mod tests {
         l.set_debug_logging(false, &["logEvents"]).unwrap();
         assert!(!l.enabled(Category::Events) && l.enabled(Category::StatusWarning));
         let e = l.set_debug_logging(true, &["logEvents", "bogus"]).unwrap_err();
-        assert!(e.contains("'bogus'") && e.contains("logStatusError"), "{e}");
+        assert_eq!(e, UnknownCategories(vec!["bogus".into()]));
+        let message = e.to_string();
+        assert!(message.contains("'bogus'") && message.contains("logStatusError"), "{message}");
         assert!(!l.enabled(Category::Events), "unchanged after an error");
         l.set_debug_logging(false, &[]).unwrap();
         l.log(Status::Ok, Category::Events, "dropped");

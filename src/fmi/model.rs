@@ -46,14 +46,25 @@ pub struct Variable {
     pub nominal: Option<f64>,
 }
 
+/// What a model refuses or fails at, as the model's own error type; the FMI layer logs it with its chain
+/// (`crate::error::chain`) and returns the status the call's rules give.
+pub type ModelError = Box<dyn std::error::Error + Send + Sync>;
+
 /// What a model's `do_step` can report besides success.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub enum StepError {
     /// The state became invalid (NaN, a wheel far below the road...): the FMU returns fmi2Discard, reports
     /// fmi2Terminated = true and the last successful time.
-    Discard(String),
+    Discard(ModelError),
     /// Anything else: fmi2Error.
-    Error(String),
+    Error(ModelError),
+}
+
+/// fmi2SetRealInputDerivatives on a model without the capability.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("value reference {vr}: canInterpolateInputs = false")]
+pub struct CannotInterpolate {
+    pub vr: usize,
 }
 
 /// A co-simulation model. Value references index `variables()`. All methods are called by the FMI layer
@@ -62,11 +73,11 @@ pub trait CoSimModel: Send {
     fn variables(&self) -> &[Variable];
     /// Sets a variable (parameters only before initialisation ends; the FMI layer checks that). Errors name why
     /// (out of range, NaN).
-    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String>;
+    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), ModelError>;
     /// Current value: outputs reflect the state at the current communication point.
-    fn get_value(&mut self, vr: usize) -> Result<f64, String>;
+    fn get_value(&mut self, vr: usize) -> Result<f64, ModelError>;
     /// Called at fmi2ExitInitializationMode: build the model from the parameters, set the initial state.
-    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError>;
     /// Advances from `t` by `h` (> 0) with the inputs held (or ramped by their derivatives, see
     /// `set_input_derivative`); internal fixed sub-steps.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError>;
@@ -76,14 +87,14 @@ pub trait CoSimModel: Send {
     }
     /// fmi2SetRealInputDerivatives for one continuous input (`vr`, first derivative, per second; the FMI layer
     /// has checked that `vr` is an input and the order is 1). Only called when `can_interpolate_inputs`.
-    fn set_input_derivative(&mut self, vr: usize, _value: f64) -> Result<(), String> {
-        Err(format!("value reference {vr}: canInterpolateInputs = false"))
+    fn set_input_derivative(&mut self, vr: usize, _value: f64) -> Result<(), ModelError> {
+        Err(Box::new(CannotInterpolate { vr }))
     }
     /// Back to the state right after instantiation (all start values).
-    fn reset(&mut self) -> Result<(), String>;
+    fn reset(&mut self) -> Result<(), ModelError>;
     /// Everything needed to continue later: self-contained, versioned bytes.
     fn save_state(&self) -> Vec<u8>;
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
     /// Model time (s).
     fn time(&self) -> f64;
 }

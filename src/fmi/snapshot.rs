@@ -64,9 +64,9 @@ impl Snapshot {
     }
 
     /// The byte format, for a buffer of `size` bytes, which must be exactly [`Snapshot::serialized_len`].
-    pub fn serialize(&self, size: usize) -> Result<Vec<u8>, String> {
+    pub fn serialize(&self, size: usize) -> Result<Vec<u8>, SnapshotError> {
         if size != self.serialized_len() {
-            return Err(format!("size = {size} but the serialized FMU state is {} bytes (see fmi2SerializedFMUstateSize)", self.serialized_len()));
+            return Err(SnapshotError::BufferSize { size, needed: self.serialized_len() });
         }
         let i = &self.instance;
         let flags = (i.terminated as u8) | (i.stop_time.is_some() as u8) << 1 | (i.tolerance.is_some() as u8) << 2 | (i.experiment_set as u8) << 3;
@@ -86,29 +86,27 @@ impl Snapshot {
     }
 
     /// Parses the byte format.
-    pub fn deserialize(b: &[u8]) -> Result<Snapshot, String> {
+    pub fn deserialize(b: &[u8]) -> Result<Snapshot, SnapshotError> {
         if b.len() < HEADER_LEN {
-            return Err(format!("serialized FMU state too short: {} bytes, the header alone is {HEADER_LEN}", b.len()));
+            return Err(SnapshotError::TooShort { bytes: b.len() });
         }
         if &b[0..5] != FORMAT_MAGIC {
-            return Err("not a serialized FMU state of this FMU (wrong magic, expected \"WLFMU\")".into());
+            return Err(SnapshotError::Magic);
         }
         let u64_at = |o: usize| u64::from_le_bytes(b[o..o + 8].try_into().expect("8 bytes"));
         let f64_at = |o: usize| f64::from_bits(u64_at(o));
         let version = u32::from_le_bytes(b[5..9].try_into().expect("4 bytes"));
         if version != FORMAT_VERSION {
-            return Err(format!("serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}"));
+            return Err(SnapshotError::Version { version });
         }
-        let machine = MachineState::from_u8(b[17])
-            .filter(|m| *m != MachineState::Fatal)
-            .ok_or_else(|| format!("serialized FMU state has an invalid machine state {}", b[17]))?;
+        let machine = MachineState::from_u8(b[17]).filter(|m| *m != MachineState::Fatal).ok_or(SnapshotError::MachineState { code: b[17] })?;
         let flags = b[18];
         if flags & !0b1111 != 0 {
-            return Err(format!("serialized FMU state has unknown flags {flags:#04x}"));
+            return Err(SnapshotError::Flags { flags });
         }
         let n = u64_at(59);
         if n != (b.len() - HEADER_LEN) as u64 {
-            return Err(format!("serialized FMU state size mismatch: {} bytes given, the header says {}", b.len(), n.saturating_add(HEADER_LEN as u64)));
+            return Err(SnapshotError::SizeMismatch { bytes: b.len(), header: n.saturating_add(HEADER_LEN as u64) });
         }
         let instance = InstancePart {
             fingerprint: u64_at(9),
@@ -123,6 +121,25 @@ impl Snapshot {
         };
         Ok(Snapshot::new(instance, b[HEADER_LEN..].to_vec()))
     }
+}
+
+/// Why bytes are not a serialized FMU state of this FMU, or a buffer does not fit one.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SnapshotError {
+    #[error("size = {size} but the serialized FMU state is {needed} bytes (see fmi2SerializedFMUstateSize)")]
+    BufferSize { size: usize, needed: usize },
+    #[error("serialized FMU state too short: {bytes} bytes, the header alone is {HEADER_LEN}")]
+    TooShort { bytes: usize },
+    #[error("not a serialized FMU state of this FMU (wrong magic, expected \"WLFMU\")")]
+    Magic,
+    #[error("serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}")]
+    Version { version: u32 },
+    #[error("serialized FMU state has an invalid machine state {code}")]
+    MachineState { code: u8 },
+    #[error("serialized FMU state has unknown flags {flags:#04x}")]
+    Flags { flags: u8 },
+    #[error("serialized FMU state size mismatch: {bytes} bytes given, the header says {header}")]
+    SizeMismatch { bytes: usize, header: u64 },
 }
 
 /// FNV-1a over the variable table (names, causality, variability, type): stable across processes.
@@ -198,22 +215,22 @@ mod tests {
         let b = bytes(&s);
         let mut wrong_magic = b.clone();
         wrong_magic[0] = b'X';
-        assert!(Snapshot::deserialize(&wrong_magic).unwrap_err().contains("magic"));
+        assert!(Snapshot::deserialize(&wrong_magic).unwrap_err().to_string().contains("magic"));
         let mut wrong_version = b.clone();
         wrong_version[5] = 2;
-        assert!(Snapshot::deserialize(&wrong_version).unwrap_err().contains("version 2"));
-        assert!(Snapshot::deserialize(&b[..b.len() - 1]).unwrap_err().contains("size mismatch"));
+        assert!(Snapshot::deserialize(&wrong_version).unwrap_err().to_string().contains("version 2"));
+        assert!(Snapshot::deserialize(&b[..b.len() - 1]).unwrap_err().to_string().contains("size mismatch"));
         let mut longer = b.clone();
         longer.push(0);
-        assert!(Snapshot::deserialize(&longer).unwrap_err().contains("size mismatch"));
-        assert!(Snapshot::deserialize(&b[..10]).unwrap_err().contains("too short"));
+        assert!(Snapshot::deserialize(&longer).unwrap_err().to_string().contains("size mismatch"));
+        assert!(Snapshot::deserialize(&b[..10]).unwrap_err().to_string().contains("too short"));
         let mut bad_state = b.clone();
         bad_state[17] = 99;
-        assert!(Snapshot::deserialize(&bad_state).unwrap_err().contains("machine state"));
+        assert!(Snapshot::deserialize(&bad_state).unwrap_err().to_string().contains("machine state"));
         let mut bad_flags = b.clone();
         bad_flags[18] |= 0x80;
-        assert!(Snapshot::deserialize(&bad_flags).unwrap_err().contains("flags"));
-        assert!(s.serialize(s.serialized_len() + 1).unwrap_err().contains("size"));
+        assert!(Snapshot::deserialize(&bad_flags).unwrap_err().to_string().contains("flags"));
+        assert!(s.serialize(s.serialized_len() + 1).unwrap_err().to_string().contains("size"));
     }
 
     #[test]

@@ -25,6 +25,21 @@ impl StateWriter {
     }
 }
 
+/// Why saved bytes are not a state this model can continue from.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StateError {
+    #[error("not a wheelload {what} state")]
+    NotThisKind { what: &'static str },
+    #[error("state format version {found}, this FMU reads {reads}")]
+    Version { found: u32, reads: u32 },
+    #[error("state size is not a whole number of values ({bytes} bytes after the header)")]
+    PartValue { bytes: usize },
+    #[error("state too short: {values} values, at least {needed} needed")]
+    TooShort { values: usize, needed: usize },
+    #[error("state holds {holds} model values, this model has {model}")]
+    ModelSize { holds: usize, model: usize },
+}
+
 /// Reads a model state written by [`StateWriter`].
 pub struct StateReader {
     values: Vec<f64>,
@@ -33,40 +48,40 @@ pub struct StateReader {
 
 impl StateReader {
     /// The values of `bytes`, after checking the magic (`what` names the kind in messages) and the version.
-    pub fn open(bytes: &[u8], magic: &[u8; 4], version: u32, what: &str) -> Result<Self, String> {
+    pub fn open(bytes: &[u8], magic: &[u8; 4], version: u32, what: &'static str) -> Result<Self, StateError> {
         if bytes.len() < 8 || &bytes[0..4] != magic {
-            return Err(format!("not a wheelload {what} state"));
+            return Err(StateError::NotThisKind { what });
         }
         let v = u32::from_le_bytes(bytes[4..8].try_into().expect("4 bytes"));
         if v != version {
-            return Err(format!("state format version {v}, this FMU reads {version}"));
+            return Err(StateError::Version { found: v, reads: version });
         }
         let body = &bytes[8..];
         if !body.len().is_multiple_of(8) {
-            return Err("state size is not a whole number of values".into());
+            return Err(StateError::PartValue { bytes: body.len() });
         }
         let values = body.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
         Ok(StateReader { values, at: 0 })
     }
 
     /// The next `n` values.
-    pub fn take(&mut self, n: usize) -> Result<&[f64], String> {
+    pub fn take(&mut self, n: usize) -> Result<&[f64], StateError> {
         if self.values.len() - self.at < n {
-            return Err(format!("state too short: {} values, at least {} needed", self.values.len(), self.at + n));
+            return Err(StateError::TooShort { values: self.values.len(), needed: self.at + n });
         }
         self.at += n;
         Ok(&self.values[self.at - n..self.at])
     }
 
-    pub fn value(&mut self) -> Result<f64, String> {
+    pub fn value(&mut self) -> Result<f64, StateError> {
         Ok(self.take(1)?[0])
     }
 
     /// What is left: exactly `n` more values, or an error naming both counts.
-    pub fn rest(&mut self, n: usize) -> Result<&[f64], String> {
+    pub fn rest(&mut self, n: usize) -> Result<&[f64], StateError> {
         let left = self.values.len() - self.at;
         if left != n {
-            return Err(format!("state holds {left} model values, this model has {n}"));
+            return Err(StateError::ModelSize { holds: left, model: n });
         }
         self.take(n)
     }
@@ -83,10 +98,10 @@ mod tests {
         let bytes = w.finish();
         let mut r = StateReader::open(&bytes, b"TEST", 2, "test").unwrap();
         assert_eq!(r.take(2).unwrap(), &[1.5, -0.0]);
-        assert!(r.rest(2).unwrap_err().contains("holds 1"));
+        assert_eq!(r.rest(2).unwrap_err(), StateError::ModelSize { holds: 1, model: 2 });
         assert_eq!(StateReader::open(&bytes, b"TEST", 2, "test").unwrap().rest(3).unwrap(), &[1.5, -0.0, f64::MAX]);
-        assert!(StateReader::open(&bytes, b"XXXX", 2, "test").err().unwrap().contains("not a wheelload test state"));
-        assert!(StateReader::open(&bytes, b"TEST", 3, "test").err().unwrap().contains("version 2"));
-        assert!(StateReader::open(&bytes[..13], b"TEST", 2, "test").err().unwrap().contains("whole number"));
+        assert_eq!(StateReader::open(&bytes, b"XXXX", 2, "test").err(), Some(StateError::NotThisKind { what: "test" }));
+        assert_eq!(StateReader::open(&bytes, b"TEST", 3, "test").err(), Some(StateError::Version { found: 2, reads: 3 }));
+        assert_eq!(StateReader::open(&bytes[..13], b"TEST", 2, "test").err(), Some(StateError::PartValue { bytes: 5 }));
     }
 }

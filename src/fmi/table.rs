@@ -22,9 +22,17 @@ pub struct ValueReferences {
     outputs: Range<usize>,
 }
 
+/// A variable table that is not ordered parameters, inputs, outputs (the value references' sections).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("variable table: {name} (value reference {vr}) is out of the order parameters, inputs, outputs")]
+pub struct OutOfOrder {
+    pub name: String,
+    pub vr: usize,
+}
+
 impl ValueReferences {
     /// The sections of `vars`; an error when the table is not ordered parameters, inputs, outputs.
-    pub fn of(vars: &[Variable]) -> Result<Self, String> {
+    pub fn of(vars: &[Variable]) -> Result<Self, OutOfOrder> {
         let count = |c: Causality| vars.iter().filter(|v| v.causality == c).count();
         let (np, ni, no) = (count(Causality::Parameter), count(Causality::Input), count(Causality::Output));
         let expected = |k: usize| {
@@ -37,7 +45,7 @@ impl ValueReferences {
             }
         };
         if let Some((k, v)) = vars.iter().enumerate().find(|(k, v)| v.causality != expected(*k)) {
-            return Err(format!("variable table: {} (value reference {k}) is out of the order parameters, inputs, outputs", v.name));
+            return Err(OutOfOrder { name: v.name.clone(), vr: k });
         }
         Ok(ValueReferences { parameters: 0..np, inputs: np..np + ni, outputs: np + ni..np + ni + no })
     }
@@ -92,6 +100,6 @@ mod tests {
         let vr = ValueReferences::of(&t).unwrap();
         assert_eq!([vr.slot(0), vr.slot(1), vr.slot(2), vr.slot(3)], [Slot::Parameter(0), Slot::Parameter(1), Slot::Input(0), Slot::Output(0)]);
         let bad = [var("u", Causality::Input), var("p", Causality::Parameter)];
-        assert!(ValueReferences::of(&bad).unwrap_err().contains("u (value reference 0)"));
+        assert_eq!(ValueReferences::of(&bad).unwrap_err(), OutOfOrder { name: "u".into(), vr: 0 });
     }
 }

@@ -14,7 +14,7 @@
 //! | 7 | v | output continuous | Real | |
 //! | 8 | substeps | output discrete | Integer | number of internal sub-steps so far |
 
-use super::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use super::model::{Causality, CoSimModel, ModelError, StepError, VarType, Variability, Variable};
 
 const DT_MAX: f64 = 1e-3;
 const STATE_VERSION: u8 = 1;
@@ -84,28 +84,46 @@ impl Oscillator {
     }
 }
 
+/// What the oscillator refuses or fails at.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ToyError {
+    #[error("{name} = {value} must be {allowed}")]
+    Refused { name: &'static str, value: f64, allowed: &'static str },
+    #[error("variable {vr} cannot be set")]
+    NotSettable { vr: usize },
+    #[error("no variable {vr}")]
+    NoVariable { vr: usize },
+    #[error("fail_mode = 1")]
+    FailMode,
+    #[error("|x| = {x} exceeds x_max = {x_max}")]
+    Escaped { x: f64, x_max: f64 },
+    #[error("toy state: expected {STATE_LEN} bytes of version {STATE_VERSION}")]
+    State,
+}
+
 impl CoSimModel for Oscillator {
     fn variables(&self) -> &[Variable] {
         &self.vars
     }
 
-    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String> {
+    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), ModelError> {
+        let refuse = |name: &'static str, allowed: &'static str| Box::new(ToyError::Refused { name, value, allowed });
         match vr {
-            0 if value <= 0.0 => return Err(format!("k = {value} must be > 0")),
+            0 if value <= 0.0 => return Err(refuse("k", "> 0")),
             0 => self.k = value,
-            1 if value < 0.0 => return Err(format!("c = {value} must be >= 0")),
+            1 if value < 0.0 => return Err(refuse("c", ">= 0")),
             1 => self.c = value,
             2 => self.x_max = value,
-            3 if !(0.0..=2.0).contains(&value) => return Err(format!("fail_mode = {value} must be 0, 1 or 2")),
+            3 if !(0.0..=2.0).contains(&value) => return Err(refuse("fail_mode", "0, 1 or 2")),
             3 => self.fail_mode = value as i32,
             4 => self.force = value,
             5 => self.brake = value != 0.0,
-            _ => return Err(format!("variable {vr} cannot be set")),
+            _ => return Err(Box::new(ToyError::NotSettable { vr })),
         }
         Ok(())
     }
 
-    fn get_value(&mut self, vr: usize) -> Result<f64, String> {
+    fn get_value(&mut self, vr: usize) -> Result<f64, ModelError> {
         Ok(match vr {
             0 => self.k,
             1 => self.c,
@@ -117,11 +135,11 @@ impl CoSimModel for Oscillator {
             7 => self.v,
             8 => self.substeps as f64,
             9 if self.vars.len() > 9 => 0.0,
-            _ => return Err(format!("no variable {vr}")),
+            _ => return Err(Box::new(ToyError::NoVariable { vr })),
         })
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         self.t = start_time;
         self.x = 0.1;
         self.v = 0.0;
@@ -131,7 +149,7 @@ impl CoSimModel for Oscillator {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         match self.fail_mode {
-            1 => return Err(StepError::Error("fail_mode = 1".into())),
+            1 => return Err(StepError::Error(Box::new(ToyError::FailMode))),
             2 => panic!("toy model panics on purpose (fail_mode = 2)"),
             _ => {}
         }
@@ -144,14 +162,14 @@ impl CoSimModel for Oscillator {
             self.x += self.v * dt;
             self.substeps += 1;
             if self.x.is_nan() || self.x.abs() > self.x_max {
-                return Err(StepError::Discard(format!("|x| = {} exceeds x_max = {}", self.x.abs(), self.x_max)));
+                return Err(StepError::Discard(Box::new(ToyError::Escaped { x: self.x.abs(), x_max: self.x_max })));
             }
         }
         self.t = t + h;
         Ok(())
     }
 
-    fn reset(&mut self) -> Result<(), String> {
+    fn reset(&mut self) -> Result<(), ModelError> {
         let vars = std::mem::take(&mut self.vars);
         *self = Oscillator { vars, ..Oscillator::new() };
         Ok(())
@@ -168,9 +186,9 @@ impl CoSimModel for Oscillator {
         b
     }
 
-    fn restore_state(&mut self, b: &[u8]) -> Result<(), String> {
+    fn restore_state(&mut self, b: &[u8]) -> Result<(), ModelError> {
         if b.len() != STATE_LEN || b[0] != STATE_VERSION {
-            return Err(format!("toy state: expected {STATE_LEN} bytes of version {STATE_VERSION}"));
+            return Err(Box::new(ToyError::State));
         }
         let f = |i: usize| f64::from_le_bytes(b[1 + 8 * i..9 + 8 * i].try_into().expect("8 bytes"));
         [self.k, self.c, self.x_max, self.force, self.x, self.v, self.t] = [f(0), f(1), f(2), f(3), f(4), f(5), f(6)];

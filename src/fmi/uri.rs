@@ -10,34 +10,74 @@
 
 use std::path::PathBuf;
 
+/// Why a resource location names no local directory; each variant shows the URI.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UriError {
+    #[error("resource location '{uri}' is not a URI (expected file:///absolute/path)")]
+    NotAUri { uri: String },
+    #[error("unsupported scheme '{scheme}' in resource location '{uri}': only file: URIs are supported")]
+    Scheme { uri: String, scheme: String },
+    #[error("resource location '{uri}' names host '{host}': only local files (no host or localhost) are supported")]
+    Host { uri: String, host: String },
+    #[error("resource location '{uri}' has an empty path")]
+    EmptyPath { uri: String },
+    #[error("resource location '{uri}' has a relative path (expected file:///absolute/path)")]
+    Relative { uri: String },
+    #[error("resource location '{uri}': invalid percent escape at byte {at}")]
+    BadEscape { uri: String, at: usize },
+    #[error("resource location '{uri}': percent escape %00 (NUL) in the path")]
+    Nul { uri: String },
+    #[error("resource location '{uri}': the decoded path is not UTF-8")]
+    NotUtf8 { uri: String },
+}
+
+/// What is wrong with the URI's escapes or decoded bytes, before the URI is named.
+enum PathProblem {
+    BadEscape(usize),
+    Nul,
+    #[cfg_attr(unix, allow(dead_code))]
+    NotUtf8,
+}
+
+impl PathProblem {
+    fn of(self, uri: &str) -> UriError {
+        let uri = uri.to_string();
+        match self {
+            PathProblem::BadEscape(at) => UriError::BadEscape { uri, at },
+            PathProblem::Nul => UriError::Nul { uri },
+            PathProblem::NotUtf8 => UriError::NotUtf8 { uri },
+        }
+    }
+}
+
 /// The directory a `file:` resource URI names.
-pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
-    let (scheme, rest) = split_scheme(uri).ok_or_else(|| format!("resource location '{uri}' is not a URI (expected file:///absolute/path)"))?;
+pub fn resource_path(uri: &str) -> Result<PathBuf, UriError> {
+    let (scheme, rest) = split_scheme(uri).ok_or_else(|| UriError::NotAUri { uri: uri.to_string() })?;
     if !scheme.eq_ignore_ascii_case("file") {
-        return Err(format!("unsupported scheme '{scheme}' in resource location '{uri}': only file: URIs are supported"));
+        return Err(UriError::Scheme { uri: uri.to_string(), scheme: scheme.to_string() });
     }
     let rest = rest.split(['?', '#']).next().unwrap_or("");
     let path = match rest.strip_prefix("//") {
         Some(after) => {
             let (host, path) = after.find('/').map_or((after, ""), |i| after.split_at(i));
             if !host.is_empty() && !host.eq_ignore_ascii_case("localhost") {
-                return Err(format!("resource location '{uri}' names host '{host}': only local files (no host or localhost) are supported"));
+                return Err(UriError::Host { uri: uri.to_string(), host: host.to_string() });
             }
             path
         }
         None => rest,
     };
     if path.is_empty() {
-        return Err(format!("resource location '{uri}' has an empty path"));
+        return Err(UriError::EmptyPath { uri: uri.to_string() });
     }
     if !path.starts_with('/') {
-        return Err(format!("resource location '{uri}' has a relative path (expected file:///absolute/path)"));
+        return Err(UriError::Relative { uri: uri.to_string() });
     }
-    let mut bytes = percent_decode(path).map_err(|e| format!("resource location '{uri}': {e}"))?;
+    let mut bytes = percent_decode(path).map_err(|e| e.of(uri))?;
     while bytes.len() > 1 && bytes.ends_with(b"/") {
         bytes.pop();
     }
-    to_path(bytes).map_err(|e| format!("resource location '{uri}': {e}"))
+    to_path(bytes).map_err(|e| e.of(uri))
 }
 
 /// Splits "scheme:rest" if the part before ':' is an RFC 3986 scheme (ALPHA *( ALPHA / DIGIT / + - . )).
@@ -50,19 +90,16 @@ fn split_scheme(uri: &str) -> Option<(&str, &str)> {
     (first_ok && rest_ok && scheme.len() > 1).then_some((scheme, rest))
 }
 
-fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
+fn percent_decode(s: &str) -> Result<Vec<u8>, PathProblem> {
     let b = s.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
     while i < b.len() {
         if b[i] == b'%' {
             let hex = b.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
-            let v = hex
-                .filter(|h| h.bytes().all(|c| c.is_ascii_hexdigit()))
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("invalid percent escape at byte {i}"))?;
+            let v = hex.filter(|h| h.bytes().all(|c| c.is_ascii_hexdigit())).and_then(|h| u8::from_str_radix(h, 16).ok()).ok_or(PathProblem::BadEscape(i))?;
             if v == 0 {
-                return Err("percent escape %00 (NUL) in the path".into());
+                return Err(PathProblem::Nul);
             }
             out.push(v);
             i += 3;
@@ -87,14 +124,14 @@ pub fn strip_drive_slash(path: &str) -> std::borrow::Cow<'_, str> {
 }
 
 #[cfg(unix)]
-fn to_path(bytes: Vec<u8>) -> Result<PathBuf, String> {
+fn to_path(bytes: Vec<u8>) -> Result<PathBuf, PathProblem> {
     use std::os::unix::ffi::OsStringExt;
     Ok(PathBuf::from(std::ffi::OsString::from_vec(bytes)))
 }
 
 #[cfg(not(unix))]
-fn to_path(bytes: Vec<u8>) -> Result<PathBuf, String> {
-    let s = String::from_utf8(bytes).map_err(|_| "the decoded path is not UTF-8".to_string())?;
+fn to_path(bytes: Vec<u8>) -> Result<PathBuf, PathProblem> {
+    let s = String::from_utf8(bytes).map_err(|_| PathProblem::NotUtf8)?;
     Ok(PathBuf::from(strip_drive_slash(&s).into_owned()))
 }
 
@@ -108,7 +145,7 @@ mod tests {
     }
 
     fn err(uri: &str) -> String {
-        resource_path(uri).expect_err(uri)
+        resource_path(uri).expect_err(uri).to_string()
     }
 
     #[cfg(unix)]
@@ -155,6 +192,7 @@ mod tests {
         assert!(err("file:///a%2").contains("invalid percent escape"));
         assert!(err("file:///a%G0").contains("invalid percent escape"));
         assert!(err("file:///a%00b").contains("NUL"));
+        assert_eq!(resource_path("file://server/x"), Err(UriError::Host { uri: "file://server/x".into(), host: "server".into() }));
     }
 
     #[test]

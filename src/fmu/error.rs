@@ -1,8 +1,14 @@
 //! What can stop an export or an FMU's model from being built: a file, the XML writer, the archive, the binary,
 //! the resources an FMU carries, the vehicle or model inside. Each names the file or resource (`crate::error`).
 
+use crate::fmi::state_bytes::StateError;
+use crate::fmi::table::OutOfOrder;
+use crate::fmu::units::UnitProblem;
+use crate::model::road::RoadError;
 use crate::model::vehicle::VehicleError;
+use crate::params::ParamError;
 use crate::sim::error::SimError;
+use crate::sim::subsystem::{SubsystemError, Unwired};
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
@@ -19,7 +25,7 @@ pub enum FmuError {
     Binary(String),
     /// A unit the modelDescription cannot define.
     #[error("unit '{unit}': {problem}")]
-    Unit { unit: String, problem: String },
+    Unit { unit: String, problem: UnitProblem },
     /// A file of an FMU's resources that is missing or malformed.
     #[error("resources {name}: {problem}")]
     Resource { name: String, problem: String },
@@ -29,32 +35,58 @@ pub enum FmuError {
     Vehicle(Box<VehicleError>),
     #[error(transparent)]
     Sim(Box<SimError>),
-    /// The model refused what it was given (its message names what).
-    #[error("{0}")]
-    Model(String),
+    /// The FMU's model cannot be built from what the resources give.
+    #[error(transparent)]
+    Model(Box<RuntimeError>),
+    #[error(transparent)]
+    Unwired(#[from] Unwired),
+    #[error("system output {name}: no component has it")]
+    NoSystemOutput { name: String },
 }
 
-impl From<VehicleError> for FmuError {
-    fn from(e: VehicleError) -> Self {
-        FmuError::Vehicle(Box::new(e))
-    }
+crate::error::boxed_from!(FmuError: Vehicle(VehicleError), Sim(SimError), Model(RuntimeError));
+
+/// What an FMU's model refuses or fails at while an importer drives it (the FMI layer logs it with its chain).
+#[derive(Debug, thiserror::Error)]
+pub enum RuntimeError {
+    #[error("{name} = {value}: not a finite number")]
+    NotFinite { name: String, value: f64 },
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// One of the FMU's own parameters (`fmu.*`).
+    #[error("{name} = {value}: must be {allowed}")]
+    FmuParameter { name: &'static str, value: f64, allowed: &'static str },
+    #[error("{name} is an output")]
+    Output { name: String },
+    #[error("{name} is not an input")]
+    NotAnInput { name: String },
+    #[error("not initialised")]
+    NotInitialised,
+    #[error("the state became NaN or infinite at t = {t:.4} s")]
+    Diverged { t: f64 },
+    #[error("wheel {wheel} is {deflection:.3} m into the road at t = {t:.4} s (tyre deflection beyond 60 % of its radius)")]
+    WheelInRoad { wheel: &'static str, deflection: f64, t: f64 },
+    #[error("resources road.toml: {0}")]
+    RoadSpec(toml::de::Error),
+    #[error("resources road.toml")]
+    Road(#[source] RoadError),
+    #[error(transparent)]
+    Vehicle(Box<SimError>),
+    #[error(transparent)]
+    Subsystem(Box<SubsystemError>),
+    #[error(transparent)]
+    Variables(#[from] OutOfOrder),
+    #[error(transparent)]
+    State(#[from] StateError),
+    /// A parameter value in a saved state that the parameter table refuses.
+    #[error("state")]
+    StateParameter(#[source] ParamError),
 }
 
-impl From<SimError> for FmuError {
-    fn from(e: SimError) -> Self {
-        FmuError::Sim(Box::new(e))
-    }
-}
+crate::error::boxed_from!(RuntimeError: Vehicle(SimError), Subsystem(SubsystemError));
 
 impl FmuError {
     pub(crate) fn xml(e: impl std::fmt::Display) -> FmuError {
         FmuError::Xml(e.to_string())
-    }
-}
-
-/// For the layers that report errors as messages (the FMI layer logs them): the whole chain.
-impl From<FmuError> for String {
-    fn from(e: FmuError) -> String {
-        crate::error::chain(&e)
     }
 }

@@ -2,14 +2,14 @@
 //! importer passed is checked against the one this binary derives from those resources. This crate's
 //! `fmi2Instantiate` is exported here, on [`instantiate`].
 
-use crate::fmi::model::CoSimModel;
+use crate::fmi::model::{CoSimModel, ModelError};
 use crate::fmu::error::FmuError;
 use crate::fmu::resources::ResourceFiles;
 use std::path::Path;
 
 /// The model of the FMU whose resources are in `resources`, if its GUID is `guid` (the `fmi::abi::ModelFactory`:
 /// its message is what fmi2Instantiate logs).
-pub fn instantiate(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, String> {
+pub fn instantiate(resources: &Path, guid: &str) -> Result<Box<dyn CoSimModel>, ModelError> {
     Ok(model(resources, guid)?)
 }
 

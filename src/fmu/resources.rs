@@ -85,14 +85,14 @@ impl ResourceFiles {
         };
         let kind = config.get("kind").and_then(|k| k.as_str());
         if kind == Some("vehicle") {
-            return Ok(Box::new(VehicleFmu::new(vehicle, road, dir).map_err(FmuError::Model)?));
+            return Ok(Box::new(VehicleFmu::new(vehicle, road, dir)?));
         }
         let kind = kind.and_then(Kind::parse).ok_or_else(|| resource(CONFIG, format!("unknown model kind {kind:?}")))?;
         let corner = match config.get("corner").and_then(|c| c.as_str()) {
             Some(c) => Some(Corner::parse(c).ok_or_else(|| resource(CONFIG, format!("unknown corner {c:?}")))?),
             None => None,
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir).map_err(FmuError::Model)?))
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir)?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).

@@ -46,7 +46,7 @@ fn connector(w: &mut W, name: &str, kind: &str, unit: &str) -> Result<(), FmuErr
 pub fn system_structure(name: &str, components: &[Component], outputs: &[String], stop_time: f64) -> Result<String, FmuError> {
     let table: Vec<(String, Vec<String>, Vec<String>)> =
         components.iter().map(|c| (c.name.clone(), c.names(Causality::Input), c.names(Causality::Output))).collect();
-    let conns = connections(&table).map_err(FmuError::Model)?;
+    let conns = connections(&table)?;
     let unit_of = |n: &str| components.iter().flat_map(|c| c.vars.iter()).find(|v| v.name == n).map(|v| v.unit.clone()).unwrap_or_default();
     let mut system_inputs: Vec<String> = Vec::new();
     for ((from, n), _) in &conns {
@@ -94,7 +94,7 @@ pub fn system_structure(name: &str, components: &[Component], outputs: &[String]
         empty(&mut w, "ssd:Connection", &attrs)?;
     }
     for n in outputs {
-        let src = table.iter().find(|(_, _, outs)| outs.contains(n)).ok_or_else(|| FmuError::Model(format!("system output {n}: no component has it")))?;
+        let src = table.iter().find(|(_, _, outs)| outs.contains(n)).ok_or_else(|| FmuError::NoSystemOutput { name: n.clone() })?;
         empty(&mut w, "ssd:Connection", &[("startElement", src.0.clone()), ("startConnector", n.clone()), ("endConnector", n.clone())])?;
     }
     close(&mut w, "ssd:Connections")?;

@@ -7,14 +7,16 @@
 //! The rest of the vehicle file in the resources fixes what the subsystem needs of its neighbours' design
 //! (e.g. the static loads that set the design ride height), so every FMU of a split is built from one file.
 
-use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, Variability, Variable};
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
-use crate::fmu::vehicle_fmu::{flag_keys, input_var, output_var, param_var};
+use crate::fmu::error::RuntimeError;
+use crate::fmu::vehicle_fmu::{flag_keys, initial_speed_out_of_range, input_var, output_var, param_var, resource_road};
 use crate::model::corner::Corner;
-use crate::model::road::{FlatRoad, Road, RoadSpec};
+use crate::model::road::{FlatRoad, Road};
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::params;
+use crate::sim::error::SimError;
 use crate::sim::integrator::Method;
 use crate::sim::subsystem::runner::SubsystemSim;
 use crate::sim::subsystem::{build, Kind, Subsystem};
@@ -44,7 +46,7 @@ pub struct SubsystemFmu {
 }
 
 impl SubsystemFmu {
-    pub fn new(kind: Kind, corner: Option<Corner>, base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, String> {
+    pub fn new(kind: Kind, corner: Option<Corner>, base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, RuntimeError> {
         let mut params = base.params.clone();
         let flags = flag_keys(&mut params);
         let flat: Vec<_> = params::flatten(&mut params).into_iter().filter(|f| kind.exposes(&f.key, corner)).collect();
@@ -93,15 +95,12 @@ impl SubsystemFmu {
         road_spec: Option<&toml::Table>,
         dir: &Path,
         speed: f64,
-    ) -> Result<Box<dyn Subsystem>, String> {
+    ) -> Result<Box<dyn Subsystem>, RuntimeError> {
         let road: Box<dyn Road> = match road_spec {
-            Some(t) => {
-                let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("resources road.toml: {e}"))?;
-                spec.build(dir).map_err(|e| format!("resources road.toml: {e}"))?
-            }
+            Some(t) => resource_road(t, dir)?,
             None => Box::new(FlatRoad),
         };
-        build(kind, corner, v, road, speed)
+        Ok(build(kind, corner, v, road, speed)?)
     }
 
     fn refresh_outputs(&mut self) {
@@ -118,11 +117,11 @@ impl SubsystemFmu {
         self.outputs_valid = true;
     }
 
-    fn build_sim(&self) -> Result<SubsystemSim, String> {
+    fn build_sim(&self) -> Result<SubsystemSim, RuntimeError> {
         let mut v = self.base.clone();
         v.params = self.params.clone();
         let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed)?;
-        let method = Method::from_order(v.params.solver.order)?;
+        let method = Method::from_order(v.params.solver.order).map_err(|e| SimError::from(e.within("solver")))?;
         Ok(SubsystemSim::new(sub, method))
     }
 }
@@ -132,19 +131,19 @@ impl CoSimModel for SubsystemFmu {
         &self.vars
     }
 
-    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String> {
+    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
-            return Err(format!("{} = {value}: not a finite number", self.vars[vr].name));
+            return Err(Box::new(RuntimeError::NotFinite { name: self.vars[vr].name.clone(), value }));
         }
         let np = self.flat_keys.len();
         match self.vrs.slot(vr) {
             Slot::Parameter(i) if i < np => {
-                params::set_flat(&mut self.params, &self.flat_keys[i], value)?;
+                params::set_flat(&mut self.params, &self.flat_keys[i], value).map_err(RuntimeError::from)?;
                 self.param_values[i] = value;
             }
             Slot::Parameter(_) => {
                 if !(0.0..=100.0).contains(&value) {
-                    return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+                    return Err(Box::new(initial_speed_out_of_range(value)));
                 }
                 self.initial_speed = value;
             }
@@ -152,12 +151,12 @@ impl CoSimModel for SubsystemFmu {
                 self.inputs[i] = value;
                 self.outputs_valid = false;
             }
-            Slot::Output(_) => return Err(format!("{} is an output", self.vars[vr].name)),
+            Slot::Output(_) => return Err(Box::new(RuntimeError::Output { name: self.vars[vr].name.clone() })),
         }
         Ok(())
     }
 
-    fn get_value(&mut self, vr: usize) -> Result<f64, String> {
+    fn get_value(&mut self, vr: usize) -> Result<f64, ModelError> {
         let np = self.flat_keys.len();
         Ok(match self.vrs.slot(vr) {
             Slot::Parameter(i) if i < np => self.param_values[i],
@@ -170,7 +169,7 @@ impl CoSimModel for SubsystemFmu {
         })
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         let mut sim = self.build_sim()?;
         sim.t = start_time;
         self.sim = Some(sim);
@@ -179,13 +178,13 @@ impl CoSimModel for SubsystemFmu {
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), StepError> {
-        let sim = self.sim.as_mut().ok_or_else(|| StepError::Error("not initialised".into()))?;
+        let sim = self.sim.as_mut().ok_or_else(|| StepError::Error(Box::new(RuntimeError::NotInitialised)))?;
         sim.u.copy_from_slice(&self.inputs);
         self.outputs_valid = false;
-        sim.step(h).map_err(StepError::Discard)
+        sim.step(h).map_err(|e| StepError::Discard(Box::new(e)))
     }
 
-    fn reset(&mut self) -> Result<(), String> {
+    fn reset(&mut self) -> Result<(), ModelError> {
         *self = SubsystemFmu::new(self.kind, self.corner, self.base.clone(), self.road_spec.clone(), &self.resources.clone())?;
         Ok(())
     }
@@ -207,12 +206,22 @@ impl CoSimModel for SubsystemFmu {
         w.finish()
     }
 
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        Ok(self.restore(bytes)?)
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(0.0, |s| s.t)
+    }
+}
+
+impl SubsystemFmu {
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), RuntimeError> {
         let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "subsystem")?;
         let values = r.take(self.flat_keys.len())?.to_vec();
         let mut params = self.base.params.clone();
         for (k, v) in self.flat_keys.iter().zip(&values) {
-            params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
+            params::set_flat(&mut params, k, *v).map_err(RuntimeError::StateParameter)?;
         }
         let initial_speed = r.value()?;
         let inputs = r.take(self.inputs.len())?.to_vec();
@@ -234,9 +243,5 @@ impl CoSimModel for SubsystemFmu {
         sim.sub.set_memory(&rest[1 + nx..])?;
         self.sim = Some(sim);
         Ok(())
-    }
-
-    fn time(&self) -> f64 {
-        self.sim.as_ref().map_or(0.0, |s| s.t)
     }
 }

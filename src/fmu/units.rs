@@ -23,11 +23,20 @@ fn symbol(sym: &str) -> Option<Exponents> {
     })
 }
 
-fn factor(tok: &str) -> Result<Exponents, String> {
+/// What is wrong with one factor of a unit string.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UnitProblem {
+    #[error("unknown unit symbol '{0}'")]
+    UnknownSymbol(String),
+    #[error("bad exponent in '{0}'")]
+    BadExponent(String),
+}
+
+fn factor(tok: &str) -> Result<Exponents, UnitProblem> {
     let split = tok.find(|c: char| c == '-' || c.is_ascii_digit()).filter(|&i| i > 0).unwrap_or(tok.len());
     let (sym, exp) = tok.split_at(split);
-    let base = symbol(sym).ok_or_else(|| format!("unknown unit symbol '{sym}'"))?;
-    let e: i32 = if exp.is_empty() { 1 } else { exp.parse().map_err(|_| format!("bad exponent in '{tok}'"))? };
+    let base = symbol(sym).ok_or_else(|| UnitProblem::UnknownSymbol(sym.to_string()))?;
+    let e: i32 = if exp.is_empty() { 1 } else { exp.parse().map_err(|_| UnitProblem::BadExponent(tok.to_string()))? };
     Ok(base.map(|b| b * e))
 }
 

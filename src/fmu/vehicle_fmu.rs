@@ -15,9 +15,10 @@
 //! `wheelload simulate` exactly (with inputs held natively, `inputs_within_step = "hold"`, or with their
 //! derivatives set here).
 
-use crate::fmi::model::{Causality, CoSimModel, StepError, VarType, Variability, Variable};
+use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, Variability, Variable};
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
+use crate::fmu::error::RuntimeError;
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
@@ -61,7 +62,7 @@ pub struct VehicleFmu {
     outputs_valid: bool,
 }
 
-fn output_ports(vehicle: &Vehicle) -> Result<Vec<Port>, String> {
+fn output_ports(vehicle: &Vehicle) -> Result<Vec<Port>, RuntimeError> {
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
     Ok(Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports())
 }
@@ -90,7 +91,7 @@ pub fn normalise_unit(u: &str) -> String {
 }
 
 impl VehicleFmu {
-    pub fn new(base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, String> {
+    pub fn new(base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, RuntimeError> {
         let mut params = base.params.clone();
         let flat = params::flatten(&mut params);
         let flags = flag_keys(&mut params);
@@ -150,16 +151,13 @@ impl VehicleFmu {
         self.inputs_after(0.0)
     }
 
-    fn build_sim(&self) -> Result<Simulation, String> {
+    fn build_sim(&self) -> Result<Simulation, RuntimeError> {
         let mut v = self.base.clone();
         v.params = self.params.clone();
         let mode = if self.fmu_params[1] == 1.0 { SteeringInput::Torque } else { SteeringInput::Angle };
         let model = VehicleModel::new(&v, mode)?;
         let road: Box<dyn Road> = match (&self.road_spec, self.fmu_params[2] == 1.0) {
-            (Some(t), false) => {
-                let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e| format!("resources road.toml: {e}"))?;
-                spec.build(&self.resources).map_err(|e| format!("resources road.toml: {e}"))?
-            }
+            (Some(t), false) => resource_road(t, &self.resources)?,
             _ => Box::new(FlatRoad),
         };
         Ok(Simulation::new(model, road, self.fmu_params[0]))
@@ -185,25 +183,31 @@ impl VehicleFmu {
         let inp = self.current_inputs();
         let Some(sim) = self.sim.as_mut() else { return Ok(()) };
         if !sim.is_finite() {
-            return Err(StepError::Discard(format!("the state became NaN or infinite at t = {:.4} s", sim.t)));
+            return Err(StepError::Discard(Box::new(RuntimeError::Diverged { t: sim.t })));
         }
         let deflections = sim.refresh(&inp).corners.map(|c| c.contact.deflection);
         for c in Corner::ALL {
             let deflection = deflections[c.index()];
             let r0 = sim.model.tire(c).unloaded_radius();
             if deflection > 0.6 * r0 {
-                return Err(StepError::Discard(format!(
-                    "wheel {} is {:.3} m into the road at t = {:.4} s (tyre deflection beyond 60 % of its radius)",
-                    c.name(),
-                    deflection,
-                    sim.t
-                )));
+                return Err(StepError::Discard(Box::new(RuntimeError::WheelInRoad { wheel: c.name(), deflection, t: sim.t })));
             }
         }
         sim.output_values(&inp, &mut self.outputs);
         self.outputs_valid = true;
         Ok(())
     }
+}
+
+/// The road an FMU's resources describe (`road.toml`, its files beside it).
+pub(crate) fn resource_road(spec: &toml::Table, dir: &Path) -> Result<Box<dyn Road>, RuntimeError> {
+    let spec: RoadSpec = toml::Value::Table(spec.clone()).try_into().map_err(RuntimeError::RoadSpec)?;
+    spec.build(dir).map_err(RuntimeError::Road)
+}
+
+/// `fmu.initial_speed` outside its range (m/s).
+pub(crate) fn initial_speed_out_of_range(value: f64) -> RuntimeError {
+    RuntimeError::FmuParameter { name: "fmu.initial_speed", value, allowed: "within [0, 100] m/s" }
 }
 
 /// An input of the port table as an FMI variable.
@@ -280,23 +284,23 @@ impl CoSimModel for VehicleFmu {
         &self.vars
     }
 
-    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), String> {
+    fn set_value(&mut self, vr: usize, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
-            return Err(format!("{} = {value}: not a finite number", self.vars[vr].name));
+            return Err(Box::new(RuntimeError::NotFinite { name: self.vars[vr].name.clone(), value }));
         }
         let np = self.flat_keys.len();
         match self.vrs.slot(vr) {
             Slot::Parameter(i) if i < np => {
-                params::set_flat(&mut self.params, &self.flat_keys[i], value)?;
+                params::set_flat(&mut self.params, &self.flat_keys[i], value).map_err(RuntimeError::from)?;
                 self.param_values[i] = value;
             }
             Slot::Parameter(i) => {
                 let i = i - np;
                 if i == 1 && value != 0.0 && value != 1.0 {
-                    return Err(format!("fmu.steering_mode = {value}: 0 (angle) or 1 (torque)"));
+                    return Err(Box::new(RuntimeError::FmuParameter { name: "fmu.steering_mode", value, allowed: "0 (angle) or 1 (torque)" }));
                 }
                 if i == 0 && !(0.0..=100.0).contains(&value) {
-                    return Err(format!("fmu.initial_speed = {value} m/s is outside [0, 100]"));
+                    return Err(Box::new(initial_speed_out_of_range(value)));
                 }
                 self.fmu_params[i] = value;
             }
@@ -305,12 +309,12 @@ impl CoSimModel for VehicleFmu {
                 self.input_rates[i] = 0.0;
                 self.outputs_valid = false;
             }
-            Slot::Output(_) => return Err(format!("{} is an output", self.vars[vr].name)),
+            Slot::Output(_) => return Err(Box::new(RuntimeError::Output { name: self.vars[vr].name.clone() })),
         }
         Ok(())
     }
 
-    fn get_value(&mut self, vr: usize) -> Result<f64, String> {
+    fn get_value(&mut self, vr: usize) -> Result<f64, ModelError> {
         let np = self.flat_keys.len();
         Ok(match self.vrs.slot(vr) {
             Slot::Parameter(i) if i < np => self.param_values[i],
@@ -323,7 +327,7 @@ impl CoSimModel for VehicleFmu {
         })
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         let mut sim = self.build_sim()?;
         sim.t = start_time;
         self.sim = Some(sim);
@@ -332,7 +336,7 @@ impl CoSimModel for VehicleFmu {
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), StepError> {
-        let sim = self.sim.as_ref().ok_or_else(|| StepError::Error("not initialised".into()))?;
+        let sim = self.sim.as_ref().ok_or_else(|| StepError::Error(Box::new(RuntimeError::NotInitialised)))?;
         let (dt, t_end) = (sim.step_size(), sim.t + h);
         // Whole internal steps when h is a multiple of the step (bit-identical to the native run), else the
         // communication step is divided into equal sub-steps no longer than the internal step.
@@ -366,13 +370,13 @@ impl CoSimModel for VehicleFmu {
         true
     }
 
-    fn set_input_derivative(&mut self, vr: usize, value: f64) -> Result<(), String> {
-        let Slot::Input(i) = self.vrs.slot(vr) else { return Err(format!("{} is not an input", self.vars[vr].name)) };
+    fn set_input_derivative(&mut self, vr: usize, value: f64) -> Result<(), ModelError> {
+        let Slot::Input(i) = self.vrs.slot(vr) else { return Err(Box::new(RuntimeError::NotAnInput { name: self.vars[vr].name.clone() })) };
         self.input_rates[i] = value;
         Ok(())
     }
 
-    fn reset(&mut self) -> Result<(), String> {
+    fn reset(&mut self) -> Result<(), ModelError> {
         *self = VehicleFmu::new(self.base.clone(), self.road_spec.clone(), &self.resources.clone())?;
         Ok(())
     }
@@ -397,12 +401,22 @@ impl CoSimModel for VehicleFmu {
         w.finish()
     }
 
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        Ok(self.restore(bytes)?)
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map(|s| s.t).unwrap_or(0.0)
+    }
+}
+
+impl VehicleFmu {
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), RuntimeError> {
         let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "vehicle")?;
         let values = r.take(self.flat_keys.len())?.to_vec();
         let mut params = self.base.params.clone();
         for (k, v) in self.flat_keys.iter().zip(&values) {
-            params::set_flat(&mut params, k, *v).map_err(|e| format!("state: {e}"))?;
+            params::set_flat(&mut params, k, *v).map_err(RuntimeError::StateParameter)?;
         }
         let fmu_params = r.take(FMU_PARAMS.len())?.to_vec();
         let inputs = r.take(self.inputs.len())?.to_vec();
@@ -424,13 +438,9 @@ impl CoSimModel for VehicleFmu {
         sim.t = rest[0];
         sim.yaw_unwrapped = rest[1];
         sim.disc.held.as_flattened_mut().copy_from_slice(&rest[2..14]);
-        sim.disc.effects = EffectState::from_slice(&rest[14..14 + ne]).ok_or("state: effect memory")?;
+        sim.disc.effects = EffectState::from_slice(&rest[14..14 + ne]).expect("the rest holds the effects' memory");
         sim.x.copy_from_slice(&rest[14 + ne..]);
         self.sim = Some(sim);
         Ok(())
-    }
-
-    fn time(&self) -> f64 {
-        self.sim.as_ref().map(|s| s.t).unwrap_or(0.0)
     }
 }

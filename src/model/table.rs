@@ -1,6 +1,18 @@
 //! One-dimensional lookup tables: linear interpolation inside, linear extrapolation with the end slopes outside
 //! (so a characteristic measured over a finite range continues smoothly instead of clamping).
 
+/// Why a pair of abscissae and ordinates is not a table.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TableError {
+    #[error("{abscissae} abscissae but {ordinates} ordinates")]
+    Lengths { abscissae: usize, ordinates: usize },
+    #[error("a table needs at least two points, this one has {points}")]
+    TooFewPoints { points: usize },
+    /// `point` counts from 1.
+    #[error("abscissae must rise strictly (point {point} = {value} is not above {previous})")]
+    NotRising { point: usize, value: f64, previous: f64 },
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table1 {
     x: Vec<f64>,
@@ -9,15 +21,15 @@ pub struct Table1 {
 
 impl Table1 {
     /// Needs at least two points with strictly rising abscissae.
-    pub fn new(x: &[f64], y: &[f64]) -> Result<Self, String> {
+    pub fn new(x: &[f64], y: &[f64]) -> Result<Self, TableError> {
         if x.len() != y.len() {
-            return Err(format!("{} abscissae but {} ordinates", x.len(), y.len()));
+            return Err(TableError::Lengths { abscissae: x.len(), ordinates: y.len() });
         }
         if x.len() < 2 {
-            return Err("a table needs at least two points".into());
+            return Err(TableError::TooFewPoints { points: x.len() });
         }
         if let Some(i) = x.windows(2).position(|w| !(w[1] > w[0])) {
-            return Err(format!("abscissae must rise strictly (point {} = {} is not above {})", i + 2, x[i + 1], x[i]));
+            return Err(TableError::NotRising { point: i + 2, value: x[i + 1], previous: x[i] });
         }
         Ok(Self { x: x.to_vec(), y: y.to_vec() })
     }
@@ -67,7 +79,8 @@ mod tests {
         assert_eq!(t.eval(2.0), 2.5);
         assert_eq!(t.eval(5.0), 4.0);
         assert_eq!(t.eval(-1.0), -2.0);
-        assert!(Table1::new(&[0.0, 0.0], &[1.0, 2.0]).is_err());
+        assert_eq!(Table1::new(&[0.0, 0.0], &[1.0, 2.0]), Err(TableError::NotRising { point: 2, value: 0.0, previous: 0.0 }));
+        assert_eq!(Table1::new(&[0.0], &[1.0]), Err(TableError::TooFewPoints { points: 1 }));
     }
 
     #[test]

@@ -12,7 +12,7 @@ use crate::model::steering::SteeringParams;
 use crate::model::suspension::AxleParams;
 use crate::model::tire::enveloping::EnvelopingParams;
 use crate::params;
-use crate::params::ParamError;
+use crate::params::{ParamError, RelationError};
 use std::path::{Path, PathBuf};
 
 params! {
@@ -61,13 +61,23 @@ params! {
 }
 
 impl VehicleParams {
-    fn relations(&self) -> Result<(), String> {
-        if self.body.cg_to_front_axle >= self.body.wheelbase {
-            return Err(format!("body.cg_to_front_axle = {} m must be below body.wheelbase = {} m", self.body.cg_to_front_axle, self.body.wheelbase));
+    fn relations(&self) -> Result<(), RelationError> {
+        let body = &self.body;
+        if body.cg_to_front_axle >= body.wheelbase {
+            let e = RelationError::Order {
+                key: "cg_to_front_axle".into(),
+                value: body.cg_to_front_axle,
+                must_be: "below",
+                limit_key: "wheelbase".into(),
+                limit: body.wheelbase,
+                unit: "m",
+            };
+            return Err(e.within("body"));
         }
-        self.axle.front.check().map_err(|e| format!("axle.front: {e}"))?;
-        self.axle.rear.check().map_err(|e| format!("axle.rear: {e}"))?;
-        params::Params::check(&self.effects)
+        params::Params::check(&self.solver).map_err(|e| e.within("solver"))?;
+        self.axle.front.check().map_err(|e| e.within("axle.front"))?;
+        self.axle.rear.check().map_err(|e| e.within("axle.rear"))?;
+        params::Params::check(&self.effects).map_err(|e| e.within("effects"))
     }
 }
 
@@ -97,13 +107,6 @@ pub enum VehicleError {
     NotANumber { key: String, value: String },
     #[error(transparent)]
     Param(#[from] ParamError),
-}
-
-/// For the layers that report errors as messages: the whole chain.
-impl From<VehicleError> for String {
-    fn from(e: VehicleError) -> String {
-        crate::error::chain(&e)
-    }
 }
 
 /// A vehicle ready to build: parameters plus the tyre property text they refer to.

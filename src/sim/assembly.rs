@@ -225,9 +225,7 @@ fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
 /// carcass's highest mode inside the method's stability bound (see `tire::ring`, "Integration").
 fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result<f64, SimError> {
     let Some(ring) = ring else { return Ok(largest) };
-    let limit = ring
-        .max_step(method.imaginary_axis_bound())
-        .ok_or_else(|| SimError::part("effects.carcass", format!("solver.order = {} cannot integrate the undamped ring modes; use 3 or 4", method.stages())))?;
+    let limit = ring.max_step(method.imaginary_axis_bound()).ok_or(SimError::RingNeedsOrder { order: method.stages() })?;
     Ok(largest / (largest / limit).ceil().max(1.0))
 }
 
@@ -243,33 +241,33 @@ impl VehicleModel {
         let mut dampers = Vec::new();
         for c in Corner::ALL {
             let axle_name = if c.is_front() { "front" } else { "rear" };
-            springs.push(Spring::new(&axle(&p, c).spring).map_err(|e| SimError::part(format!("axle.{axle_name}.spring"), e))?);
-            dampers.push(Damper::new(&axle(&p, c).damper).map_err(|e| SimError::part(format!("axle.{axle_name}.damper"), e))?);
+            springs.push(Spring::new(&axle(&p, c).spring).map_err(|e| e.within(&format!("axle.{axle_name}.spring")))?);
+            dampers.push(Damper::new(&axle(&p, c).damper).map_err(|e| e.within(&format!("axle.{axle_name}.damper")))?);
         }
-        let four = |what: &str| SimError::Refused(format!("{what}: one per corner"));
-        let dampers: [Damper; 4] = dampers.try_into().map_err(|_| four("dampers"))?;
-        let springs: [Spring; 4] = springs.try_into().map_err(|_| four("springs"))?;
+        let dampers: [Damper; 4] = dampers.try_into().expect("one damper per corner");
+        let springs: [Spring; 4] = springs.try_into().expect("one spring per corner");
         // The effects' own errors name their keys.
-        let built_effects = p.effects.build(&BuildContext { dampers: &dampers }).map_err(SimError::Refused)?;
+        let built_effects = p.effects.build(&BuildContext { dampers: &dampers })?;
         let nominal_relaxation = mf.relaxation_lengths(mf.nominal_load(), 0.0);
         let a_ring = p.effects.carcass.active();
         let mut ring_p = p.effects.carcass.ring.with_hysteresis_scaled(p.effects.carcass_hysteresis.active());
         if a_ring != 0.0 {
-            ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness()).map_err(|e| SimError::part("effects.carcass.ring", e))?;
+            ring_p.residual_stiffness = ring_p.residual_for_total(mf.vertical_stiffness())?;
         }
-        let ring = Ring::new(&ring_p, a_ring).map_err(|e| SimError::part("effects.carcass", e))?;
-        let method = Method::from_order(p.solver.order).map_err(SimError::Refused)?;
+        let ring = Ring::new(&ring_p, a_ring).map_err(|e| e.within("effects.carcass"))?;
+        let method = Method::from_order(p.solver.order).map_err(|e| e.within("solver"))?;
         let step = integration_step(p.solver.step, method, (a_ring != 0.0).then_some(&ring))?;
         if a_ring != 0.0 {
             for c in Corner::ALL {
                 let ax = axle(&p, c);
                 let sh = ring.inertia_share();
                 if sh.mass >= ax.wheel_mass || sh.inertia[1] >= ax.wheel_spin_inertia {
-                    let reason = format!(
-                        "free ring ({:.2} kg, {:.3} kg m2) must be lighter than the wheel ({} kg, {} kg m2)",
-                        sh.mass, sh.inertia[1], ax.wheel_mass, ax.wheel_spin_inertia
-                    );
-                    return Err(SimError::part("effects.carcass", reason));
+                    return Err(SimError::RingHeavierThanWheel {
+                        ring_mass: sh.mass,
+                        ring_spin_inertia: sh.inertia[1],
+                        wheel_mass: ax.wheel_mass,
+                        wheel_spin_inertia: ax.wheel_spin_inertia,
+                    });
                 }
             }
         }

@@ -2,22 +2,31 @@
 //! tyre file, the road, the manoeuvre, a record. Each names the key, file or field (`crate::error`).
 
 use crate::model::road::RoadError;
+use crate::model::tire::ring::CarcassTooSoft;
 use crate::model::tire::tir::TireError;
+use crate::params::RelationError;
 use crate::sim::maneuver::ManeuverError;
 use crate::sim::record::RecordError;
 
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
-    /// A part of the vehicle that its parameters cannot build, named by its key (`axle.front.damper`,
-    /// `effects.carcass`, `solver.order`).
-    #[error("{key}: {reason}")]
-    Part { key: String, reason: String },
+    /// Parameters of the vehicle that cannot build it, named by their keys (`axle.front.damper.velocity`,
+    /// `effects.carcass.amplitude`, `solver.order`).
+    #[error(transparent)]
+    Relation(#[from] RelationError),
+    #[error("effects.carcass.ring: {0}")]
+    CarcassTooSoft(#[from] CarcassTooSoft),
+    /// The ring carcass's undamped modes need a method whose stability region covers the imaginary axis.
+    #[error("effects.carcass: solver.order = {order} cannot integrate the undamped ring modes; use 3 or 4")]
+    RingNeedsOrder { order: usize },
+    #[error("effects.carcass: the free ring ({ring_mass:.2} kg, {ring_spin_inertia:.3} kg m2) must be lighter than the wheel ({wheel_mass} kg, {wheel_spin_inertia} kg m2)")]
+    RingHeavierThanWheel { ring_mass: f64, ring_spin_inertia: f64, wheel_mass: f64, wheel_spin_inertia: f64 },
     #[error(transparent)]
     Tire(#[from] TireError),
     #[error("[road]: {0}")]
     Road(#[from] RoadError),
     #[error("[road]: {0}")]
-    RoadSpec(String),
+    RoadSpec(toml::de::Error),
     #[error(transparent)]
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
@@ -25,20 +34,4 @@ pub enum SimError {
     /// A state became NaN or infinite.
     #[error("the simulation diverged at t = {t:.4} s (a state became NaN or infinite)")]
     Diverged { t: f64 },
-    /// Anything else the simulation refuses, in words that name what.
-    #[error("{0}")]
-    Refused(String),
-}
-
-impl SimError {
-    pub fn part(key: impl Into<String>, reason: impl std::fmt::Display) -> Self {
-        SimError::Part { key: key.into(), reason: reason.to_string() }
-    }
-}
-
-/// For the layers that report errors as messages: the whole chain.
-impl From<SimError> for String {
-    fn from(e: SimError) -> String {
-        crate::error::chain(&e)
-    }
 }

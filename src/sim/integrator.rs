@@ -9,6 +9,8 @@
 //! The stability bounds below decide the largest step for stiff elements (`VehicleModel::new` divides the step
 //! until every enabled element is inside them).
 
+use crate::params::RelationError;
+
 /// An explicit Runge–Kutta method, by its order (= its number of stages here).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
@@ -21,7 +23,8 @@ pub enum Method {
 }
 
 impl Method {
-    pub fn from_order(order: f64) -> Result<Method, String> {
+    /// The method of `solver.order`; the error's key is relative to the `solver` group.
+    pub fn from_order(order: f64) -> Result<Method, RelationError> {
         if order == 2.0 {
             Ok(Method::Midpoint)
         } else if order == 3.0 {
@@ -29,7 +32,7 @@ impl Method {
         } else if order == 4.0 {
             Ok(Method::Classical4)
         } else {
-            Err(format!("solver.order = {order}: must be 2 (midpoint), 3 (Kutta) or 4 (classical Runge-Kutta)"))
+            Err(RelationError::NotAllowed { key: "order".into(), value: order, allowed: "2 (midpoint), 3 (Kutta) or 4 (classical Runge-Kutta)" })
         }
     }
 
@@ -204,7 +207,7 @@ mod tests {
     #[test]
     fn order_parameter_maps_to_methods_and_rejects_others() {
         assert_eq!(Method::from_order(3.0).unwrap(), Method::Kutta3);
-        let e = Method::from_order(5.0).unwrap_err();
-        assert!(e.contains("solver.order = 5"), "{e}");
+        let e = Method::from_order(5.0).unwrap_err().within("solver");
+        assert!(matches!(&e, RelationError::NotAllowed { key, value, .. } if key == "solver.order" && *value == 5.0), "{e}");
     }
 }

@@ -27,7 +27,7 @@ pub fn build_road(m: &Maneuver, base_dir: &Path) -> Result<Box<dyn Road>, SimErr
     match &m.road {
         None => Ok(Box::new(FlatRoad)),
         Some(t) => {
-            let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(|e: toml::de::Error| SimError::RoadSpec(e.to_string()))?;
+            let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(SimError::RoadSpec)?;
             Ok(spec.build(base_dir)?)
         }
     }

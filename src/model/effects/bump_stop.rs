@@ -6,6 +6,7 @@
 //! Rebound: below −z_r a stiff linear stop k_r·(−z − z_r). Force at the wheel, positive pushing the wheel down.
 //! Both scale with the amplitude; amplitude 0 or travel inside the free range gives exactly zero force.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Screening};
 use crate::model::table::Table1;
 use crate::params;
@@ -39,12 +40,12 @@ impl Effect for BumpStop {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<Table1, String> {
-        self.stop.table()
+    fn build(&self, _: &BuildContext) -> Result<Table1, RelationError> {
+        self.stop.table().map_err(|e| e.within("effects.bump_stop.stop"))
     }
 
-    fn validate(&self) -> Result<(), String> {
-        self.stop.table().map(|_| ()).map_err(|e| format!("stop: {e}"))
+    fn validate(&self) -> Result<(), RelationError> {
+        self.stop.table().map(|_| ()).map_err(|e| e.within("stop"))
     }
 
     fn wheel_force(&self, a: f64, table: &Table1, _: &(), m: &CornerMotion) -> Option<f64> {
@@ -66,8 +67,8 @@ params! {
 }
 
 impl BumpStopParams {
-    pub fn table(&self) -> Result<Table1, String> {
-        Table1::new(&self.compression, &self.force).map_err(|e| format!("bump stop table: {e}"))
+    pub fn table(&self) -> Result<Table1, RelationError> {
+        Table1::new(&self.compression, &self.force).map_err(RelationError::table("compression"))
     }
 
     pub fn force(&self, table: &Table1, z: f64, zdot: f64, amplitude: f64) -> f64 {

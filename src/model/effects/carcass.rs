@@ -5,6 +5,7 @@
 //! the ring) is above 0; the ring's 12 states per corner are in the continuous state, its Dahl memory here.
 //! Not in the split packaging (its states couple tyre and corner).
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::model::tire::ring::{RingHysteresis, RingParams};
 use crate::params;
@@ -38,7 +39,7 @@ impl Effect for Carcass {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

@@ -4,6 +4,7 @@
 //! default: the ring's data include it. Structural (`Ring` is built with the scaled hysteresis); no memory of
 //! its own (the carcass holds the Dahl states).
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -35,7 +36,7 @@ impl Effect for CarcassHysteresis {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

@@ -26,8 +26,8 @@ macro_rules! effect_catalogue {
                     v.leave();
                 )*
             }
-            fn check(&self) -> Result<(), String> {
-                $( Effect::validate(&self.$name).map_err(|e| format!("effects.{}.{e}", stringify!($name)))?; )*
+            fn check(&self) -> Result<(), $crate::params::RelationError> {
+                $( Effect::validate(&self.$name).map_err(|e| e.within(stringify!($name)))?; )*
                 Ok(())
             }
         }
@@ -74,7 +74,7 @@ macro_rules! effect_catalogue {
         pub const CATALOGUE: &[Descriptor] = &[ $( <$ty as Effect>::DESCRIPTOR, )* ];
 
         impl EffectsParams {
-            pub fn build(&self, ctx: &BuildContext) -> Result<BuiltEffects, String> {
+            pub fn build(&self, ctx: &BuildContext) -> Result<BuiltEffects, $crate::params::RelationError> {
                 Ok(BuiltEffects { $( $name: self.$name.build(ctx)?, )* })
             }
 

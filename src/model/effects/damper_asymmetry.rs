@@ -4,6 +4,7 @@
 //!
 //! The smallest complete effect: parameters, descriptor, one term at one site.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Screening, SignMeaning};
 use crate::params;
 use crate::rig::Rig;
@@ -34,7 +35,7 @@ impl Effect for DamperAsymmetry {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 

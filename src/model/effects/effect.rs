@@ -13,7 +13,7 @@ use super::descriptor::Descriptor;
 use super::memory::Memory;
 use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
-use crate::params::Params;
+use crate::params::{Params, RelationError};
 
 /// A corner's suspension as its effects see it in one evaluation or after one step.
 #[derive(Debug, Clone, Copy)]
@@ -78,11 +78,12 @@ pub trait Effect: Params + Default + Clone + PartialEq + std::fmt::Debug {
         }
     }
 
-    /// Precomputes what the terms need; the error names the parameter (`effects.<name>...`).
-    fn build(&self, ctx: &BuildContext) -> Result<Self::Built, String>;
+    /// Precomputes what the terms need; the error names the parameters by their whole key (`effects.<name>...`,
+    /// or another group's key the effect needs something of).
+    fn build(&self, ctx: &BuildContext) -> Result<Self::Built, RelationError>;
 
-    /// Relations between the effect's parameters that single bounds cannot express.
-    fn validate(&self) -> Result<(), String> {
+    /// Relations between the effect's parameters that single bounds cannot express, keys relative to the effect.
+    fn validate(&self) -> Result<(), RelationError> {
         Ok(())
     }
 

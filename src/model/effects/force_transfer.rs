@@ -5,6 +5,7 @@
 //! (anti-squat). Structural: `sim::assembly::corner` applies the amplitude in the corner's loads; a = 0 puts
 //! roll and pitch centres at the ground. On by default: part of the core model. No memory.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -38,7 +39,7 @@ impl Effect for ForceTransfer {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

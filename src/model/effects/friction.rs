@@ -10,6 +10,7 @@
 //! Units are generic: force/velocity/deflection, or torque/angular rate/angle for a rotational joint.
 
 use crate::params;
+use crate::params::RelationError;
 
 params! {
     /// LuGre friction element.
@@ -20,10 +21,15 @@ params! {
         presliding: f64 = 2.0e-4 => real("m", 1e-6, 0.01, "pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)"),
         viscous: f64 = 0.0 => real("N s/m", 0.0, 1e5, "viscous friction σ2"),
     }
-    check(|s: &Self| if s.stiction < s.coulomb { Err(format!("stiction {} below coulomb {}", s.stiction, s.coulomb)) } else { Ok(()) })
+    check(|s: &Self| if s.stiction < s.coulomb { Err(s.coulomb_above_stiction()) } else { Ok(()) })
 }
 
 impl LuGreParams {
+    /// The units are the joint's (N or N m), so the error states none.
+    fn coulomb_above_stiction(&self) -> RelationError {
+        RelationError::Order { key: "coulomb".into(), value: self.coulomb, must_be: "at most", limit_key: "stiction".into(), limit: self.stiction, unit: "" }
+    }
+
     fn sigma0(&self) -> f64 {
         self.stiction.max(1e-9) / self.presliding
     }

@@ -6,6 +6,7 @@
 //! over a step like the compliance; updated after each step from the travel and from the held contact forces.
 //! Not in the split packaging.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -129,7 +130,7 @@ impl Effect for KcHysteresis {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

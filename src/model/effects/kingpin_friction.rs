@@ -3,6 +3,7 @@
 //! through the same slope: F_rack = −Σ g·T_LuGre(g ẋ_r). It reaches the rack through the tie rods (the
 //! steering rig's tie-rod force carries it), where the rack's own friction does not.
 
+use crate::params::RelationError;
 use super::friction::LuGreParams;
 use super::{BuildContext, Component, Descriptor, Effect, LookAlike, RackMotion, Screening};
 use crate::model::steering::SteeringParams;
@@ -62,12 +63,12 @@ impl Effect for KingpinFriction {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 
-    fn validate(&self) -> Result<(), String> {
-        params::Params::check(&self.lugre).map_err(|e| format!("lugre: {e}"))
+    fn validate(&self) -> Result<(), RelationError> {
+        params::Params::check(&self.lugre).map_err(|e| e.within("lugre"))
     }
 
     fn rack_force(&self, a: f64, mem: &[f64; 2], m: &RackMotion) -> Option<f64> {

@@ -2,6 +2,7 @@
 //! rack bushes and seals), F_rack = −F_LuGre(ẋ_r). Unlike the kingpin friction it does not pass through the tie
 //! rods.
 
+use crate::params::RelationError;
 use super::friction::LuGreParams;
 use super::{BuildContext, Component, Descriptor, Effect, RackMotion, Screening};
 use crate::params;
@@ -35,12 +36,12 @@ impl Effect for RackFriction {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 
-    fn validate(&self) -> Result<(), String> {
-        params::Params::check(&self.lugre).map_err(|e| format!("lugre: {e}"))
+    fn validate(&self) -> Result<(), RelationError> {
+        params::Params::check(&self.lugre).map_err(|e| e.within("lugre"))
     }
 
     fn rack_force(&self, a: f64, bristle: &f64, m: &RackMotion) -> Option<f64> {

@@ -13,6 +13,7 @@
 //! last one: the relief valve), the assist force is A_p·Δp at the rack, i.e. T* = sgn(T_tb)·A_p·Δp·r_p at the
 //! pinion; no speed gain (constant-flow pump); the lag τ is then the hydraulics' (hoses, oil compliance).
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, RackMotion, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -45,9 +46,9 @@ impl Effect for SteeringAssist {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         if self.active() != 0.0 {
-            self.eps.check().map_err(|e| format!("effects.steering_assist.eps: {e}"))?;
+            self.eps.check().map_err(|e| e.within("effects.steering_assist.eps"))?;
         }
         Ok(())
     }
@@ -85,13 +86,16 @@ params! {
 
 impl AssistParams {
     /// Checks the valve curve when the hydraulic variant is on.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), RelationError> {
         if !self.hydraulic {
             return Ok(());
         }
-        crate::model::table::Table1::new(&self.valve_torque, &self.valve_pressure).map_err(|e| format!("valve curve: {e}"))?;
-        if self.valve_torque[0] != 0.0 || self.valve_pressure.windows(2).any(|w| w[1] < w[0]) {
-            return Err("valve curve: the torques must start at 0 and the pressure must not fall".into());
+        crate::model::table::Table1::new(&self.valve_torque, &self.valve_pressure).map_err(RelationError::table("valve_torque"))?;
+        if self.valve_torque[0] != 0.0 {
+            return Err(RelationError::NotAllowed { key: "valve_torque[0]".into(), value: self.valve_torque[0], allowed: "0 (the valve curve starts at zero torque)" });
+        }
+        if self.valve_pressure.windows(2).any(|w| w[1] < w[0]) {
+            return Err(RelationError::Falls { key: "valve_pressure".into(), along: "valve_torque".into() });
         }
         Ok(())
     }

@@ -3,6 +3,7 @@
 //! as its lash (no torque inside ±(b/2 − b/8) of twist, flanks taking up C¹ over ±b/8 about the band edge).
 //! No memory.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Probe, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -35,7 +36,7 @@ impl Effect for SteeringFreeplay {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

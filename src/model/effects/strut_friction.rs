@@ -2,6 +2,7 @@
 //! bearing characteristic, transient model with friction), the LuGre element of `friction` at the damper rod.
 //! Force at the wheel F = a·MR_d·F_LuGre(v = MR_d ż) (+ pushes the wheel down), bristle updated after each step.
 
+use crate::params::RelationError;
 use super::friction::LuGreParams;
 use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
 use crate::params;
@@ -41,12 +42,12 @@ impl Effect for StrutFriction {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 
-    fn validate(&self) -> Result<(), String> {
-        params::Params::check(&self.lugre).map_err(|e| format!("lugre: {e}"))
+    fn validate(&self) -> Result<(), RelationError> {
+        params::Params::check(&self.lugre).map_err(|e| e.within("lugre"))
     }
 
     fn wheel_force(&self, a: f64, _: &(), mem: &[f64; 4], m: &CornerMotion) -> Option<f64> {

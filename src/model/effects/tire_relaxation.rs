@@ -3,6 +3,7 @@
 //! σ_nom their value at the nominal load; a = 0 keeps the nominal-load lengths (the base model), 1 is the
 //! file's load dependence. Structural: `tire::contact` reads the amplitude (`ContactSettings`); no memory.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, Descriptor, Effect, Screening};
 use crate::params;
 use crate::rig::Rig;
@@ -33,7 +34,7 @@ impl Effect for TireRelaxation {
 
     crate::effect_switch!();
 
-    fn build(&self, _: &BuildContext) -> Result<(), String> {
+    fn build(&self, _: &BuildContext) -> Result<(), RelationError> {
         Ok(())
     }
 }

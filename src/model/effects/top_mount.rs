@@ -28,6 +28,7 @@
 //! Residual signature: damper force too large and early at high frequency; error grows with frequency and with
 //! the damper force, ≈ F_d'(v)·Ḟ/k_t; zero in quasi-static strokes.
 
+use crate::params::RelationError;
 use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
 use crate::model::corner::Corner;
 use crate::model::suspension::damper::Damper;
@@ -70,14 +71,15 @@ impl Effect for TopMount {
     crate::effect_switch!();
 
     /// The series solve of damper and mount needs a unique damper velocity for each force.
-    fn build(&self, ctx: &BuildContext) -> Result<(), String> {
+    fn build(&self, ctx: &BuildContext) -> Result<(), RelationError> {
         if self.active() == 0.0 {
             return Ok(());
         }
         for c in Corner::ALL {
             if !ctx.dampers[c.index()].table().is_non_decreasing() {
                 let axle = if c.is_front() { "front" } else { "rear" };
-                return Err(format!("effects.top_mount: axle.{axle}.damper.force must not fall as the velocity rises"));
+                let rule = format!("needs axle.{axle}.damper.force not to fall as axle.{axle}.damper.velocity rises (the series solve needs one damper velocity per force)");
+                return Err(RelationError::Rule { key: "effects.top_mount".into(), rule });
             }
         }
         Ok(())

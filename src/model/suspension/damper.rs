@@ -9,6 +9,7 @@
 
 use crate::model::table::Table1;
 use crate::params;
+use crate::params::RelationError;
 
 params! {
     /// Damper, at the damper.
@@ -26,8 +27,8 @@ pub struct Damper {
 }
 
 impl Damper {
-    pub fn new(p: &DamperParams) -> Result<Self, String> {
-        let table = Table1::new(&p.velocity, &p.force).map_err(|e| format!("damper table: {e}"))?;
+    pub fn new(p: &DamperParams) -> Result<Self, RelationError> {
+        let table = Table1::new(&p.velocity, &p.force).map_err(RelationError::table("velocity"))?;
         Ok(Self { motion_ratio: p.motion_ratio, table })
     }
 

@@ -23,6 +23,7 @@ pub mod kinematics;
 pub mod spring;
 
 use crate::params;
+use crate::params::RelationError;
 use damper::DamperParams;
 use kinematics::{ComplianceParams, KinematicsParams};
 use spring::SpringParams;
@@ -89,11 +90,18 @@ impl AxleParams {
         self.wheel_spin_inertia + self.hub_spin_inertia
     }
 
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), RelationError> {
         if self.wheel_mass > self.unsprung_mass {
-            return Err(format!("wheel_mass {} kg exceeds unsprung_mass {} kg", self.wheel_mass, self.unsprung_mass));
+            return Err(RelationError::Order {
+                key: "wheel_mass".into(),
+                value: self.wheel_mass,
+                must_be: "at most",
+                limit_key: "unsprung_mass".into(),
+                limit: self.unsprung_mass,
+                unit: "kg",
+            });
         }
-        self.spring.check()?;
-        damper::Damper::new(&self.damper).map(|_| ())
+        self.spring.check().map_err(|e| e.within("spring"))?;
+        damper::Damper::new(&self.damper).map(|_| ()).map_err(|e| e.within("damper"))
     }
 }

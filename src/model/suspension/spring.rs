@@ -9,6 +9,7 @@
 
 use crate::model::table::Table1;
 use crate::params;
+use crate::params::RelationError;
 
 params! {
     /// Coil spring, at the spring.
@@ -24,7 +25,7 @@ params! {
 }
 
 impl SpringParams {
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), RelationError> {
         Spring::new(self).map(|_| ())
     }
 }
@@ -39,11 +40,11 @@ pub struct Spring {
 }
 
 impl Spring {
-    pub fn new(p: &SpringParams) -> Result<Self, String> {
+    pub fn new(p: &SpringParams) -> Result<Self, RelationError> {
         let table = if p.table_deflection.is_empty() && p.table_force.is_empty() {
             None
         } else {
-            Some(Table1::new(&p.table_deflection, &p.table_force).map_err(|e| format!("spring table: {e}"))?)
+            Some(Table1::new(&p.table_deflection, &p.table_force).map_err(RelationError::table("table_deflection"))?)
         };
         Ok(Self { p: p.clone(), table, preload: 0.0 })
     }

@@ -114,6 +114,7 @@
 //! slip damps it.
 
 use crate::params;
+use crate::params::RelationError;
 
 /// Six-component wrench `[Fx, Fy, Fz, Mx, My, Mz]` (N, N·m), carrier axes.
 pub type Wrench = [f64; 6];
@@ -190,13 +191,23 @@ impl RingParams {
 
     /// The residual stiffness c_rz that makes the series total equal `total` (N/m, e.g. a tyre file's vertical
     /// stiffness): 1/c_rz = 1/total − 1/c_bz. Error when the carcass is not stiffer than the total.
-    pub fn residual_for_total(&self, total: f64) -> Result<f64, String> {
-        let cb = self.vertical_stiffness();
-        if total.is_nan() || total <= 0.0 || total >= cb {
-            return Err(format!("total vertical stiffness {total} N/m must be positive and below the carcass's c_bz = {cb:.0} N/m"));
+    pub fn residual_for_total(&self, total: f64) -> Result<f64, CarcassTooSoft> {
+        let carcass = self.vertical_stiffness();
+        if total.is_nan() || total <= 0.0 || total >= carcass {
+            return Err(CarcassTooSoft { total, carcass });
         }
-        Ok(1.0 / (1.0 / total - 1.0 / cb))
+        Ok(1.0 / (1.0 / total - 1.0 / carcass))
     }
+}
+
+/// A tyre whose total vertical stiffness the carcass cannot make in series with a residual spring.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error(
+    "the tyre's total vertical stiffness {total} N/m must be positive and below the carcass's c_bz = {carcass:.0} N/m (ring.vertical.frequency and ring.mass)"
+)]
+pub struct CarcassTooSoft {
+    pub total: f64,
+    pub carcass: f64,
 }
 
 /// Derived data of one direction.
@@ -364,11 +375,12 @@ fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 
 impl Ring {
     /// Builds the ring; `amplitude` ∈ [0, 1] blends the carcass in (0 = rigid tyre, see the module docs).
-    pub fn new(p: &RingParams, amplitude: f64) -> Result<Self, String> {
+    /// The error's keys are relative to the carcass effect (`amplitude`, `ring.<direction>...`).
+    pub fn new(p: &RingParams, amplitude: f64) -> Result<Self, RelationError> {
         if !(0.0..=1.0).contains(&amplitude) {
-            return Err(format!("ring amplitude {amplitude} is outside [0, 1]"));
+            return Err(RelationError::NotAllowed { key: "amplitude".into(), value: amplitude, allowed: "within [0, 1] (the ring's blend)" });
         }
-        params::Params::check(p)?;
+        params::Params::check(p).map_err(|e| e.within("ring"))?;
         let axes = [
             Axis::translation(&p.longitudinal, p.mass),
             Axis::translation(&p.lateral, p.mass),

@@ -10,6 +10,9 @@ pub enum ManeuverError {
     /// A value outside its allowed range, or inconsistent fields.
     #[error("{file}: field `{field}`: {msg}")]
     Invalid { file: String, field: String, msg: String },
+    /// A path that the points of the file cannot make.
+    #[error("{file}: {problem}")]
+    Path { file: String, problem: super::path::TooFewPoints },
     #[error("{file}: {cause}")]
     Io { file: String, cause: std::io::Error },
     #[error(transparent)]

@@ -199,7 +199,7 @@ impl Maneuver {
         let file = p.file.as_deref().unwrap_or_default();
         let (text, shown) = read_input(base_dir, file)?;
         let pts = PathLine::parse(&text).map_err(|msg| ManeuverError::Parse { file: shown.clone(), msg })?;
-        PathLine::from_polyline(&pts).map_err(|msg| ManeuverError::Parse { file: shown, msg })
+        PathLine::from_polyline(&pts).map_err(|problem| ManeuverError::Path { file: shown, problem })
     }
 
     /// Record rate (Hz) from `[output]`.

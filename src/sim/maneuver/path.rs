@@ -49,12 +49,20 @@ pub struct Projection {
     pub heading: f64,
 }
 
+/// A polyline with too few distinct points to be a path.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("a path needs at least {needed} distinct points, got {distinct}")]
+pub struct TooFewPoints {
+    pub needed: usize,
+    pub distinct: usize,
+}
+
 impl PathLine {
     /// From points spaced (nearly) uniformly and densely.
-    pub fn from_uniform(pts: &[(f64, f64)], closed: bool) -> Result<PathLine, String> {
+    pub fn from_uniform(pts: &[(f64, f64)], closed: bool) -> Result<PathLine, TooFewPoints> {
         let n = pts.len();
         if n < 3 {
-            return Err(format!("a path needs at least 3 distinct points, got {n}"));
+            return Err(TooFewPoints { needed: 3, distinct: n });
         }
         let x: Vec<f64> = pts.iter().map(|p| p.0).collect();
         let y: Vec<f64> = pts.iter().map(|p| p.1).collect();
@@ -95,7 +103,7 @@ impl PathLine {
     }
 
     /// From any open polyline: spline-densified, then resampled to [`DS`].
-    pub fn from_polyline(pts: &[(f64, f64)]) -> Result<PathLine, String> {
+    pub fn from_polyline(pts: &[(f64, f64)]) -> Result<PathLine, TooFewPoints> {
         let mut p: Vec<(f64, f64)> = Vec::with_capacity(pts.len());
         for &q in pts {
             if p.last().is_none_or(|l: &(f64, f64)| (l.0 - q.0).hypot(l.1 - q.1) > 1e-9) {
@@ -103,7 +111,7 @@ impl PathLine {
             }
         }
         if p.len() < 2 {
-            return Err("a path needs at least 2 distinct points".into());
+            return Err(TooFewPoints { needed: 2, distinct: p.len() });
         }
         PathLine::from_uniform(&resample(&catmull_rom(&p)), false)
     }

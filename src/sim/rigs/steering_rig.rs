@@ -9,6 +9,7 @@
 use crate::model::effects::{Effect, EffectState};
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{layout, Inputs, SteeringInput, VehicleModel};
+use crate::sim::error::SimError;
 use crate::sim::integrator::ExplicitRk;
 
 /// Vehicle speed (m/s, for the assist's speed gain) of a steering rig record that gives none.
@@ -39,7 +40,7 @@ impl SteeringRigOutput {
 
 /// Runs the rig: `sw_angle` and `rack_force` sampled at `dt`; `rack_stiffness` (N/m) and the vehicle
 /// speed (m/s, for the assist's speed gain) fixed.
-pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffness: f64, speed: f64, dt: f64) -> Result<SteeringRigOutput, String> {
+pub fn run(vehicle: &Vehicle, sw_angle: &[f64], rack_force: &[f64], rack_stiffness: f64, speed: f64, dt: f64) -> Result<SteeringRigOutput, SimError> {
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
     let mut x = vec![0.0; layout::LEN];
     x[layout::VEL] = speed;

@@ -11,7 +11,7 @@
 //! M = r×F + M_tyre (body axes, about the body reference point). States: z, ż, Ω; memory: the strut-friction
 //! bristle. A non-unit body quaternion (an unconnected input) is replaced by the design motion.
 
-use super::{Kind, Subsystem};
+use super::{Kind, Subsystem, SubsystemError};
 use crate::model::body;
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
@@ -187,8 +187,9 @@ impl Subsystem for CornerSubsystem {
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()
     }
-    fn set_memory(&mut self, m: &[f64]) -> Result<(), String> {
-        self.effects = EffectState::from_slice(m).ok_or("corner memory: wrong length")?;
+    fn set_memory(&mut self, m: &[f64]) -> Result<(), SubsystemError> {
+        self.effects =
+            EffectState::from_slice(m).ok_or(SubsystemError::MemoryLength { kind: self.kind().name(), expected: EffectState::LEN, found: m.len() })?;
         Ok(())
     }
     fn step(&self) -> f64 {

@@ -4,16 +4,24 @@
 //! corner → body settles), then every member steps with its inputs held (Jacobi). Generic over what a member
 //! is: an in-process subsystem here, an imported FMU in the tests.
 
-use super::{connections, Connection};
+use super::error::MemberFailed;
+use super::{connections, Connection, SubsystemError, Unwired};
 
 /// One member of a co-simulation.
 pub trait Member {
+    /// What a member's calls can fail with (the master names the member around it).
+    type Error: std::error::Error + 'static;
     fn name(&self) -> &str;
     fn input_names(&self) -> Vec<String>;
     fn output_names(&self) -> Vec<String>;
-    fn set_inputs(&mut self, values: &[f64]) -> Result<(), String>;
-    fn outputs(&mut self) -> Result<Vec<f64>, String>;
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    fn set_inputs(&mut self, values: &[f64]) -> Result<(), Self::Error>;
+    fn outputs(&mut self) -> Result<Vec<f64>, Self::Error>;
+    fn step(&mut self, t: f64, h: f64) -> Result<(), Self::Error>;
+}
+
+/// The member's error named by the member.
+fn named<M: Member>(m: &M) -> impl FnOnce(M::Error) -> MemberFailed<M::Error> + '_ {
+    move |source| MemberFailed { member: m.name().to_string(), source }
 }
 
 /// Where one input of one member comes from.
@@ -35,7 +43,7 @@ pub struct Master<M: Member> {
 }
 
 impl<M: Member> Master<M> {
-    pub fn new(members: Vec<M>, exchanges: usize) -> Result<Self, String> {
+    pub fn new(members: Vec<M>, exchanges: usize) -> Result<Self, Unwired> {
         let table: Vec<(String, Vec<String>, Vec<String>)> = members.iter().map(|m| (m.name().to_string(), m.input_names(), m.output_names())).collect();
         let conns: Vec<Connection> = connections(&table)?;
         let mut system_inputs: Vec<String> = Vec::new();
@@ -43,7 +51,8 @@ impl<M: Member> Master<M> {
         for (inst, inputs, _) in &table {
             let mut src = Vec::new();
             for name in inputs {
-                let ((from, out), _) = conns.iter().find(|(_, (to, inp))| to == inst && inp == name).ok_or_else(|| format!("{inst}.{name}: unconnected"))?;
+                let ((from, out), _) =
+                    conns.iter().find(|(_, (to, inp))| to == inst && inp == name).ok_or_else(|| Unwired { instance: inst.clone(), input: name.clone() })?;
                 src.push(match from {
                     Some(f) => {
                         let member = table.iter().position(|(n, _, _)| n == f).expect("source member");
@@ -65,12 +74,12 @@ impl<M: Member> Master<M> {
 
     /// Output → input exchange at the current communication point, with the system inputs `system`. The first
     /// exchange (initialisation: inputs still at their start values) runs three times as many passes.
-    pub fn exchange(&mut self, system: &[f64]) -> Result<(), String> {
+    pub fn exchange(&mut self, system: &[f64]) -> Result<(), MemberFailed<M::Error>> {
         let passes = if self.initialised { self.exchanges.max(1) } else { 3 * self.exchanges.max(1) };
         self.initialised = true;
         for _ in 0..passes {
             for (k, m) in self.members.iter_mut().enumerate() {
-                self.outputs[k] = m.outputs()?;
+                self.outputs[k] = m.outputs().map_err(named(m))?;
             }
             for (k, m) in self.members.iter_mut().enumerate() {
                 let values: Vec<f64> = self.sources[k]
@@ -80,19 +89,19 @@ impl<M: Member> Master<M> {
                         Source::System(i) => system[i],
                     })
                     .collect();
-                m.set_inputs(&values)?;
+                m.set_inputs(&values).map_err(named(m))?;
             }
         }
         for (k, m) in self.members.iter_mut().enumerate() {
-            self.outputs[k] = m.outputs()?;
+            self.outputs[k] = m.outputs().map_err(named(m))?;
         }
         Ok(())
     }
 
     /// One communication step of `h` (call `exchange` first).
-    pub fn step(&mut self, h: f64) -> Result<(), String> {
+    pub fn step(&mut self, h: f64) -> Result<(), MemberFailed<M::Error>> {
         for m in self.members.iter_mut() {
-            m.step(self.t, h)?;
+            m.step(self.t, h).map_err(named(m))?;
         }
         self.t += h;
         Ok(())
@@ -134,6 +143,7 @@ impl LocalMember {
 }
 
 impl Member for LocalMember {
+    type Error = SubsystemError;
     fn name(&self) -> &str {
         &self.name
     }
@@ -143,16 +153,16 @@ impl Member for LocalMember {
     fn output_names(&self) -> Vec<String> {
         self.outputs.clone()
     }
-    fn set_inputs(&mut self, values: &[f64]) -> Result<(), String> {
+    fn set_inputs(&mut self, values: &[f64]) -> Result<(), SubsystemError> {
         self.sim.u.copy_from_slice(values);
         Ok(())
     }
-    fn outputs(&mut self) -> Result<Vec<f64>, String> {
+    fn outputs(&mut self) -> Result<Vec<f64>, SubsystemError> {
         let mut v = Vec::new();
         self.sim.outputs(&mut v);
         Ok(v)
     }
-    fn step(&mut self, _t: f64, h: f64) -> Result<(), String> {
+    fn step(&mut self, _t: f64, h: f64) -> Result<(), SubsystemError> {
         self.sim.step(h)
     }
 }

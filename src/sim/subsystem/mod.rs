@@ -19,10 +19,13 @@
 
 pub mod chassis;
 pub mod corner;
+pub mod error;
 pub mod master;
 pub mod runner;
 pub mod steering;
 pub mod tire;
+
+pub use error::{SubsystemError, Unwired};
 
 use crate::model::corner::Corner;
 use crate::model::effects::{Component, CATALOGUE};
@@ -113,7 +116,7 @@ pub trait Subsystem: Send {
     fn memory(&self) -> Vec<f64> {
         Vec::new()
     }
-    fn set_memory(&mut self, _m: &[f64]) -> Result<(), String> {
+    fn set_memory(&mut self, _m: &[f64]) -> Result<(), SubsystemError> {
         Ok(())
     }
     /// The integration step (the vehicle's).
@@ -131,12 +134,12 @@ impl dyn Subsystem {
 }
 
 /// Builds a subsystem of a vehicle (`corner` for the per-wheel kinds); `road` is the tyre's internal road.
-pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, String> {
+pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, SubsystemError> {
     // Effects whose states span subsystems are not available split; name the first that is on.
     if let Some(d) = CATALOGUE.iter().find(|d| !d.split && vehicle.params.effects.acts(d.name)) {
-        return Err(format!("effects.{}: not available in the split packaging (its states couple the subsystems); export the full vehicle", d.name));
+        return Err(SubsystemError::NotSplit { effect: d.name });
     }
-    let need_corner = |c: Option<Corner>| c.ok_or_else(|| format!("the {} subsystem needs a corner (FL, FR, RL or RR)", kind.name()));
+    let need_corner = |c: Option<Corner>| c.ok_or(SubsystemError::NeedsCorner { kind: kind.name() });
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
     Ok(match kind {
         Kind::Tire => Box::new(tire::TireSubsystem::new(model, need_corner(corner)?, road, initial_speed)),
@@ -159,7 +162,7 @@ pub type Connection = ((Option<String>, String), (String, String));
 
 /// The wiring of a set of subsystems from their port names: each input is fed by the output of the same name,
 /// `driver.*` and `road.*` inputs by the system input of that name. An input with neither is an error naming it.
-pub fn connections(members: &[(String, Vec<String>, Vec<String>)]) -> Result<Vec<Connection>, String> {
+pub fn connections(members: &[(String, Vec<String>, Vec<String>)]) -> Result<Vec<Connection>, Unwired> {
     let mut out = Vec::new();
     for (inst, inputs, _) in members {
         for name in inputs {
@@ -167,7 +170,7 @@ pub fn connections(members: &[(String, Vec<String>, Vec<String>)]) -> Result<Vec
             match src {
                 Some(s) => out.push(((Some(s), name.clone()), (inst.clone(), name.clone()))),
                 None if name.starts_with("driver.") || name.starts_with("road.") => out.push(((None, name.clone()), (inst.clone(), name.clone()))),
-                None => return Err(format!("{inst}: input {name} has no source in the system")),
+                None => return Err(Unwired { instance: inst.clone(), input: name.clone() }),
             }
         }
     }
@@ -186,8 +189,7 @@ mod tests {
         assert!(c.contains(&((Some("b".into()), "x".into()), ("a".into(), "x".into()))));
         assert!(c.contains(&((None, "driver.sw_angle".into()), ("a".into(), "driver.sw_angle".into()))));
         assert!(c.contains(&((Some("a".into()), "y".into()), ("b".into(), "y".into()))));
-        let e = connections(&[m("a", &["z"], &[])]).unwrap_err();
-        assert!(e.contains("a: input z"), "{e}");
+        assert_eq!(connections(&[m("a", &["z"], &[])]), Err(Unwired { instance: "a".into(), input: "z".into() }));
     }
 
     #[test]

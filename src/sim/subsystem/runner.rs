@@ -1,6 +1,6 @@
 //! Runs one subsystem: its state, held inputs and fixed-step integration inside a communication step.
 
-use super::Subsystem;
+use super::{Subsystem, SubsystemError};
 use crate::ports::ValueCollector;
 use crate::sim::integrator::{ExplicitRk, Method};
 
@@ -22,7 +22,7 @@ impl SubsystemSim {
     }
 
     /// Advances by the communication step `h`: equal sub-steps no longer than the subsystem's step.
-    pub fn step(&mut self, h: f64) -> Result<(), String> {
+    pub fn step(&mut self, h: f64) -> Result<(), SubsystemError> {
         let dt = self.sub.step();
         let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0) as usize;
         let sub_h = h / n as f64;
@@ -36,7 +36,7 @@ impl SubsystemSim {
             });
             self.sub.after_step(&mut self.x, &self.u, sub_h);
             if !self.x.iter().all(|v| v.is_finite()) {
-                return Err(format!("the {} state became NaN or infinite at t = {:.4} s", self.sub.kind().name(), t0 + tau0));
+                return Err(SubsystemError::Diverged { kind: self.sub.kind().name(), t: t0 + tau0 });
             }
         }
         self.t = t0 + h;

@@ -5,7 +5,7 @@
 //! g(x_r) ẋ_r, rack travel and force, steering-wheel torque. States: rack travel and rate (and, unused in angle
 //! mode, the steering-wheel angle and rate, kept for the layout); memory: the steering effects'.
 
-use super::{Kind, Subsystem};
+use super::{Kind, Subsystem, SubsystemError};
 use crate::model::corner::Corner;
 use crate::model::effects::{Effect, EffectState};
 use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port, PortDecl};
@@ -105,8 +105,9 @@ impl Subsystem for SteeringSubsystem {
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()
     }
-    fn set_memory(&mut self, m: &[f64]) -> Result<(), String> {
-        self.effects = EffectState::from_slice(m).ok_or("steering memory: wrong length")?;
+    fn set_memory(&mut self, m: &[f64]) -> Result<(), SubsystemError> {
+        self.effects =
+            EffectState::from_slice(m).ok_or(SubsystemError::MemoryLength { kind: self.kind().name(), expected: EffectState::LEN, found: m.len() })?;
         Ok(())
     }
     fn step(&self) -> f64 {
