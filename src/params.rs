@@ -35,7 +35,7 @@ pub enum ParamError {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RelationError {
     /// One parameter must stay below (or not above) another: `must_be` is "below" or "at most".
-    #[error("{key} = {value} {unit} must be {must_be} {limit_key} = {limit} {unit}")]
+    #[error("{key} = {value}{} must be {must_be} {limit_key} = {limit}{}", with_space(unit), with_space(unit))]
     Order { key: String, value: f64, must_be: &'static str, limit_key: String, limit: f64, unit: &'static str },
     /// A pair of lists that must make a table.
     #[error("{key}: {error}")]
@@ -49,6 +49,15 @@ pub enum RelationError {
     /// A rule between parameters, in words.
     #[error("{key}: {rule}")]
     Rule { key: String, rule: String },
+}
+
+/// " kg" for "kg", nothing for no unit.
+fn with_space(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
 }
 
 impl RelationError {
@@ -226,6 +235,8 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
         value: f64,
         found: bool,
         err: Option<ParamError>,
+        /// The value the parameter had, to restore when a relation refuses the new one.
+        before: f64,
     }
     impl S<'_> {
         fn check(&mut self, k: &str, meta: &Meta) -> bool {
@@ -248,6 +259,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
             if k == self.key {
                 self.found = true;
                 if self.check(&k, meta) {
+                    self.before = *value;
                     *value = self.value;
                 }
             }
@@ -260,6 +272,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
                         if i >= 1 && i <= value.len() {
                             self.found = true;
                             if self.check(self.key, meta) {
+                                self.before = value[i - 1];
                                 value[i - 1] = self.value;
                             }
                         }
@@ -271,6 +284,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
             if self.path.key(key) == self.key {
                 self.found = true;
                 if self.value == 0.0 || self.value == 1.0 {
+                    self.before = if *value { 1.0 } else { 0.0 };
                     *value = self.value == 1.0;
                 } else {
                     self.err = Some(ParamError::NotASwitch { key: self.key.to_string(), value: self.value });
@@ -279,7 +293,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
         }
         fn text(&mut self, _: &str, _: &mut String, _: &Meta) {}
     }
-    let mut s = S { path: Path::default(), key, value, found: false, err: None };
+    let mut s = S { path: Path::default(), key, value, found: false, err: None, before: f64::NAN };
     p.visit(&mut s);
     if let Some(e) = s.err {
         return Err(e);
@@ -287,7 +301,11 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
     if !s.found {
         return Err(ParamError::Unknown(key.to_string()));
     }
-    p.check().map_err(ParamError::Relation)
+    // A refused value leaves the tree as it was.
+    p.check().map_err(ParamError::Relation).inspect_err(|_| {
+        let mut undo = S { path: Path::default(), key, value: s.before, found: false, err: None, before: f64::NAN };
+        p.visit(&mut undo);
+    })
 }
 
 /// Sets a text parameter by key.

@@ -222,3 +222,32 @@ impl Vehicle {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_relation_names_its_keys_from_the_top_of_the_tree() {
+        let mut v = Vehicle::default_car();
+        let limit = v.params.axle.rear.unsprung_mass;
+        let e = v.set_value("axle.rear.wheel_mass", limit + 1.0).unwrap_err();
+        let expected = RelationError::Order {
+            key: "axle.rear.wheel_mass".into(),
+            value: limit + 1.0,
+            must_be: "at most",
+            limit_key: "axle.rear.unsprung_mass".into(),
+            limit,
+            unit: "kg",
+        };
+        assert_eq!(e, ParamError::Relation(expected));
+        assert_eq!(v.params.axle.rear.wheel_mass, Vehicle::default_car().params.axle.rear.wheel_mass, "a refused value is not kept");
+        let e = v.set_value("effects.kingpin_friction.lugre.coulomb", 1e4).unwrap_err();
+        assert!(
+            matches!(&e, ParamError::Relation(RelationError::Order { key, limit_key, .. })
+            if key == "effects.kingpin_friction.lugre.coulomb" && limit_key == "effects.kingpin_friction.lugre.stiction"),
+            "{e}"
+        );
+        assert!(!e.to_string().contains("  "), "no unit, no gap: {e}");
+    }
+}
