@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # One-time machine set-up for wheelload: system packages for the build (libclang for fmi-sys bindgen,
-# a C compiler) and a Python venv with fmpy and pytest for the FMU tests. Idempotent: safe to run again.
+# a C compiler), headless Chromium for the report's browser test, and a Python venv with fmpy and pytest for
+# the FMU tests. Idempotent: safe to run again.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 need_apt=()
 command -v cc >/dev/null 2>&1 || need_apt+=(build-essential)
 [ -e /usr/lib/llvm-14/lib/libclang.so ] || ls /usr/lib/x86_64-linux-gnu/libclang*.so >/dev/null 2>&1 || need_apt+=(libclang-dev)
 python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need_apt+=(python3-venv)
+command -v chromium >/dev/null 2>&1 || need_apt+=(chromium)
 if [ ${#need_apt[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq

@@ -35,6 +35,13 @@ fn control_with_noise_on_the_driving_travel_names_no_effect() {
     for seed in [101, 102] {
         let dg = run("travel_noise", &Bench { travel_noise: TRAVEL_NOISE, seed, ..Bench::default() });
         assert_no_effect(&dg);
+        // The residual tests the report draws: the travel noise through the model colours the residual; less
+        // the correlation that noise makes (drawn with them), the autocorrelation stays in its 99 % band.
+        let t = &dg.residual_tests[0];
+        let (raw, less) = (&t.autocorrelation, t.autocorrelation.outside());
+        let plain = raw.values.iter().filter(|v| v.abs() > raw.band).count();
+        println!("seed {seed}: {plain} of {} lags outside the band, {less} less the drive noise's part", raw.lags.len());
+        assert!(!raw.expected.is_empty() && less <= 3, "{t:?}");
     }
 }
 

@@ -65,6 +65,7 @@ use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
 use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
+use crate::analysis::residual_tests::{self, ResidualTests};
 use crate::analysis::sensors::ChannelDelay;
 use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
@@ -137,6 +138,9 @@ pub struct Diagnosis {
     /// lives (`analysis::unexplained`); None when a confirmed candidate brings the error within the floor or the
     /// residual is noise.
     pub unexplained: Option<Unexplained>,
+    /// Per compared channel, the baseline residual's autocorrelation and its cross-correlation with the drive,
+    /// with their 99 % bands (`analysis::residual_tests`).
+    pub residual_tests: Vec<ResidualTests>,
 }
 
 /// A re-tuned base parameter.
@@ -253,6 +257,9 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
     let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
     d.sensors.delays = p.delays(&values, &std);
     d.sensors.drives = p.drives();
+    for (t, name) in d.residual_tests.iter_mut().zip(&exp.spec.compare) {
+        t.channel = name.clone();
+    }
     Ok(d)
 }
 
@@ -413,6 +420,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let expected = e_noise.as_deref().zip(pb.added_drive_noise);
     let InputCorrelation { q: input_q, threshold: input_threshold, dof: input_dof } =
         input_correlation_against(&r_noise, pb.input, pb.segments, LB_LAGS, expected);
+    let residual_tests: Vec<ResidualTests> = (0..pb.segments.max(1))
+        .map(|s| {
+            let len = n / pb.segments.max(1);
+            let part = |x: &[f64]| x[s * len..(s + 1) * len].to_vec();
+            let noise = e_noise.as_deref().map(part).zip(pb.added_drive_noise);
+            residual_tests::of(&format!("channel {}", s + 1), pb.input_name, &part(&r_noise), pb.input, pb.dt, noise.as_ref().map(|(e, w)| (e.as_slice(), *w)))
+        })
+        .collect();
     let n_eff = effective_samples(&r_noise);
     // The sensor noise alone, for the identifiability check: a missing effect's smooth error cancels in the
     // first differences of the residual, white noise does not (von Neumann: E[(r_k − r_{k−1})²] = 2σ²).
@@ -521,6 +536,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
                 baseline,
                 sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
                 unexplained: $unexplained,
+                residual_tests: residual_tests.clone(),
             }
         };
     }

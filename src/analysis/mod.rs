@@ -27,6 +27,7 @@ pub mod plot;
 pub mod problem;
 pub mod rainflow;
 pub mod report;
+pub mod residual_tests;
 pub mod sensors;
 pub mod spectrum;
 pub mod staging;

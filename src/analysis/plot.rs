@@ -1,7 +1,29 @@
-//! Inline SVG line charts with plotters (no fonts, no network): overlays of time histories for HTML pages.
+//! Inline SVG charts with plotters (no fonts, no network) for HTML pages: overlays of time histories, x–y loops,
+//! correlation functions with their bands. Each chart's legend is HTML under it, outside the plotting area, so it
+//! never hides the data.
 
 use crate::analysis::error::AnalysisError;
+use crate::analysis::residual_tests::Correlation;
 use plotters::prelude::*;
+
+/// The series' colours in order (the SVG's strokes and the legend's swatches).
+const COLOURS: [RGBColor; 8] = [BLACK, RED, BLUE, GREEN, MAGENTA, CYAN, RGBColor(255, 128, 0), RGBColor(128, 0, 128)];
+
+fn hex(c: RGBColor) -> String {
+    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
+}
+
+/// The legend of a chart: a swatch of each series' colour and its name (`dashed` draws the swatch dashed).
+fn legend(entries: &[(&str, RGBColor, bool)]) -> String {
+    let items: String = entries
+        .iter()
+        .map(|(name, c, dashed)| {
+            let style = if *dashed { "dashed" } else { "solid" };
+            format!("<span class=key><span class=swatch style=\"border-top:3px {style} {}\"></span>{}</span>", hex(*c), super::report::esc(name))
+        })
+        .collect();
+    format!("<div class=legend>{items}</div>")
+}
 
 /// The range of the values with 5 % padding (a unit range when they are all equal).
 fn padded_range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -43,17 +65,54 @@ fn lines(title: &str, x_desc: &str, y_desc: &str, size: (u32, u32), curves: &[(&
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| e.to_string())?;
         chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw().map_err(|e| e.to_string())?;
-        let colors = [BLACK, RED, BLUE, GREEN, MAGENTA, CYAN, RGBColor(255, 128, 0), RGBColor(128, 0, 128)];
-        for (k, (name, x, y)) in curves.iter().enumerate() {
-            let c = colors[k % colors.len()];
-            chart
-                .draw_series(LineSeries::new(x.iter().copied().zip(y.iter().copied()), c.stroke_width(1)))
-                .map_err(|e| e.to_string())?
-                .label(*name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
+        for (k, (_, x, y)) in curves.iter().enumerate() {
+            let c = COLOURS[k % COLOURS.len()];
+            chart.draw_series(LineSeries::new(x.iter().copied().zip(y.iter().copied()), c.stroke_width(1))).map_err(|e| e.to_string())?;
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())?;
     }
-    Ok(svg)
+    let keys: Vec<(&str, RGBColor, bool)> = curves.iter().enumerate().map(|(k, c)| (c.0, COLOURS[k % COLOURS.len()], false)).collect();
+    Ok(figure(&svg, &legend(&keys)))
+}
+
+/// A chart and its legend as one figure of the page.
+fn figure(svg: &str, legend: &str) -> String {
+    format!("<figure>{svg}{legend}</figure>")
+}
+
+/// A correlation function as stems over the lag (in ms, `dt` the sample step), its 99 % band dashed, and the
+/// correlation a known coloured part makes when there is one.
+pub fn correlation(title: &str, dt: f64, c: &Correlation) -> Result<String, AnalysisError> {
+    let ms: Vec<f64> = c.lags.iter().map(|&l| l as f64 * dt * 1e3).collect();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (450, 300)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (x0, x1) = padded_range(ms.iter().copied());
+        let top = c.values.iter().chain(&c.expected).fold(1.5 * c.band, |a, v| a.max(v.abs())) * 1.1;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 16))
+            .margin(8)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, -top..top)
+            .map_err(|e| e.to_string())?;
+        chart.configure_mesh().x_desc("lag [ms]").y_desc("correlation [-]").draw().map_err(|e| e.to_string())?;
+        chart
+            .draw_series(ms.iter().zip(&c.values).map(|(&x, &v)| PathElement::new(vec![(x, 0.0), (x, v)], BLACK.stroke_width(2))))
+            .map_err(|e| e.to_string())?;
+        for side in [1.0, -1.0] {
+            let line = [(x0, side * c.band), (x1, side * c.band)];
+            chart.draw_series(DashedLineSeries::new(line, 6, 4, RED.stroke_width(1))).map_err(|e| e.to_string())?;
+        }
+        if !c.expected.is_empty() {
+            chart.draw_series(LineSeries::new(ms.iter().copied().zip(c.expected.iter().copied()), BLUE.stroke_width(1))).map_err(|e| e.to_string())?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    let mut keys = vec![("residual", BLACK, false), ("99 % band of a white residual independent of the drive", RED, true)];
+    if !c.expected.is_empty() {
+        keys.push(("what the drive's own noise makes through the model", BLUE, false));
+    }
+    Ok(figure(&svg, &legend(&keys)))
 }

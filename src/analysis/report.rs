@@ -7,13 +7,18 @@
 use crate::analysis::add_effect::AddedFit;
 use crate::analysis::compare::{compare_records, simulate_with, Comparison, ResidualMap};
 use crate::analysis::diagnose::Diagnosis;
+use crate::analysis::drift::{DriftBasis, DRIFT_DEGREE};
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::plot;
+use crate::analysis::residual_tests::{self, ResidualTests};
+use crate::model::road::FlatRoad;
+use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::record::Record;
+use crate::sim::simulation::Simulation;
 use std::fmt::Write;
 
-fn esc(s: &str) -> String {
+pub(super) fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
@@ -50,16 +55,30 @@ fn metrics_table(title: &str, c: &Comparison) -> String {
     s + "</table>"
 }
 
-/// The residual map as a coloured table (blue: model below the measurement, red: above).
-fn map_table(title: &str, m: &ResidualMap) -> String {
+/// The unit of a channel: as the measurement or the model's record gives it, else as the vehicle's output
+/// table does (a record without units is SI, `analysis::experiment`), else "SI".
+fn unit_of(e: &Experiment, model: &Record, name: &str) -> String {
+    let in_record = |r: &Record| r.names.iter().position(|n| n == name).map(|i| r.units[i].clone()).filter(|u| !u.is_empty());
+    in_record(&e.meas)
+        .or_else(|| in_record(model))
+        .or_else(|| {
+            let model = VehicleModel::new(&e.vehicle, SteeringInput::Angle).ok()?;
+            Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports().into_iter().find(|p| p.name == name).map(|p| p.unit)
+        })
+        .unwrap_or_else(|| "SI".to_string())
+}
+
+/// The residual map as a coloured table (blue: model below the measurement, red: above) with its colour bar;
+/// `unit` is the residual's, `x_unit` the drive's.
+fn map_table(title: &str, m: &ResidualMap, unit: &str, x_unit: &str) -> String {
     let peak = m.mean.iter().flatten().flatten().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
     let mut s = format!(
-        "<h3>{}</h3><p>Mean residual (model − measured) over {} (rows) × its rate (columns, {:.3} … {:.3}); blank: fewer than 10 samples; colour scale ±{:.3e}.</p><table class=map>",
+        "<h3>{}</h3><p>Mean residual (model − measured, {unit}) over {} ({x_unit}, rows) × its rate ({x_unit}/s, columns, {:.3} … {:.3}); blank: fewer than 10 samples.</p>\
+         <div class=colourbar><span>−{peak:.3e} {unit}</span><span class=bar></span><span>+{peak:.3e} {unit}</span></div><table class=map>",
         esc(title),
         esc(&m.x_channel),
         m.y_edges[0],
         m.y_edges[m.y_edges.len() - 1],
-        peak
     );
     for (i, row) in m.mean.iter().enumerate() {
         let _ = write!(s, "<tr><th>{:.4}</th>", m.x_edges[i]);
@@ -117,7 +136,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     };
     let after = model_after.as_ref().map(|m| compare_records(e, m)).transpose()?;
     let mut s = String::from(
-        "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}</style></head><body>",
+        "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}.pair{display:flex;flex-wrap:wrap;gap:1em}figure{margin:1em 0}.legend{font-size:90%;margin:0.2em 0 0 60px}.key{margin-right:1.5em;white-space:nowrap}.swatch{display:inline-block;width:2em;margin-right:0.4em;vertical-align:middle}.colourbar{display:flex;align-items:center;gap:0.5em;font-size:90%;margin:0.3em 0}.colourbar .bar{display:inline-block;width:16em;height:0.9em;border:1px solid #999;background:linear-gradient(to right,rgb(0,0,255),rgb(255,255,255),rgb(255,0,0))}</style></head><body>",
     );
     let what = match &e.spec.maneuver {
         Some(m) if e.spec.rig == Rig::Vehicle => format!("{}, manoeuvre {m}", e.spec.rig.title()),
@@ -168,7 +187,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     for (k, ch) in given.channels.iter().take(OVERLAID_CHANNELS).enumerate() {
         let name = ch.metrics.channel.as_str();
         let (Some(meas), Some(model0)) = (e.meas.channel(name), model_given.channel(name)) else { continue };
-        let unit = e.meas.names.iter().position(|n| n == name).map(|i| e.meas.units[i].clone()).unwrap_or_default();
+        let unit = unit_of(e, model_given, name);
         let mut series: Vec<(&str, Vec<f64>)> = vec![("measured", meas), ("model as given", model0)];
         if let Some(y) = model_after.as_ref().and_then(|m| m.channel(name)) {
             series.push(("with the added effect", y));
@@ -209,10 +228,11 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     }
     s.push_str("</ul>");
     if let Some(c) = given.channels.first() {
-        s.push_str(&map_table(&format!("Residual map of {}, vehicle as given", c.metrics.channel), &c.map));
-    }
-    if let Some(c) = after.as_ref().and_then(|a| a.channels.first()) {
-        s.push_str(&map_table(&format!("Residual map of {}, with the added effect", c.metrics.channel), &c.map));
+        let (unit, x_unit) = (unit_of(e, model_given, &c.metrics.channel), unit_of(e, model_given, &c.map.x_channel));
+        s.push_str(&map_table(&format!("Residual map of {}, vehicle as given", c.metrics.channel), &c.map, &unit, &x_unit));
+        if let Some(a) = after.as_ref().and_then(|a| a.channels.first()) {
+            s.push_str(&map_table(&format!("Residual map of {}, with the added effect", a.metrics.channel), &a.map, &unit, &x_unit));
+        }
     }
     s.push_str(&spectrum_table(&given, after.as_ref()));
     // The diagnosis.
@@ -235,6 +255,10 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         "</table><p>Residual of the re-tuned baseline: whiteness Ljung–Box Q(20) = {:.1}; cross-correlation with the input Q = {:.1} (threshold {:.1}).</p>",
         diagnosis.whiteness_q, diagnosis.input_q, diagnosis.input_threshold
     );
+    s.push_str(&residual_figures("Residual tests of the re-tuned baseline", &diagnosis.residual_tests)?);
+    if let Some(m) = &model_after {
+        s.push_str(&residual_figures("Residual tests with the added effect (refitted)", &refit_tests(e, m))?);
+    }
     if !diagnosis.not_identifiable.is_empty() {
         let _ = write!(
             s,
@@ -251,6 +275,53 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         s.push_str("</table>");
     }
     s.push_str("</body></html>");
+    Ok(s)
+}
+
+/// The residual tests of the refitted model on each compared channel: measured less model, its slow drift
+/// (Legendre polynomials to the least degree, as the diagnosis's noise tests) removed.
+fn refit_tests(e: &Experiment, model: &Record) -> Vec<ResidualTests> {
+    let Some(u) = e.meas.channel(&e.spec.drive[0]) else { return Vec::new() };
+    e.spec
+        .compare
+        .iter()
+        .filter_map(|name| {
+            let (y, m) = (e.meas.channel(name)?, model.channel(name)?);
+            let r: Vec<f64> = y.iter().zip(&m).map(|(a, b)| a - b).collect();
+            let r = DriftBasis::new(r.len(), 1, DRIFT_DEGREE).remove(&r);
+            Some(residual_tests::of(name, &e.spec.drive[0], &r, &u, e.dt, None))
+        })
+        .collect()
+}
+
+/// The residual tests of each compared channel (`analysis::residual_tests`): autocorrelation and cross-correlation
+/// with the drive, side by side.
+fn residual_figures(title: &str, tests: &[ResidualTests]) -> Result<String, AnalysisError> {
+    let mut s = format!(
+        "<h3>{}</h3><p>A residual the model explains stays inside the dashed 99 % bands: \
+         its autocorrelation (is it white?) and its cross-correlation with the drive (does the model miss something the drive does?). \
+         A positive lag is the residual after the drive.</p>",
+        esc(title)
+    );
+    for t in tests.iter().take(OVERLAID_CHANNELS) {
+        let (a, c) = (&t.autocorrelation, &t.cross_correlation);
+        let _ = write!(
+            s,
+            "<div class=pair>{}{}</div>",
+            plot::correlation(&format!("{}: autocorrelation", t.channel), t.dt, a)?,
+            plot::correlation(&format!("{} against {}: cross-correlation", t.channel, t.input), t.dt, c)?
+        );
+        let _ = write!(
+            s,
+            "<p>{}: {} of {} lags of the autocorrelation and {} of {} of the cross-correlation outside their bands ({} samples).</p>",
+            esc(&t.channel),
+            a.outside(),
+            a.lags.len(),
+            c.outside(),
+            c.lags.len(),
+            t.samples
+        );
+    }
     Ok(s)
 }
 
