@@ -205,8 +205,14 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     let mut out = Record::new(&[], &[]);
     out.time = time.clone();
     out.rows = vec![Vec::new(); time.len()];
+    let step = rec.time.get(1).zip(rec.time.first()).map_or(e.dt, |(b, a)| b - a);
     for c in &e.spec.compare {
-        let y = rec.channel(c).ok_or_else(|| format!("{f}: compare: the model has no channel '{c}'"))?;
+        // A declared sensor reads the model's motion as it would read the car's.
+        let y = match e.spec.sensors.get(c) {
+            Some(s) => s.reading(c, &rec, step),
+            None => rec.channel(c),
+        };
+        let y = y.ok_or_else(|| format!("{f}: compare: the model has no channel '{c}'"))?;
         let yi = interp(&rec.time, &y, &time);
         out.names.push(c.clone());
         out.units.push(String::new());

@@ -161,6 +161,8 @@ pub struct Sensors {
     pub drives: Vec<Differentiator>,
     /// Degree of the drift polynomials the record chose.
     pub drift_degree: usize,
+    /// The sensors the experiment declares, as the comparison modelled them (`analysis::vehicle_sensors`).
+    pub declared: Vec<String>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -257,6 +259,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
     let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
     d.sensors.delays = p.delays(&values, &std);
     d.sensors.drives = p.drives();
+    d.sensors.declared = exp.spec.sensors.iter().map(|(c, s)| s.describe(c)).collect();
     for (t, name) in d.residual_tests.iter_mut().zip(&exp.spec.compare) {
         t.channel = name.clone();
     }
@@ -477,6 +480,20 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         // itself must not count as coloured noise (it would hide the strongest candidates).
         let n_eff = if amp != 0.0 { effective_samples(&slow.remove(&r.iter().zip(&st).map(|(a, b)| a - amp * b).collect::<Vec<_>>())) } else { n_eff };
         let lm = n_eff * err;
+        // Evidence that is slow only: with the slow shapes removed from residual and signature on every channel
+        // (also where the channel's own response kept its drift in), the score falls to the noise. A drift of
+        // half a cycle over a step steer's record (the channels themselves slow steps: no drift removed there)
+        // otherwise gives a candidate at 0.2 % of its typical amplitude a ΔBIC of −83.
+        if lm > LM_THRESHOLD {
+            let fast = slow.remove(&st);
+            let (fn2, c_fast) = (dot(&fast, &fast), dot(&fast, &r_noise) - bias);
+            let lm_fast = if fn2 > 0.0 { effective_samples(&r_noise) * c_fast * c_fast / (fn2 * dot(&r_noise, &r_noise)).max(1e-300) } else { 0.0 };
+            if lm_fast <= LM_THRESHOLD {
+                flags.push(format!(
+                    "rejected: slow evidence only (LM {lm_fast:.1} with the slow shapes removed, {lm:.1} with them): not told from a sensor drift on this record"
+                ));
+            }
+        }
         if !l.signed && amp < 0.0 {
             flags.push(format!("rejected: amplitude {amp:.3} < 0 is non-physical"));
         }
@@ -746,6 +763,9 @@ pub fn report(d: &Diagnosis) -> String {
     }
     if !d.not_identifiable.is_empty() {
         s.push_str(&format!("not identifiable with this data: {}\n", d.not_identifiable.join(", ")));
+    }
+    for sensor in &d.sensors.declared {
+        s.push_str(&format!("sensor declared: {sensor}\n"));
     }
     for delay in &d.sensors.delays {
         s.push_str(&format!("sensor: {delay}\n"));

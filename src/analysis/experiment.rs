@@ -20,6 +20,8 @@
 //! column = "F_kN"                   # CSV column (default: the canonical name)
 //! unit = "kN"                       # unit of that column (default SI)
 //! ```
+//! A vehicle test may declare the sensor of a compared channel (`[sensors."body.ay"]`: kind, position, frame,
+//! delay_ms; `analysis::vehicle_sensors`, docs/diagnosis.md §6).
 //! Vehicle rig: the manoeuvre file is used as given (road, initial speed, duration, speed control), except that
 //! drive channels replace its inputs: `driver.sw_angle` (rad) or `driver.sw_torque` (N.m) become a `table`
 //! steering input, `driver.drive_torque` + `driver.brake_torque` (both, N.m) an `open` speed input, or the
@@ -36,6 +38,7 @@
 //! median step (note); fewer than 50 samples or less than 1 s (error). Relative paths resolve against the
 //! experiment file's directory. Units: m, mm, cm, km, N, kN, rad, deg, s, ms, m/s, mm/s, km/h, rad/s, deg/s,
 //! m/s^2, g, N.m (Nm), kN.m, bar, Pa, kPa, "-" and "" (SI as is); anything else is an error naming it.
+use crate::analysis::vehicle_sensors::SensorSpec;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 pub use crate::sim::record::interp;
@@ -85,6 +88,9 @@ pub struct ExperimentSpec {
     pub max_gap: usize,
     #[serde(default)]
     pub channels: BTreeMap<String, ChannelMap>,
+    /// The sensors compared vehicle channels were measured with (`analysis::vehicle_sensors`), by channel.
+    #[serde(default)]
+    pub sensors: BTreeMap<String, SensorSpec>,
 }
 
 fn d_rack_stiffness() -> f64 {
@@ -184,6 +190,18 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
     }
     if spec.compare.is_empty() {
         return Err(field(&f, "compare", "needs at least one channel"));
+    }
+    for (channel, sensor) in &spec.sensors {
+        let at = format!("sensors.\"{channel}\"");
+        if spec.rig != Rig::Vehicle {
+            return Err(field(&f, &at, "only a vehicle test declares its sensors"));
+        }
+        if !spec.compare.contains(channel) {
+            return Err(field(&f, &at, format!("'{channel}' is not a compared channel")));
+        }
+        if let Some(problem) = sensor.problem(channel) {
+            return Err(field(&f, &at, problem));
+        }
     }
     if !spec.basquin_exponent.is_finite() || spec.basquin_exponent <= 0.0 {
         return Err(field(&f, "basquin_exponent", "must be > 0"));

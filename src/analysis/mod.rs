@@ -34,3 +34,4 @@ pub mod staging;
 pub mod study;
 pub mod synthetic;
 pub mod unexplained;
+pub mod vehicle_sensors;
