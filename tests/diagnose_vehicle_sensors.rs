@@ -154,7 +154,7 @@ fn a_sensor_declaration_that_cannot_be_is_refused_naming_it() {
         ("[sensors.\"body.ay\"]\nkind = \"accelerometer\"\npositon = [0.4, 0, 0]\n", "unknown field `positon`"),
     ] {
         std::fs::write(&file, format!("{base}\n{table}")).unwrap();
-        let e = experiment::load(&file).err().expect("refused");
+        let e = experiment::load(&file).expect_err("refused");
         let message = wheelload::error::chain(&e);
         assert!(message.contains(expected), "{message}");
     }
