@@ -64,6 +64,16 @@ fn control_with_a_sine_drift_names_no_effect() {
 }
 
 #[test]
+fn control_with_a_random_walk_drift_names_no_effect() {
+    // A load cell's zero wandering as a random walk of 4 N/√s (about 30 N over the record, on 60 N of noise).
+    for seed in [105, 106] {
+        let dg = run("random_walk", &Bench { drift: Drift::RandomWalk { step: 4.0 }, seed, ..Bench::default() });
+        println!("seed {seed}: drift {}", wheelload::analysis::drift::describe(dg.sensors.drift_degree));
+        assert_no_effect(&dg);
+    }
+}
+
+#[test]
 fn hidden_dahl_friction_is_named_through_the_whole_measurement_chain() {
     let b = Bench {
         hidden: Hidden::DahlStribeck { coulomb: 110.0, stiction: 150.0, stribeck: 0.01, stiffness: 5e5 },

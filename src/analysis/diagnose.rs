@@ -31,8 +31,8 @@
 //!    (ΔBIC ≥ −10 or the held-out check of step 6 fails; its flags say which): "no missing effect found" when the residual is white and
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
-//! Every residual above has the slow sensor drift of each channel removed (Legendre polynomials of degree 0..=3
-//! per channel, less what the base parameters span at their start; `analysis::drift`), estimated with the base
+//! Every residual above has the slow sensor drift of each channel removed (slow shapes of the degree the record
+//! chooses per channel, `analysis::drift`, less what the base parameters span at their start; `analysis::drift`), estimated with the base
 //! parameters in every fit, and Q spans the drift basis too: a record the model explains but whose sensors
 //! wandered still reads as white, the drift does not bias the re-tune, and a candidate gets no credit for it.
 //! The NRMSE figures are of the raw residual (drift included), as `compare` and `fit` give them. The drift is
@@ -414,7 +414,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     // The noise tests see the residual without any slow shape (the full drift basis on every channel, separable
     // or not): a slow residual may be drift, and is not counted against whiteness; the candidates' scores keep
     // the slow part of their signatures where the channel's drift cannot be told from its response.
-    let slow = drift::DriftBasis::new(n, pb.segments, drift::DRIFT_DEGREE);
+    // The slow shapes are those of the highest drift degree the record could have chosen: a drift too weak to be
+    // worth estimating (a random walk of the load cell's zero a few per cent of the noise's energy) still colours
+    // the residual at the lowest frequencies.
+    let slow = drift::DriftBasis::new(n, pb.segments, pb.drift_max_degree.max(drift::DRIFT_DEGREE));
     let r_noise = slow.remove(&r);
     // With a noisy drive, its noise through the model is a coloured part of the residual, correlated with the
     // measured input: the tests are against the correlations a realisation of it shows, not against none.
@@ -562,6 +565,18 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             return (verdict, None);
         }
         let u = unexplained_of(&r, &r, 0.0);
+        // Coloured, but with less energy above the noise than a drift must take to be estimated (`drift::WORTH`):
+        // the model reproduces the record to its noise, and the colour is the sensor's (a drift faster than the
+        // drift shapes follow).
+        if u.nrmse_after * u.nrmse_after - u.floor * u.floor <= drift::WORTH * u.floor * u.floor {
+            return (
+                format!(
+                    "{NO_EFFECT}; {verdict}, at the noise floor (NRMSE {:.4}, floor {:.4}): a sensor's slow colour, not a model error",
+                    u.nrmse_after, u.floor
+                ),
+                None,
+            );
+        }
         (format!("{verdict}: {}", unexplained::verdict(None, &u)), Some(u))
     };
     if !cands.iter().any(eligible) {
@@ -770,7 +785,7 @@ pub fn report(d: &Diagnosis) -> String {
     for delay in &d.sensors.delays {
         s.push_str(&format!("sensor: {delay}\n"));
     }
-    s.push_str(&format!("drift: Legendre polynomials of degree 0..={} per channel, estimated with the base parameters\n", d.sensors.drift_degree));
+    s.push_str(&format!("drift: {}, estimated with the base parameters\n", drift::describe(d.sensors.drift_degree)));
     for drive in &d.sensors.drives {
         if drive.noise_std > 0.0 {
             s.push_str(&format!(

@@ -1,13 +1,13 @@
 //! Slow sensor drift as a nuisance of the diagnosis: an offset that wanders slowly over the record (thermal
 //! drift of a load cell or a transducer's zero, unrelated to the vehicle) colours the residual and would fail
 //! the whiteness test of a record the model explains. The diagnosis therefore removes from each compared
-//! channel's residual its projection on Legendre polynomials of degree 0..=`DRIFT_DEGREE` over the record (offset,
-//! trend and two slower shapes), less the shapes the base parameters make themselves (an offset of toe is a static
+//! channel's residual its projection on slow shapes over the record (Legendre polynomials of degree 0..=`DRIFT_DEGREE`:
+//! offset, trend and two slower shapes; a record may choose cubic B-splines on more knot intervals), less the shapes the base parameters make themselves (an offset of toe is a static
 //! toe: left to that parameter, which would otherwise have no effect on the fit and wander), and orthogonalises
 //! the candidates' sensitivities against the same basis. The nuisance is estimated jointly with the base
 //! parameters (variable projection: minimising ‖P⊥(y − ŷ(θ))‖ is minimising ‖y − ŷ(θ) − B c‖ over θ and the
 //! drift coefficients c), so a drift does not bias the re-tune either.
-//! Limits: drift faster than about one cycle per record is not removed (it stays in the residual and the
+//! Limits: drift faster than the shapes the record may choose (bench: knots about 4 s apart) is not removed (it stays in the residual and the
 //! verdict says the residual is not white); a physical effect whose whole signature is a slow offset (the mean
 //! force of a damper asymmetry) loses that part of its signature, not its shape within each cycle.
 
@@ -24,10 +24,10 @@ pub struct DriftBasis {
 }
 
 impl DriftBasis {
-    /// Legendre polynomials P_0..P_degree on each segment (zero outside it), orthonormalised.
+    /// The drift shapes of `degree` on each segment (zero outside it, [`segment_shapes`]), orthonormalised.
     pub fn new(n: usize, segments: usize, degree: usize) -> Self {
         let segments = segments.max(1);
-        let cols: Vec<DVector<f64>> = (0..segments).flat_map(|s| segment_polynomials(n, segments, s, degree)).collect();
+        let cols: Vec<DVector<f64>> = (0..segments).flat_map(|s| segment_shapes(n, segments, s, degree)).collect();
         Self { q: orthonormal(&cols, n) }
     }
 
@@ -53,7 +53,7 @@ impl DriftBasis {
                 let explained = (slow.transpose() * &centred).norm_squared();
                 explained <= SEPARABLE * centred.norm_squared()
             })
-            .flat_map(|s| segment_polynomials(n, segments, s, degree))
+            .flat_map(|s| segment_shapes(n, segments, s, degree))
             .collect();
         Self { q: orthonormal(&cols, n) }
     }
@@ -137,7 +137,7 @@ pub fn nuisance(
     let least_left = left(&least);
     let mut best: Option<(f64, Drift)> = None;
     let mut best_score = criterion(&least);
-    for d in DRIFT_DEGREE + 1..=max_degree {
+    for d in higher_degrees(max_degree) {
         let b = basis(d);
         if !told_apart(&b) {
             break;
@@ -157,8 +157,23 @@ pub fn nuisance(
     })
 }
 
+/// The degrees above the least one the record may choose, up to `max`: every one to 8, then about 20 % apart
+/// (each is a QR of the whole record; neighbours that close choose alike).
+fn higher_degrees(max: usize) -> impl Iterator<Item = usize> {
+    std::iter::successors(Some(DRIFT_DEGREE + 1), |&d| Some(if d < 8 { d + 1 } else { d + d.div_ceil(5) })).take_while(move |&d| d <= max)
+}
+
+/// What the drift shapes of `degree` are, in words (`segment_shapes`).
+pub fn describe(degree: usize) -> String {
+    if degree <= DRIFT_DEGREE {
+        format!("Legendre polynomials of degree 0..={degree} per channel")
+    } else {
+        format!("cubic B-splines on {} equal knot intervals per channel", degree - 2)
+    }
+}
+
 /// Share of the noise energy a higher drift degree must take beyond the least degree's to be chosen.
-const WORTH: f64 = 0.05;
+pub(crate) const WORTH: f64 = 0.05;
 
 /// The drift nuisance of a record: its basis and the degree the record chose.
 pub struct Drift {
@@ -192,6 +207,52 @@ pub const COLLINEAR: f64 = 0.9487;
 /// Measured on the generated records: bench force 0.31–0.34 (the triangle), steering rig ≤ 0.22, K&C ≤ 0.12,
 /// flat-track lateral force 0.6–0.7, its load steps 0.94, every channel of a 10 s step steer 0.83–0.87.
 pub const SEPARABLE: f64 = 0.75;
+
+/// The `degree` + 1 drift shapes of a segment: up to degree 3 the Legendre polynomials P_0..=P_degree; above, the
+/// cubic B-splines on `degree` − 2 equal knot intervals (`degree` + 1 functions as well, the cubics among them):
+/// a drift of any slow shape, a random walk too, is followed locally, where high-degree polynomials would ring.
+fn segment_shapes(n: usize, segments: usize, s: usize, degree: usize) -> Vec<DVector<f64>> {
+    if degree <= DRIFT_DEGREE {
+        segment_polynomials(n, segments, s, degree)
+    } else {
+        segment_splines(n, segments, s, degree - 2)
+    }
+}
+
+/// The uniform cubic B-splines with `intervals` equal knot intervals over segment `s` of `segments` equal
+/// segments of n samples (0 outside): `intervals` + 3 functions spanning every cubic spline with those knots, the
+/// cubic polynomials among them (one interval is the cubics' span).
+fn segment_splines(n: usize, segments: usize, s: usize, intervals: usize) -> Vec<DVector<f64>> {
+    let len = n / segments;
+    let k = intervals.max(1);
+    (0..k + 3)
+        .map(|j| {
+            DVector::from_fn(n, |i, _| {
+                if len < 2 || i < s * len || i >= (s + 1) * len {
+                    return 0.0;
+                }
+                let x = k as f64 * (i - s * len) as f64 / (len - 1) as f64;
+                cardinal_cubic(x - j as f64 + 3.0)
+            })
+        })
+        .collect()
+}
+
+/// The cardinal cubic B-spline on the knots 0, 1, 2, 3, 4 (de Boor): t³/6, (−3t³ + 12t² − 12t + 4)/6, (3t³ − 24t²
+/// + 60t − 44)/6, (4 − t)³/6 on its four intervals, 0 outside.
+fn cardinal_cubic(t: f64) -> f64 {
+    if !(0.0..4.0).contains(&t) {
+        0.0
+    } else if t < 1.0 {
+        t * t * t / 6.0
+    } else if t < 2.0 {
+        (-3.0 * t * t * t + 12.0 * t * t - 12.0 * t + 4.0) / 6.0
+    } else if t < 3.0 {
+        (3.0 * t * t * t - 24.0 * t * t + 60.0 * t - 44.0) / 6.0
+    } else {
+        (4.0 - t).powi(3) / 6.0
+    }
+}
 
 /// Legendre polynomials P_0..=P_degree over segment `s` of `segments` equal segments of n samples (0 outside).
 fn segment_polynomials(n: usize, segments: usize, s: usize, degree: usize) -> Vec<DVector<f64>> {
@@ -248,6 +309,24 @@ mod tests {
         assert!(only_fast.columns().all(|c| c.rows(0, n).norm() < 1e-12));
         // P_3 by the recursion: (5x³ − 3x)/2.
         assert!((legendre(3, 0.7) - (5.0 * 0.343 - 2.1) / 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_splines_sum_to_one_span_the_cubics_and_follow_a_wander_the_cubics_cannot() {
+        let n = 3001;
+        let splines = segment_splines(n, 1, 0, 10);
+        assert_eq!(splines.len(), 13);
+        assert!((0..n).all(|k| (splines.iter().map(|b| b[k]).sum::<f64>() - 1.0).abs() < 1e-12), "partition of unity");
+        let x = |k: usize| k as f64 / (n - 1) as f64;
+        let cubic: Vec<f64> = (0..n).map(|k| 2.0 - x(k) + 3.0 * x(k).powi(3)).collect();
+        let basis = DriftBasis::new(n, 1, 12);
+        assert!(basis.remove(&cubic).iter().all(|v| v.abs() < 1e-9), "the cubics are in the span");
+        // 2.5 cycles over the record: the cubics leave most of it, ten knot intervals (four a cycle) 2 % of it.
+        let wander: Vec<f64> = (0..n).map(|k| (2.0 * std::f64::consts::PI * 2.5 * x(k)).sin()).collect();
+        let rms = |v: &[f64]| (v.iter().map(|a| a * a).sum::<f64>() / v.len() as f64).sqrt();
+        let (by_cubics, by_splines) = (rms(&DriftBasis::new(n, 1, DRIFT_DEGREE).remove(&wander)), rms(&basis.remove(&wander)));
+        assert!(by_cubics > 0.5 && by_splines < 0.02, "{by_cubics} {by_splines}");
+        assert_eq!(higher_degrees(20).collect::<Vec<_>>(), vec![4, 5, 6, 7, 8, 10, 12, 15, 18]);
     }
 
     #[test]

@@ -329,7 +329,7 @@ fn residual_figures(title: &str, tests: &[ResidualTests]) -> Result<String, Anal
 fn sensors(d: &Diagnosis) -> String {
     let mut items: Vec<String> = d.sensors.declared.iter().map(|x| format!("declared: {}", esc(x))).collect();
     items.extend(d.sensors.delays.iter().map(|x| esc(&x.to_string())));
-    items.push(format!("slow drift: Legendre polynomials of degree 0..={} per channel, estimated with the base parameters", d.sensors.drift_degree));
+    items.push(format!("slow drift: {}, estimated with the base parameters", crate::analysis::drift::describe(d.sensors.drift_degree)));
     for x in &d.sensors.drives {
         items.push(if x.noise_std > 0.0 {
             format!(

@@ -145,7 +145,8 @@ impl RigProblem for Bench {
         vec![ChannelDelay { channel: "bench.force".into(), reference: self.drive_name.clone(), delay_ms: theta[2], std_ms: std[2] }]
     }
 
-    /// Up to about four cycles of a drift over the record.
+    /// Up to cubic B-splines on 30 knot intervals (2 s apart on a 60 s record): a random walk of the load cell's
+    /// zero is followed as well as a few cycles of a sine.
     fn drift_max_degree(&self) -> usize {
         16
     }
