@@ -32,7 +32,7 @@
 //!    uncorrelated with the input (step 6), else "residual not white / correlated with the input but unexplained".
 //!
 //! Every residual above has the slow sensor drift of each channel removed (slow shapes of the degree the record
-//! chooses per channel, `analysis::drift`, less what the base parameters span at their start; `analysis::drift`), estimated with the base
+//! chooses per channel, less what the base parameters span at their start; `analysis::drift`), estimated with the base
 //! parameters in every fit, and Q spans the drift basis too: a record the model explains but whose sensors
 //! wandered still reads as white, the drift does not bias the re-tune, and a candidate gets no credit for it.
 //! The NRMSE figures are of the raw residual (drift included), as `compare` and `fit` give them. The drift is
@@ -159,7 +159,7 @@ pub struct Sensors {
     /// otherwise be read as a delay), else from the baseline.
     pub delays: Vec<ChannelDelay>,
     pub drives: Vec<Differentiator>,
-    /// Degree of the drift polynomials the record chose.
+    /// Degree of the drift shapes the record chose (`drift::describe`).
     pub drift_degree: usize,
     /// The sensors the experiment declares, as the comparison modelled them (`analysis::vehicle_sensors`).
     pub declared: Vec<String>,
@@ -565,13 +565,13 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             return (verdict, None);
         }
         let u = unexplained_of(&r, &r, 0.0);
-        // Coloured, but with less energy above the noise than a drift must take to be estimated (`drift::WORTH`):
-        // the model reproduces the record to its noise, and the colour is the sensor's (a drift faster than the
-        // drift shapes follow).
+        // Coloured or correlated, but with less energy above the noise than a drift must take to be estimated
+        // (`drift::WORTH`): the model reproduces the record to its noise (a drift faster than the drift shapes
+        // follow leaves such a colour).
         if u.nrmse_after * u.nrmse_after - u.floor * u.floor <= drift::WORTH * u.floor * u.floor {
             return (
                 format!(
-                    "{NO_EFFECT}; {verdict}, at the noise floor (NRMSE {:.4}, floor {:.4}): a sensor's slow colour, not a model error",
+                    "{NO_EFFECT}; {verdict}, at the noise floor (NRMSE {:.4}, floor {:.4}): less than 5 % of the noise's energy, too little for a model error",
                     u.nrmse_after, u.floor
                 ),
                 None,

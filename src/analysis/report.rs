@@ -7,7 +7,7 @@
 use crate::analysis::add_effect::AddedFit;
 use crate::analysis::compare::{compare_records, simulate_with, Comparison, ResidualMap};
 use crate::analysis::diagnose::Diagnosis;
-use crate::analysis::drift::{DriftBasis, DRIFT_DEGREE};
+use crate::analysis::drift::DriftBasis;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::plot;
@@ -257,7 +257,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     );
     s.push_str(&residual_figures("Residual tests of the re-tuned baseline", &diagnosis.residual_tests)?);
     if let Some(m) = &model_after {
-        s.push_str(&residual_figures("Residual tests with the added effect (refitted)", &refit_tests(e, m))?);
+        s.push_str(&residual_figures("Residual tests with the added effect (refitted)", &refit_tests(e, m)?)?);
     }
     if !diagnosis.not_identifiable.is_empty() {
         let _ = write!(
@@ -278,20 +278,21 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     Ok(s)
 }
 
-/// The residual tests of the refitted model on each compared channel: measured less model, its slow drift
-/// (Legendre polynomials to the least degree, as the diagnosis's noise tests) removed.
-fn refit_tests(e: &Experiment, model: &Record) -> Vec<ResidualTests> {
-    let Some(u) = e.meas.channel(&e.spec.drive[0]) else { return Vec::new() };
-    e.spec
+/// The residual tests of the refitted model on each compared channel: measured less model, its slow drift removed
+/// as the diagnosis's noise tests remove it (the slow shapes of the rig's highest drift degree).
+fn refit_tests(e: &Experiment, model: &Record) -> Result<Vec<ResidualTests>, AnalysisError> {
+    let degree = crate::analysis::problem::problem(e, &[])?.drift_max_degree();
+    let Some(u) = e.meas.channel(&e.spec.drive[0]) else { return Ok(Vec::new()) };
+    Ok(e.spec
         .compare
         .iter()
         .filter_map(|name| {
             let (y, m) = (e.meas.channel(name)?, model.channel(name)?);
             let r: Vec<f64> = y.iter().zip(&m).map(|(a, b)| a - b).collect();
-            let r = DriftBasis::new(r.len(), 1, DRIFT_DEGREE).remove(&r);
+            let r = DriftBasis::new(r.len(), 1, degree).remove(&r);
             Some(residual_tests::of(name, &e.spec.drive[0], &r, &u, e.dt, None))
         })
-        .collect()
+        .collect())
 }
 
 /// The residual tests of each compared channel (`analysis::residual_tests`): autocorrelation and cross-correlation
