@@ -5,7 +5,8 @@
 //! equations in scalar form (its own central differences for the angular accelerations), then adds 1 % white
 //! noise and a slow drift of 0.5 % of each channel's range. Declared in the experiment, the sensor leaves no
 //! missing effect; ignored, the comparison sees the sensor's own kinematics and gravity's share as model error.
-//! The same generator with the CG's acceleration (no sensor) is the drift control.
+//! The same generator with the CG's acceleration (no sensor) is the drift control; with the FL wheel load read
+//! by a transducer turning with the rim (the record carries the wheel angle), the rotating-frame case.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -58,8 +59,28 @@ enum Ay {
     Accelerometer { declared: bool },
 }
 
+/// How the FL wheel's vertical load was measured: in the carrier frame (as the model writes it) or by a
+/// transducer turning with the rim, read with the wheel angle channel `wft.FL.angle`, declared or not.
+#[derive(Clone, Copy, PartialEq)]
+enum Fz {
+    Carrier,
+    Rotating { declared: bool },
+}
+
+/// The rim's angle (rad, + rolling forward): the speed over a 0.31 m rolling radius, integrated.
+fn wheel_angle(vx: &[f64], dt: f64) -> Vec<f64> {
+    let mut theta = 0.0;
+    vx.iter()
+        .map(|v| {
+            let now = theta;
+            theta += v / 0.31 * dt;
+            now
+        })
+        .collect()
+}
+
 /// Writes the record and its experiment; returns the experiment file.
-fn write(dir: &Path, ay: Ay, seed: u64) -> PathBuf {
+fn write(dir: &Path, ay: Ay, fz: Fz, seed: u64) -> PathBuf {
     std::fs::create_dir_all(dir).unwrap();
     let mut truth = Vehicle::default_car();
     let (izz, gain) = (truth.params.body.izz, truth.params.steering.steer_gain);
@@ -72,7 +93,16 @@ fn write(dir: &Path, ay: Ay, seed: u64) -> PathBuf {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut cols: Vec<Vec<f64>> = DRIVE.iter().map(|n| ch(n)).collect();
     for n in COMPARED {
-        let mut c = if n == "body.ay" && ay != Ay::AtCg { accelerometer_y(&ch, dt) } else { ch(n) };
+        let theta = wheel_angle(&ch("body.vx"), dt);
+        let mut c = match n {
+            "body.ay" if ay != Ay::AtCg => accelerometer_y(&ch, dt),
+            // The rim's axes turned by θ about the spin axis: F′z = Fx sin θ + Fz cos θ.
+            "wheel.FL.Fz" if fz != Fz::Carrier => {
+                let (fx, fz) = (ch("wheel.FL.Fx"), ch("wheel.FL.Fz"));
+                (0..fz.len()).map(|k| fx[k] * theta[k].sin() + fz[k] * theta[k].cos()).collect()
+            }
+            _ => ch(n),
+        };
         let range = c.iter().cloned().fold(f64::MIN, f64::max) - c.iter().cloned().fold(f64::MAX, f64::min);
         let (f, phase) = (0.5 + 0.5 * rng.random::<f64>(), 2.0 * PI * rng.random::<f64>());
         let len = c.len() as f64;
@@ -81,7 +111,8 @@ fn write(dir: &Path, ay: Ay, seed: u64) -> PathBuf {
         }
         cols.push(c);
     }
-    let names: Vec<&str> = DRIVE.iter().chain(&COMPARED).copied().collect();
+    cols.push(wheel_angle(&ch("body.vx"), dt));
+    let names: Vec<&str> = DRIVE.iter().chain(&COMPARED).copied().chain(["wft.FL.angle"]).collect();
     let mut csv = format!("time,{}\n", names.join(","));
     for k in 0..rec.time.len() {
         csv.push_str(&format!("{}", rec.time[k]));
@@ -94,6 +125,9 @@ fn write(dir: &Path, ay: Ay, seed: u64) -> PathBuf {
     let list = |v: &[&str]| v.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ");
     let mut exp =
         format!("rig = \"vehicle\"\nmaneuver = \"iso7401_step\"\nmeasurements = \"meas.csv\"\ndrive = [{}]\ncompare = [{}]\n", list(&DRIVE), list(&COMPARED));
+    if fz == (Fz::Rotating { declared: true }) {
+        exp.push_str("\n[sensors.\"wheel.FL.Fz\"]\nkind = \"wheel_force_transducer\"\nframe = \"rotating\"\nangle = \"wft.FL.angle\"\n");
+    }
     if ay == (Ay::Accelerometer { declared: true }) {
         exp.push_str(&format!(
             "\n[sensors.\"body.ay\"]\nkind = \"accelerometer\"\nposition = [{}, {}, {}]\nframe = \"body\"\n",
@@ -105,10 +139,10 @@ fn write(dir: &Path, ay: Ay, seed: u64) -> PathBuf {
     file
 }
 
-fn diagnosed(name: &str, ay: Ay, seed: u64) -> Diagnosis {
+fn diagnosed(name: &str, ay: Ay, fz: Fz, seed: u64) -> Diagnosis {
     let dir = std::env::temp_dir().join(format!("wheelload_sensor_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let e = experiment::load(&write(&dir, ay, seed)).unwrap();
+    let e = experiment::load(&write(&dir, ay, fz, seed)).unwrap();
     let dg = diagnose(&e).unwrap();
     println!("== {name}\n{}", report(&dg));
     let _ = std::fs::remove_dir_all(&dir);
@@ -119,12 +153,12 @@ fn diagnosed(name: &str, ay: Ay, seed: u64) -> Diagnosis {
 fn a_step_steer_measured_by_an_offset_body_fixed_accelerometer_names_no_effect_once_the_sensor_is_declared() {
     // Seeds 71 and 72 were looked at while the diagnosis was built; 79 and 80 were not.
     for seed in [71, 72, 79, 80] {
-        let dg = diagnosed(&format!("declared_{seed}"), Ay::Accelerometer { declared: true }, seed);
+        let dg = diagnosed(&format!("declared_{seed}"), Ay::Accelerometer { declared: true }, Fz::Carrier, seed);
         assert!(dg.winner.is_none() && dg.verdict == "no missing effect found", "{}", report(&dg));
         assert!(dg.sensors.declared.iter().any(|d| d.contains("body.ay: accelerometer at (0.400, 0.000, 0.300) m")), "{:?}", dg.sensors.declared);
     }
     // The same record with the sensor ignored: what the comparison would have said (for the validation notes).
-    let ignored = diagnosed("ignored", Ay::Accelerometer { declared: false }, 71);
+    let ignored = diagnosed("ignored", Ay::Accelerometer { declared: false }, Fz::Carrier, 71);
     println!("ignoring the sensor: {}", ignored.verdict);
     assert_ne!(ignored.verdict, "no missing effect found", "the sensor's share is far above the noise");
 }
@@ -137,7 +171,7 @@ fn a_slow_drift_on_a_step_steer_is_not_taken_for_an_effect() {
     // (Seed 82's residual then fails the input cross-correlation test at its 1 % level, Q 45.4 > 43.8, at 1.05x
     // the noise floor: the verdict says so, and names nothing.)
     for seed in [72, 74, 81, 82] {
-        let dg = diagnosed(&format!("drift_{seed}"), Ay::AtCg, seed);
+        let dg = diagnosed(&format!("drift_{seed}"), Ay::AtCg, Fz::Carrier, seed);
         assert!(dg.winner.is_none() && !dg.verdict.starts_with("missing effect"), "{}", report(&dg));
     }
 }
@@ -145,7 +179,7 @@ fn a_slow_drift_on_a_step_steer_is_not_taken_for_an_effect() {
 #[test]
 fn a_sensor_declaration_that_cannot_be_is_refused_naming_it() {
     let dir = std::env::temp_dir().join(format!("wheelload_sensor_bad_{}", std::process::id()));
-    let file = write(&dir, Ay::AtCg, 1);
+    let file = write(&dir, Ay::AtCg, Fz::Carrier, 1);
     let base = std::fs::read_to_string(&file).unwrap();
     for (table, expected) in [
         ("[sensors.\"body.yaw_rate\"]\nkind = \"accelerometer\"\n", "sensors.\"body.yaw_rate\": kind: an accelerometer measures body.ax, body.ay or body.az"),
@@ -159,4 +193,17 @@ fn a_sensor_declaration_that_cannot_be_is_refused_naming_it() {
         assert!(message.contains(expected), "{message}");
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_wheel_load_measured_in_the_rotating_rim_frame_names_no_effect_once_the_transducer_is_declared() {
+    // Seeds 91 and 92 held out (the transducer was added after the accelerometer's tuning).
+    for seed in [91, 92] {
+        let dg = diagnosed(&format!("wft_{seed}"), Ay::AtCg, Fz::Rotating { declared: true }, seed);
+        assert!(dg.winner.is_none() && dg.verdict.starts_with("no missing effect"), "{}", report(&dg));
+        assert!(dg.sensors.declared.iter().any(|d| d.contains("rotating with the rim by wft.FL.angle")), "{:?}", dg.sensors.declared);
+    }
+    let ignored = diagnosed("wft_ignored", Ay::AtCg, Fz::Rotating { declared: false }, 91);
+    println!("ignoring the transducer's rotation: {}", ignored.verdict);
+    assert!(!ignored.verdict.starts_with("no missing effect"), "the turning frame is far above the noise");
 }

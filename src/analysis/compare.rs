@@ -209,7 +209,10 @@ pub fn simulate_vehicle(e: &Experiment, vehicle: &crate::model::vehicle::Vehicle
     for c in &e.spec.compare {
         // A declared sensor reads the model's motion as it would read the car's.
         let y = match e.spec.sensors.get(c) {
-            Some(s) => s.reading(c, &rec, step),
+            Some(s) => {
+                let angle = s.angle.as_ref().and_then(|a| e.meas.channel(a)).map(|a| interp(&e.meas.time, &a, &rec.time));
+                s.reading(c, &rec, step, angle.as_deref())
+            }
             None => rec.channel(c),
         };
         let y = y.ok_or_else(|| format!("{f}: compare: the model has no channel '{c}'"))?;

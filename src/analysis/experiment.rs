@@ -139,7 +139,7 @@ pub struct Experiment {
     pub base_dir: PathBuf,
     pub vehicle: Vehicle,
     pub corner: Option<Corner>,
-    /// Measured channels `drive` then `compare` (deduplicated), canonical names, SI, uniform time.
+    /// Measured channels `drive`, `compare`, then the sensors' wheel angles (deduplicated), canonical names, SI, uniform time.
     pub meas: Record,
     pub dt: f64,
     pub notes: Vec<String>,
@@ -265,8 +265,9 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
         }
     };
     for name in spec.channels.keys() {
-        if !spec.drive.contains(name) && !spec.compare.contains(name) {
-            return Err(field(&f, &format!("channels.{name}"), "not a drive or compare channel"));
+        let angle = spec.sensors.values().any(|s| s.angle.as_ref() == Some(name));
+        if !spec.drive.contains(name) && !spec.compare.contains(name) && !angle {
+            return Err(field(&f, &format!("channels.{name}"), "not a drive, compare or sensor angle channel"));
         }
     }
     let delimiter = match spec.delimiter.as_deref() {
@@ -279,7 +280,8 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
     let mpath = resolve(&spec.measurements);
     let raw = Record::read_csv_with(&mpath, delimiter).map_err(|cause| ExperimentError::Measurements { file: f.clone(), cause: Box::new(cause) })?;
     let mut names: Vec<String> = spec.drive.clone();
-    for c in &spec.compare {
+    // The compared channels, then the wheel angles rotating transducers are read with.
+    for c in spec.compare.iter().chain(spec.sensors.values().filter_map(|s| s.angle.as_ref())) {
         if !names.contains(c) {
             names.push(c.clone());
         }

@@ -17,6 +17,8 @@ use serde::Serialize;
 /// The refit is "within the floor" when rms(r) ≤ this multiple of σ̂.
 pub const WITHIN_FLOOR: f64 = 1.5;
 const CONCENTRATED: f64 = 1.5;
+/// Least share of the samples and of the residual's energy a region must hold to be named.
+const MIN_SHARE: f64 = 0.02;
 const BAND_ABOVE_MEDIAN: f64 = 3.0;
 
 #[derive(Debug, Clone, Serialize)]
@@ -92,7 +94,9 @@ pub fn regions(r: &[f64], name: &str, value: &[f64], rate: &[f64], dt: f64, segm
                 }
             }
             let (energy_share, sample_share) = (energy / total, count as f64 / r.len() as f64);
-            (sample_share > 0.0 && energy_share >= CONCENTRATED * sample_share)
+            // A handful of samples holding a sliver of the residual says nothing (a step steer's angle is below
+            // its tenth quantile, 0, only where the sensor's noise dips).
+            (sample_share >= MIN_SHARE && energy_share >= MIN_SHARE && energy_share >= CONCENTRATED * sample_share)
                 .then(|| (energy_share / sample_share, Region { description, energy_share, sample_share }))
         })
         .collect();
