@@ -77,12 +77,16 @@ pub fn regions(r: &[f64], name: &str, value: &[f64], rate: &[f64], dt: f64, segm
     let speed: Vec<f64> = rate.iter().map(|v| v.abs()).collect();
     let (fast, slow) = (quantile(&speed, 0.8), quantile(&speed, 0.2));
     let (high, low) = (quantile(value, 0.9), quantile(value, 0.1));
-    let masks: Vec<(String, SampleTest)> = vec![
-        (format!("{name} rate above {fast:.3} /s"), Box::new(|k| speed[k] > fast)),
-        (format!("{name} rate below {slow:.3} /s (reversals)"), Box::new(|k| speed[k] < slow)),
-        (format!("{name} beyond {high:.4}"), Box::new(|k| value[k] > high)),
-        (format!("{name} below {low:.4}"), Box::new(|k| value[k] < low)),
-    ];
+    let mut masks: Vec<(String, SampleTest)> = Vec::new();
+    // A drive that holds still most of the record (a step steer's angle) has no fast or slow fifth to speak of.
+    if fast > slow {
+        masks.push((format!("{name} rate above {fast:.3} /s"), Box::new(|k| speed[k] > fast)));
+        masks.push((format!("{name} rate below {slow:.3} /s (reversals)"), Box::new(|k| speed[k] < slow)));
+    }
+    if high > low {
+        masks.push((format!("{name} beyond {high:.4}"), Box::new(|k| value[k] > high)));
+        masks.push((format!("{name} below {low:.4}"), Box::new(|k| value[k] < low)));
+    }
     let mut found: Vec<(f64, Region)> = masks
         .into_iter()
         .filter_map(|(description, inside)| {
