@@ -4,7 +4,8 @@
 //! (linear interpolation of the vehicle file's points), and optionally a hidden effect in formulations of its
 //! own: a Dahl friction with a Stribeck peak (the model uses LuGre), a top mount in series with the damper
 //! integrated by a bisection at every sub-step (the model solves it its own way), a digressive damper with a
-//! blow-off knee (the model has no such damper). The physics runs at a tenth of the sample step.
+//! blow-off knee (the model has no such damper), a polynomial bump stop with its own hysteresis. The physics runs at
+//! a tenth of the sample step.
 //! The measurement chain: white noise on the travel sensor (the drive) and on the force sensor, a force channel
 //! that lags the travel by a sub-sample delay, a gain error, an offset, and a slow drift of a chosen shape.
 #![allow(dead_code)]
@@ -45,6 +46,14 @@ pub enum Hidden {
     Digressive {
         knee: f64,
         slope_ratio: f64,
+    },
+    /// A jounce bumper touching at `clearance` of wheel travel (m): F = (k1 s + k3 s³)(1 + h tanh(ż / 0.02 m/s))
+    /// at the wheel, s the compression (N/m, N/m³, −).
+    PolynomialBumpStop {
+        clearance: f64,
+        k1: f64,
+        k3: f64,
+        hysteresis: f64,
     },
 }
 
@@ -196,6 +205,12 @@ impl Bench {
                 _ => self.damper(vs),
             };
             let mut f = mr * (STATIC_LOAD / mr + k * mr * z) + mr * damper;
+            if let Hidden::PolynomialBumpStop { clearance, k1, k3, hysteresis } = self.hidden {
+                let s = z - clearance;
+                if s > 0.0 {
+                    f += (k1 * s + k3 * s * s * s) * (1.0 + hysteresis * (zd / 0.02).tanh());
+                }
+            }
             if let Hidden::DahlStribeck { coulomb, stiction, stribeck, stiffness } = self.hidden {
                 let fss = coulomb + (stiction - coulomb) * (-(vs / stribeck).powi(2)).exp();
                 // explicit Dahl step on the strut displacement increment, bounded to the steady state

@@ -107,6 +107,18 @@ fn a_digressive_damper_the_catalogue_lacks_is_not_named_and_its_region_is() {
 }
 
 #[test]
+fn a_bump_stop_touching_at_32_mm_is_not_taken_for_another_effect_and_where_it_acts_is_named() {
+    // A polynomial bumper with its own hysteresis, touching at 32 mm of a ±40 mm stroke; the catalogue's bump stop
+    // touches at 60 mm, so this record does not excite it until its clearance is scanned (issue 15, item 4): what
+    // holds meanwhile is that nothing else is named and the verdict points at the travel beyond 28 mm.
+    let b = Bench { hidden: Hidden::PolynomialBumpStop { clearance: 0.032, k1: 4e4, k3: 4e8, hysteresis: 0.15 }, seed: 107, ..Bench::default() };
+    let dg = run("bump_32mm", &b);
+    assert!(dg.winner.is_none() && !dg.verdict.starts_with("missing effect"), "{}", report(&dg));
+    let u = dg.unexplained.as_ref().unwrap_or_else(|| panic!("{}", report(&dg)));
+    assert!(u.region.iter().any(|r| r.description.contains("susp.FL.travel beyond")), "{}", report(&dg));
+}
+
+#[test]
 fn hidden_top_mount_is_named_and_not_taken_for_a_delay() {
     let b = Bench { hidden: Hidden::DamperMount { stiffness: 4e5, damping: 200.0 }, seed: 104, ..Bench::default() };
     let dg = run("mount", &b);
