@@ -417,7 +417,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     // The slow shapes are those of the highest drift degree the record could have chosen: a drift too weak to be
     // worth estimating (a random walk of the load cell's zero a few per cent of the noise's energy) still colours
     // the residual at the lowest frequencies.
-    let slow = drift::DriftBasis::new(n, pb.segments, pb.drift_max_degree.max(drift::DRIFT_DEGREE));
+    let slow_degree = pb.drift_max_degree.max(drift::DRIFT_DEGREE);
+    let slow = drift::DriftBasis::new(n, pb.segments, slow_degree);
     let r_noise = slow.remove(&r);
     // With a noisy drive, its noise through the model is a coloured part of the residual, correlated with the
     // measured input: the tests are against the correlations a realisation of it shows, not against none.
@@ -431,13 +432,22 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             let len = n / pb.segments.max(1);
             let part = |x: &[f64]| x[s * len..(s + 1) * len].to_vec();
             let noise = e_noise.as_deref().map(part).zip(pb.added_drive_noise);
-            residual_tests::of(&format!("channel {}", s + 1), pb.input_name, &part(&r_noise), pb.input, pb.dt, noise.as_ref().map(|(e, w)| (e.as_slice(), *w)))
+            residual_tests::of(
+                &format!("channel {}", s + 1),
+                pb.input_name,
+                &part(&r_noise),
+                pb.input,
+                pb.dt,
+                slow_degree,
+                noise.as_ref().map(|(e, w)| (e.as_slice(), *w)),
+            )
         })
         .collect();
     let n_eff = effective_samples(&r_noise);
+    let noise_n_eff = n_eff;
     // The sensor noise alone, for the identifiability check: a missing effect's smooth error cancels in the
     // first differences of the residual, white noise does not (von Neumann: E[(r_k − r_{k−1})²] = 2σ²).
-    let noise_var = r.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n.max(2) - 1) as f64);
+    let noise_var = crate::analysis::metrics::noise_variance(&r);
 
     // Where a residual the catalogue leaves lives, over the drive's value and rate.
     let drive = crate::analysis::differentiate::derive(pb.input_name, pb.input, pb.dt);
@@ -490,7 +500,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         if lm > LM_THRESHOLD {
             let fast = slow.remove(&st);
             let (fn2, c_fast) = (dot(&fast, &fast), dot(&fast, &r_noise) - bias);
-            let lm_fast = if fn2 > 0.0 { effective_samples(&r_noise) * c_fast * c_fast / (fn2 * dot(&r_noise, &r_noise)).max(1e-300) } else { 0.0 };
+            let lm_fast = if fn2 > 0.0 { noise_n_eff * c_fast * c_fast / (fn2 * dot(&r_noise, &r_noise)).max(1e-300) } else { 0.0 };
             if lm_fast <= LM_THRESHOLD {
                 flags.push(format!(
                     "rejected: slow evidence only (LM {lm_fast:.1} with the slow shapes removed, {lm:.1} with them): not told from a sensor drift on this record"

@@ -123,7 +123,7 @@ pub fn nuisance(
     let r = DVector::from_iterator(y.len(), measured.iter().zip(&y).map(|(a, b)| a - b));
     let r = &r - &q_choice * (q_choice.transpose() * &r);
     let n = r.len().max(2) as f64;
-    let noise = r.as_slice().windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n - 1.0));
+    let noise = crate::analysis::metrics::noise_variance(r.as_slice());
     if !(noise > 0.0) {
         return Some(Drift { basis: basis(DRIFT_DEGREE), degree: DRIFT_DEGREE });
     }

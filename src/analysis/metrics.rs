@@ -74,6 +74,13 @@ pub fn range(x: &[f64]) -> f64 {
 }
 
 /// Root mean square of `x` (0 for an empty slice).
+/// The white-noise variance of a residual from its first differences (von Neumann: E[(r_k − r_{k−1})²] = 2σ²):
+/// a smooth model error cancels in them, white noise does not.
+pub fn noise_variance(r: &[f64]) -> f64 {
+    let n = r.len().max(2) as f64;
+    r.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n - 1.0))
+}
+
 pub fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
 }

@@ -55,17 +55,29 @@ fn metrics_table(title: &str, c: &Comparison) -> String {
     s + "</table>"
 }
 
-/// The unit of a channel: as the measurement or the model's record gives it, else as the vehicle's output
-/// table does (a record without units is SI, `analysis::experiment`), else "SI".
-fn unit_of(e: &Experiment, model: &Record, name: &str) -> String {
-    let in_record = |r: &Record| r.names.iter().position(|n| n == name).map(|i| r.units[i].clone()).filter(|u| !u.is_empty());
-    in_record(&e.meas)
-        .or_else(|| in_record(model))
-        .or_else(|| {
-            let model = VehicleModel::new(&e.vehicle, SteeringInput::Angle).ok()?;
-            Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports().into_iter().find(|p| p.name == name).map(|p| p.unit)
-        })
-        .unwrap_or_else(|| "SI".to_string())
+/// The units of a page's channels: as the measurement or the model's record gives them, else as the vehicle's
+/// output table does (built once, when first needed; a record without units is SI, `analysis::experiment`), else
+/// "SI".
+struct Units<'a> {
+    e: &'a Experiment,
+    model: &'a Record,
+    ports: std::cell::OnceCell<Vec<crate::ports::Port>>,
+}
+
+impl Units<'_> {
+    fn of(&self, name: &str) -> String {
+        let in_record = |r: &Record| r.names.iter().position(|n| n == name).map(|i| r.units[i].clone()).filter(|u| !u.is_empty());
+        let ports = || {
+            self.ports.get_or_init(|| match VehicleModel::new(&self.e.vehicle, SteeringInput::Angle) {
+                Ok(model) => Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports(),
+                Err(_) => Vec::new(),
+            })
+        };
+        in_record(&self.e.meas)
+            .or_else(|| in_record(self.model))
+            .or_else(|| ports().iter().find(|p| p.name == name).map(|p| p.unit.clone()))
+            .unwrap_or_else(|| "SI".to_string())
+    }
 }
 
 /// The residual map as a coloured table (blue: model below the measurement, red: above) with its colour bar;
@@ -135,6 +147,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
         None => None,
     };
     let after = model_after.as_ref().map(|m| compare_records(e, m)).transpose()?;
+    let units = Units { e, model: model_given, ports: std::cell::OnceCell::new() };
     let mut s = String::from(
         "<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>wheelload report</title><style>body{font-family:sans-serif;max-width:80em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}table.map td{width:1.6em;height:1.1em;padding:0}.big{font-size:130%}.pair{display:flex;flex-wrap:wrap;gap:1em}figure{margin:1em 0}.legend{font-size:90%;margin:0.2em 0 0 60px}.key{margin-right:1.5em;white-space:nowrap}.swatch{display:inline-block;width:2em;margin-right:0.4em;vertical-align:middle}.colourbar{display:flex;align-items:center;gap:0.5em;font-size:90%;margin:0.3em 0}.colourbar .bar{display:inline-block;width:16em;height:0.9em;border:1px solid #999;background:linear-gradient(to right,rgb(0,0,255),rgb(255,255,255),rgb(255,0,0))}</style></head><body>",
     );
@@ -187,7 +200,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     for (k, ch) in given.channels.iter().take(OVERLAID_CHANNELS).enumerate() {
         let name = ch.metrics.channel.as_str();
         let (Some(meas), Some(model0)) = (e.meas.channel(name), model_given.channel(name)) else { continue };
-        let unit = unit_of(e, model_given, name);
+        let unit = units.of(name);
         let mut series: Vec<(&str, Vec<f64>)> = vec![("measured", meas), ("model as given", model0)];
         if let Some(y) = model_after.as_ref().and_then(|m| m.channel(name)) {
             series.push(("with the added effect", y));
@@ -228,7 +241,7 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     }
     s.push_str("</ul>");
     if let Some(c) = given.channels.first() {
-        let (unit, x_unit) = (unit_of(e, model_given, &c.metrics.channel), unit_of(e, model_given, &c.map.x_channel));
+        let (unit, x_unit) = (units.of(&c.metrics.channel), units.of(&c.map.x_channel));
         s.push_str(&map_table(&format!("Residual map of {}, vehicle as given", c.metrics.channel), &c.map, &unit, &x_unit));
         if let Some(a) = after.as_ref().and_then(|a| a.channels.first()) {
             s.push_str(&map_table(&format!("Residual map of {}, with the added effect", a.metrics.channel), &a.map, &unit, &x_unit));
@@ -257,7 +270,8 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     );
     s.push_str(&residual_figures("Residual tests of the re-tuned baseline", &diagnosis.residual_tests)?);
     if let Some(m) = &model_after {
-        s.push_str(&residual_figures("Residual tests with the added effect (refitted)", &refit_tests(e, m)?)?);
+        let slow_degree = diagnosis.residual_tests.first().map_or(crate::analysis::drift::DRIFT_DEGREE, |t| t.slow_degree);
+        s.push_str(&residual_figures("Residual tests with the added effect (refitted)", &refit_tests(e, m, slow_degree))?);
     }
     if !diagnosis.not_identifiable.is_empty() {
         let _ = write!(
@@ -278,21 +292,20 @@ pub fn html(e: &Experiment, model_given: &Record, diagnosis: &Diagnosis, added: 
     Ok(s)
 }
 
-/// The residual tests of the refitted model on each compared channel: measured less model, its slow drift removed
-/// as the diagnosis's noise tests remove it (the slow shapes of the rig's highest drift degree).
-fn refit_tests(e: &Experiment, model: &Record) -> Result<Vec<ResidualTests>, AnalysisError> {
-    let degree = crate::analysis::problem::problem(e, &[])?.drift_max_degree();
-    let Some(u) = e.meas.channel(&e.spec.drive[0]) else { return Ok(Vec::new()) };
-    Ok(e.spec
+/// The residual tests of the refitted model on each compared channel: measured less model, the slow shapes of
+/// `slow_degree` removed, as the diagnosis's noise tests remove them.
+fn refit_tests(e: &Experiment, model: &Record, slow_degree: usize) -> Vec<ResidualTests> {
+    let Some(u) = e.meas.channel(&e.spec.drive[0]) else { return Vec::new() };
+    e.spec
         .compare
         .iter()
         .filter_map(|name| {
             let (y, m) = (e.meas.channel(name)?, model.channel(name)?);
             let r: Vec<f64> = y.iter().zip(&m).map(|(a, b)| a - b).collect();
-            let r = DriftBasis::new(r.len(), 1, degree).remove(&r);
-            Some(residual_tests::of(name, &e.spec.drive[0], &r, &u, e.dt, None))
+            let r = DriftBasis::new(r.len(), 1, slow_degree).remove(&r);
+            Some(residual_tests::of(name, &e.spec.drive[0], &r, &u, e.dt, slow_degree, None))
         })
-        .collect())
+        .collect()
 }
 
 /// The residual tests of each compared channel (`analysis::residual_tests`): autocorrelation and cross-correlation

@@ -4,6 +4,7 @@
 //! inside with 99 % probability. With a noisy drive the correlations its noise makes through the model are drawn
 //! too: the diagnosis tests against them, not against zero.
 
+use crate::analysis::diagnose::autocorrelation;
 use serde::Serialize;
 
 /// Two-sided 99 % point of the standard normal distribution (`resid`'s default confidence).
@@ -41,6 +42,8 @@ pub struct ResidualTests {
     pub input: String,
     /// Sample step (s): lag × dt is the lag in seconds.
     pub dt: f64,
+    /// Degree of the slow shapes removed from the residual before the tests (`drift::describe`).
+    pub slow_degree: usize,
     pub samples: usize,
     /// ρ_e(τ), τ = 1..=LAGS (ρ_e(0) = 1).
     pub autocorrelation: Correlation,
@@ -66,15 +69,9 @@ fn cross(a: &[f64], b: &[f64], tau: i64) -> f64 {
     sum / n.max(1) as f64
 }
 
-/// Normalised autocorrelation of centred `x` for τ = 0..=m.
-fn normalised_auto(x: &[f64], m: usize) -> Vec<f64> {
-    let r0 = cross(x, x, 0);
-    (0..=m as i64).map(|t| if r0 > 0.0 { cross(x, x, t) / r0 } else { 0.0 }).collect()
-}
-
-/// The tests of residual `r` (one channel) against drive `u`; `noise` = (a realisation of the drive noise through the
+/// The tests of residual `r` (one channel, its slow shapes of `slow_degree` removed) against drive `u`; `noise` = (a realisation of the drive noise through the
 /// model, the drive noise that made it), when the drive is noisy.
-pub fn of(channel: &str, input: &str, r: &[f64], u: &[f64], dt: f64, noise: Option<(&[f64], &[f64])>) -> ResidualTests {
+pub fn of(channel: &str, input: &str, r: &[f64], u: &[f64], dt: f64, slow_degree: usize, noise: Option<(&[f64], &[f64])>) -> ResidualTests {
     let n = r.len().min(u.len());
     let (e, uc) = (centred(&r[..n]), centred(&u[..n]));
     let (se, su) = (cross(&e, &e, 0).sqrt(), cross(&uc, &uc, 0).sqrt());
@@ -82,7 +79,7 @@ pub fn of(channel: &str, input: &str, r: &[f64], u: &[f64], dt: f64, noise: Opti
     let known = noise.map(|(part, drive_noise)| (centred(&part[..n.min(part.len())]), centred(&drive_noise[..n.min(drive_noise.len())])));
     let auto_expected = known.as_ref().map_or(Vec::new(), |(p, _)| {
         let scale = cross(p, p, 0) / (se * se).max(1e-300);
-        normalised_auto(p, LAGS).into_iter().skip(1).map(|v| v * scale).collect()
+        autocorrelation(p, LAGS).into_iter().skip(1).map(|v| v * scale).collect()
     });
     let lags: Vec<i64> = (-(LAGS as i64)..=LAGS as i64).collect();
     let norm = (se * su).max(1e-300);
@@ -90,17 +87,18 @@ pub fn of(channel: &str, input: &str, r: &[f64], u: &[f64], dt: f64, noise: Opti
     let cross_expected = known.as_ref().map_or(Vec::new(), |(p, w)| lags.iter().map(|&t| cross(p, w, t) / norm).collect());
     // Under independence var ρ̂_eu(τ) ≈ (1/N) Σ_k ρ_e(k) ρ_u(k) (Ljung §16.6): a coloured residual against a
     // coloured input widens the band; white residual: 1/N.
-    let (re, ru) = (normalised_auto(&e, BAND_LAGS), normalised_auto(&uc, BAND_LAGS));
+    let (re, ru) = (autocorrelation(&e, BAND_LAGS), autocorrelation(&uc, BAND_LAGS));
     let sum = re[0] * ru[0] + 2.0 * (1..re.len().min(ru.len())).map(|k| re[k] * ru[k]).sum::<f64>();
     let band_ccf = Z_99 * (sum.max(1.0) / n.max(1) as f64).sqrt();
     ResidualTests {
         channel: channel.to_string(),
         input: input.to_string(),
         dt,
+        slow_degree,
         samples: n,
         autocorrelation: Correlation {
             lags: (1..=LAGS as i64).collect(),
-            values: normalised_auto(&e, LAGS)[1..].to_vec(),
+            values: autocorrelation(&e, LAGS)[1..].to_vec(),
             band: band_acf,
             expected: auto_expected,
         },
@@ -125,13 +123,13 @@ mod tests {
         let n = 20_000;
         let u = white(n, 1);
         let e = white(n, 2);
-        let t = of("y", "u", &e, &u, 1e-3, None);
+        let t = of("y", "u", &e, &u, 1e-3, 0, None);
         // 99 % bands: of 25 + 51 lags about 0.8 leave by chance; more than 4 is below 1e-3 probability.
         assert!(t.autocorrelation.outside() + t.cross_correlation.outside() <= 4, "{t:?}");
         assert!((t.autocorrelation.band - Z_99 / (n as f64).sqrt()).abs() < 1e-12);
         // The residual holds 0.2 of the input 3 samples late: ρ_eu(3) = 0.2/√(1 + 0.04), far outside the band.
         let e2: Vec<f64> = (0..n).map(|k| e[k] + if k >= 3 { 0.2 * u[k - 3] } else { 0.0 }).collect();
-        let t2 = of("y", "u", &e2, &u, 1e-3, None);
+        let t2 = of("y", "u", &e2, &u, 1e-3, 0, None);
         let i3 = t2.cross_correlation.lags.iter().position(|&l| l == 3).unwrap();
         assert!((t2.cross_correlation.values[i3] - 0.2 / 1.04f64.sqrt()).abs() < 0.02, "{}", t2.cross_correlation.values[i3]);
         assert!(t2.cross_correlation.values[i3] > 10.0 * t2.cross_correlation.band);
@@ -152,7 +150,7 @@ mod tests {
                 .collect()
         };
         let (u, e) = (ar(white(n, 3)), ar(white(n, 4)));
-        let t = of("y", "u", &e, &u, 1e-3, None);
+        let t = of("y", "u", &e, &u, 1e-3, 0, None);
         let ratio = t.cross_correlation.band / (Z_99 / (n as f64).sqrt());
         assert!((ratio - 9.526f64.sqrt()).abs() < 0.25, "ratio {ratio}");
     }

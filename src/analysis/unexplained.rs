@@ -43,8 +43,7 @@ pub struct Region {
 
 /// The noise floor σ̂ of a residual (first differences).
 pub fn noise_std(r: &[f64]) -> f64 {
-    let n = r.len().max(2) as f64;
-    (r.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum::<f64>() / (2.0 * (n - 1.0))).sqrt()
+    crate::analysis::metrics::noise_variance(r).sqrt()
 }
 
 /// Whether the refit residual `after` is what the missing effect leaves: within [`WITHIN_FLOOR`] of its noise
