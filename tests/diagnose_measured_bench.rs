@@ -70,6 +70,11 @@ fn control_with_a_random_walk_drift_names_no_effect() {
         let dg = run("random_walk", &Bench { drift: Drift::RandomWalk { step: 4.0 }, seed, ..Bench::default() });
         println!("seed {seed}: drift {}", wheelload::analysis::drift::describe(dg.sensors.drift_degree));
         assert_no_effect(&dg);
+    } // Held out (run once the rule was set): 301 and 302 read the same; 303 keeps 6 % of the noise's energy above
+      // the floor (NRMSE 0.0141, floor 0.0137) and reads "not white … unexplained": nothing named on any.
+    for seed in [301, 302, 303] {
+        let dg = run("random_walk_held_out", &Bench { drift: Drift::RandomWalk { step: 4.0 }, seed, ..Bench::default() });
+        assert!(dg.winner.is_none() && !dg.verdict.starts_with("missing effect"), "{}", report(&dg));
     }
 }
 
