@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{64c94998-710d-c2b9-7fa9-179f16e0a231}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{7da14dcb-b961-e797-c7df-766558728aa2}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" generationTool="wheelload 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -580,847 +580,855 @@
     <ScalarVariable name="effects.top_mount.mount.clearance" valueReference="156" description="total axial free play g of the damper path (worn bushing, loose mount): no force while |s| &lt; g/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.02" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="157" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.top_mount.mount.carries_spring" valueReference="157" description="the mount carries the spring as well (a MacPherson strut&apos;s top mount): spring and damper act through it" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="158" description="exponent a of sigma = sigma_nom (sigma(Fz)/sigma_nom)^a: 0 the nominal-load lengths, 1 the tyre file&apos;s load-dependent lengths" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.tire_relaxation.enabled" valueReference="158" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.tire_relaxation.amplitude" valueReference="159" description="exponent a of sigma = sigma_nom (sigma(Fz)/sigma_nom)^a: 0 the nominal-load lengths, 1 the tyre file&apos;s load-dependent lengths" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="159" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.enabled" valueReference="160" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="160" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.amplitude" valueReference="161" description="scale on the friction torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="161" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.coulomb" valueReference="162" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="162" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stiction" valueReference="163" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="4.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="163" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.stribeck_velocity" valueReference="164" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="164" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.presliding" valueReference="165" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="165" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kingpin_friction.lugre.viscous" valueReference="166" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.enabled" valueReference="166" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.enabled" valueReference="167" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="167" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.amplitude" valueReference="168" description="scale on the friction force" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="168" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.coulomb" valueReference="169" description="sliding (Coulomb) friction Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="150.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="169" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stiction" valueReference="170" description="break-away (static) friction Fs &gt;= Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="100000.0" nominal="200.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="170" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.stribeck_velocity" valueReference="171" description="Stribeck velocity vs over which Fs falls to Fc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-5" max="1.0" nominal="0.002" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="171" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.presliding" valueReference="172" description="pre-sliding deflection Fs/σ0 (0.05–0.5 mm for struts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-6" max="0.01" nominal="5e-5" start="5e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="172" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.rack_friction.lugre.viscous" valueReference="173" description="viscous friction σ2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.enabled" valueReference="173" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.enabled" valueReference="174" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="174" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.amplitude" valueReference="175" description="scale on the assist torque" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="175" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.dead_band" valueReference="176" description="torsion-bar torque below which there is no assist (T0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="10.0" nominal="0.3" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="176" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.boost_gain" valueReference="177" description="boost slope k beyond the dead band (assist Nm per torsion-bar Nm at G = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="50.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="177" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.max_torque" valueReference="178" description="largest assist torque at the pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="500.0" nominal="60.0" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="178" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_parking" valueReference="179" description="speed gain at standstill G0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="179" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.gain_high_speed" valueReference="180" description="speed gain at high speed G∞" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="20.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="180" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.half_gain_speed" valueReference="181" description="speed at which the gain is halfway (v½)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.1" max="100.0" nominal="15.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="181" description="actuator time constant τ: the EPS motor&apos;s (5–20 ms) or the hydraulics&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.motor_lag" valueReference="182" description="actuator time constant τ: the EPS motor&apos;s (5–20 ms) or the hydraulics&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="1.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="182" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.active_damping" valueReference="183" description="active damping on the pinion speed; it must exceed G k k_tb τ or the lagged assist destabilises the rack" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m s/rad" min="0.0" max="100.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.hydraulic" valueReference="183" description="hydraulic rotary valve (HPS) instead of the EPS boost curve: assist force A_p Δp(T_tb) at the rack, no speed gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.hydraulic" valueReference="184" description="hydraulic rotary valve (HPS) instead of the EPS boost curve: assist force A_p Δp(T_tb) at the rack, no speed gain" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_torque[1]" valueReference="184" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_torque[1]" valueReference="185" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_torque[2]" valueReference="185" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_torque[2]" valueReference="186" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_torque[3]" valueReference="186" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_torque[3]" valueReference="187" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_torque[4]" valueReference="187" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_torque[4]" valueReference="188" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_torque[5]" valueReference="188" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_torque[5]" valueReference="189" description="torsion-bar torques of the valve curve (rising, from 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="50.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[1]" valueReference="189" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[1]" valueReference="190" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[2]" valueReference="190" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[2]" valueReference="191" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="350000.0" start="350000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[3]" valueReference="191" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[3]" valueReference="192" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="2200000.0" start="2200000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[4]" valueReference="192" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[4]" valueReference="193" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="8000000.0" start="8000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[5]" valueReference="193" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.valve_pressure[5]" valueReference="194" description="valve pressure difference at those torques (docs/physics.md §5: 0.2–0.5 MPa at 1 N.m, 1.5–3 at 2, 7–10 at 3–5); held beyond the last point (relief valve)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" max="30000000.0" nominal="9500000.0" start="9500000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_assist.eps.piston_area" valueReference="194" description="rack piston area A_p (8–12 cm2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_assist.eps.piston_area" valueReference="195" description="rack piston area A_p (8–12 cm2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.0" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="195" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.enabled" valueReference="196" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="196" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.steering_freeplay.amplitude" valueReference="197" description="total angular freeplay at the steering wheel (1 deg; 0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.5" nominal="0.017" start="0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="197" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.enabled" valueReference="198" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="198" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.amplitude" valueReference="199" description="scale on the loop heights" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="199" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_loop" valueReference="200" description="height of the toe-travel loop (upper minus lower envelope)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="200" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.camber_loop" valueReference="201" description="height of the camber-travel loop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0015" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="201" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.lateral_loop" valueReference="202" description="height of the loop of wheel-centre lateral position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0008" start="0.0008"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="202" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_loop" valueReference="203" description="height of the loop of wheel-centre longitudinal position against travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="203" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.beta" valueReference="204" description="Fancher transition length β: travel after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.2" nominal="0.004" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.toe_force_loop" valueReference="204" description="height of the toe loop against the lateral force towards the vehicle centre" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.toe_force_loop" valueReference="205" description="height of the toe loop against the lateral force towards the vehicle centre" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.camber_force_loop" valueReference="205" description="height of the camber loop against the lateral force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.camber_force_loop" valueReference="206" description="height of the camber loop against the lateral force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.05" nominal="0.0005" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.lateral_force_loop" valueReference="206" description="height of the loop of wheel-centre lateral position against the lateral force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.lateral_force_loop" valueReference="207" description="height of the loop of wheel-centre lateral position against the lateral force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0002" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.longitudinal_force_loop" valueReference="207" description="height of the loop of wheel-centre longitudinal position against the longitudinal force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.longitudinal_force_loop" valueReference="208" description="height of the loop of wheel-centre longitudinal position against the longitudinal force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.05" nominal="0.0003" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.kc_hysteresis.beta_force" valueReference="208" description="Fancher transition in force: force change after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.kc_hysteresis.beta_force" valueReference="209" description="Fancher transition in force: force change after a reversal to reach the other envelope within e^-1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1.0" max="100000.0" nominal="300.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.enabled" valueReference="209" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.enabled" valueReference="210" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.amplitude" valueReference="210" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.amplitude" valueReference="211" description="fraction of the ring that is free (0 = rigid tyre, 1 = full rigid-ring carcass)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.mass" valueReference="211" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.mass" valueReference="212" description="ring (belt + tread) mass m_b (TNO 205/60R15: 7.698 of 9.3 kg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.5" max="50.0" nominal="7.698" start="7.698"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="212" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_xz" valueReference="213" description="ring inertia about the carrier x and z axes I_bx = I_bz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.3519" start="0.3519"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="213" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.inertia_y" valueReference="214" description="ring inertia about the spin axis I_by" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg m2" min="0.005" max="10.0" nominal="0.4889" start="0.4889"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="214" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.frequency" valueReference="215" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="215" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.damping_ratio" valueReference="216" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="216" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.negative_ratio" valueReference="217" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="217" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.cubic" valueReference="218" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="218" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_force" valueReference="219" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="219" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.longitudinal.hysteresis_deflection" valueReference="220" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="220" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.frequency" valueReference="221" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="41.47" start="41.47"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="221" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.damping_ratio" valueReference="222" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.005" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="222" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.negative_ratio" valueReference="223" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="223" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.cubic" valueReference="224" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="224" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_force" valueReference="225" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="225" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.lateral.hysteresis_deflection" valueReference="226" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="226" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.frequency" valueReference="227" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² m_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="76.63" start="76.63"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="227" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.damping_ratio" valueReference="228" description="viscous damping ratio of that mode: k = 2 ζ (2π f) m_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.049" start="0.049"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="228" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.negative_ratio" valueReference="229" description="asymmetry: stiffness for negative deflection / stiffness for positive deflection" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="229" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.cubic" valueReference="230" description="progressive term c3: F_el = c d + c3 d³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="230" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_force" valueReference="231" description="Dahl hysteresis force amplitude Fh (slow-loop width 2 Fh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="10000.0" nominal="100.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="231" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.vertical.hysteresis_deflection" valueReference="232" description="Dahl characteristic deflection δh: 63 % of Fh after δh of travel from rest (tangent Fh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-5" max="0.01" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="232" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.frequency" valueReference="233" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="233" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.damping_ratio" valueReference="234" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="234" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.negative_ratio" valueReference="235" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="235" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.cubic" valueReference="236" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="236" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_force" valueReference="237" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="237" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.camber.hysteresis_deflection" valueReference="238" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="238" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.frequency" valueReference="239" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="67.73" start="67.73"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="239" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.damping_ratio" valueReference="240" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.052" start="0.052"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="240" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.negative_ratio" valueReference="241" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="241" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.cubic" valueReference="242" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="242" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_force" valueReference="243" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="5.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="243" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.windup.hysteresis_deflection" valueReference="244" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="244" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.frequency" valueReference="245" description="undamped natural frequency of the ring on a fixed rim, contact free: c = (2π f)² I_b" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="5.0" max="300.0" nominal="53.46" start="53.46"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="245" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.damping_ratio" valueReference="246" description="viscous damping ratio of that mode: k = 2 ζ (2π f) I_b" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" nominal="0.1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="246" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.negative_ratio" valueReference="247" description="asymmetry: stiffness for negative rotation / stiffness for positive rotation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.2" max="5.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="247" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.cubic" valueReference="248" description="progressive term c3: M_el = c θ + c3 θ³" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad3" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="248" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_force" valueReference="249" description="Dahl hysteresis moment amplitude Mh (slow-loop width 2 Mh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" max="1000.0" nominal="2.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="249" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.yaw.hysteresis_deflection" valueReference="250" description="Dahl characteristic rotation δh: 63 % of Mh after δh from rest (tangent Mh/δh)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-5" max="0.1" nominal="0.001" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="250" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_stiffness" valueReference="251" description="residual vertical stiffness c_rz ring→road in series: 1/Cz = 1/c_bz + 1/c_rz (230 N/mm total)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="10000.0" max="100000000.0" nominal="264000.0" start="264000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="251" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass.ring.residual_damping" valueReference="252" description="residual vertical damping k_rz ring→road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N s/m" min="0.0" max="100000.0" nominal="50.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass_hysteresis.enabled" valueReference="252" description="switch the effect on (on by default; no effect without the carcass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass_hysteresis.enabled" valueReference="253" description="switch the effect on (on by default; no effect without the carcass)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.carcass_hysteresis.amplitude" valueReference="253" description="scale on the ring&apos;s Dahl hysteresis forces and moments in all six directions (0 = elastic and viscous carcass only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.carcass_hysteresis.amplitude" valueReference="254" description="scale on the ring&apos;s Dahl hysteresis forces and moments in all six directions (0 = elastic and viscous carcass only)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.force_transfer.enabled" valueReference="254" description="switch the effect on (on by default: part of the core model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.force_transfer.enabled" valueReference="255" description="switch the effect on (on by default: part of the core model)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="effects.force_transfer.amplitude" valueReference="255" description="scale on the rod angles tan θ = ∂y_cp/∂z, tan φ = ∂x_cp/∂z (1 = the K&amp;C curves&apos; slopes; 0 = roll and pitch centres at the ground: no jacking, anti-dive or anti-squat)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.force_transfer.amplitude" valueReference="256" description="scale on the rod angles tan θ = ∂y_cp/∂z, tan φ = ∂x_cp/∂z (1 = the K&amp;C curves&apos; slopes; 0 = roll and pitch centres at the ground: no jacking, anti-dive or anti-squat)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="2.0" nominal="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="256" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-5" max="0.01" nominal="0.0025" start="0.0025"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="257" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
-      <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="258" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="259" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="260" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="effects.damper_blow_off.enabled" valueReference="257" description="switch the effect on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="261" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+    <ScalarVariable name="effects.damper_blow_off.amplitude" valueReference="258" description="share of the F-v table&apos;s force rise beyond the knee the valve takes off (1 = flat beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" nominal="0.5" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="effects.damper_blow_off.knee" valueReference="259" description="damper velocity at which the blow-off valve opens (both directions)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.02" max="2.0" nominal="0.15" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="260" description="largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="0.01" nominal="0.0025" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.order" valueReference="261" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
+      <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fmu.initial_speed" valueReference="262" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fmu.steering_mode" valueReference="263" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fmu.external_road" valueReference="264" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="driver.sw_angle" valueReference="265" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="262" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+    <ScalarVariable name="driver.sw_torque" valueReference="266" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="263" description="total drive torque at the driven wheels" causality="input" variability="continuous">
+    <ScalarVariable name="driver.drive_torque" valueReference="267" description="total drive torque at the driven wheels" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="264" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+    <ScalarVariable name="driver.brake_torque" valueReference="268" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
       <Real unit="N.m" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="265" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="269" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="266" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="270" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="267" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="271" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="268" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="272" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="269" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="273" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="270" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="274" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="271" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="275" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="272" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="276" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="273" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="277" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="274" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="278" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="275" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="279" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="276" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="280" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="277" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="281" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="278" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="282" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="279" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="283" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="280" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="284" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="281" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="285" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="282" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="286" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="283" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="287" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="284" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="288" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="285" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="289" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="286" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="290" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="287" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="291" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="288" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="292" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="289" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="293" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="290" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="294" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="291" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="295" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="292" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="296" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dx" valueReference="293" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="297" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dy" valueReference="294" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="298" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dz" valueReference="295" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="299" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rx" valueReference="296" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="300" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_ry" valueReference="297" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="301" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rz" valueReference="298" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="302" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="299" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="303" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="300" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="304" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="301" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="305" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="302" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="306" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="303" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="307" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="304" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="308" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="305" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="309" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="306" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="310" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="307" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="311" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="308" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="312" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="309" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="313" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="310" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="314" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="311" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="315" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="312" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="316" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="313" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="317" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="314" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="318" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="315" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="319" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="316" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="320" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="317" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="321" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="318" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="322" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="319" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="323" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="320" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="324" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="321" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="325" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="322" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="326" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="323" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="327" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="324" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="328" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="325" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="329" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="326" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="330" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="327" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="331" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="328" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="332" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dx" valueReference="329" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="333" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dy" valueReference="330" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="334" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dz" valueReference="331" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="335" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rx" valueReference="332" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="336" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_ry" valueReference="333" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="337" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rz" valueReference="334" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="338" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="335" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="339" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="336" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="340" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="337" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="341" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="338" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="342" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="339" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="343" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="340" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="344" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="341" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="345" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="342" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="346" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="343" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="347" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="344" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="348" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="345" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="349" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="346" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="350" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="347" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="351" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="348" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="352" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="349" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="353" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="350" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="354" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="351" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="355" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="352" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="356" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="353" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="357" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="354" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="358" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="355" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="359" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="356" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="360" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="357" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="361" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="358" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="362" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="359" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="363" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="360" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="364" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="361" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="365" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="362" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="366" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="363" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="367" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="364" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="368" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dx" valueReference="365" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="369" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dy" valueReference="366" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="370" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dz" valueReference="367" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="371" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rx" valueReference="368" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="372" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_ry" valueReference="369" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="373" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rz" valueReference="370" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="374" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="371" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="375" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="372" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="376" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="373" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="377" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="374" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="378" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="375" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="379" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="376" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="380" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="377" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="381" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="378" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="382" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="379" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="383" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="380" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="384" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="381" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="385" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="382" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="386" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="383" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="387" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="384" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="388" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="385" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="389" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="386" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="390" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="387" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="391" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="388" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="392" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="389" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="393" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="390" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="394" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="391" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="395" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="392" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="396" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="393" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="397" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="394" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="398" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="395" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="399" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="396" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="400" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="397" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="401" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="398" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="402" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="399" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="403" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="400" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="404" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dx" valueReference="401" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="405" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dy" valueReference="402" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="406" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dz" valueReference="403" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="407" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rx" valueReference="404" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="408" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_ry" valueReference="405" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="409" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rz" valueReference="406" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="410" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="407" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="411" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="408" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="412" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="409" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="413" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="410" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="414" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="411" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="415" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="412" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="416" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="413" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="417" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="414" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="418" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="415" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="419" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="416" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="420" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="417" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="421" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="418" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="422" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="419" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="423" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="420" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="424" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="421" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="425" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="422" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="426" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="423" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="427" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="424" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="428" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="425" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="429" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="426" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="430" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="427" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="431" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="428" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="432" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="429" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="433" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="430" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="434" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="431" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="435" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="432" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="436" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="433" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="437" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="434" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="438" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
@@ -1583,12 +1591,12 @@
       <Unknown index="433"/>
       <Unknown index="434"/>
       <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
@@ -1751,6 +1759,10 @@
       <Unknown index="433"/>
       <Unknown index="434"/>
       <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

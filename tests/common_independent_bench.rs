@@ -3,7 +3,8 @@
 //! wheel; the force at the wheel is the coil spring (k·MR²·z on a static load), the damper's F–v curve at MR·ż
 //! (linear interpolation of the vehicle file's points), and optionally a hidden effect in formulations of its
 //! own: a Dahl friction with a Stribeck peak (the model uses LuGre), a top mount in series with the damper
-//! integrated by a bisection at every sub-step (the model solves it its own way), a digressive damper with a
+//! integrated by a bisection at every sub-step (the model solves it its own way), the same mount carrying the spring
+//! as well (a MacPherson strut's), a digressive damper with a
 //! blow-off knee (the model has no such damper), a polynomial bump stop with its own hysteresis. The physics runs at
 //! a tenth of the sample step.
 //! The measurement chain: white noise on the travel sensor (the drive) and on the force sensor, a force channel
@@ -38,6 +39,12 @@ pub enum Hidden {
     },
     /// A mount of stiffness k and damping c (N/m, N s/m) between the damper and the body.
     DamperMount {
+        stiffness: f64,
+        damping: f64,
+    },
+    /// A mount of stiffness k and damping c (N/m, N s/m) carrying spring and damper together (a MacPherson
+    /// strut's top mount): the spring is compressed by MR z less the mount's deflection.
+    StrutMount {
         stiffness: f64,
         damping: f64,
     },
@@ -186,19 +193,16 @@ impl Bench {
             let vs = mr * zd;
             let damper = match self.hidden {
                 Hidden::DamperMount { stiffness, damping } => {
-                    // the rod velocity v with Fd(v) = k x + c (vs − v): monotonic in v, solved by bisection
-                    let g = |v: f64| self.damper(v) - stiffness * mount - damping * (vs - v);
-                    let (mut lo, mut hi) = (-10.0, 10.0);
-                    for _ in 0..80 {
-                        let mid = 0.5 * (lo + hi);
-                        if g(mid) > 0.0 {
-                            hi = mid;
-                        } else {
-                            lo = mid;
-                        }
-                    }
-                    let v = 0.5 * (lo + hi);
-                    let f = self.damper(v);
+                    // the rod velocity v with Fd(v) = k x + c (vs − v)
+                    let v = root_rising(|v: f64| self.damper(v) - stiffness * mount - damping * (vs - v));
+                    mount += h * (vs - v);
+                    self.damper(v)
+                }
+                Hidden::StrutMount { stiffness, damping } => {
+                    // spring and damper on the mount: k (MR z − s) + Fd(v) = k_t s + c (vs − v); the damper path's
+                    // share is Fd(v) less the spring compression the mount takes (k s)
+                    let v = root_rising(|v: f64| self.damper(v) + k * (mr * z - mount) - stiffness * mount - damping * (vs - v));
+                    let f = self.damper(v) - k * mount;
                     mount += h * (vs - v);
                     f
                 }
@@ -277,4 +281,18 @@ impl Bench {
     pub fn floor(&self) -> f64 {
         self.force_noise
     }
+}
+
+/// The root in (−10, 10) of a function that rises with its argument, by bisection.
+fn root_rising(g: impl Fn(f64) -> f64) -> f64 {
+    let (mut lo, mut hi) = (-10.0, 10.0);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }

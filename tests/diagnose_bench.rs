@@ -198,9 +198,12 @@ fn two_hidden_effects_are_found_one_after_the_other() {
     assert!(third.winner.is_none(), "{}", report(&third));
     // Round 2 re-tuned the first round's amplitude with the second effect added: both at the truth, and the
     // residual is noise.
-    for (name, x) in fit2.names.iter().zip(&fit2.values).filter(|(n, _)| n.starts_with("effects.")) {
+    for (name, x) in fit2.names.iter().zip(&fit2.values).filter(|(n, _)| n.starts_with("effects.") && n.ends_with(".amplitude")) {
         assert!((x - 1.0).abs() < 0.02, "{name} {x}");
     }
+    // The bump stop's scanned clearance re-tunes with its amplitude, to the truth's 60 mm.
+    let clearance = fit2.names.iter().position(|n| n == "effects.bump_stop.stop.jounce_clearance").map(|i| fit2.values[i]);
+    assert!(clearance.is_some_and(|c| (c - 0.06).abs() < 5e-4), "{clearance:?}");
     assert_eq!(third.verdict, "no missing effect found", "{}", report(&third));
     let _ = std::fs::remove_dir_all(&d);
 }

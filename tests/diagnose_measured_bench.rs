@@ -9,6 +9,7 @@
 mod common_independent_bench;
 
 use common_independent_bench::{Bench, Drift, Hidden};
+use wheelload::analysis::add_effect::report as add_effect_report;
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
 
@@ -101,35 +102,74 @@ fn assert_named(dg: &Diagnosis, effect: &str) {
 }
 
 #[test]
-fn a_digressive_damper_the_catalogue_lacks_is_not_named_and_its_region_is() {
-    // Blow-off at 0.1 m/s at the damper: above it the force rises at 10 % of the slope below.
-    let b = Bench { hidden: Hidden::Digressive { knee: 0.1, slope_ratio: 0.1 }, seed: 105, ..Bench::default() };
-    let dg = run("digressive", &b);
+fn a_digressive_damper_is_named_with_its_knee() {
+    // Blow-off at 0.1 and at 0.25 m/s at the damper (the catalogue's knee: 0.3 m/s): above the knee the force
+    // rises at 10 % / 30 % of the slope just below it, a straight line where the model cuts a share of the table's rise.
+    for (knee, slope_ratio, seed) in [(0.1, 0.1, 105), (0.25, 0.3, 109)] {
+        let dg = run("digressive", &Bench { hidden: Hidden::Digressive { knee, slope_ratio }, seed, ..Bench::default() });
+        assert_named(&dg, "damper_blow_off");
+        let (k, sigma) = shape_of(&dg, "knee");
+        println!("knee {k:.4} ± {sigma:.1e} m/s (truth {knee})");
+        assert!((k - knee).abs() < 0.05 * knee, "{}", report(&dg));
+    }
+}
+
+#[test]
+fn a_progressive_damper_the_catalogue_lacks_is_not_named_and_its_region_is() {
+    // Above 0.15 m/s at the damper the force rises at 3x the slope below it (an orifice-dominated valve): no
+    // effect of the catalogue makes a damper stiffer at speed.
+    let b = Bench { hidden: Hidden::Digressive { knee: 0.15, slope_ratio: 3.0 }, seed: 110, ..Bench::default() };
+    let dg = run("progressive", &b);
     assert!(!dg.verdict.starts_with("missing effect"), "{}", report(&dg));
     let u = dg.unexplained.as_ref().unwrap_or_else(|| panic!("{}", report(&dg)));
     assert!(u.region.first().is_some_and(|r| r.description.contains("rate above")), "{}", report(&dg));
-    assert!(u.share < 0.5 && dg.verdict.contains("with the floor at"), "{}", report(&dg));
+    assert!(dg.verdict.contains("with the floor at"), "{}", report(&dg));
 }
 
 #[test]
-fn a_bump_stop_touching_at_32_mm_is_not_taken_for_another_effect_and_where_it_acts_is_named() {
+fn a_bump_stop_touching_at_32_mm_is_named_with_its_clearance() {
     // A polynomial bumper with its own hysteresis, touching at 32 mm of a ±40 mm stroke; the catalogue's bump stop
-    // touches at 60 mm, so this record does not excite it until its clearance is scanned (issue 15, item 4): what
-    // holds meanwhile is that nothing else is named and the verdict points at the travel beyond 28 mm.
+    // touches at 60 mm, where this record does not excite it: the clearance is scanned before the stop is scored
+    // and refitted with it.
     let b = Bench { hidden: Hidden::PolynomialBumpStop { clearance: 0.032, k1: 4e4, k3: 4e8, hysteresis: 0.15 }, seed: 107, ..Bench::default() };
     let dg = run("bump_32mm", &b);
-    assert!(dg.winner.is_none() && !dg.verdict.starts_with("missing effect"), "{}", report(&dg));
-    let u = dg.unexplained.as_ref().unwrap_or_else(|| panic!("{}", report(&dg)));
-    assert!(u.region.iter().any(|r| r.description.contains("susp.FL.travel beyond")), "{}", report(&dg));
+    assert_named(&dg, "bump_stop");
+    let w = dg.winner.as_ref().unwrap();
+    let clearance = w.shape.iter().find(|s| s.name == "effects.bump_stop.stop.jounce_clearance").unwrap_or_else(|| panic!("{}", report(&dg)));
+    // The refit's σ is the noise's alone; the bumper's other formulation (a cubic against the model's table)
+    // moves the clearance by more than it, so the check is against the truth within 1 mm.
+    println!("clearance {:.4} ± {:.1e} m (truth 0.032)", clearance.value, clearance.std_dev);
+    assert!((clearance.value - 0.032).abs() < 1e-3 && clearance.std_dev < 1e-3, "{}", report(&dg));
+    // `fit --add bump_stop` on the same record scans and frees the clearance as well, from the vehicle's 60 mm.
+    let d = std::env::temp_dir().join(format!("wheelload_measured_bench_bump_fit_{}", std::process::id()));
+    let (p, _) = b.write(&d);
+    let a = wheelload::analysis::add_effect::fit_with_effect(&experiment::load(&p).unwrap(), "bump_stop", &[]).unwrap();
+    let _ = std::fs::remove_dir_all(&d);
+    let i = a.names.iter().position(|n| n == "effects.bump_stop.stop.jounce_clearance").unwrap_or_else(|| panic!("{}", add_effect_report(&a)));
+    println!("{}", add_effect_report(&a));
+    assert!((a.values[i] - 0.032).abs() < 1e-3 && a.nrmse_after < 1.5 * w.nrmse_after, "{}", add_effect_report(&a));
+}
+
+/// The winner's shape parameter `key` (under `effects.<winner>.`).
+fn shape_of(dg: &Diagnosis, key: &str) -> (f64, f64) {
+    let w = dg.winner.as_ref().unwrap_or_else(|| panic!("{}", report(dg)));
+    let b = w.shape.iter().find(|s| s.name == format!("effects.{}.{key}", w.name)).unwrap_or_else(|| panic!("no {key}: {}", report(dg)));
+    (b.value, b.std_dev)
 }
 
 #[test]
-fn hidden_top_mount_is_named_and_not_taken_for_a_delay() {
-    let b = Bench { hidden: Hidden::DamperMount { stiffness: 4e5, damping: 200.0 }, seed: 104, ..Bench::default() };
-    let dg = run("mount", &b);
-    assert_named(&dg, "top_mount");
-    let d = &dg.sensors.delays[0];
-    assert!(d.delay_ms.abs() < 4.0 * d.std_ms.max(0.01), "{d}");
+fn hidden_top_mount_is_named_with_its_formulation_and_not_taken_for_a_delay() {
+    // A mount on the damper only, and one carrying spring and damper (a MacPherson strut's): each named as the
+    // top mount with the formulation it has, its refit within the floor.
+    for (hidden, carries_spring, seed) in
+        [(Hidden::DamperMount { stiffness: 4e5, damping: 200.0 }, 0.0, 104), (Hidden::StrutMount { stiffness: 4e5, damping: 200.0 }, 1.0, 108)]
+    {
+        let dg = run("mount", &Bench { hidden, seed, ..Bench::default() });
+        assert_named(&dg, "top_mount");
+        assert_eq!(shape_of(&dg, "mount.carries_spring").0, carries_spring, "{}", report(&dg));
+        let d = &dg.sensors.delays[0];
+        assert!(d.delay_ms.abs() < 4.0 * d.std_ms.max(0.01), "{d}");
+    }
 }
 
 #[test]

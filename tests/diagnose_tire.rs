@@ -63,7 +63,7 @@ fn control_tire_record_finds_no_missing_effect() {
 }
 
 #[test]
-fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_halves_the_error() {
+fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_reaches_the_noise_floor() {
     // Slip-angle steps at 0.5, 1 and 1.5 times the nominal load on a belt at 3 m/s: the force builds up over a
     // relaxation length that the hidden effect makes load dependent (shorter at low load, longer at high).
     let e =
@@ -73,7 +73,39 @@ fn hidden_load_dependent_relaxation_is_found_on_the_flat_track_and_its_refit_hal
     println!("{}", wheelload::analysis::add_effect::report(&a));
     let exponent = fitted(&a, "effects.tire_relaxation.amplitude");
     assert!((exponent - 1.0).abs() < 0.05, "relaxation exponent {exponent}");
-    assert!(a.nrmse_after <= 0.5 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    // The channels' delays re-tune too: without the effect they take up some of its lag (the re-tune's error
+    // falls), with it they are back at zero.
+    assert!(a.nrmse_after <= 0.6 * a.nrmse_retuned && a.nrmse_after <= 1.5 * floor(), "{} -> {}", a.nrmse_retuned, a.nrmse_after);
+    for (name, (x, sd)) in a.names.iter().zip(a.values.iter().zip(&a.std_dev)).filter(|(n, _)| n.ends_with("delay (ms)")) {
+        assert!(x.abs() < (4.0 * sd).max(0.05), "{name} {x} ± {sd}");
+    }
+}
+
+#[test]
+fn a_lagging_force_channel_is_reported_as_a_delay_and_not_taken_for_a_relaxation_nor_the_other_way_round() {
+    // The compared forces sampled 2 ms after the drives: the delay is estimated on each channel and nothing named.
+    let lagging =
+        wheelload::analysis::diagnose::diagnose(&load_flat_track("lag", FlatTrackData { lag_samples: 2, noise: NOISE, seed: 13, ..FlatTrackData::default() }))
+            .unwrap();
+    let text = wheelload::analysis::diagnose::report(&lagging);
+    println!("{text}");
+    assert!(lagging.winner.is_none() && lagging.verdict.starts_with("no missing effect"), "{text}");
+    assert_eq!(lagging.sensors.delays.len(), 3, "{text}");
+    for d in &lagging.sensors.delays {
+        assert!((d.delay_ms - 2.0).abs() < (4.0 * d.std_ms).max(0.05), "{d}");
+    }
+    // A hidden load-dependent relaxation without a lag: named, and the delays stay at zero.
+    let relaxation = wheelload::analysis::diagnose::diagnose(&load_flat_track(
+        "relaxation_no_lag",
+        FlatTrackData { hidden: &["effects.tire_relaxation.enabled=true"], noise: NOISE, seed: 14, ..FlatTrackData::default() },
+    ))
+    .unwrap();
+    let text = wheelload::analysis::diagnose::report(&relaxation);
+    println!("{text}");
+    assert_eq!(relaxation.winner.as_ref().map(|w| w.name.as_str()), Some("tire_relaxation"), "{text}");
+    for d in &relaxation.sensors.delays {
+        assert!(d.delay_ms.abs() < (4.0 * d.std_ms).max(0.05), "{d}");
+    }
 }
 
 #[test]

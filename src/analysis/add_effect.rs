@@ -16,6 +16,7 @@ use crate::analysis::fit::{fit, FitResult, FreeParam};
 use crate::analysis::keys::free_by_key;
 use crate::analysis::metrics::rms;
 use crate::analysis::problem::problem;
+use crate::analysis::shape_scan::{self, Shape};
 use crate::analysis::staging;
 use crate::model::vehicle::Vehicle;
 use serde::Serialize;
@@ -38,6 +39,9 @@ pub struct AddedFit {
     /// after on the whole record; empty for a one-stage fit.
     pub static_keys: Vec<String>,
     pub quasi_static_share: f64,
+    /// The effect's formulation switches as the refit chose them (`analysis::shape_scan`: each formulation is
+    /// refitted, the lowest error kept), by whole key.
+    pub formulation: Vec<(String, f64)>,
     #[serde(skip)]
     pub vehicle: Vehicle,
     /// The model before (re-tuned, no effect) and after (with the effect), for reports: the bench force (N), or
@@ -129,48 +133,82 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
     for k in &free_keys {
         free.push(free_by_key(s.base_vehicle(), k)?);
     }
-    let extra = |x: &[f64]| -> Vec<(String, f64)> { free_keys.iter().cloned().zip(x[n_fixed..].iter().copied()).collect() };
-    let added = |x: &[f64]| effect.map(|e| (e, x[nb]));
-    let what = effect.map_or("the freed parameters".to_string(), |e| format!("{e} added"));
-    // Two starts for the base parameters: where the re-tune left them and where the vehicle file has them. The
-    // re-tune bent them to mimic the missing effect (a softer torsion bar for a lash), and for an effect as far
-    // from linear as a freeplay the refit from there can stop in a local minimum; the lower error wins (one
-    // start when they coincide).
-    let mut from_given = free.clone();
-    for (p, v) in from_given.iter_mut().zip(&theta_given) {
-        p.start = p.inside(*v);
-    }
-    let full = |x: &[f64]| s.response(&x[..nb], added(x), &extra(x));
-    let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), AnalysisError> {
-        if staged {
-            Ok(fit_in_stages(exp, start, &full, &resid, s.segments()).map_err(|e| format!("{f}: staged refit with {what}: {e}"))?)
-        } else {
-            let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
-            Ok((r, Vec::new(), 0.0))
+    // The effect's scanned shape keys (`analysis::shape_scan`, as `diagnose` scans them): every formulation is
+    // refitted, with the continuous keys freed from the scan's best value unless `--free` names them.
+    let axes = match candidate {
+        Some(l) => shape_scan::axes(s.base_vehicle(), l.descriptor)?.into_iter().filter(|a| !free_keys.contains(&a.key)).collect(),
+        None => Vec::new(),
+    };
+    let formulations: Vec<Shape> = match effect.filter(|_| !axes.is_empty()) {
+        None => vec![Shape::new()],
+        Some(e) => {
+            let r0 = resid(&before);
+            let amplitude = free[nb].start;
+            shape_scan::variants(&axes, &mut |shape: &[(String, f64)]| {
+                let yj = s.response(&retune.values, Some((e, amplitude)), shape)?;
+                let d = drift.remove(&yj.iter().zip(&before).map(|(a, b)| a - b).collect::<Vec<_>>());
+                let (c, d2) = (d.iter().zip(&r0).map(|(a, b)| a * b).sum::<f64>(), d.iter().map(|a| a * a).sum::<f64>());
+                (d2 > 0.0).then(|| if c > 0.0 || candidate.is_some_and(|l| l.signed) { c * c / d2 } else { 0.0 })
+            })
+            .into_iter()
+            .map(|v| v.shape)
+            .collect()
         }
     };
-    let mut starts = vec![free.clone()];
-    if from_given.iter().zip(&free).any(|(a, b)| a.start != b.start) {
-        starts.push(from_given.clone());
-    }
-    // Dry friction sticks and slips, a lash opens and closes: on a slow sweep the stick-slip cycle's timing follows
-    // the compliance in series with the friction (the torsion bar on the steering rig), and a few per cent off it
-    // the misplaced cycles make the error a plateau. Measured on the steering rig with rack friction: flat at
-    // 2.4x the floor for the torsion bar 2–5 % soft, halving within 2 % of the truth, where the LM from the
-    // vehicle file's values sees no slope and stops in a far minimum (rack damping 3x its truth).
-    if candidate.is_some_and(|l| l.stick_slip()) {
-        starts.extend(scanned_start(&from_given, nb, &|x: &[f64]| full(x).map(|m| rms(&resid(&m)))));
-    }
-    let mut best: Option<(FitResult, Vec<String>, f64)> = None;
-    for start in &starts {
-        let r = run(start)?;
-        if best.as_ref().is_none_or(|b| r.0.rms_after < b.0.rms_after) {
-            best = Some(r);
+    let what = effect.map_or("the freed parameters".to_string(), |e| format!("{e} added"));
+    let added = |x: &[f64]| effect.map(|e| (e, x[nb]));
+    let mut best: Option<(FitResult, Vec<String>, f64, Shape)> = None;
+    for scanned in &formulations {
+        let n_shape = free.len();
+        let mut free = free.clone();
+        free.extend(shape_scan::free(&axes, scanned));
+        // The vehicle's keys beyond the base parameters and the amplitude: the freed ones, then the scanned shape.
+        let extra = |x: &[f64]| -> Vec<(String, f64)> {
+            let mut e: Vec<(String, f64)> = free_keys.iter().cloned().zip(x[n_fixed..n_shape].iter().copied()).collect();
+            e.extend(shape_scan::with_freed(&axes, scanned, &x[n_shape..]));
+            e
+        };
+        // Two starts for the base parameters: where the re-tune left them and where the vehicle file has them. The
+        // re-tune bent them to mimic the missing effect (a softer torsion bar for a lash), and for an effect as far
+        // from linear as a freeplay the refit from there can stop in a local minimum; the lower error wins (one
+        // start when they coincide).
+        let mut from_given = free.clone();
+        for (p, v) in from_given.iter_mut().zip(&theta_given) {
+            p.start = p.inside(*v);
+        }
+        let full = |x: &[f64]| s.response(&x[..nb], added(x), &extra(x));
+        let run = |start: &[FreeParam]| -> Result<(FitResult, Vec<String>, f64), AnalysisError> {
+            if staged {
+                Ok(fit_in_stages(exp, start, &full, &resid, s.segments()).map_err(|e| format!("{f}: staged refit with {what}: {e}"))?)
+            } else {
+                let r = fit(start, &mut |x: &[f64]| full(x).map(|m| resid(&m))).map_err(|e| format!("{f}: refit with {what}: {e}"))?;
+                Ok((r, Vec::new(), 0.0))
+            }
+        };
+        let mut starts = vec![free.clone()];
+        if from_given.iter().zip(&free).any(|(a, b)| a.start != b.start) {
+            starts.push(from_given.clone());
+        }
+        // Dry friction sticks and slips, a lash opens and closes: on a slow sweep the stick-slip cycle's timing
+        // follows the compliance in series with the friction (the torsion bar on the steering rig), and a few per
+        // cent off it the misplaced cycles make the error a plateau. Measured on the steering rig with rack
+        // friction: flat at 2.4x the floor for the torsion bar 2–5 % soft, halving within 2 % of the truth, where
+        // the LM from the vehicle file's values sees no slope and stops in a far minimum (rack damping 3x its truth).
+        if candidate.is_some_and(|l| l.stick_slip()) {
+            starts.extend(scanned_start(&from_given, nb, &|x: &[f64]| full(x).map(|m| rms(&resid(&m)))));
+        }
+        for start in &starts {
+            let (r, keys, share) = run(start)?;
+            if best.as_ref().is_none_or(|b| r.rms_after < b.0.rms_after) {
+                let shape = extra(&r.values);
+                best = Some((r, keys, share, shape));
+            }
         }
     }
-    let (r, static_keys, quasi_static_share) = best.expect("at least one start");
-    let after = s.response(&r.values[..nb], added(&r.values), &extra(&r.values)).ok_or_else(|| format!("{f}: refit model failed"))?;
-    let vehicle = s.vehicle(&r.values[..nb], added(&r.values), &extra(&r.values))?;
+    let (r, static_keys, quasi_static_share, extra) = best.expect("at least one start");
+    let formulation = extra.iter().filter(|(k, _)| axes.iter().any(|a| a.key == *k && a.refit.is_none())).cloned().collect();
+    let after = s.response(&r.values[..nb], added(&r.values), &extra).ok_or_else(|| format!("{f}: refit model failed"))?;
+    let vehicle = s.vehicle(&r.values[..nb], added(&r.values), &extra)?;
     Ok(AddedFit {
         effect: effect.unwrap_or_default().to_string(),
         names: r.names.clone(),
@@ -182,6 +220,7 @@ fn refit_with(exp: &Experiment, effect: Option<&str>, free_keys: &[String], stag
         termination: r.termination.clone(),
         static_keys,
         quasi_static_share,
+        formulation,
         vehicle,
         model_before: before,
         model_after: after,
@@ -292,6 +331,9 @@ pub fn report(a: &AddedFit) -> String {
         // tyre's own vertical damping once the ring carcass carries the load): say so rather than "± inf".
         let sd = if sd.is_finite() { format!("± {sd:.3e}") } else { "(no sensitivity: not identified by this record)".to_string() };
         s.push_str(&format!("  {n:<40} {v:>14.6} {sd}{stage}\n"));
+    }
+    for (k, v) in &a.formulation {
+        s.push_str(&format!("  {k:<40} {v:>14} (formulation: the lower error of each refitted)\n"));
     }
     // The fit's notes after the LM's own reason (of each stage, "…; then …"): parameters that ended on a bound,
     // rank deficiency, parameters without effect.

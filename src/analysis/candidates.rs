@@ -3,7 +3,7 @@
 //! parameter table), their typical size and the excitation that separates two look-alikes. Used by `diagnose`
 //! and `fit --add`.
 
-use crate::model::effects::{Descriptor, Probe, CATALOGUE};
+use crate::model::effects::{Descriptor, Grid, Probe, CATALOGUE};
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::params;
 use crate::rig::Rig;
@@ -23,10 +23,12 @@ pub struct CandidateEffect {
 }
 
 impl CandidateEffect {
-    /// A start amplitude strictly inside the bounds (the bounded LM needs one).
+    /// A start amplitude strictly inside the bounds (the bounded LM needs one), and a tenth of the span below the
+    /// upper bound: the LM's transform flattens the error near a bound, and a one-step amplitude that overshoots
+    /// (a blow-off's share at 1.17 of its 0..1) would start it where it cannot move.
     pub fn start(&self, a: f64) -> f64 {
         let span = self.max - self.min;
-        a.clamp(self.min + 1e-3 * span, self.max - 1e-3 * span)
+        a.clamp(self.min + 1e-3 * span, self.max - 0.1 * span)
     }
 
     /// Whether its response is not smooth in the parameters (dry friction, lash): see `Screening::stick_slip`.
@@ -77,9 +79,19 @@ pub fn separating(a: &str, b: &str) -> &'static str {
 /// their amplitudes carry its share. They re-tune with the base parameters in the next `diagnose` and in the
 /// next `fit --add` (FROLS re-estimates every selected term at each step; held at the first round's value, a
 /// bump stop fitted while the friction was missing kept 6 % too much and the third round read "not white").
+/// With each amplitude come the effect's scanned continuous shape keys (`Grid::Factors`): a bump stop's clearance
+/// fitted while the friction was missing is as biased as its amplitude (held, it left the amplitude 4.5 % low).
 pub fn added_effect_keys(v: &Vehicle, rig: Rig) -> Vec<String> {
     let default = Vehicle::default_car();
-    library(rig).iter().filter(|l| v.effect_enabled(l.name) && !default.effect_enabled(l.name)).map(|l| l.descriptor.amplitude_key()).collect()
+    let scanned = |l: &CandidateEffect| -> Vec<String> {
+        let scans = l.descriptor.screening.map_or(&[][..], |s| s.scan);
+        scans.iter().filter(|s| matches!(s.grid, Grid::Factors(_))).map(|s| format!("effects.{}.{}", l.name, s.key)).collect()
+    };
+    library(rig)
+        .iter()
+        .filter(|l| v.effect_enabled(l.name) && !default.effect_enabled(l.name))
+        .flat_map(|l| std::iter::once(l.descriptor.amplitude_key()).chain(scanned(l)))
+        .collect()
 }
 
 #[cfg(test)]
@@ -89,7 +101,7 @@ mod tests {
     #[test]
     fn each_rig_proposes_the_effects_its_records_reveal() {
         let names = |r: Rig| library(r).iter().map(|l| l.name).collect::<Vec<_>>();
-        assert_eq!(names(Rig::SuspensionBench), ["strut_friction", "bump_stop", "damper_asymmetry", "top_mount"]);
+        assert_eq!(names(Rig::SuspensionBench), ["strut_friction", "bump_stop", "damper_asymmetry", "top_mount", "damper_blow_off"]);
         assert_eq!(names(Rig::KcRig), ["kc_hysteresis"]);
         assert_eq!(names(Rig::TireRig), ["tire_relaxation", "carcass", "carcass_hysteresis"]);
         assert_eq!(names(Rig::SteeringRig), ["kingpin_friction", "rack_friction", "steering_assist", "steering_freeplay"]);

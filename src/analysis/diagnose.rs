@@ -21,8 +21,9 @@
 //!    catalogue's default) its orthogonalised response s̃ would score N_eff‖s̃‖²/(‖s̃‖² + Nσ̂²) ≤ 10.8 too, σ̂²
 //!    the sensor noise from the residual's first differences (one more simulation). Whiteness: Ljung–Box Q(20)
 //!    of the residual against χ²₂₀(0.99) = 37.6.
-//! 5. Verdict: once a candidate passes every guard, each screened candidate (physical sign, excited, κ ≥ 0.1;
-//!    the one-step LM test may understate dry friction, whose response is not linear in its amplitude) is
+//! 5. Verdict: once a candidate passes every guard, each screened candidate (physical sign, excited, κ ≥ 0.1,
+//!    above the noise; a dry friction or lash below it too, as the one-step LM test may understate an effect
+//!    whose response is not smooth in its amplitude) is
 //!    refitted by LM on (θ, α_j) from α̂_j, reporting α ± σ (σ̂²(JᵀJ)⁻¹, white-noise assumption), NRMSE
 //!    before/after and ΔBIC = N ln(SSE1/SSE0) + Δp ln N (Δp = 1); the refitted candidates rank by ΔBIC, the
 //!    lowest wins; a runner-up that also pays for itself and whose ΔBIC is within 10 of the winner's, counted
@@ -49,9 +50,11 @@
 //!
 //! Limits: one greedy step per call (a second round runs on the vehicle with the first effect added: candidates
 //! are the effects the vehicle lacks, and the amplitudes earlier rounds added re-tune with the base parameters);
-//! no anti-alias filter or transient drop (step 1 of §1); no shape grid
-//! (bump-stop clearance, LuGre pre-sliding stay at their vehicle values, so the Davies problem is ignored); σ and
-//! LM assume white noise (N_eff corrects LM only).
+//! no anti-alias filter or transient drop (step 1 of §1); only the shape keys a descriptor lists under `scan`
+//! are scanned before scoring (`analysis::shape_scan`: a bump stop's clearance, a blow-off's knee, a top mount's
+//! formulation; the best of M tries against the threshold at 1 − α/M, the refit freeing the continuous keys and
+//! refitting each formulation); a LuGre pre-sliding length stays at its vehicle value; σ and LM assume white
+//! noise (N_eff corrects LM only).
 //!
 //! References: Chen, Billings & Luo, Int. J. Control 50(5) 1989 (ERR/FROLS); Ljung, *System Identification*,
 //! 2nd ed. 1999, §16.6 (residual whiteness, Ljung–Box); score/LM test = N·R² of the residual on the
@@ -67,6 +70,7 @@ use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
 use crate::analysis::residual_tests::{self, ResidualTests};
 use crate::analysis::sensors::ChannelDelay;
+use crate::analysis::shape_scan::{self, Shape, ShapeAxis};
 use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -96,6 +100,9 @@ pub struct Candidate {
     pub lm: f64,
     /// Guard outcomes ("rejected: ..." makes it ineligible).
     pub flags: Vec<String>,
+    /// The scanned shape parameters at the values the scores above were taken at (`analysis::shape_scan`;
+    /// σ NaN: a scan gives none).
+    pub shape: Vec<BaseValue>,
 }
 
 /// LM refit of the winner.
@@ -111,6 +118,9 @@ pub struct Refit {
     pub holdout_ratio: f64,
     /// The base parameters as this refit left them.
     pub base: Vec<BaseValue>,
+    /// The effect's scanned shape parameters: those the refit freed with their σ, the formulation choices as the
+    /// scan picked them (σ NaN).
+    pub shape: Vec<BaseValue>,
     /// Refitted candidates the record cannot tell from this one: their fit is worse by less than the evidence
     /// threshold, 10, in ΔBIC counted with the effective samples of this refit's residual.
     pub look_alikes: Vec<String>,
@@ -231,19 +241,23 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
         free.push(free_by_key(&exp.vehicle, k)?);
     }
     let extra = |x: &[f64]| -> Vec<(String, f64)> { added.iter().cloned().zip(x[nb..].iter().copied()).collect() };
-    let model = |x: &[f64], effect: Option<(&str, f64)>| p.response(&x[..nb], effect, &extra(x));
+    let model = |x: &[f64], effect: Option<(&str, f64)>, shape: &[(String, f64)]| p.response(&x[..nb], effect, &[extra(x), shape.to_vec()].concat());
     let score = |m: &[f64]| p.score(m);
     let segments = p.segments();
     let y = p.measured();
     let holdout = held_out_blocks(y.len(), segments);
     let input = exp.meas.channel(&exp.spec.drive[0]).ok_or("diagnose: no drive channel")?;
     let more_noise = p.with_more_drive_noise();
-    let noisier = more_noise.as_ref().map(|(q, _)| move |x: &[f64], effect: Option<(&str, f64)>| q.response(&x[..nb], effect, &extra(x)));
+    let noisier = more_noise.as_ref().map(|(q, _)| {
+        move |x: &[f64], effect: Option<(&str, f64)>, shape: &[(String, f64)]| q.response(&x[..nb], effect, &[extra(x), shape.to_vec()].concat())
+    });
+    let shapes: Vec<Vec<ShapeAxis>> = library.iter().map(|l| shape_scan::axes(&exp.vehicle, l.descriptor)).collect::<Result<_, _>>()?;
     let mut d = osr(&Problem {
         file: &file,
         y,
         base: &free,
         library: &library,
+        shapes: &shapes,
         model: &model,
         score: &score,
         holdout: &holdout,
@@ -266,8 +280,8 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
     Ok(d)
 }
 
-/// ŷ(θ, optional (effect, amplitude)); None when that model cannot run.
-pub type ModelFn<'a> = dyn Fn(&[f64], Option<(&str, f64)>) -> Option<Vec<f64>> + 'a;
+/// ŷ(θ, optional (effect, amplitude), the effect's shape parameters by key); None when that model cannot run.
+pub type ModelFn<'a> = dyn Fn(&[f64], Option<(&str, f64)>, &[(String, f64)]) -> Option<Vec<f64>> + 'a;
 
 /// An identification problem for the OSR: measured y, the base parameters, the candidate effects, the model
 /// ŷ(θ, effect) on the same samples, and the error measure reported (NRMSE).
@@ -276,6 +290,8 @@ pub struct Problem<'a> {
     pub y: &'a [f64],
     pub base: &'a [FreeParam],
     pub library: &'a [CandidateEffect],
+    /// The scanned shape parameters of each library entry (`analysis::shape_scan`).
+    pub shapes: &'a [Vec<ShapeAxis>],
     pub model: &'a ModelFn<'a>,
     pub score: &'a dyn Fn(&[f64]) -> f64,
     /// Samples held out of the confirming refit (true), for the held-out check.
@@ -366,23 +382,26 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let (y, free) = (pb.y, pb.base);
     let n = y.len();
     let model = pb.model;
-    let base_model = |x: &[f64]| model(x, None);
+    let base_model = |x: &[f64]| model(x, None, &[]);
     // The slow sensor drift of each channel (`analysis::drift`), less what the base parameters make at their
     // start, is a nuisance estimated with them: every residual below has it removed.
     let start: Vec<f64> = free.iter().map(|p| p.start).collect();
     // (The candidates' shapes only matter where the record may choose the drift's degree.)
-    let candidate_shapes: Vec<Vec<f64>> =
-        if pb.drift_max_degree > drift::DRIFT_DEGREE { pb.library.iter().filter_map(|l| model(&start, Some((l.name, l.delta)))).collect() } else { Vec::new() };
+    let candidate_shapes: Vec<Vec<f64>> = if pb.drift_max_degree > drift::DRIFT_DEGREE {
+        pb.library.iter().filter_map(|l| model(&start, Some((l.name, l.delta)), &[])).collect()
+    } else {
+        Vec::new()
+    };
     let drift = drift::nuisance(y, &base_model, free, pb.segments, pb.drift_max_degree, &candidate_shapes)
         .ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
 
     // 1. Baseline re-tune.
-    let base_fit = fit(free, &mut |x: &[f64]| model(x, None).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
+    let base_fit = fit(free, &mut |x: &[f64]| base_model(x).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
     let theta0 = base_fit.values.clone();
     let baseline: Vec<BaseValue> =
         free.iter().zip(base_fit.values.iter().zip(&base_fit.std_dev)).map(|(p, (v, s))| BaseValue { name: p.name.clone(), value: *v, std_dev: *s }).collect();
-    let y0 = model(&theta0, None).ok_or_else(|| format!("{f}: diagnose: baseline model failed"))?;
+    let y0 = base_model(&theta0).ok_or_else(|| format!("{f}: diagnose: baseline model failed"))?;
     let r = resid(&y0);
     let sse0 = dot(&r, &r);
     let rnorm2 = sse0.max(1e-300);
@@ -404,7 +423,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     // record's noise gives its score (errors in the variables: a series compliance filters the noisy rate).
     let drive_noise = match pb.noisier {
         Some(noisier) => {
-            let yn = noisier(&theta0, None).ok_or_else(|| format!("{f}: diagnose: the model on the noisier drive failed"))?;
+            let yn = noisier(&theta0, None, &[]).ok_or_else(|| format!("{f}: diagnose: the model on the noisier drive failed"))?;
             Some((drift.remove(&y0.iter().zip(&yn).map(|(a, b)| a - b).collect::<Vec<_>>()), yn))
         }
         None => None,
@@ -464,15 +483,36 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let mut cands = Vec::new();
     let mut tildes = Vec::new();
     let mut not_identifiable = Vec::new();
-    for l in pb.library {
-        let yj = model(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
-        let s: Vec<f64> = yj.iter().zip(&y0).map(|(a, b)| (a - b) / l.delta).collect();
-        let st = project_out(&s);
+    // Per library entry, the shapes the scan kept for the refit (one per formulation, the best first).
+    let mut formulations: Vec<Vec<Shape>> = Vec::new();
+    for (l, axes) in pb.library.iter().zip(pb.shapes) {
+        // The shape the effect explains the most of the residual at (`analysis::shape_scan`), and the score
+        // threshold for the best of that many tries.
+        let sensitivity = |shape: &[(String, f64)]| -> Option<(Vec<f64>, Vec<f64>)> {
+            let yj = model(&theta0, Some((l.name, l.delta)), shape)?;
+            let s: Vec<f64> = yj.iter().zip(&y0).map(|(a, b)| (a - b) / l.delta).collect();
+            let st = project_out(&s);
+            Some((s, st))
+        };
+        let scanned = shape_scan::variants(axes, &mut |shape: &[(String, f64)]| {
+            let (_, st) = sensitivity(shape)?;
+            let (c, stn2) = (dot(&st, &r), dot(&st, &st));
+            (stn2 > 0.0).then(|| if l.signed || c > 0.0 { c * c / stn2 } else { 0.0 })
+        });
+        let tries = scanned.iter().map(|v| v.tries).sum();
+        let shape = scanned[0].shape.clone();
+        formulations.push(scanned.into_iter().map(|v| v.shape).collect());
+        let lm_threshold = if axes.is_empty() { LM_THRESHOLD } else { shape_scan::threshold(tries) };
+        let (s, st) = sensitivity(&shape).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
         let (sn2, stn2) = (dot(&s, &s), dot(&st, &st));
         let mut flags = Vec::new();
+        if !axes.is_empty() {
+            let at: Vec<String> = shape.iter().map(|(k, v)| format!("{k} = {v:.4}")).collect();
+            flags.push(format!("shape scanned over {tries} tries: {} (LM threshold {lm_threshold:.1} for the best of them)", at.join(", ")));
+        }
         let bias = match (&drive_noise, pb.noisier) {
             (Some((e, yn)), Some(noisier)) if stn2 > 0.0 => {
-                let yjn = noisier(&theta0, Some((l.name, l.delta))).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
+                let yjn = noisier(&theta0, Some((l.name, l.delta)), &shape).ok_or_else(|| format!("{f}: diagnose: candidate {} failed", l.name))?;
                 dot(&project_out(&yjn.iter().zip(yn).map(|(a, b)| (a - b) / l.delta).collect::<Vec<_>>()), e)
             }
             _ => 0.0,
@@ -497,11 +537,11 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         // (also where the channel's own response kept its drift in), the score falls to the noise. A drift of
         // half a cycle over a step steer's record (the channels themselves slow steps: no drift removed there)
         // otherwise gives a candidate at 0.2 % of its typical amplitude a ΔBIC of −83.
-        if lm > LM_THRESHOLD {
+        if lm > lm_threshold {
             let fast = slow.remove(&st);
             let (fn2, c_fast) = (dot(&fast, &fast), dot(&fast, &r_noise) - bias);
             let lm_fast = if fn2 > 0.0 { noise_n_eff * c_fast * c_fast / (fn2 * dot(&r_noise, &r_noise)).max(1e-300) } else { 0.0 };
-            if lm_fast <= LM_THRESHOLD {
+            if lm_fast <= lm_threshold {
                 flags.push(format!(
                     "rejected: slow evidence only (LM {lm_fast:.1} with the slow shapes removed, {lm:.1} with them): not told from a sensor drift on this record"
                 ));
@@ -518,28 +558,29 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             flags.push(format!("rejected: not identifiable with this data (indistinguishable from re-tuning the base parameters: κ {kappa:.3} < 0.1)"));
             not_identifiable.push(l.name.to_string());
         }
-        if lm <= LM_THRESHOLD && stn2 > 0.0 {
+        if lm <= lm_threshold && stn2 > 0.0 {
             // Absent, or too small for this record to show? The score the effect would get at its typical
             // amplitude (the catalogue's default), from its response there less what the re-tune absorbs.
             let typical = typical_amplitude(l.name);
-            let lm_typical = model(&theta0, Some((l.name, typical))).map(|yt| {
+            let lm_typical = model(&theta0, Some((l.name, typical)), &shape).map(|yt| {
                 let st = project_out(&yt.iter().zip(&y0).map(|(a, b)| a - b).collect::<Vec<_>>());
                 let signal = dot(&st, &st);
                 n_eff * signal / (signal + n as f64 * noise_var).max(1e-300)
             });
             match lm_typical {
-                Some(lt) if lt <= LM_THRESHOLD => {
+                Some(lt) if lt <= lm_threshold => {
                     flags.push(format!(
-                        "rejected: LM {lm:.1} <= {LM_THRESHOLD} (not above the noise); not identifiable with this data: at its typical amplitude {typical} it would score LM {lt:.1}"
+                        "rejected: LM {lm:.1} <= {lm_threshold:.1} (not above the noise); not identifiable with this data: at its typical amplitude {typical} it would score LM {lt:.1}"
                     ));
                     not_identifiable.push(l.name.to_string());
                 }
-                _ => flags.push(format!("rejected: LM {lm:.1} <= {LM_THRESHOLD} (not above the noise)")),
+                _ => flags.push(format!("rejected: LM {lm:.1} <= {lm_threshold:.1} (not above the noise)")),
             }
         }
         tildes.push(st);
         let amplitude_std = if stn2 > 0.0 { (noise_var / stn2 * n as f64 / n_eff).sqrt() } else { f64::NAN };
-        cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, amplitude_std, kappa, lm, flags });
+        let shape_values = shape.iter().map(|(k, v)| BaseValue { name: k.clone(), value: *v, std_dev: f64::NAN }).collect();
+        cands.push(Candidate { name: l.name.to_string(), err, amplitude: amp, amplitude_std, kappa, lm, flags, shape: shape_values });
     }
     // A candidate can fail two identifiability guards; it is listed once (its pushes are consecutive).
     not_identifiable.dedup();
@@ -547,9 +588,17 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     cands.sort_by(|a, b| b.err.total_cmp(&a.err));
     let eligible = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected"));
     // Screened: physical sign, excited, not absorbed by the re-tune; the LM test may still fail for effects
-    // whose one-step (linearised) score understates them (dry friction).
-    let screened = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected") && !s.starts_with("rejected: LM"));
+    // whose one-step (linearised) score understates them (dry friction and lash, `stick_slip`), which are refitted
+    // all the same. The others' responses are smooth in the amplitude (linear in it for most), so their score
+    // stands.
+    let stick_slip = |c: &Candidate| pb.library.iter().any(|l| l.name == c.name && l.stick_slip());
+    let screened = |c: &Candidate| !c.flags.iter().any(|s| s.starts_with("rejected") && !(s.starts_with("rejected: LM") && stick_slip(c)));
 
+    // A candidate's library entry and scanned shape keys.
+    let entry = |c: &Candidate| -> (&CandidateEffect, &[ShapeAxis]) {
+        let i = pb.library.iter().position(|l| l.name == c.name).expect("library entry");
+        (&pb.library[i], &pb.shapes[i])
+    };
     // 5. Confirm by refit: every screened candidate once one passes all guards; the lowest ΔBIC wins.
     // The outcome, at any of the three exits below, with the residual tests and what the record showed.
     macro_rules! diagnosis {
@@ -596,17 +645,32 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let nb = free.len();
     let nf = n as f64;
     let mut refits: Vec<(usize, Refit, f64)> = Vec::new();
-    for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
-        let lib = pb.library.iter().find(|l| l.name == c.name).expect("library entry");
-        let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
-        let free1 = with_amplitude(free, &theta0, lib, start);
-        let refit = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| resid(&m)))
+    // The refit of a candidate from one scanned shape: (θ, amplitude, the continuous shape keys) by LM, with its
+    // residual's effective samples and SSE.
+    let refit_from = |lib: &CandidateEffect, axes: &[ShapeAxis], scanned: &[(String, f64)], start: f64| -> Result<(Refit, f64, f64), AnalysisError> {
+        let mut free1 = with_amplitude(free, &theta0, lib, start);
+        free1.extend(shape_scan::free(axes, scanned));
+        let shape_at = |x: &[f64]| shape_scan::with_freed(axes, scanned, &x[nb + 1..]);
+        let refit = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb])), &shape_at(x)).map(|m| resid(&m)))
             .map_err(|e| format!("{f}: diagnose: refit of {}: {e}", lib.name))?;
-        let y1 = model(&refit.values[..nb], Some((lib.name, refit.values[nb]))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
+        let y1 = model(&refit.values[..nb], Some((lib.name, refit.values[nb])), &shape_at(&refit.values))
+            .ok_or_else(|| format!("{f}: diagnose: refit model failed"))?;
         let r1 = resid(&y1);
         let sse1 = dot(&r1, &r1).max(1e-300);
-        let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + nf.ln();
-        let refit = Refit {
+        // Δp: the amplitude and each freed shape parameter.
+        let delta_p = (free1.len() - nb) as f64;
+        let delta_bic = nf * (sse1 / sse0.max(1e-300)).ln() + delta_p * nf.ln();
+        let mut std_of_freed = refit.std_dev[nb + 1..].iter();
+        let shape = shape_at(&refit.values)
+            .into_iter()
+            .zip(axes)
+            .map(|((name, value), a)| BaseValue {
+                name,
+                value,
+                std_dev: if a.refit.is_some() { *std_of_freed.next().expect("σ of each freed key") } else { f64::NAN },
+            })
+            .collect();
+        let out = Refit {
             name: lib.name.to_string(),
             amplitude: refit.values[nb],
             std_dev: refit.std_dev[nb],
@@ -619,9 +683,40 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
                 .zip(refit.values.iter().zip(&refit.std_dev))
                 .map(|(p, (v, s))| BaseValue { name: p.name.clone(), value: *v, std_dev: *s })
                 .collect(),
+            shape,
             look_alikes: Vec::new(),
         };
-        refits.push((k, refit, effective_samples(&r1)));
+        Ok((out, effective_samples(&r1), sse1))
+    };
+    let mut formulation_flags: Vec<(usize, String)> = Vec::new();
+    for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
+        let (lib, axes) = entry(c);
+        let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
+        // Each formulation the scan kept is refitted, the one of lowest error is what the data support; for a
+        // candidate below the score threshold (refitted only because a linear score may understate it) the scan's
+        // best alone.
+        let mut tried: Vec<(Refit, f64, f64)> = Vec::new();
+        let kept = &formulations[pb.library.iter().position(|l| l.name == c.name).expect("library entry")];
+        let passes = !c.flags.iter().any(|s| s.starts_with("rejected: LM"));
+        for scanned in kept.iter().take(if passes { kept.len() } else { 1 }) {
+            tried.push(refit_from(lib, axes, scanned, start)?);
+        }
+        tried.sort_by(|a, b| a.2.total_cmp(&b.2));
+        if tried.len() > 1 {
+            let choice = |r: &Refit| r.shape.iter().filter(|b| b.std_dev.is_nan()).map(|b| format!("{} = {}", b.name, b.value)).collect::<Vec<_>>().join(", ");
+            // The evidence for the best against each other, in ΔBIC (same number of parameters) counted with the
+            // effective samples of the best's residual, as the look-alikes are.
+            let n_eff = tried[0].1;
+            let others: Vec<String> = tried[1..].iter().map(|(r, _, sse)| format!("{} (evidence {:.1})", choice(r), n_eff * (sse / tried[0].2).ln())).collect();
+            let told = tried[1..].iter().all(|(_, _, sse)| n_eff * (sse / tried[0].2).ln() >= 10.0);
+            let verdict = if told { "fits best" } else { "fits best, but by less than 10: the record hardly tells them apart" };
+            formulation_flags.push((k, format!("formulation: {} {verdict}, against {}", choice(&tried[0].0), others.join(", "))));
+        }
+        let (refit, n_eff, _) = tried.swap_remove(0);
+        refits.push((k, refit, n_eff));
+    }
+    for (k, msg) in formulation_flags {
+        cands[k].flags.push(msg);
     }
     for (k, r, _) in &refits {
         let c = &mut cands[*k];
@@ -657,12 +752,14 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let train = |m: &[f64]| -> Vec<f64> { resid(m).into_iter().zip(pb.holdout).filter(|(_, h)| !**h).map(|(v, _)| v).collect() };
     let held_sse = |m: &[f64]| -> f64 { resid(m).iter().zip(pb.holdout).filter(|(_, h)| **h).map(|(v, _)| v * v).sum() };
     let lib = pb.library.iter().find(|l| l.name == winner.name).expect("library entry");
-    let base_tr = fit(free, &mut |x: &[f64]| model(x, None).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
+    // (The shape held at the refit's values.)
+    let shape: Shape = winner.shape.iter().map(|b| (b.name.clone(), b.value)).collect();
+    let base_tr = fit(free, &mut |x: &[f64]| base_model(x).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out baseline: {e}"))?;
     let free1 = with_amplitude(free, &base_tr.values, lib, winner.amplitude);
-    let eff_tr =
-        fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb]))).map(|m| train(&m))).map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
-    let h0 = model(&base_tr.values, None).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
-    let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb])))
+    let eff_tr = fit(&free1, &mut |x: &[f64]| model(&x[..nb], Some((lib.name, x[nb])), &shape).map(|m| train(&m)))
+        .map_err(|e| format!("{f}: diagnose: held-out refit: {e}"))?;
+    let h0 = base_model(&base_tr.values).map(|m| held_sse(&m)).ok_or_else(|| format!("{f}: diagnose: held-out baseline failed"))?;
+    let h1 = model(&eff_tr.values[..nb], Some((lib.name, eff_tr.values[nb])), &shape)
         .map(|m| held_sse(&m))
         .ok_or_else(|| format!("{f}: diagnose: held-out refit failed"))?;
     winner.holdout_ratio = h1 / h0.max(1e-300);
@@ -670,9 +767,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         // Named as the missing effect only when its refit brings the error within the floor; else it is what
         // explains most, and the verdict says what is left and where.
         let x: Vec<f64> = winner.base.iter().map(|b| b.value).chain([winner.amplitude]).collect();
-        let r1 = resid(&model(&x[..nb], Some((lib.name, winner.amplitude))).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?);
+        let r1 = resid(&model(&x[..nb], Some((lib.name, winner.amplitude)), &shape).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?);
         let (verdict, unexplained) = if unexplained::explained(&r1) {
-            let mut verdict = format!("missing effect: {} (amplitude {:.4} ± {:.2e})", winner.name, winner.amplitude, winner.std_dev);
+            let mut verdict =
+                format!("missing effect: {} (amplitude {:.4} ± {:.2e}{})", winner.name, winner.amplitude, winner.std_dev, shape_text(&winner.shape));
             if !winner.look_alikes.is_empty() {
                 verdict.push_str(&format!(", or its look-alike {} (this record cannot tell them apart)", winner.look_alikes.join(" or ")));
             }
@@ -735,6 +833,14 @@ fn look_alikes(refits: &[(usize, Refit, f64)], n: f64) -> Vec<(usize, String, f6
         .filter(|(_, r, _)| r.delta_bic < -10.0)
         .map(|(k, r, _)| (*k, r.name.clone(), (r.delta_bic - best_dbic) * best_neff / n))
         .filter(|(_, _, evidence)| *evidence < 10.0)
+        .collect()
+}
+
+/// "; key = value ± σ, ..." of a refit's shape parameters ("" without any); a formulation choice without σ.
+pub fn shape_text(shape: &[BaseValue]) -> String {
+    shape
+        .iter()
+        .map(|b| if b.std_dev.is_nan() { format!("; {} = {}", b.name, b.value) } else { format!("; {} = {:.4} ± {:.1e}", b.name, b.value, b.std_dev) })
         .collect()
 }
 

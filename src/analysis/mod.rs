@@ -29,6 +29,7 @@ pub mod rainflow;
 pub mod report;
 pub mod residual_tests;
 pub mod sensors;
+pub mod shape_scan;
 pub mod spectrum;
 pub mod staging;
 pub mod study;

@@ -256,9 +256,12 @@ impl TireData<'_> {
 /// Flat-track measurements of the FL tyre with a hidden effect: the truth is `base` with the `hidden` settings
 /// (and the vertical stiffness and damping off, as [`TireData`]), rolling at `belt_speed` (m/s) through
 /// the rig's `cornering` program (slip-angle steps at 0.5, 1 and 1.5 FNOMIN), 1 kHz, white noise of `noise` ×
-/// the range (and drift) on the wheel-centre Fy, Fz and Mz. Written as `meas.csv`, `exp.toml`.
+/// the range (and drift) on the wheel-centre Fy, Fz and Mz, those channels sampled `lag_samples` steps after
+/// the drives (an acquisition skew: a whole-sample shift, not the diagnosis's interpolation). Written as
+/// `meas.csv`, `exp.toml`.
 pub struct FlatTrackData<'a> {
     pub hidden: &'a [&'a str],
+    pub lag_samples: usize,
     pub damping_mismatch: f64,
     pub stiffness_mismatch: f64,
     pub belt_speed: f64,
@@ -269,7 +272,7 @@ pub struct FlatTrackData<'a> {
 
 impl Default for FlatTrackData<'_> {
     fn default() -> Self {
-        Self { hidden: &[], damping_mismatch: 0.2, stiffness_mismatch: 0.04, belt_speed: 3.0, noise: 0.01, drift: DRIFT, seed: 1 }
+        Self { hidden: &[], lag_samples: 0, damping_mismatch: 0.2, stiffness_mismatch: 0.04, belt_speed: 3.0, noise: 0.01, drift: DRIFT, seed: 1 }
     }
 }
 
@@ -283,7 +286,8 @@ impl FlatTrackData<'_> {
         let pads = rig.program("cornering", dt)?;
         let out = rig.run(&pads, dt);
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        let mut cols: [Vec<f64>; 3] = [1, 2, 5].map(|q| out.iter().map(|s| s.wheel[q]).collect());
+        let lag = self.lag_samples;
+        let mut cols: [Vec<f64>; 3] = [1, 2, 5].map(|q| (0..out.len()).map(|k| out[k.saturating_sub(lag)].wheel[q]).collect());
         for c in &mut cols {
             add_noise_and_drift(c, self.noise, self.drift, &mut rng);
         }

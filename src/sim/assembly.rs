@@ -422,7 +422,7 @@ impl VehicleModel {
 
     /// What the suspension effects of corner i see at travel z, rate ż, over a step h.
     fn corner_motion(&self, i: usize, z: f64, zd: f64, h: f64) -> CornerMotion<'_> {
-        CornerMotion { index: i, travel: z, rate: zd, damper: &self.dampers[i], step: h }
+        CornerMotion { index: i, travel: z, rate: zd, damper: &self.dampers[i], spring: &self.springs[i], step: h }
     }
 
     /// Damper force at the wheel (N, + pushes the wheel down): the F–v table at MR·ż, or the damper path of an

@@ -11,17 +11,13 @@ use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::metrics::nrmse;
+use crate::analysis::problem::kept::Kept;
 use crate::analysis::problem::{EffectAt, RigProblem};
 use crate::analysis::sensors::{delayed, ChannelDelay, MAX_DELAY_MS};
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::rigs::suspension_bench;
-use std::cell::RefCell;
-
-/// Responses kept: the Jacobian perturbs each parameter once from the same point, so the unperturbed response
-/// must survive the two base-parameter perturbations in between.
-const KEPT: usize = 4;
 
 /// The delay parameter's name (ms).
 pub const DELAY_NAME: &str = "bench.force delay (ms)";
@@ -43,8 +39,8 @@ pub struct Bench {
     pub free: Vec<FreeParam>,
     /// The drive channel's name (the delay's report times the force against it).
     drive_name: String,
-    /// Undelayed responses by (θ without the delay, effect, extra), newest last.
-    kept: RefCell<Vec<(Vec<u64>, Vec<f64>)>>,
+    /// Undelayed responses by (θ without the delay, effect, extra).
+    kept: Kept,
 }
 
 /// The bench's drive: the experiment's travel channel smoothed and differentiated.
@@ -83,7 +79,7 @@ impl Bench {
             FreeParam::new(DELAY_NAME, 0.0, -MAX_DELAY_MS, MAX_DELAY_MS),
         ];
         let drive_name = exp.spec.drive[0].clone();
-        Ok(Bench { base, corner, travel, drive, dt: exp.dt, spring_key, damper_key, damper_table, y, free, drive_name, kept: RefCell::new(Vec::new()) })
+        Ok(Bench { base, corner, travel, drive, dt: exp.dt, spring_key, damper_key, damper_table, y, free, drive_name, kept: Kept::default() })
     }
 }
 
@@ -118,26 +114,11 @@ impl RigProblem for Bench {
     }
 
     fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>> {
-        let mut key: Vec<u64> = theta[..2].iter().chain(extra.iter().map(|(_, x)| x)).map(|x| x.to_bits()).collect();
-        if let Some((name, a)) = effect {
-            key.extend(name.bytes().map(u64::from));
-            key.push(a.to_bits());
-        }
-        let hit = self.kept.borrow().iter().find(|(k, _)| *k == key).map(|(_, y)| y.clone());
-        let undelayed = match hit {
-            Some(y) => y,
-            None => {
-                let v = self.vehicle(theta, effect, extra).ok()?;
-                let model = VehicleModel::new(&v, SteeringInput::Angle).ok()?;
-                let y = suspension_bench::run_with_rate(&model, self.corner, &self.drive.value, &self.drive.rate, self.dt);
-                let mut kept = self.kept.borrow_mut();
-                if kept.len() == KEPT {
-                    kept.remove(0);
-                }
-                kept.push((key, y.clone()));
-                y
-            }
-        };
+        let undelayed = self.kept.get_or(&theta[..2], effect, extra, || {
+            let v = self.vehicle(theta, effect, extra).ok()?;
+            let model = VehicleModel::new(&v, SteeringInput::Angle).ok()?;
+            Some(suspension_bench::run_with_rate(&model, self.corner, &self.drive.value, &self.drive.rate, self.dt))
+        })?;
         Some(delayed(&undelayed, self.dt, theta[2] * 1e-3))
     }
 
@@ -161,7 +142,7 @@ impl RigProblem for Bench {
         let noise: Vec<f64> = self.travel.iter().map(|_| sigma * crate::analysis::synthetic::normal(&mut rng)).collect();
         let noisier: Vec<f64> = self.travel.iter().zip(&noise).map(|(z, n)| z + n).collect();
         let drive = derive_as(&self.drive.how, &noisier, self.dt);
-        Some((Box::new(Bench { travel: noisier, drive, kept: RefCell::new(Vec::new()), ..self.clone() }), noise))
+        Some((Box::new(Bench { travel: noisier, drive, kept: Kept::default(), ..self.clone() }), noise))
     }
 
     fn drives(&self) -> Vec<Differentiator> {

@@ -7,6 +7,7 @@
 //!   and stacked).
 
 pub mod bench;
+pub mod kept;
 pub mod vehicle;
 
 use crate::analysis::differentiate::Differentiator;

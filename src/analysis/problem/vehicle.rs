@@ -13,7 +13,9 @@
 //!   candidates: kingpin and rack friction, the assist, freeplay.
 //! - `rig = "tire_rig"`: the wrench on the held rim against the pad motion; base: the scales on the tyre file's
 //!   vertical stiffness and damping `tire.vertical_stiffness_scale`, `tire.vertical_damping_scale`; candidates:
-//!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track).
+//!   the rigid-ring carcass and its hysteresis, the load-dependent relaxation (flat-track); and each compared
+//!   channel's delay against the drives (a sensor nuisance, `analysis::sensors`: a lagging force channel must not
+//!   pass for a relaxation, nor a relaxation for a lag), applied to the kept response without a new run.
 
 use crate::analysis::compare::simulate_with;
 use crate::analysis::error::AnalysisError;
@@ -21,7 +23,9 @@ use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::kc_fit;
 use crate::analysis::keys::free_by_key;
+use crate::analysis::problem::kept::Kept;
 use crate::analysis::problem::{EffectAt, RigProblem};
+use crate::analysis::sensors::{delayed, ChannelDelay, MAX_DELAY_MS};
 use crate::model::vehicle::Vehicle;
 
 pub struct VehicleProblem<'a> {
@@ -30,6 +34,10 @@ pub struct VehicleProblem<'a> {
     scales: Vec<f64>,
     pub y: Vec<f64>,
     pub base: Vec<FreeParam>,
+    /// How many of `base` are vehicle keys; the rest are the compared channels' delays (ms), in their order.
+    physical: usize,
+    /// Undelayed responses by (the vehicle keys' values, effect, extra).
+    kept: Kept,
 }
 
 impl<'a> VehicleProblem<'a> {
@@ -61,7 +69,12 @@ impl<'a> VehicleProblem<'a> {
                 FreeParam::new("steering.steer_gain", p.steering.steer_gain, 0.5 * p.steering.steer_gain, 2.0 * p.steering.steer_gain),
             ],
         };
-        Ok(Self { exp, base_vehicle, scales, y, base })
+        let physical = base.len();
+        let mut base = base;
+        if exp.spec.rig == Rig::TireRig {
+            base.extend(exp.spec.compare.iter().map(|c| FreeParam::new(delay_name(c), 0.0, -MAX_DELAY_MS, MAX_DELAY_MS)));
+        }
+        Ok(Self { exp, base_vehicle, scales, y, base, physical, kept: Kept::default() })
     }
 }
 
@@ -84,7 +97,7 @@ impl RigProblem for VehicleProblem<'_> {
         for (k, x) in extra {
             v.set_value(k, *x)?;
         }
-        for (k, x) in self.base.iter().zip(theta) {
+        for (k, x) in self.base.iter().zip(theta).take(self.physical) {
             v.set_value(&k.name, *x)?;
         }
         if let Some((name, a)) = effect {
@@ -95,13 +108,29 @@ impl RigProblem for VehicleProblem<'_> {
 
     /// Stacked, range-scaled model channels; None when the vehicle is invalid or the run fails.
     fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>> {
-        let v = self.vehicle(theta, effect, extra).ok()?;
-        let rec = simulate_with(self.exp, &v).ok()?;
-        let mut out = Vec::with_capacity(self.y.len());
-        for (c, s) in self.exp.spec.compare.iter().zip(&self.scales) {
-            out.extend(rec.channel(c)?.iter().map(|v| v * s));
+        let (keys, delays) = theta.split_at(self.physical.min(theta.len()));
+        let undelayed = self.kept.get_or(keys, effect, extra, || {
+            let v = self.vehicle(keys, effect, extra).ok()?;
+            let rec = simulate_with(self.exp, &v).ok()?;
+            let mut out = Vec::with_capacity(self.y.len());
+            for (c, s) in self.exp.spec.compare.iter().zip(&self.scales) {
+                out.extend(rec.channel(c)?.iter().map(|v| v * s));
+            }
+            Some(out)
+        })?;
+        if delays.is_empty() {
+            return Some(undelayed);
         }
-        Some(out)
+        let len = undelayed.len() / self.segments();
+        Some(undelayed.chunks(len).zip(delays).flat_map(|(seg, ms)| delayed(seg, self.exp.dt, ms * 1e-3)).collect())
+    }
+
+    fn delays(&self, theta: &[f64], std: &[f64]) -> Vec<ChannelDelay> {
+        let reference = self.exp.spec.drive.join(" and ");
+        let at = |v: &[f64], i: usize| v.get(self.physical + i).copied().unwrap_or(f64::NAN);
+        (0..self.base.len() - self.physical)
+            .map(|i| ChannelDelay { channel: self.exp.spec.compare[i].clone(), reference: reference.clone(), delay_ms: at(theta, i), std_ms: at(std, i) })
+            .collect()
     }
 
     /// RMS of the stacked range-normalised residual.
@@ -112,4 +141,9 @@ impl RigProblem for VehicleProblem<'_> {
     fn segments(&self) -> usize {
         self.exp.spec.compare.len()
     }
+}
+
+/// The delay parameter of a compared channel (ms).
+fn delay_name(channel: &str) -> String {
+    format!("{channel} delay (ms)")
 }

@@ -7,7 +7,7 @@
 //! Both scale with the amplitude; amplitude 0 or travel inside the free range gives exactly zero force.
 
 use crate::params::RelationError;
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Grid, Screening, ShapeScan};
 use crate::model::table::Table1;
 use crate::params;
 use crate::rig::Rig;
@@ -32,7 +32,11 @@ impl Effect for BumpStop {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening { shape: &["stop.jounce_clearance", "stop.hysteresis", "stop.rebound_clearance"], ..Screening::linear(&[Rig::SuspensionBench], 0.2) }),
+        screening: Some(Screening {
+            shape: &["stop.jounce_clearance", "stop.hysteresis", "stop.rebound_clearance"],
+            scan: &[ShapeScan { key: "stop.jounce_clearance", grid: Grid::Factors(&[0.2, 0.35, 0.5, 0.65, 0.8, 1.0, 1.3, 1.6]) }],
+            ..Screening::linear(&[Rig::SuspensionBench], 0.2)
+        }),
     };
     type Memory = ();
     /// The bumper's force–compression table.

@@ -40,6 +40,26 @@ pub struct LookAlike {
     pub separate_by: &'static str,
 }
 
+/// The values a shape parameter is scanned over before the effect is scored (`analysis::shape_scan`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grid {
+    /// Multiples of the vehicle file's value, kept within the parameter's bounds; the refit frees the parameter
+    /// within the grid's span.
+    Factors(&'static [f64]),
+    /// Alternative formulations by a switch's values (0/1): each is tried and the best kept; not refitted.
+    Choices(&'static [f64]),
+}
+
+/// A shape parameter the diagnosis does not take from the vehicle file: its value is scanned before the effect
+/// is scored (the catalogue's default may be far from the truth, and a bump stop touching at 32 mm shows nothing
+/// at the default 60 mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShapeScan {
+    /// Key under `effects.<name>.`.
+    pub key: &'static str,
+    pub grid: Grid,
+}
+
 /// How the diagnosis treats an effect (`analysis::diagnose`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Screening {
@@ -54,15 +74,17 @@ pub struct Screening {
     /// Keys (under `effects.<name>.`) of the parameters that shape the effect beyond its amplitude, which a
     /// refit may free (`fit --add NAME --free effects.NAME.KEY`).
     pub shape: &'static [&'static str],
+    /// The shape parameters scanned before scoring, in scan order (each at the best value of those before it).
+    pub scan: &'static [ShapeScan],
     pub look_alikes: &'static [LookAlike],
 }
 
 impl Screening {
     /// A candidate of the diagnosis of records of `rigs`, probed by a linear step in its amplitude; the rest at
-    /// their plain values (a positive amplitude, a smooth response, no shape parameters, no look-alikes), to be
+    /// their plain values (a positive amplitude, a smooth response, no shape parameters or scans, no look-alikes), to be
     /// changed with struct update syntax.
     pub const fn linear(rigs: &'static [Rig], step: f64) -> Self {
-        Screening { revealed_by: rigs, probe: Probe::Linear(step), sign: None, stick_slip: false, shape: &[], look_alikes: &[] }
+        Screening { revealed_by: rigs, probe: Probe::Linear(step), sign: None, stick_slip: false, shape: &[], scan: &[], look_alikes: &[] }
     }
 }
 

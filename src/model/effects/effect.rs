@@ -13,6 +13,7 @@ use super::descriptor::Descriptor;
 use super::memory::Memory;
 use crate::model::steering::SteeringParams;
 use crate::model::suspension::damper::Damper;
+use crate::model::suspension::spring::Spring;
 use crate::params::{Params, RelationError};
 
 /// A corner's suspension as its effects see it in one evaluation or after one step.
@@ -23,8 +24,9 @@ pub struct CornerMotion<'a> {
     /// Wheel travel (m, jounce +) and its rate (m/s).
     pub travel: f64,
     pub rate: f64,
-    /// The corner's damper (motion ratio and F–v table).
+    /// The corner's damper (motion ratio and F–v table) and spring.
     pub damper: &'a Damper,
+    pub spring: &'a Spring,
     /// The integration step the term is taken over, or that has just ended (s).
     pub step: f64,
 }

@@ -21,7 +21,7 @@ pub mod fancher;
 pub mod friction;
 pub mod memory;
 
-pub use descriptor::{Component, Descriptor, LookAlike, Probe, Screening, SignMeaning};
+pub use descriptor::{Component, Descriptor, Grid, LookAlike, Probe, Screening, ShapeScan, SignMeaning};
 pub use effect::{BuildContext, CornerMotion, Effect, RackMotion, Switch};
 use memory::Memory;
 
@@ -40,6 +40,7 @@ crate::effect_catalogue! {
     carcass: Carcass,
     carcass_hysteresis: CarcassHysteresis,
     force_transfer: ForceTransfer,
+    damper_blow_off: DamperBlowOff,
 }
 
 /// The descriptor of the effect of that name.

@@ -16,6 +16,14 @@
 //! s_e = s − sgn(s) g/2; inside the gap nothing is transmitted (F = 0, the rod does not move in the tube: v = the
 //! damper velocity of zero force, and s follows MR_d ż), so after each stroke reversal the damper force stays zero
 //! for a wheel travel of g/MR_d.
+//! Strut-carried mount (`mount.carries_spring`, a MacPherson strut's top mount): the spring sits on the strut
+//! and acts through the mount as well. With k_s the spring's rate at design (linearised about it) and the
+//! damper's motion ratio for both (coaxial), the spring is compressed by MR_d z − s less than the rigid mount's,
+//! and the strut balances k_s(MR_d z − s) + F_d(v) = k_t s + c_t ṡ (s from the static deflection under the
+//! preload, which keeps the mount closed: no clearance). The same solve with K = k_t + k_s in place of k_t and
+//! the term −k_s MR_d z: F_d(v) + c_t v = K s − k_s MR_d z + c_t MR_d ż, and the damper path gives the wheel
+//! MR_d (F_d(v) − k_s s) besides the spring's own force: quasi-statically the wheel rate is the series rate
+//! MR_d² k_s k_t/(k_s + k_t).
 //! Amplitude a scales the mount's compliance: k = k_t/a, c = c_t/a; a = 0 is the rigid mount, v = MR_d ż
 //! exactly, the model without the effect.
 //! Linear damper c_d, sine travel at ω: the series impedance Z = Z_d Z_t/(Z_d + Z_t) with Z_d = c_d and
@@ -24,12 +32,13 @@
 //! Parameters: stiffness k_t (N/m, axial, damper path), damping c_t (N s/m). Typical: 0.5–3 kN/mm; c_t from a
 //! rubber loss factor of 0.1–0.3 at 10–20 Hz, a few hundred N s/m.
 //! Limits: linear rubber (no progressive end stops in the mount), the strut friction, damper asymmetry and
-//! bump stop act in parallel with the mount (at MR_d ż), not through it; the spring path is rigid.
+//! bump stop act in parallel with the mount (at MR_d ż), not through it; the spring path is rigid unless the
+//! mount carries it.
 //! Residual signature: damper force too large and early at high frequency; error grows with frequency and with
 //! the damper force, ≈ F_d'(v)·Ḟ/k_t; zero in quasi-static strokes.
 
 use crate::params::RelationError;
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Grid, LookAlike, Screening, ShapeScan};
 use crate::model::corner::Corner;
 use crate::model::suspension::damper::Damper;
 use crate::params;
@@ -56,7 +65,10 @@ impl Effect for TopMount {
         split: true,
         acts_with: None,
         screening: Some(Screening {
-            shape: &["mount.stiffness", "mount.damping", "mount.clearance"],
+            shape: &["mount.stiffness", "mount.damping", "mount.clearance", "mount.carries_spring"],
+            // The mount's damping is not scanned: on a 1 kHz bench record it trades with the force channel's delay
+            // (the backward-Euler mount update lags by about half a step), and the refit drives it to its bound.
+            scan: &[ShapeScan { key: "mount.carries_spring", grid: Grid::Choices(&[0.0, 1.0]) }],
             look_alikes: &[LookAlike {
                 other: None,
                 separate_by: "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)",
@@ -69,6 +81,16 @@ impl Effect for TopMount {
     type Built = ();
 
     crate::effect_switch!();
+
+    fn validate(&self) -> Result<(), RelationError> {
+        if self.mount.carries_spring && self.mount.clearance > 0.0 {
+            return Err(RelationError::Rule {
+                key: "mount.clearance".into(),
+                rule: "must be 0 when mount.carries_spring is on (the spring's preload keeps a strut-carried mount closed)".into(),
+            });
+        }
+        Ok(())
+    }
 
     /// The series solve of damper and mount needs a unique damper velocity for each force.
     fn build(&self, ctx: &BuildContext) -> Result<(), RelationError> {
@@ -86,11 +108,11 @@ impl Effect for TopMount {
     }
 
     fn damper_force(&self, a: f64, mem: &[f64; 4], m: &CornerMotion) -> Option<f64> {
-        Some(m.damper.motion_ratio() * self.mount.damper_force(m.damper, a, mem[m.index], m.rate))
+        Some(m.damper.motion_ratio() * self.mount.damper_force(&self.mount.strut(m), a, mem[m.index]))
     }
 
     fn after_corner_step(&self, a: f64, mem: &mut [f64; 4], m: &CornerMotion) {
-        mem[m.index] = self.mount.deflection_after(m.damper, a, mem[m.index], m.rate, m.step);
+        mem[m.index] = self.mount.deflection_after(&self.mount.strut(m), a, mem[m.index], m.step);
     }
 }
 
@@ -100,7 +122,17 @@ params! {
         stiffness: f64 = 1.2e6 => real("N/m", 1e4, 1e9, "axial stiffness k_t of the damper-path mount (1.2 kN/mm)"),
         damping: f64 = 300.0 => real("N s/m", 1.0, 1e5, "axial damping c_t of the mount (rubber loss)"),
         clearance: f64 = 0.0 => real("m", 0.0, 0.02, "total axial free play g of the damper path (worn bushing, loose mount): no force while |s| < g/2"),
+        carries_spring: bool = false => flag("", 0.0, 1.0, "the mount carries the spring as well (a MacPherson strut's top mount): spring and damper act through it"),
     }
+}
+
+/// What the mount is in series with at one instant: the damper, the spring's rate at design along the strut
+/// (0 when the mount carries the damper only), and the strut's travel and rate.
+pub struct Strut<'a> {
+    pub damper: &'a Damper,
+    pub spring_rate: f64,
+    pub travel: f64,
+    pub rate: f64,
 }
 
 impl TopMountParams {
@@ -115,27 +147,36 @@ impl TopMountParams {
         (s.abs() >= half).then(|| s - half * s.signum())
     }
 
-    /// Damper force at the damper (N) through the mount of deflection `s` (held) at travel rate ż.
-    pub fn damper_force(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64) -> f64 {
-        let Some(se) = self.engaged(s) else { return 0.0 };
-        let (k, c) = self.scaled(amplitude);
-        let mr = damper.motion_ratio();
-        let v = damper.table().solve_plus_linear(c, k * se + c * mr * zdot);
-        damper.table().eval(v)
+    /// The strut of a corner's motion, with the spring when the mount carries it.
+    fn strut<'a>(&self, m: &CornerMotion<'a>) -> Strut<'a> {
+        let spring_rate = if self.carries_spring { m.spring.design_rate() } else { 0.0 };
+        Strut { damper: m.damper, spring_rate, travel: m.travel, rate: m.rate }
     }
 
-    /// Mount deflection after a step of `h` ending at travel rate ż (backward Euler; inside the gap the rod rests
-    /// in the tube at the damper's zero-force velocity).
-    pub fn deflection_after(&self, damper: &Damper, amplitude: f64, s: f64, zdot: f64, h: f64) -> f64 {
-        let mr = damper.motion_ratio();
+    /// Damper-path force at the damper (N) through the mount of deflection `s` (held): F_d(v), less the spring's
+    /// compression the mount takes (k_s s) when it carries the spring.
+    pub fn damper_force(&self, strut: &Strut, amplitude: f64, s: f64) -> f64 {
+        let Some(se) = self.engaged(s) else { return 0.0 };
+        let (k, c) = self.scaled(amplitude);
+        let mr = strut.damper.motion_ratio();
+        let ks = strut.spring_rate;
+        let v = strut.damper.table().solve_plus_linear(c, (k + ks) * se - ks * mr * strut.travel + c * mr * strut.rate);
+        strut.damper.table().eval(v) - ks * se
+    }
+
+    /// Mount deflection after a step of `h` ending at the strut's travel and rate (backward Euler; inside the gap
+    /// the rod rests in the tube at the damper's zero-force velocity).
+    pub fn deflection_after(&self, strut: &Strut, amplitude: f64, s: f64, h: f64) -> f64 {
+        let mr = strut.damper.motion_ratio();
         let Some(se) = self.engaged(s) else {
-            let v0 = damper.table().solve_plus_linear(1e-9, 0.0);
-            return s + h * (mr * zdot - v0);
+            let v0 = strut.damper.table().solve_plus_linear(1e-9, 0.0);
+            return s + h * (mr * strut.rate - v0);
         };
         let (k, c) = self.scaled(amplitude);
-        let b = c + k * h;
-        let v = damper.table().solve_plus_linear(b, k * se + b * mr * zdot);
-        s + h * (mr * zdot - v)
+        let ks = strut.spring_rate;
+        let b = c + (k + ks) * h;
+        let v = strut.damper.table().solve_plus_linear(b, (k + ks) * se - ks * mr * strut.travel + b * mr * strut.rate);
+        s + h * (mr * strut.rate - v)
     }
 }
 
@@ -150,12 +191,30 @@ mod tests {
         let d = Damper::new(&DamperParams::default()).unwrap();
         let tm = TopMountParams::default();
         let (h, zd) = (1e-3, 0.05);
+        let strut = Strut { damper: &d, spring_rate: 0.0, travel: 0.0, rate: zd };
         let mut s = 0.0;
         for _ in 0..2000 {
-            s = tm.deflection_after(&d, 1.0, s, zd, h);
+            s = tm.deflection_after(&strut, 1.0, s, h);
         }
         let rigid = d.table().eval(d.motion_ratio() * zd);
-        assert!((tm.damper_force(&d, 1.0, s, zd) - rigid).abs() < 1e-6 * rigid.abs());
+        assert!((tm.damper_force(&strut, 1.0, s) - rigid).abs() < 1e-6 * rigid.abs());
         assert!((s - rigid / tm.stiffness).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_strut_carried_mount_held_at_a_travel_gives_the_series_rate_of_spring_and_mount() {
+        // Held still at travel z, the mount creeps to s = k_s MR z/(k_s + k_t): the damper path then takes
+        // k_s s off the spring's force, and the wheel feels the series rate MR² k_s k_t/(k_s + k_t).
+        let d = Damper::new(&DamperParams::default()).unwrap();
+        let tm = TopMountParams { carries_spring: true, stiffness: 4e5, ..TopMountParams::default() };
+        let (ks, z, mr) = (26600.0, 0.02, d.motion_ratio());
+        let strut = Strut { damper: &d, spring_rate: ks, travel: z, rate: 0.0 };
+        let mut s = 0.0;
+        for _ in 0..20000 {
+            s = tm.deflection_after(&strut, 1.0, s, 1e-3);
+        }
+        let wheel = mr * (ks * mr * z + tm.damper_force(&strut, 1.0, s));
+        let series = mr * mr * ks * tm.stiffness / (ks + tm.stiffness) * z;
+        assert!((wheel - series).abs() < 1e-6 * series, "{wheel} vs {series}");
     }
 }

@@ -70,6 +70,13 @@ impl Spring {
         self.motion_ratio(z) * (self.preload + self.force_change(self.deflection(z)))
     }
 
+    /// The spring's rate at design (N/m of its own deflection), by central difference: what a mount in series
+    /// with it sees (`effects::top_mount`).
+    pub fn design_rate(&self) -> f64 {
+        let h = 1e-5;
+        (self.force_change(h) - self.force_change(-h)) / (2.0 * h)
+    }
+
     /// Wheel rate dF_w/dz at travel z (N/m), by central difference (used for reference formulas and docs).
     pub fn wheel_rate(&self, z: f64) -> f64 {
         let h = 1e-5;
