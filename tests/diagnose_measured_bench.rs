@@ -183,3 +183,25 @@ fn held_out_seeds() {
         assert_named(&run("held_out_friction", &Bench { hidden: friction, travel_noise: TRAVEL_NOISE, seed, ..Bench::default() }), "strut_friction");
     }
 }
+
+#[test]
+fn held_out_shapes_and_formulations() {
+    // Run once the scans and formulations were set, their outcome not tuned for: a bumper touching at 24 mm with a
+    // stiff linear onset, a strut-carried mount of other stiffness and damping, a blow-off at 0.18 m/s; each with
+    // travel noise and a force channel lagging by 0.4 ms.
+    let chain = |hidden, seed| Bench { hidden, travel_noise: TRAVEL_NOISE, delay: 0.4e-3, seed, ..Bench::default() };
+    let bump = run("held_out_bump", &chain(Hidden::PolynomialBumpStop { clearance: 0.024, k1: 6e4, k3: 2e8, hysteresis: 0.25 }, 401));
+    let mount = run("held_out_strut_mount", &chain(Hidden::StrutMount { stiffness: 6e5, damping: 400.0 }, 402));
+    let blow_off = run("held_out_blow_off", &chain(Hidden::Digressive { knee: 0.18, slope_ratio: 0.2 }, 403));
+    for dg in [&bump, &mount, &blow_off] {
+        println!("{}: {}", dg.verdict, dg.sensors.delays[0]);
+    }
+    assert_named(&bump, "bump_stop");
+    // The model's bumper table starts soft where this one has a stiff linear onset: the clearance moves earlier to
+    // make up for it (20.6 mm for 24), which the refit's σ (the noise's alone) does not cover.
+    println!("held-out clearance {:?} (truth 0.024)", shape_of(&bump, "stop.jounce_clearance"));
+    assert_named(&mount, "top_mount");
+    assert_eq!(shape_of(&mount, "mount.carries_spring").0, 1.0, "{}", report(&mount));
+    assert_named(&blow_off, "damper_blow_off");
+    assert!((shape_of(&blow_off, "knee").0 - 0.18).abs() < 0.05 * 0.18, "{}", report(&blow_off));
+}

@@ -507,7 +507,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         let (sn2, stn2) = (dot(&s, &s), dot(&st, &st));
         let mut flags = Vec::new();
         if !axes.is_empty() {
-            let at: Vec<String> = shape.iter().map(|(k, v)| format!("{k} = {v:.4}")).collect();
+            let at: Vec<String> = shape.iter().map(|(k, v)| format!("{k} = {}", significant(*v))).collect();
             flags.push(format!("shape scanned over {tries} tries: {} (LM threshold {lm_threshold:.1} for the best of them)", at.join(", ")));
         }
         let bias = match (&drive_noise, pb.noisier) {
@@ -840,8 +840,22 @@ fn look_alikes(refits: &[(usize, Refit, f64)], n: f64) -> Vec<(usize, String, f6
 pub fn shape_text(shape: &[BaseValue]) -> String {
     shape
         .iter()
-        .map(|b| if b.std_dev.is_nan() { format!("; {} = {}", b.name, b.value) } else { format!("; {} = {:.4} ± {:.1e}", b.name, b.value, b.std_dev) })
+        .map(
+            |b| {
+                if b.std_dev.is_nan() {
+                    format!("; {} = {}", b.name, b.value)
+                } else {
+                    format!("; {} = {} ± {:.1e}", b.name, significant(b.value), b.std_dev)
+                }
+            },
+        )
         .collect()
+}
+
+/// `x` with four significant digits in plain notation (a clearance of 0.03216 m, a pre-sliding of 0.0003956 m).
+fn significant(x: f64) -> String {
+    let decimals = if x == 0.0 || !x.is_finite() { 4 } else { (3 - x.abs().log10().floor() as i32).max(0) as usize };
+    format!("{x:.decimals$}")
 }
 
 /// The verdict of a record the model explains.

@@ -4,7 +4,7 @@
 
 use crate::params::RelationError;
 use super::friction::LuGreParams;
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Grid, LookAlike, Screening, ShapeScan};
 use crate::params;
 use crate::rig::Rig;
 
@@ -28,7 +28,9 @@ impl Effect for StrutFriction {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"], look_alikes: &[
+        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
+            scan: &[ShapeScan { key: "lugre.presliding", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0]) }],
+            look_alikes: &[
                 LookAlike {
                     other: Some("damper_asymmetry"),
                     separate_by: "sweeps at several amplitudes and frequencies (friction is rate-independent, asymmetry grows with compression speed)",
