@@ -13,11 +13,12 @@ use crate::model::effects::{Descriptor, Grid};
 use crate::model::vehicle::Vehicle;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 
-/// One scanned key of an effect: its whole key, the values tried, and its bounds in a refit (None: a choice
-/// between formulations, held at the scan's pick).
+/// One scanned key of an effect: its whole key, the vehicle's value, the values tried, and its bounds in a refit
+/// (None: a choice between formulations, held at the scan's pick).
 #[derive(Debug, Clone)]
 pub struct ShapeAxis {
     pub key: String,
+    pub at: f64,
     pub values: Vec<f64>,
     pub refit: Option<(f64, f64)>,
 }
@@ -44,7 +45,7 @@ pub fn axes(v: &Vehicle, d: &Descriptor) -> Result<Vec<ShapeAxis>, AnalysisError
             values.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * b.abs().max(1e-300));
             let refit = matches!(scan.grid, Grid::Factors(_))
                 .then(|| (values.iter().copied().fold(f64::INFINITY, f64::min), values.iter().copied().fold(f64::NEG_INFINITY, f64::max)));
-            Ok(ShapeAxis { key, values, refit: refit.filter(|(lo, hi)| hi > lo) })
+            Ok(ShapeAxis { key, at, values, refit: refit.filter(|(lo, hi)| hi > lo) })
         })
         .collect()
 }
@@ -63,20 +64,18 @@ pub struct Scanned {
     pub gain: f64,
 }
 
-/// Key-by-key scan: `gain(shape)` is what the effect explains of the residual at that shape (higher is better;
-/// None where the model does not run, skipped), tried over each key's grid in turn with the keys before it at
-/// their best values.
+/// Key-by-key scan from the vehicle's values: `gain(shape)` is what the effect explains of the residual at that
+/// shape (higher is better; None where the model does not run, skipped), tried over each key's grid in turn with
+/// the keys before it at their best values. A value replaces the one held only when it explains more, so an
+/// effect that explains nothing anywhere keeps the vehicle's shape.
 pub fn scan(axes: &[ShapeAxis], gain: &mut Gain) -> Scanned {
-    let mut shape: Shape = axes.iter().map(|a| (a.key.clone(), a.values[0])).collect();
-    let mut best = f64::NEG_INFINITY;
-    let mut tries = 0;
+    let mut shape: Shape = axes.iter().map(|a| (a.key.clone(), if a.values.len() == 1 { a.values[0] } else { a.at })).collect();
+    let mut best = gain(&shape).unwrap_or(f64::NEG_INFINITY);
+    let mut tries = 1;
     for (i, a) in axes.iter().enumerate() {
-        let mut pick = shape[i].1;
-        for &x in &a.values {
-            // The value the previous keys' scan ended at has been scored already.
-            if i > 0 && x == shape[i].1 && best > f64::NEG_INFINITY {
-                continue;
-            }
+        let held = shape[i].1;
+        let mut pick = held;
+        for &x in a.values.iter().filter(|&&x| x != held) {
             shape[i].1 = x;
             tries += 1;
             if let Some(g) = gain(&shape).filter(|g| *g > best) {
@@ -86,7 +85,7 @@ pub fn scan(axes: &[ShapeAxis], gain: &mut Gain) -> Scanned {
         }
         shape[i].1 = pick;
     }
-    Scanned { shape, tries: tries.max(1), gain: best }
+    Scanned { shape, tries, gain: best }
 }
 
 /// One scan per formulation: each combination of the choice keys' values held while the continuous keys are
@@ -150,13 +149,15 @@ mod tests {
     #[test]
     fn the_scan_finds_the_best_value_of_each_key_in_turn() {
         let axes = vec![
-            ShapeAxis { key: "a".into(), values: vec![0.0, 1.0], refit: None },
-            ShapeAxis { key: "b".into(), values: vec![1.0, 2.0, 3.0, 4.0], refit: Some((1.0, 4.0)) },
+            ShapeAxis { key: "a".into(), at: 0.0, values: vec![0.0, 1.0], refit: None },
+            ShapeAxis { key: "b".into(), at: 2.0, values: vec![1.0, 2.0, 3.0, 4.0], refit: Some((1.0, 4.0)) },
         ];
-        // Best at a = 1, b = 3.
+        // Best at a = 1, b = 3; from (0, 2): the start, a = 1, then b = 1, 3, 4.
         let s = scan(&axes, &mut |s: &[(String, f64)]| Some(s[0].1 - (s[1].1 - 3.0).powi(2)));
         assert_eq!(s.shape, vec![("a".to_string(), 1.0), ("b".to_string(), 3.0)]);
-        assert_eq!(s.tries, 2 + 3);
+        assert_eq!(s.tries, 1 + 1 + 3);
+        // Nothing explained anywhere: the vehicle's values stay.
+        assert_eq!(scan(&axes, &mut |_: &[(String, f64)]| Some(0.0)).shape, vec![("a".to_string(), 0.0), ("b".to_string(), 2.0)]);
         assert_eq!(free(&axes, &s.shape).len(), 1);
         assert_eq!(with_freed(&axes, &s.shape, &[2.5])[1].1, 2.5);
         // One variant per choice, each with its own scan of b, the better first.
