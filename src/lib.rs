@@ -6,6 +6,7 @@
 //! - [`rig`]: the kinds of experiment (test rigs and the vehicle), shared by the effect descriptors and the analysis.
 //! - [`model`]: the physics components (body, suspension, tire, steering, driveline, road).
 //! - [`sim`]: assembly of the full vehicle, the integrator, manoeuvres and drivers, recording.
+//! - [`output`]: which paths an output may replace.
 // `!(x > 0.0)` is how this crate rejects NaN together with the out-of-range values; `partial_cmp` spelled out
 // would hide that intent, not show it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -19,6 +20,7 @@ pub mod error;
 pub mod fmi;
 pub mod fmu;
 pub mod model;
+pub mod output;
 pub mod params;
 pub mod ports;
 pub mod rig;

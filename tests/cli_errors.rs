@@ -190,3 +190,31 @@ fn a_step_that_does_not_divide_the_driver_period_is_noted() {
     assert!(o.status.success() && out.exists(), "{err}");
     assert!(err.contains("the driver samples every 9.0000 ms"), "{err}");
 }
+
+#[test]
+fn an_output_that_is_not_a_regular_file_is_refused_and_a_symlink_is_followed() {
+    let dir = scratch("special_outputs");
+    let simulate = |out: &std::path::Path| wheelload().args(["simulate", "--maneuver", "ride_bump", "--quiet", "--out"]).arg(out).output().unwrap();
+    // A directory and a FIFO (made by coreutils' mkfifo) stay what they are.
+    let sub = dir.join("sub.csv");
+    std::fs::create_dir(&sub).unwrap();
+    let fifo = dir.join("pipe.csv");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    for (node, what) in [(&sub, "a directory"), (&fifo, "a FIFO")] {
+        let o = simulate(node);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(&node.display().to_string()) && err.contains(what), "{err}");
+        let t = std::fs::symlink_metadata(node).unwrap().file_type();
+        assert!(if what == "a directory" { t.is_dir() } else { !t.is_file() }, "{what} was replaced");
+    }
+    // A symlink to a regular file: the target gets the CSV, the link stays a link.
+    let target = dir.join("target.csv");
+    std::fs::write(&target, "old").unwrap();
+    let link = dir.join("link.csv");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let o = simulate(&link);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(std::fs::read_to_string(&target).unwrap().starts_with("time,"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -108,6 +108,7 @@ pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64
 /// Writes a zip of `entries` (path in the archive, bytes) to a temporary file beside `out` and renames it, so a
 /// failed write leaves no partial archive (FMUs and SSPs).
 pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Result<(), FmuError> {
+    let out = &crate::output::target(out).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })?;
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("zip"), std::process::id()));
     let zip_err = |e: &dyn std::fmt::Display| FmuError::Zip { path: tmp.clone(), problem: e.to_string() };

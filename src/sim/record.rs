@@ -239,9 +239,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RecordError> {
 }
 
 /// Write to `path` through a temporary file in the same directory, filled by `write`, and a rename; on any error
-/// the temporary file is removed and `path` is left as it was.
+/// the temporary file is removed and `path` is left as it was. `path` must be new or a regular file, or a symlink
+/// to one (its target is written: `crate::output::target`).
 pub fn write_atomic_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>) -> Result<(), RecordError> {
     let io = |cause| RecordError::Io { path: path.to_path_buf(), cause };
+    let path = &crate::output::target(path).map_err(io)?;
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
