@@ -516,7 +516,8 @@ pub fn to_documented_toml(p: &mut dyn Params, header: &str) -> String {
             self.line(key, value.to_string(), meta, false);
         }
         fn text(&mut self, key: &str, value: &mut String, meta: &Meta) {
-            self.line(key, format!("{value:?}"), meta, false);
+            // The toml crate's own quoting: any text is a valid TOML string (Rust's Debug escapes are not TOML).
+            self.line(key, toml::Value::String(value.clone()).to_string(), meta, false);
         }
     }
     fn write(node: &Node, out: &mut String) {

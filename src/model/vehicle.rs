@@ -228,6 +228,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn any_name_survives_a_round_trip_through_the_written_vehicle_file() {
+        for name in ["Golf\u{a0}VIII", "Citroën \"C4\" \\ 1.2", "車 — 試作\t1"] {
+            let mut v = Vehicle::default_car();
+            v.params.name = name.to_string();
+            let text = v.to_documented_toml();
+            let back = Vehicle::from_toml_str(&text, "round trip", None).unwrap_or_else(|e| panic!("{name:?}: {e}"));
+            assert_eq!(back.params.name, name);
+        }
+    }
+
+    #[test]
     fn a_relation_names_its_keys_from_the_top_of_the_tree() {
         let mut v = Vehicle::default_car();
         let limit = v.params.axle.rear.unsprung_mass;
