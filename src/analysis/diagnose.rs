@@ -70,6 +70,7 @@ use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
 use crate::analysis::residual_tests::{self, ResidualTests};
 use crate::analysis::sensors::ChannelDelay;
+use crate::analysis::free_curve::{self, CurveFit, FreeCurve};
 use crate::analysis::shape_scan::{self, Shape, ShapeAxis};
 use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
@@ -151,6 +152,9 @@ pub struct Diagnosis {
     /// Per compared channel, the baseline residual's autocorrelation and its cross-correlation with the drive,
     /// with their 99 % bands (`analysis::residual_tests`).
     pub residual_tests: Vec<ResidualTests>,
+    /// The base table freed point by point (`analysis::free_curve`), weighed against the best effect or the
+    /// baseline; `preferred`: the verdict is the curve's, no effect is named.
+    pub free_curve: Option<CurveFit>,
 }
 
 /// A re-tuned base parameter.
@@ -252,6 +256,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
         move |x: &[f64], effect: Option<(&str, f64)>, shape: &[(String, f64)]| q.response(&x[..nb], effect, &[extra(x), shape.to_vec()].concat())
     });
     let shapes: Vec<Vec<ShapeAxis>> = library.iter().map(|l| shape_scan::axes(&exp.vehicle, l.descriptor)).collect::<Result<_, _>>()?;
+    let curve = p.free_curve();
     let mut d = osr(&Problem {
         file: &file,
         y,
@@ -268,8 +273,10 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
         dt: exp.dt,
         noisier: noisier.as_ref().map(|m| m as &ModelFn),
         added_drive_noise: more_noise.as_ref().map(|(_, n)| n.as_slice()),
+        free_curve: curve.as_ref(),
     })?;
-    let base = d.winner.as_ref().map_or(&d.baseline, |w| &w.base);
+    let curve_base = d.free_curve.as_ref().filter(|c| c.preferred).map(|c| &c.base);
+    let base = d.winner.as_ref().map(|w| &w.base).or(curve_base).unwrap_or(&d.baseline);
     let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
     d.sensors.delays = p.delays(&values, &std);
     d.sensors.drives = p.drives();
@@ -309,6 +316,8 @@ pub struct Problem<'a> {
     /// noise.
     pub noisier: Option<&'a ModelFn<'a>>,
     pub added_drive_noise: Option<&'a [f64]>,
+    /// A base table the record may show a curve of other than the vehicle's (`analysis::free_curve`).
+    pub free_curve: Option<&'a FreeCurve>,
 }
 
 /// Held-out samples: every fourth of 40 blocks in each of `segments` equal stacked segments of `n` samples,
@@ -616,6 +625,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
                 sensors: Sensors { drift_degree: drift.degree, ..Sensors::default() },
                 unexplained: $unexplained,
                 residual_tests: residual_tests.clone(),
+                free_curve: None,
             }
         };
     }
@@ -638,9 +648,54 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         }
         (format!("{verdict}: {}", unexplained::verdict(None, &u)), Some(u))
     };
+    // The base's free curve weighed against a refit of SSE `sse_other` with `dp_other` parameters more than the
+    // baseline (`against`: its name): the diagnosis when the curve is preferred, else the curve's figures.
+    let weigh_curve = |against: &str, sse_other: f64, dp_other: usize| -> Result<Option<(CurveFit, Option<(String, Option<Unexplained>)>)>, AnalysisError> {
+        let Some(curve) = pb.free_curve else { return Ok(None) };
+        let refitted = curve
+            .refit(free, &theta0, &|x: &[f64], extra: &[(String, f64)]| model(x, None, extra).map(|m| resid(&m)))
+            .map_err(|e| format!("{f}: diagnose: refit of {} point by point: {e}", curve.table))?;
+        let r1 = &refitted.residual;
+        let sse1 = dot(r1, r1);
+        let evidence = free_curve::evidence(effective_samples(r1), sse1, refitted.delta_p, sse_other, dp_other);
+        let nf = n as f64;
+        let c = CurveFit {
+            table: curve.table.clone(),
+            points: refitted.points,
+            base: refitted.base,
+            nrmse_after: clean_score(r1),
+            delta_bic: nf * (sse1.max(1e-300) / sse0.max(1e-300)).ln() + refitted.delta_p as f64 * nf.ln(),
+            against: against.to_string(),
+            evidence,
+            preferred: evidence >= 10.0,
+        };
+        if !c.preferred {
+            return Ok(Some((c, None)));
+        }
+        let u = unexplained_of(r1, &r, 1.0 - sse1 / sse0.max(1e-300));
+        let within = unexplained::explained(r1);
+        let rest = (!within).then(|| unexplained::lives(&u));
+        let verdict = free_curve::verdict(&c, u.nrmse_before, u.floor, rest.as_deref());
+        Ok(Some((c, Some((verdict, (!within).then_some(u))))))
+    };
+    // No effect explains it: the residual's verdict, or the curve's when a curve other than the table fits.
+    macro_rules! residual_diagnosis {
+        ($cands:expr) => {{
+            let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
+            let mut d = diagnosis!($cands, None, verdict, unexplained);
+            if d.unexplained.is_some() {
+                if let Some((c, preferred)) = weigh_curve("baseline", sse0, 0)? {
+                    if let Some((verdict, unexplained)) = preferred {
+                        (d.verdict, d.unexplained) = (verdict, unexplained);
+                    }
+                    d.free_curve = Some(c);
+                }
+            }
+            d
+        }};
+    }
     if !cands.iter().any(eligible) {
-        let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
-        return Ok(diagnosis!(cands, None, verdict, unexplained));
+        return Ok(residual_diagnosis!(cands));
     }
     let nb = free.len();
     let nf = n as f64;
@@ -768,6 +823,20 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         // explains most, and the verdict says what is left and where.
         let x: Vec<f64> = winner.base.iter().map(|b| b.value).chain([winner.amplitude]).collect();
         let r1 = resid(&model(&x[..nb], Some((lib.name, winner.amplitude)), &shape).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?);
+        // Named only when it fits better than the base's table freed point by point.
+        let dp_winner = 1 + winner.shape.iter().filter(|b| !b.std_dev.is_nan()).count();
+        let curve = weigh_curve(&winner.name, dot(&r1, &r1), dp_winner)?;
+        if let Some((c, Some((verdict, unexplained)))) = curve {
+            let mut cands = cands;
+            cands[0].flags.push(format!("not named: {} point by point fits better (evidence {:.1})", c.table, c.evidence));
+            let mut d = diagnosis!(cands, None, verdict, unexplained);
+            d.free_curve = Some(c);
+            return Ok(d);
+        }
+        let mut cands = cands;
+        if let Some((c, _)) = &curve {
+            cands[0].flags.push(format!("fits better than {} point by point (evidence {:.1} for the curve)", c.table, c.evidence));
+        }
         let (verdict, unexplained) = if unexplained::explained(&r1) {
             let mut verdict =
                 format!("missing effect: {} (amplitude {:.4} ± {:.2e}{})", winner.name, winner.amplitude, winner.std_dev, shape_text(&winner.shape));
@@ -779,7 +848,9 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             let u = unexplained_of(&r1, &r, 1.0 - dot(&r1, &r1) / sse0.max(1e-300));
             (unexplained::verdict(Some(&winner.name), &u), Some(u))
         };
-        return Ok(diagnosis!(cands, Some(winner), verdict, unexplained));
+        let mut d = diagnosis!(cands, Some(winner), verdict, unexplained);
+        d.free_curve = curve.map(|(c, _)| c);
+        return Ok(d);
     }
     // Not confirmed: the candidate keeps its refit figures and says why; the verdict is the residual's.
     let mut cands = cands;
@@ -788,8 +859,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     } else {
         format!("not confirmed: the refit does not pay for it (ΔBIC = {:.1} >= -10)", winner.delta_bic)
     });
-    let (verdict, unexplained) = residual_verdict(noise_verdict(whiteness_q, input_q, input_threshold));
-    Ok(diagnosis!(cands, None, verdict, unexplained))
+    Ok(residual_diagnosis!(cands))
 }
 
 /// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their

@@ -19,6 +19,7 @@ pub mod error;
 pub mod experiment;
 pub mod fancher_fit;
 pub mod fit;
+pub mod free_curve;
 pub mod iso18571;
 pub mod kc_fit;
 pub mod keys;

@@ -141,16 +141,7 @@ fn band(r: &[f64], dt: f64, segments: usize) -> Option<Region> {
 /// The verdict's words for a best candidate that leaves the error above the floor, or for a residual nothing
 /// explains (`best` None).
 pub fn verdict(best: Option<&str>, u: &Unexplained) -> String {
-    let lives = if u.region.is_empty() {
-        "the rest is unexplained and spread over the record".to_string()
-    } else {
-        let parts: Vec<String> = u
-            .region
-            .iter()
-            .map(|r| format!("{} ({:.0} % of it in {:.0} % of the record)", r.description, 100.0 * r.energy_share, 100.0 * r.sample_share))
-            .collect();
-        format!("the rest is unexplained and lives where {}", parts.join(" and "))
-    };
+    let lives = lives(u);
     match best {
         Some(name) => format!(
             "{name} explains {:.0} % of the residual; NRMSE {:.4} -> {:.4} with the floor at {:.4}; {lives}",
@@ -160,6 +151,20 @@ pub fn verdict(best: Option<&str>, u: &Unexplained) -> String {
             u.floor
         ),
         None => format!("NRMSE {:.4} with the floor at {:.4}; {lives}", u.nrmse_before, u.floor),
+    }
+}
+
+/// Where the rest of the residual lives, in the verdict's words.
+pub fn lives(u: &Unexplained) -> String {
+    if u.region.is_empty() {
+        "the rest is unexplained and spread over the record".to_string()
+    } else {
+        let parts: Vec<String> = u
+            .region
+            .iter()
+            .map(|r| format!("{} ({:.0} % of it in {:.0} % of the record)", r.description, 100.0 * r.energy_share, 100.0 * r.sample_share))
+            .collect();
+        format!("the rest is unexplained and lives where {}", parts.join(" and "))
     }
 }
 

@@ -149,6 +149,11 @@ impl RigProblem for Bench {
         vec![self.drive.how.clone()]
     }
 
+    /// The damper's F–v points in place of its scale (base parameter 1).
+    fn free_curve(&self) -> Option<FreeCurve> {
+        Some(FreeCurve { table: self.damper_key.clone(), replaces: 1, values: self.damper_table.clone() })
+    }
+
     fn score(&self, model: &[f64]) -> f64 {
         nrmse(&self.y, model)
     }

@@ -14,6 +14,7 @@ use crate::analysis::differentiate::Differentiator;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
+use crate::analysis::free_curve::FreeCurve;
 use crate::analysis::sensors::ChannelDelay;
 use crate::model::vehicle::Vehicle;
 use bench::Bench;
@@ -57,6 +58,10 @@ pub trait RigProblem {
     /// How the measured drive channels were smoothed and differentiated.
     fn drives(&self) -> Vec<Differentiator> {
         Vec::new()
+    }
+    /// A base table the diagnosis may free point by point in place of a base scale (`analysis::free_curve`).
+    fn free_curve(&self) -> Option<FreeCurve> {
+        None
     }
 }
 
