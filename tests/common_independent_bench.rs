@@ -5,7 +5,8 @@
 //! own: a Dahl friction with a Stribeck peak (the model uses LuGre), a top mount in series with the damper
 //! integrated by a bisection at every sub-step (the model solves it its own way), the same mount carrying the spring
 //! as well (a MacPherson strut's), a digressive damper with a
-//! blow-off knee (the model has no such damper), a polynomial bump stop with its own hysteresis. The physics runs at
+//! blow-off knee (the model has no such damper), a polynomial bump stop with its own hysteresis, a damper with a
+//! hydraulic rebound stop (position-dependent). The physics runs at
 //! a tenth of the sample step.
 //! The measurement chain: white noise on the travel sensor (the drive) and on the force sensor, a force channel
 //! that lags the travel by a sub-sample delay, a gain error, an offset, and a slow drift of a chosen shape.
@@ -53,6 +54,13 @@ pub enum Hidden {
     Digressive {
         knee: f64,
         slope_ratio: f64,
+    },
+    /// A damper with a hydraulic rebound stop: below `travel` (m of wheel travel, rebound negative) its force is
+    /// `factor` times the curve's, blended over 2 mm (a position-dependent damper; neither the catalogue nor a
+    /// velocity curve has one).
+    ReboundStop {
+        travel: f64,
+        factor: f64,
     },
     /// A jounce bumper touching at `clearance` of wheel travel (m): F = (k1 s + k3 s³)(1 + h tanh(ż / 0.02 m/s))
     /// at the wheel, s the compression (N/m, N/m³, −).
@@ -165,7 +173,8 @@ pub struct Recorded {
 }
 
 impl Bench {
-    fn damper(&self, v: f64) -> f64 {
+    /// The damper's true force at damper velocity `v` (m/s), as the generator's physics uses it.
+    pub fn damper(&self, v: f64) -> f64 {
         let f: Vec<f64> = DAMPER_F.iter().map(|f| f * (1.0 + self.damper_mismatch)).collect();
         match self.hidden {
             Hidden::Digressive { knee, slope_ratio } if v.abs() > knee => {
@@ -205,6 +214,10 @@ impl Bench {
                     let f = self.damper(v) - k * mount;
                     mount += h * (vs - v);
                     f
+                }
+                Hidden::ReboundStop { travel, factor } => {
+                    let inside = 0.5 * (1.0 - ((z - travel) / 1e-3).tanh());
+                    self.damper(vs) * (1.0 + (factor - 1.0) * inside)
                 }
                 _ => self.damper(vs),
             };

@@ -8,7 +8,7 @@
 //! done, and their outcome was not tuned for.
 mod common_independent_bench;
 
-use common_independent_bench::{Bench, Drift, Hidden};
+use common_independent_bench::{Bench, Drift, Hidden, DAMPER_V};
 use wheelload::analysis::add_effect::report as add_effect_report;
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
 use wheelload::analysis::experiment;
@@ -103,27 +103,79 @@ fn assert_named(dg: &Diagnosis, effect: &str) {
 
 #[test]
 fn a_digressive_damper_is_named_with_its_knee() {
-    // Blow-off at 0.1 and at 0.25 m/s at the damper (the catalogue's knee: 0.3 m/s): above the knee the force
-    // rises at 10 % / 30 % of the slope just below it, a straight line where the model cuts a share of the table's rise.
-    for (knee, slope_ratio, seed) in [(0.1, 0.1, 105), (0.25, 0.3, 109)] {
-        let dg = run("digressive", &Bench { hidden: Hidden::Digressive { knee, slope_ratio }, seed, ..Bench::default() });
-        assert_named(&dg, "damper_blow_off");
-        let (k, sigma) = shape_of(&dg, "knee");
-        println!("knee {k:.4} ± {sigma:.1e} m/s (truth {knee})");
-        assert!((k - knee).abs() < 0.05 * knee, "{}", report(&dg));
+    // Blow-off at 0.25 m/s at the damper (the catalogue's knee: 0.15 m/s): above the knee the force rises at 30 %
+    // of the slope just below it, a straight line where the model cuts a share of the table's rise.
+    let (knee, slope_ratio) = (0.25, 0.3);
+    let dg = run("digressive", &Bench { hidden: Hidden::Digressive { knee, slope_ratio }, seed: 109, ..Bench::default() });
+    assert_named(&dg, "damper_blow_off");
+    let (k, sigma) = shape_of(&dg, "knee");
+    println!("knee {k:.4} ± {sigma:.1e} m/s (truth {knee})");
+    assert!((k - knee).abs() < 0.05 * knee, "{}", report(&dg));
+    // Weighed against the damper table freed point by point, the blow-off fits better.
+    let c = dg.free_curve.as_ref().unwrap_or_else(|| panic!("{}", report(&dg)));
+    assert!(!c.preferred && c.against == "damper_blow_off", "{c:?}");
+}
+
+/// The diagnosis reads a damper curve other than the table: the curve preferred, within 1.5x the floor, no
+/// effect named; its points by index (1-based) with σ.
+fn preferred_curve(dg: &Diagnosis) -> Vec<(usize, f64, f64)> {
+    let c = dg.free_curve.as_ref().filter(|c| c.preferred).unwrap_or_else(|| panic!("{}", report(dg)));
+    assert!(dg.winner.is_none() && dg.unexplained.is_none() && dg.verdict.starts_with("the damper's curve is not"), "{}", report(dg));
+    c.points
+        .iter()
+        .map(|p| {
+            let k: usize = p.name.rsplit('[').next().and_then(|i| i.trim_end_matches(']').parse().ok()).expect("a point key[k]");
+            (k, p.value, p.std_dev)
+        })
+        .collect()
+}
+
+#[test]
+fn a_blow_off_on_a_table_point_is_read_as_the_table_it_makes() {
+    // Blow-off at 0.1 m/s, a velocity of the table: the generator's digressive curve is then the table with other
+    // values beyond it, which the free curve fits exactly and the model's blow-off (a share of the table's rise
+    // cut) only nearly; the record supports the curve. Its points at the bench's velocities (0.1 and 0.3 m/s at
+    // the damper, both ways; the ±1 m/s points lie beyond the strokes) are the generator's forces within 2 %.
+    let b = Bench { hidden: Hidden::Digressive { knee: 0.1, slope_ratio: 0.1 }, seed: 105, ..Bench::default() };
+    let dg = run("digressive_on_a_point", &b);
+    for (k, value, sigma) in preferred_curve(&dg).into_iter().filter(|(k, _, _)| DAMPER_V[k - 1].abs() < 0.5) {
+        let truth = b.damper(DAMPER_V[k - 1]);
+        println!("F({:+.1} m/s) = {value:.1} ± {sigma:.1} N (truth {truth:.1})", DAMPER_V[k - 1]);
+        assert!((value - truth).abs() < 0.02 * truth.abs(), "point {k}: {value} against {truth}");
     }
 }
 
 #[test]
-fn a_progressive_damper_the_catalogue_lacks_is_not_named_and_its_region_is() {
+fn a_progressive_damper_the_catalogue_lacks_is_read_as_a_curve_other_than_the_table() {
     // Above 0.15 m/s at the damper the force rises at 3x the slope below it (an orifice-dominated valve): no
-    // effect of the catalogue makes a damper stiffer at speed.
+    // effect of the catalogue makes a damper stiffer at speed; the table freed point by point follows it. Its
+    // points cannot bend at 0.15 m/s, between them, but the curve they draw is progressive, where the vehicle's
+    // table is digressive: each way, the slope from 0.1 to 0.3 m/s is above the slope from rest to 0.1 m/s.
     let b = Bench { hidden: Hidden::Digressive { knee: 0.15, slope_ratio: 3.0 }, seed: 110, ..Bench::default() };
     let dg = run("progressive", &b);
+    let f = |k: usize| preferred_curve(&dg).into_iter().find(|p| p.0 == k).map(|p| p.1).expect("the point");
+    // Table indices: 2, 3 at −0.3, −0.1 m/s; 5, 6 at +0.1, +0.3 m/s.
+    let (rebound_low, rebound_high) = (f(3) / -0.1, (f(2) - f(3)) / -0.2);
+    let (bump_low, bump_high) = (f(5) / 0.1, (f(6) - f(5)) / 0.2);
+    println!("slopes: rebound {rebound_low:.0} -> {rebound_high:.0}, compression {bump_low:.0} -> {bump_high:.0} N s/m");
+    assert!(rebound_high > rebound_low && bump_high > bump_low, "{}", report(&dg));
+}
+
+#[test]
+fn a_position_dependent_damper_is_not_named_and_its_region_is() {
+    // A hydraulic rebound stop doubling the damping below 12 mm of rebound: neither an effect of the catalogue
+    // nor a velocity curve has it; the verdict says what is left and where.
+    let b = Bench { hidden: Hidden::ReboundStop { travel: -0.012, factor: 2.0 }, seed: 111, ..Bench::default() };
+    let dg = run("rebound_stop", &b);
     assert!(!dg.verdict.starts_with("missing effect"), "{}", report(&dg));
     let u = dg.unexplained.as_ref().unwrap_or_else(|| panic!("{}", report(&dg)));
-    assert!(u.region.first().is_some_and(|r| r.description.contains("rate above")), "{}", report(&dg));
-    assert!(dg.verdict.contains("with the floor at"), "{}", report(&dg));
+    assert!(dg.verdict.contains("with the floor at") && !u.region.is_empty(), "{}", report(&dg));
+    // Every region of the state named is one where the stop acts: fast strokes (the damper's force is large)
+    // or the rebound end, not the jounce end nor the reversals. (The stop's samples at speed, under 1 % of the
+    // record, are too few to be a region of their own.)
+    for r in u.region.iter().filter(|r| r.description.starts_with("susp.")) {
+        assert!(r.description.contains("rate above") || r.description.contains(" below -"), "{}", report(&dg));
+    }
 }
 
 #[test]

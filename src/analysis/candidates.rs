@@ -36,6 +36,11 @@ impl CandidateEffect {
         self.descriptor.screening.is_some_and(|s| s.stick_slip)
     }
 
+    /// Whether its force is a function of the damper's velocity alone: see `Screening::velocity_curve`.
+    pub fn velocity_curve(&self) -> bool {
+        self.descriptor.screening.is_some_and(|s| s.velocity_curve)
+    }
+
     fn of(d: &'static Descriptor, defaults: &[params::FlatParam]) -> Option<Self> {
         let s = d.screening?;
         let key = d.amplitude_key();

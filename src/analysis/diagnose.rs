@@ -66,11 +66,11 @@ use crate::analysis::drift;
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::Experiment;
 use crate::analysis::fit::{fit, FreeParam};
+use crate::analysis::free_curve::{self, CurveFit, FreeCurve};
 use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
 use crate::analysis::residual_tests::{self, ResidualTests};
 use crate::analysis::sensors::ChannelDelay;
-use crate::analysis::free_curve::{self, CurveFit, FreeCurve};
 use crate::analysis::shape_scan::{self, Shape, ShapeAxis};
 use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
@@ -650,7 +650,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     };
     // The base's free curve weighed against a refit of SSE `sse_other` with `dp_other` parameters more than the
     // baseline (`against`: its name): the diagnosis when the curve is preferred, else the curve's figures.
-    let weigh_curve = |against: &str, sse_other: f64, dp_other: usize| -> Result<Option<(CurveFit, Option<(String, Option<Unexplained>)>)>, AnalysisError> {
+    let weigh_curve = |against: &str, sse_other: f64, dp_other: usize| -> Result<Option<(CurveFit, Option<CurveVerdict>)>, AnalysisError> {
         let Some(curve) = pb.free_curve else { return Ok(None) };
         let refitted = curve
             .refit(free, &theta0, &|x: &[f64], extra: &[(String, f64)]| model(x, None, extra).map(|m| resid(&m)))
@@ -823,9 +823,13 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         // explains most, and the verdict says what is left and where.
         let x: Vec<f64> = winner.base.iter().map(|b| b.value).chain([winner.amplitude]).collect();
         let r1 = resid(&model(&x[..nb], Some((lib.name, winner.amplitude)), &shape).ok_or_else(|| format!("{f}: diagnose: refit model failed"))?);
-        // Named only when it fits better than the base's table freed point by point.
+        // A velocity curve is named only when it fits better than the base's table freed point by point; any
+        // effect that leaves the error above the floor is weighed against the table as well (a damper curve the
+        // catalogue lacks). An effect with memory (friction, a mount, a stop) that explains the record is no
+        // velocity curve's look-alike.
         let dp_winner = 1 + winner.shape.iter().filter(|b| !b.std_dev.is_nan()).count();
-        let curve = weigh_curve(&winner.name, dot(&r1, &r1), dp_winner)?;
+        let weighed = lib.velocity_curve() || !unexplained::explained(&r1);
+        let curve = if weighed { weigh_curve(&winner.name, dot(&r1, &r1), dp_winner)? } else { None };
         if let Some((c, Some((verdict, unexplained)))) = curve {
             let mut cands = cands;
             cands[0].flags.push(format!("not named: {} point by point fits better (evidence {:.1})", c.table, c.evidence));
@@ -861,6 +865,9 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     });
     Ok(residual_diagnosis!(cands))
 }
+
+/// The verdict and the unexplained rest when the free curve is preferred.
+type CurveVerdict = (String, Option<Unexplained>);
 
 /// The base parameters started at `at` and the effect's amplitude started at `start` (both moved inside their
 /// bounds): the free parameters of a refit with the effect.
@@ -974,6 +981,19 @@ pub fn report(d: &Diagnosis) -> String {
         s.push_str(&format!(
             "refit {}: amplitude {:.4} ± {:.2e}, NRMSE {:.4} -> {:.4}, ΔBIC {:.1}, held-out SSE ratio {:.3}\n",
             w.name, w.amplitude, w.std_dev, w.nrmse_before, w.nrmse_after, w.delta_bic, w.holdout_ratio
+        ));
+    }
+    if let Some(c) = &d.free_curve {
+        let points: Vec<String> = c.points.iter().map(|p| format!("{} = {:.1} ± {:.1}", p.name, p.value, p.std_dev)).collect();
+        s.push_str(&format!(
+            "{} point by point: NRMSE {:.4}, ΔBIC {:.1}, evidence {:.1} against {} ({}): {}\n",
+            c.table,
+            c.nrmse_after,
+            c.delta_bic,
+            c.evidence,
+            c.against,
+            if c.preferred { "preferred" } else { "not preferred" },
+            points.join(", ")
         ));
     }
     if !d.not_identifiable.is_empty() {

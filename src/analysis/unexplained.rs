@@ -6,8 +6,9 @@
 //!   white noise does not); a candidate explains the residual when its refit leaves rms(r) ≤ 1.5 σ̂; the
 //!   floor's NRMSE is the refit's NRMSE scaled by σ̂/rms(r).
 //! - Regions: the samples where |rate| is in its top fifth, in its bottom fifth (reversals, stick), the value in
-//!   its top or bottom tenth; a region is reported when it holds at least 1.5x its share of samples in
-//!   residual energy, the densest first (two at most).
+//!   its top or bottom quarter or tenth; a region is reported when it holds at least 1.5x its share of samples
+//!   in residual energy, a tenth only when its energy per sample is 1.5x its quarter's as well (the quarter is
+//!   then left out); the densest first (two at most).
 //! - Band: the Welch PSD of the residual; the band around its peak where the density stays above 3x its
 //!   median, when it holds at least a quarter of the energy.
 
@@ -75,20 +76,32 @@ pub fn regions(r: &[f64], name: &str, value: &[f64], rate: &[f64], dt: f64, segm
     let total: f64 = r.iter().map(|v| v * v).sum::<f64>().max(1e-300);
     let speed: Vec<f64> = rate.iter().map(|v| v.abs()).collect();
     let (fast, slow) = (quantile(&speed, 0.8), quantile(&speed, 0.2));
-    let (high, low) = (quantile(value, 0.9), quantile(value, 0.1));
-    let mut masks: Vec<(String, SampleTest)> = Vec::new();
+    // (description, the samples inside, the broader regions it refines)
+    let mut masks: Vec<(String, SampleTest, Vec<usize>)> = Vec::new();
     // A drive that holds still most of the record (a step steer's angle) has no fast or slow fifth to speak of.
     if fast > slow {
-        masks.push((format!("{name} rate above {fast:.3} /s"), Box::new(|k| speed[k] > fast)));
-        masks.push((format!("{name} rate below {slow:.3} /s (reversals)"), Box::new(|k| speed[k] < slow)));
+        masks.push((format!("{name} rate above {fast:.3} /s"), Box::new(|k| speed[k] > fast), Vec::new()));
+        masks.push((format!("{name} rate below {slow:.3} /s (reversals)"), Box::new(|k| speed[k] < slow), Vec::new()));
     }
-    if high > low {
-        masks.push((format!("{name} beyond {high:.4}"), Box::new(|k| value[k] > high)));
-        masks.push((format!("{name} below {low:.4}"), Box::new(|k| value[k] < low)));
+    // The value's outer quarters, then tenths (each refining its quarter; per side, the quarter's index).
+    let mut quarter: [Option<usize>; 2] = [None, None];
+    for q in [0.25, 0.1] {
+        let (high, low) = (quantile(value, 1.0 - q), quantile(value, q));
+        if high <= low {
+            continue;
+        }
+        for (side, (word, at)) in [("beyond", high), ("below", low)].into_iter().enumerate() {
+            let above = side == 0;
+            let refines = if q < 0.25 { quarter[side] } else { None };
+            masks.push((format!("{name} {word} {at:.4}"), Box::new(move |k| if above { value[k] > at } else { value[k] < at }), refines.into_iter().collect()));
+            if q == 0.25 {
+                quarter[side] = Some(masks.len() - 1);
+            }
+        }
     }
-    let mut found: Vec<(f64, Region)> = masks
-        .into_iter()
-        .filter_map(|(description, inside)| {
+    let stats: Vec<(f64, f64)> = masks
+        .iter()
+        .map(|(_, inside, _)| {
             let (mut energy, mut count) = (0.0, 0usize);
             for (k, v) in r.iter().enumerate() {
                 if inside(k % len) {
@@ -96,12 +109,23 @@ pub fn regions(r: &[f64], name: &str, value: &[f64], rate: &[f64], dt: f64, segm
                     count += 1;
                 }
             }
-            let (energy_share, sample_share) = (energy / total, count as f64 / r.len() as f64);
-            // A handful of samples holding a sliver of the residual says nothing (a step steer's angle is below
-            // its tenth quantile, 0, only where the sensor's noise dips).
-            (sample_share >= MIN_SHARE && energy_share >= MIN_SHARE && energy_share >= CONCENTRATED * sample_share)
-                .then(|| (energy_share / sample_share, Region { description, energy_share, sample_share }))
+            (energy / total, count as f64 / r.len() as f64)
         })
+        .collect();
+    let density = |i: usize| stats[i].0 / stats[i].1.max(1e-300);
+    // A handful of samples holding a sliver of the residual says nothing (a step steer's angle is below its
+    // tenth quantile, 0, only where the sensor's noise dips); a region that refines a broader one is named only
+    // where the residual concentrates in it further, by the same factor.
+    let concentrated = |i: usize| {
+        let (energy_share, sample_share) = stats[i];
+        sample_share >= MIN_SHARE && energy_share >= MIN_SHARE && energy_share >= CONCENTRATED * sample_share
+    };
+    let named: Vec<usize> = (0..masks.len()).filter(|&i| concentrated(i) && masks[i].2.iter().all(|&p| density(i) >= CONCENTRATED * density(p))).collect();
+    // The densest first, a broader region left out where one refining it is named.
+    let mut found: Vec<(f64, Region)> = named
+        .iter()
+        .filter(|&&i| !named.iter().any(|&j| masks[j].2.contains(&i)))
+        .map(|&i| (density(i), Region { description: masks[i].0.clone(), energy_share: stats[i].0, sample_share: stats[i].1 }))
         .collect();
     found.sort_by(|a, b| b.0.total_cmp(&a.0));
     let mut out: Vec<Region> = found.into_iter().take(2).map(|(_, r)| r).collect();
@@ -187,5 +211,24 @@ mod tests {
         assert!(regions[0].description.starts_with("susp.FL.travel rate above"), "{regions:?}");
         assert!(regions[0].energy_share > 0.9, "{regions:?}");
         assert!(!explained(&r));
+    }
+
+    #[test]
+    fn a_residual_on_one_side_of_the_travel_is_placed_there() {
+        // A sine sweep of the travel over ±20 mm at 0.5–4 Hz with a residual where the travel is below −12 mm and
+        // the rate above 0.1 m/s (a rebound stop in the damper): named by the travel's lower quarter (or tenth),
+        // not by the rate, the tenth of the record where the travel is below −12 mm (a quarter below −14 mm).
+        let dt = 1e-3;
+        let n = 40000;
+        let value: Vec<f64> = (0..n)
+            .map(|k| {
+                let t = k as f64 * dt;
+                0.02 * (2.0 * std::f64::consts::PI * (0.5 * t + 3.5 * t * t / 80.0)).sin()
+            })
+            .collect();
+        let rate = crate::sim::rigs::rate(&value, dt);
+        let r: Vec<f64> = (0..n).map(|k| if value[k] < -0.012 && rate[k].abs() > 0.1 { 3.0 * rate[k] } else { 0.0 }).collect();
+        let regions = regions(&r, "susp.FL.travel", &value, &rate, dt, 1);
+        assert!(regions[0].description.starts_with("susp.FL.travel below -0.01"), "{regions:?}");
     }
 }

@@ -10,6 +10,7 @@ use crate::analysis::differentiate::{derive, derive_as, Derived, Differentiator}
 use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
+use crate::analysis::free_curve::FreeCurve;
 use crate::analysis::metrics::nrmse;
 use crate::analysis::problem::kept::Kept;
 use crate::analysis::problem::{EffectAt, RigProblem};

@@ -28,7 +28,11 @@ impl Effect for DamperAsymmetry {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening { sign: Some(SignMeaning { positive: "Δc > 0, extra compression damping", negative: "Δc < 0, less compression damping than the table" }), ..Screening::linear(&[Rig::SuspensionBench], 100.0) }),
+        screening: Some(Screening {
+            sign: Some(SignMeaning { positive: "Δc > 0, extra compression damping", negative: "Δc < 0, less compression damping than the table" }),
+            velocity_curve: true,
+            ..Screening::linear(&[Rig::SuspensionBench], 100.0)
+        }),
     };
     type Memory = ();
     type Built = ();

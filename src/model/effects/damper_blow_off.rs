@@ -34,6 +34,7 @@ impl Effect for DamperBlowOff {
         screening: Some(Screening {
             scan: &[ShapeScan { key: "knee", grid: Grid::Factors(&[0.33, 0.5, 0.7, 1.0, 1.4, 2.0]) }],
             shape: &["knee"],
+            velocity_curve: true,
             look_alikes: &[LookAlike { other: Some("strut_friction"), separate_by: "strokes at several damper-velocity amplitudes (a blow-off acts only above its knee, friction at every reversal)" }],
             ..Screening::linear(&[Rig::SuspensionBench], 0.2)
         }),

@@ -77,14 +77,27 @@ pub struct Screening {
     /// The shape parameters scanned before scoring, in scan order (each at the best value of those before it).
     pub scan: &'static [ShapeScan],
     pub look_alikes: &'static [LookAlike],
+    /// Its force is a function of the damper's velocity alone, as a damper table of other values is: the
+    /// diagnosis names it only when it fits better than the table freed point by point (`analysis::free_curve`).
+    pub velocity_curve: bool,
 }
 
 impl Screening {
     /// A candidate of the diagnosis of records of `rigs`, probed by a linear step in its amplitude; the rest at
-    /// their plain values (a positive amplitude, a smooth response, no shape parameters or scans, no look-alikes), to be
+    /// their plain values (a positive amplitude, a smooth response, no shape parameters or scans, no look-alikes, not a
+    /// velocity curve), to be
     /// changed with struct update syntax.
     pub const fn linear(rigs: &'static [Rig], step: f64) -> Self {
-        Screening { revealed_by: rigs, probe: Probe::Linear(step), sign: None, stick_slip: false, shape: &[], scan: &[], look_alikes: &[] }
+        Screening {
+            revealed_by: rigs,
+            probe: Probe::Linear(step),
+            sign: None,
+            stick_slip: false,
+            shape: &[],
+            scan: &[],
+            look_alikes: &[],
+            velocity_curve: false,
+        }
     }
 }
 
