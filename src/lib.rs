@@ -19,6 +19,7 @@ pub mod cli;
 pub mod error;
 pub mod fmi;
 pub mod fmu;
+pub mod input;
 pub mod model;
 pub mod output;
 pub mod params;

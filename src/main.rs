@@ -208,8 +208,50 @@ enum Command {
     },
 }
 
+/// The files a command reads as its command line names them, the files it writes and the directories it writes
+/// into, for the output transaction (`wheelload::output::begin`).
+fn paths(c: &Command) -> (Vec<PathBuf>, Vec<PathBuf>, Vec<PathBuf>) {
+    let some = |p: &[&Option<PathBuf>]| -> Vec<PathBuf> { p.iter().filter_map(|p| (*p).clone()).collect() };
+    // A manoeuvre, road or rig argument is a file when one of that name exists (else a built-in's name).
+    let file = |name: &str| -> Option<PathBuf> { Path::new(name).is_file().then(|| PathBuf::from(name)) };
+    match c {
+        Command::Simulate { vehicle, maneuver, out, json, .. } => {
+            ([some(&[vehicle]), file(maneuver).into_iter().collect()].concat(), [vec![out.clone()], some(&[json])].concat(), vec![])
+        }
+        Command::Export { vehicle, road_from, split, out, json, .. } => {
+            let inputs = [some(&[vehicle]), road_from.as_deref().and_then(file).into_iter().collect()].concat();
+            // An export of several FMUs writes into a directory.
+            if *split || out.is_dir() {
+                (inputs, some(&[json]), vec![out.clone()])
+            } else {
+                (inputs, [vec![out.clone()], some(&[json])].concat(), vec![])
+            }
+        }
+        Command::Params { vehicle } => (some(&[vehicle]), vec![], vec![]),
+        Command::Rig { vehicle, input, out, json, .. } => (some(&[vehicle, input]), [vec![out.clone()], some(&[json])].concat(), vec![]),
+        Command::Study { vehicle, maneuver, out, json, .. } => ([some(&[vehicle]), file(maneuver).into_iter().collect()].concat(), some(&[out, json]), vec![]),
+        Command::Fit { rig, vehicle, quasi_static, dynamic, input, out, json, .. } => {
+            let inputs = [file(rig).into_iter().collect(), some(&[vehicle, input]), quasi_static.clone(), dynamic.clone()].concat();
+            (inputs, some(&[out, json]), vec![])
+        }
+        Command::Report { experiment, out, json, .. } => (vec![experiment.clone()], [vec![out.clone()], some(&[json])].concat(), vec![]),
+        Command::Demo { out, json } => (vec![], some(&[json]), vec![out.clone()]),
+        Command::Compare { experiment, json } | Command::Diagnose { experiment, json } => (vec![experiment.clone()], some(&[json]), vec![]),
+        Command::Effects | Command::Maneuvers { .. } => (vec![], vec![], vec![]),
+    }
+}
+
+fn refs(v: &[PathBuf]) -> Vec<&Path> {
+    v.iter().map(PathBuf::as_path).collect()
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let (inputs, files, dirs) = paths(&cli.command);
+    if let Err(e) = wheelload::output::begin(&refs(&inputs), &refs(&files), &refs(&dirs)) {
+        eprintln!("error: {e}");
+        return ExitCode::FAILURE;
+    }
     let result = match cli.command {
         Command::Simulate { vehicle, maneuver, set, out, json, sample_rate, quiet } => cli::simulate::run(&cli::simulate::Args {
             vehicle: vehicle.as_deref(),
@@ -282,6 +324,9 @@ fn main() -> ExitCode {
         }),
         Command::Maneuvers { show } => cli::maneuvers(show.as_deref()),
     };
+    // Every output is committed together, or none is.
+    let committed = wheelload::output::finish(result.is_ok());
+    let result = result.and_then(|()| committed.map_err(|e| e.to_string().into()));
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

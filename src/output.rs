@@ -1,10 +1,17 @@
-//! Where a command's output may go. An output replaces only what it is meant to: a new path or a regular file. A
-//! symlink is followed (its target is replaced, the link kept); a directory, device, FIFO or socket is refused, as
-//! is a symlink to nothing, since writing through a temporary file and a rename would replace the node itself
-//! (run as root, a character device became a regular file).
-
+//! Where a command's outputs go, and when. An output replaces only what it is meant to: a new path or a regular
+//! file. A symlink is followed (its target is replaced, the link kept); a directory, device, FIFO or socket is
+//! refused, as is a symlink to nothing, since writing through a temporary file and a rename would replace the node
+//! itself (run as root, a character device became a regular file).
+//!
+//! A command's outputs are one transaction (`begin` … `finish`): `begin` checks every output location before any
+//! work (a directory that exists, a new or regular file, none an input the command names, none named twice);
+//! each output is then written to a temporary file beside its target, checked once more against every file the
+//! command has read (`crate::input`: a measurement CSV its experiment names, too); `finish` renames them all
+//! over their targets when the command succeeded, or removes them, and the directories it created, when it
+//! failed. Without a transaction (library use) an output is renamed as soon as it is written.
 use std::io;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// The file an output at `path` replaces: `path` when it is new or a regular file, a symlink's final target when
 /// that is a regular file; an `InvalidInput` error naming the path and what it is otherwise.
@@ -25,6 +32,175 @@ pub fn target(path: &Path) -> io::Result<PathBuf> {
     } else {
         Err(refuse(kind(&own)))
     }
+}
+
+/// The outputs of the command under way: the staged files (temporary, target) and the directories it created.
+#[derive(Default)]
+struct Pending {
+    staged: Vec<(PathBuf, PathBuf)>,
+    created: Vec<PathBuf>,
+    /// The output files `begin` was given, resolved.
+    planned: Vec<PathBuf>,
+}
+
+static PENDING: Mutex<Option<Pending>> = Mutex::new(None);
+
+fn pending() -> std::sync::MutexGuard<'static, Option<Pending>> {
+    PENDING.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn invalid(path: &Path, what: String) -> io::Error {
+    io::Error::new(io::ErrorKind::InvalidInput, format!("{}: {what}", path.display()))
+}
+
+/// That an output is an input, naming the file when the output names it otherwise (a link, another spelling).
+fn an_input(path: &Path, resolved: &Path) -> String {
+    let link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if !link && path.file_name() == resolved.file_name() {
+        "is an input of this command: name another output".into()
+    } else {
+        format!("is an input of this command ({}): name another output", resolved.display())
+    }
+}
+
+/// The resolved path an output at `path` writes: its target (`target`) with the directory resolved; the
+/// directory must exist.
+fn resolved(path: &Path) -> io::Result<PathBuf> {
+    let t = target(path).map_err(|e| invalid(path, e.to_string()))?;
+    let name = t.file_name().ok_or_else(|| invalid(path, "not a file name".into()))?;
+    let dir = match t.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let dir = std::fs::canonicalize(dir).map_err(|e| invalid(path, format!("its directory {}: {e}", dir.display())))?;
+    if !dir.is_dir() {
+        return Err(invalid(path, format!("{} is not a directory", dir.display())));
+    }
+    Ok(dir.join(name))
+}
+
+/// Opens a command's transaction: every output file and output directory is checked before any work (see the
+/// module doc); the inputs named are noted as read (`crate::input`).
+pub fn begin(inputs: &[&Path], files: &[&Path], dirs: &[&Path]) -> io::Result<()> {
+    *pending() = None;
+    for i in inputs {
+        crate::input::note(i).map_err(|e| invalid(i, e.to_string()))?;
+    }
+    let mut seen: Vec<(PathBuf, &Path)> = Vec::new();
+    for f in files {
+        let r = resolved(f)?;
+        if crate::input::was_read(&r) {
+            return Err(invalid(f, an_input(f, &r)));
+        }
+        if let Some((_, other)) = seen.iter().find(|(s, _)| *s == r) {
+            return Err(invalid(f, format!("is named twice as an output (also as {})", other.display())));
+        }
+        seen.push((r, f));
+    }
+    for d in dirs {
+        if d.exists() && !d.is_dir() {
+            return Err(invalid(d, "exists and is not a directory: name a new or existing directory".into()));
+        }
+        let name = d.file_name().map(|n| n.to_os_string()).unwrap_or_default();
+        let at = std::fs::canonicalize(d)
+            .or_else(|_| std::fs::canonicalize(d.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."))).map(|p| p.join(&name)));
+        if let Some((_, f)) = at.ok().and_then(|r| seen.iter().find(|(s, _)| *s == r)) {
+            return Err(invalid(f, format!("is the output directory {} as well", d.display())));
+        }
+        if let Ok(r) = std::fs::canonicalize(d) {
+            if crate::input::was_read(&r) {
+                return Err(invalid(d, an_input(d, &r)));
+            }
+        }
+    }
+    *pending() = Some(Pending { planned: seen.into_iter().map(|(r, _)| r).collect(), ..Pending::default() });
+    Ok(())
+}
+
+/// Whether the resolved path `p` is an output file of the command under way.
+pub fn is_planned(p: &Path) -> bool {
+    pending().as_ref().is_some_and(|q| q.planned.iter().any(|o| o == p))
+}
+
+/// Closes the transaction: on success every staged output is renamed over its target; on failure they are
+/// removed, with the directories the command created.
+pub fn finish(success: bool) -> io::Result<()> {
+    let Some(p) = pending().take() else { return Ok(()) };
+    if success {
+        for (tmp, to) in &p.staged {
+            std::fs::rename(tmp, to).map_err(|e| invalid(to, e.to_string()))?;
+        }
+        return Ok(());
+    }
+    for (tmp, _) in &p.staged {
+        let _ = std::fs::remove_file(tmp);
+    }
+    for d in p.created.iter().rev() {
+        let _ = std::fs::remove_dir_all(d);
+    }
+    Ok(())
+}
+
+/// `std::fs::create_dir_all`, the directories it makes removed again if the command fails.
+pub fn create_dir_all(dir: &Path) -> io::Result<()> {
+    let mut missing = Vec::new();
+    let mut at = Some(dir);
+    while let Some(d) = at.filter(|d| !d.as_os_str().is_empty() && !d.exists()) {
+        missing.push(d.to_path_buf());
+        at = d.parent();
+    }
+    std::fs::create_dir_all(dir)?;
+    if let Some(p) = pending().as_mut() {
+        // The outermost first, so removing it removes the rest.
+        p.created.extend(missing.into_iter().rev().take(1));
+    }
+    Ok(())
+}
+
+/// Writes an output at `path`: to a temporary file beside its target, filled by `write`, then (without a
+/// transaction) renamed over it, or (in one) staged for `finish`. A target that is an input of the command or
+/// already written by it is refused. On any error the temporary file is removed and `path` left as it was.
+pub fn write_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Result<()>) -> io::Result<()> {
+    // (The caller's error names the path.)
+    let refuse = |what: String| io::Error::new(io::ErrorKind::InvalidInput, what);
+    let to = resolved(path).map_err(|e| refuse(e.to_string().trim_start_matches(&format!("{}: ", path.display())).to_string()))?;
+    let mut guard = pending();
+    if let Some(p) = guard.as_ref() {
+        if crate::input::was_read(&to) {
+            return Err(refuse(an_input(path, &to)));
+        }
+        if p.staged.iter().any(|(_, t)| *t == to) {
+            return Err(refuse("is written twice by this command".into()));
+        }
+    }
+    let name = to.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = to.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        write(&mut f)?;
+        f.sync_all()
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    match guard.as_mut() {
+        Some(p) => {
+            p.staged.push((tmp, to));
+            Ok(())
+        }
+        None => std::fs::rename(&tmp, &to).inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        }),
+    }
+}
+
+/// The bytes an output at `path` holds once committed: the staged file's in a transaction (a command that reads
+/// back what it wrote, an SSP embedding its FMUs).
+pub fn read_back(path: &Path) -> io::Result<Vec<u8>> {
+    let to = resolved(path)?;
+    let staged = pending().as_ref().and_then(|p| p.staged.iter().find(|(_, t)| *t == to).map(|(tmp, _)| tmp.clone()));
+    std::fs::read(staged.as_deref().unwrap_or(&to))
 }
 
 /// What a file-system node that is not a regular file is, in words.

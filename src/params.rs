@@ -229,6 +229,16 @@ pub fn flatten(p: &mut dyn Params) -> Vec<FlatParam> {
 
 /// Sets one flattened parameter (`key` or `key[i]`) from a number; the error names the key and the bounds.
 pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamError> {
+    let before = assign_flat(p, key, value)?;
+    // A refused value leaves the tree as it was.
+    p.check().map_err(ParamError::Relation).inspect_err(|_| {
+        let _ = assign_flat(p, key, before);
+    })
+}
+
+/// Sets one flattened parameter within its bounds, without the relations between parameters (`Params::check`),
+/// so that several may be set before they are checked together; returns the value it had.
+pub fn assign_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<f64, ParamError> {
     struct S<'a> {
         path: Path,
         key: &'a str,
@@ -301,11 +311,7 @@ pub fn set_flat(p: &mut dyn Params, key: &str, value: f64) -> Result<(), ParamEr
     if !s.found {
         return Err(ParamError::Unknown(key.to_string()));
     }
-    // A refused value leaves the tree as it was.
-    p.check().map_err(ParamError::Relation).inspect_err(|_| {
-        let mut undo = S { path: Path::default(), key, value: s.before, found: false, err: None, before: f64::NAN };
-        p.visit(&mut undo);
-    })
+    Ok(s.before)
 }
 
 /// Sets a text parameter by key.

@@ -218,3 +218,54 @@ fn an_output_that_is_not_a_regular_file_is_refused_and_a_symlink_is_followed() {
     assert!(std::fs::read_to_string(&target).unwrap().starts_with("time,"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn sets_are_applied_together_then_checked_whatever_their_order() {
+    // The friction's Coulomb level may not exceed its stiction level: raising both to 1 kN is legal in either
+    // order, raising the Coulomb level alone is not.
+    let c = "effects.strut_friction.lugre.coulomb=1000";
+    let s = "effects.strut_friction.lugre.stiction=1000";
+    for (name, sets) in [("cs", [c, s]), ("sc", [s, c])] {
+        let (ok, err, exists) = simulate_with(name, None, &["--set", sets[0], "--set", sets[1]]);
+        assert!(ok && exists, "{sets:?}: {err}");
+    }
+    let (ok, err, exists) = simulate_with("c_alone", None, &["--set", "effects.strut_friction.lugre.coulomb=2000"]);
+    assert!(!ok && !exists && err.contains("lugre.coulomb") && err.contains("lugre.stiction"), "{err}");
+}
+
+/// The embedded default tyre file with `edit` applied, as `tire.file` of a vehicle: (exit ok, stderr, output
+/// exists) of `simulate`.
+fn simulate_with_tire(name: &str, edit: impl Fn(&str) -> String) -> (bool, String, bool) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/default_tire.tir")).unwrap();
+    let dir = scratch(name);
+    std::fs::write(dir.join("bad.tir"), edit(&text)).unwrap();
+    let out = dir.join("out.csv");
+    let car = dir.join("car.toml");
+    std::fs::write(&car, "[tire]\nfile = \"bad.tir\"\n").unwrap();
+    let o = wheelload().args(["simulate", "--maneuver", "ride_bump", "--quiet", "--vehicle"]).arg(&car).arg("--out").arg(&out).output().unwrap();
+    (o.status.success(), String::from_utf8_lossy(&o.stderr).into_owned(), out.exists())
+}
+
+#[test]
+fn a_tyre_file_that_cannot_be_right_is_refused_naming_key_and_line() {
+    let cut = |t: &str| t[..t.find("PDX3").unwrap()].to_string();
+    let without = |key: &'static str| move |t: &str| t.lines().filter(|l| !l.starts_with(key)).collect::<Vec<_>>().join("\n");
+    let duplicate = |t: &str| t.replace("PKY1 ", "PKY1 = -20\nPKY1 ");
+    let no_equals = |t: &str| t.replace("PKY1 ", "PKY1 -21.92\nPKY2 = 1.0\nPKYX ");
+    let negative_damping = |t: &str| t.replace("VERTICAL_DAMPING         = 50", "VERTICAL_DAMPING         = -50");
+    let falling = |t: &str| format!("{t}\n[DEFLECTION_LOAD_CURVE]\n{{pen       fz}}\n0.0 0.0\n0.01 2000\n0.02 1500\n");
+    type Edit = Box<dyn Fn(&str) -> String>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        ("cut", Box::new(cut), "required key PKX1 (section [LONGITUDINAL_COEFFICIENTS]) is missing"),
+        ("no_pdy1", Box::new(without("PDY1")), "required key PDY1"),
+        ("no_pky1", Box::new(without("PKY1")), "required key PKY1"),
+        ("duplicate", Box::new(duplicate), "PKY1 appears twice (first at line"),
+        ("no_equals", Box::new(no_equals), "not KEY = value nor a row of numbers: PKY1 -21.92"),
+        ("damping", Box::new(negative_damping), "VERTICAL_DAMPING: -50 N s/m: a damping must not be negative"),
+        ("falling", Box::new(falling), "the load must rise with the deflection"),
+    ];
+    for (name, edit, said) in cases {
+        let (ok, err, exists) = simulate_with_tire(name, edit);
+        assert!(!ok && !exists && err.contains("bad.tir") && err.contains(said), "{name}: {err}");
+    }
+}

@@ -308,8 +308,11 @@ fn deflection_load_curve_is_used() {
 
 #[test]
 fn malformed_files_give_errors_with_the_line() {
-    let good = "[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\nVERTICAL_STIFFNESS = 200000\n[LATERAL_COEFFICIENTS]\nPCY1 = 1.3\n";
+    let good = "[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\nVERTICAL_STIFFNESS = 200000\n[LATERAL_COEFFICIENTS]\nPCY1 = 1.3\nPDY1 = 1.0\nPKY1 = -20\n[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.0\nPKX1 = 20\n[ALIGNING_COEFFICIENTS]\nQBZ1 = 10\nQCZ1 = 1.1\nQDZ1 = 0.1\n";
     assert!(MagicFormula::from_tir_str(good, "good").is_ok());
+    // Without a shape, peak or stiffness factor a force is zero: a file without one is refused.
+    let e = MagicFormula::from_tir_str(&good.replace("PDY1 = 1.0\n", ""), "m.tir").unwrap_err().to_string();
+    assert!(e.contains("required key PDY1 (section [LATERAL_COEFFICIENTS]) is missing"), "{e}");
     let cases: &[(&str, &str, &[&str])] = &[
         ("[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002\n", "m.tir:2:", &["unterminated"]),
         ("[MODEL\nUSE_MODE = 4\n", "m.tir:1:", &["']'"]),

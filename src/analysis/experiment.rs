@@ -168,7 +168,7 @@ pub fn unit_factor(u: &str) -> Option<f64> {
 
 /// Reads and checks an experiment file.
 pub fn load(path: &Path) -> Result<Experiment, ExperimentError> {
-    let text = std::fs::read_to_string(path).map_err(|cause| ExperimentError::Read { path: path.to_path_buf(), cause })?;
+    let text = crate::input::read_to_string(path).map_err(|cause| ExperimentError::Read { path: path.to_path_buf(), cause })?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     from_toml_str(&text, path, &base)
 }
@@ -182,9 +182,7 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
         None => Vehicle::default_car(),
         Some(v) => Vehicle::load(&resolve(v)).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "vehicle", source: Box::new(cause) })?,
     };
-    for s in &spec.set {
-        vehicle.set(s).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "set", source: Box::new(cause) })?;
-    }
+    vehicle.set_all(&spec.set).map_err(|cause| ExperimentError::Vehicle { file: f.clone(), field: "set", source: Box::new(cause) })?;
     if spec.drive.is_empty() {
         return Err(field(&f, "drive", "needs at least one channel"));
     }

@@ -47,9 +47,7 @@ fn truth(base: &Vehicle, mismatch: &[(&str, f64)], hidden: &[&str]) -> Result<Ve
     for (k, x) in mismatch {
         v.set_value(k, *x)?;
     }
-    for s in hidden {
-        v.set(s)?;
-    }
+    v.set_all(hidden)?;
     Ok(v)
 }
 

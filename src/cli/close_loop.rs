@@ -70,7 +70,7 @@ pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&
 /// with a hidden strut friction (plus a 3 % stiffer spring, 5 % stronger damper, 1 % noise and a slow drift) runs compare,
 /// diagnose, the refit with the named effect and the report, printing the figures.
 pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(CliError::file(dir))?;
+    crate::output::create_dir_all(dir).map_err(CliError::file(dir))?;
     let bar = indicatif::ProgressBar::new(6);
     bar.set_style(indicatif::ProgressStyle::with_template("{msg:40} [{bar:30}] {pos}/{len}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
     let step = |msg: &str| {

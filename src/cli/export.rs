@@ -69,7 +69,7 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
         println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
         return Ok((vec![e], None));
     }
-    std::fs::create_dir_all(a.out).map_err(CliError::file(a.out))?;
+    crate::output::create_dir_all(a.out).map_err(CliError::file(a.out))?;
     let mut out = Vec::new();
     for c in corners {
         let path = a.out.join(format!("{}.fmu", kind.instance(c)));
@@ -97,13 +97,13 @@ pub fn write_member(
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
 pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
     let mut exported = Vec::new();
-    std::fs::create_dir_all(dir).map_err(CliError::file(dir))?;
+    crate::output::create_dir_all(dir).map_err(CliError::file(dir))?;
     let mut components = Vec::new();
     for (kind, corner) in split_members() {
         let name = kind.instance(corner);
         let path = dir.join(format!("{name}.fmu"));
         let e = write_member(vehicle, road, kind, corner, binary, &path)?;
-        let fmu = std::fs::read(&path).map_err(CliError::file(&path))?;
+        let fmu = crate::output::read_back(&path).map_err(CliError::file(&path))?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
         components.push(ssp::Component { name, fmu, vars: e.variables.clone() });
         exported.push(e);

@@ -20,9 +20,7 @@ pub fn load_vehicle(path: Option<&Path>, sets: &[String]) -> Result<Vehicle, Cli
         Some(p) => Vehicle::load(p)?,
         None => Vehicle::default_car(),
     };
-    for s in sets {
-        v.set(s)?;
-    }
+    v.set_all(sets)?;
     Ok(v)
 }
 

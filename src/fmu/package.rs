@@ -105,29 +105,18 @@ pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64
     Ok(Exported { path: out.to_path_buf(), guid, n_variables: n, model_description: xml, variables: vars })
 }
 
-/// Writes a zip of `entries` (path in the archive, bytes) to a temporary file beside `out` and renames it, so a
-/// failed write leaves no partial archive (FMUs and SSPs).
+/// Writes a zip of `entries` (path in the archive, bytes) to `out` through a temporary file
+/// (`crate::output::write_with`), so a failed write leaves no partial archive (FMUs and SSPs).
 pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Result<(), FmuError> {
-    let out = &crate::output::target(out).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })?;
-    let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(".{}.tmp{}", out.file_name().and_then(|s| s.to_str()).unwrap_or("zip"), std::process::id()));
-    let zip_err = |e: &dyn std::fmt::Display| FmuError::Zip { path: tmp.clone(), problem: e.to_string() };
-    let result = (|| -> Result<(), FmuError> {
-        let f = std::fs::File::create(&tmp).map_err(|cause| FmuError::Io { path: tmp.clone(), cause })?;
-        let mut z = zip::ZipWriter::new(f);
-        let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        for (path, bytes) in entries {
-            z.start_file(path.as_str(), opt).map_err(|e| zip_err(&e))?;
-            z.write_all(bytes).map_err(|e| zip_err(&e))?;
-        }
-        z.finish().map_err(|e| zip_err(&e))?;
-        Ok(())
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
+    let zip_err = |e: &dyn std::fmt::Display| FmuError::Zip { path: out.to_path_buf(), problem: e.to_string() };
+    let mut archive = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    for (path, bytes) in entries {
+        archive.start_file(path.as_str(), opt).map_err(|e| zip_err(&e))?;
+        archive.write_all(bytes).map_err(|e| zip_err(&e))?;
     }
-    std::fs::rename(&tmp, out).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })
+    let bytes = archive.finish().map_err(|e| zip_err(&e))?.into_inner();
+    crate::output::write_with(out, |f| f.write_all(&bytes)).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })
 }
 
 /// Where the FMU binary (the crate's cdylib) is: `$WHEELLOAD_FMU_BINARY`, else next to the running executable

@@ -128,7 +128,7 @@ impl Vehicle {
 
     /// Reads a vehicle file; the error names the file and the key.
     pub fn load(path: &Path) -> Result<Self, VehicleError> {
-        let text = std::fs::read_to_string(path).map_err(|source| VehicleError::Read { path: path.to_path_buf(), source })?;
+        let text = crate::input::read_to_string(path).map_err(|source| VehicleError::Read { path: path.to_path_buf(), source })?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Self::from_toml_str(&text, &path.display().to_string(), Some(base))
     }
@@ -160,7 +160,7 @@ impl Vehicle {
         let name = self.params.tire.file.clone();
         let candidate = self.base_dir.as_ref().map(|d| d.join(&name)).unwrap_or_else(|| PathBuf::from(&name));
         if candidate.is_file() {
-            self.tire_text = std::fs::read_to_string(&candidate).map_err(|source| VehicleError::TireRead { path: candidate.clone(), source })?;
+            self.tire_text = crate::input::read_to_string(&candidate).map_err(|source| VehicleError::TireRead { path: candidate.clone(), source })?;
             self.tire_source = candidate.display().to_string();
         } else if name == TireParams::default().file {
             self.tire_text = DEFAULT_TIRE.to_string();
@@ -173,6 +173,28 @@ impl Vehicle {
 
     /// Applies `key=value` overrides (the CLI's `--set`).
     pub fn set(&mut self, assignment: &str) -> Result<(), VehicleError> {
+        self.set_all(&[assignment])
+    }
+
+    /// Applies `KEY=VALUE` assignments together: each within its bounds, then the relations between parameters
+    /// checked once for all, so the order does not matter (two frictions raised together pass whatever their
+    /// order); on any error the vehicle is left as it was.
+    pub fn set_all<S: AsRef<str>>(&mut self, assignments: &[S]) -> Result<(), VehicleError> {
+        let before = self.params.clone();
+        let result = (|| {
+            for a in assignments {
+                self.assign(a.as_ref())?;
+            }
+            params::Params::check(&self.params).map_err(|e| VehicleError::from(ParamError::Relation(e)))
+        })();
+        if result.is_err() {
+            self.params = before;
+        }
+        result
+    }
+
+    /// One assignment within its bounds, the relations unchecked (`set_all`).
+    fn assign(&mut self, assignment: &str) -> Result<(), VehicleError> {
         let (k, v) = assignment.split_once('=').ok_or_else(|| VehicleError::Assignment(assignment.to_string()))?;
         let (k, v) = (k.trim(), v.trim());
         if k == "tire.file" || k == "name" {
@@ -184,7 +206,8 @@ impl Vehicle {
             "false" => 0.0,
             _ => v.parse().map_err(|_| VehicleError::NotANumber { key: k.to_string(), value: v.to_string() })?,
         };
-        Ok(self.set_value(k, x)?)
+        params::assign_flat(&mut self.params, k, x)?;
+        Ok(())
     }
 
     /// Sets one real parameter, switch (0/1) or table element (`key[i]`) by its key; the error names the key and

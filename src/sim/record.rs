@@ -130,7 +130,7 @@ impl Record {
 
     /// As [`Record::read_csv`] with the delimiter given (`Some(b';')`) or found from the header (`None`).
     pub fn read_csv_with(path: &Path, delimiter: Option<u8>) -> Result<Record, RecordError> {
-        let text = std::fs::read_to_string(path).map_err(|cause| RecordError::Io { path: path.to_path_buf(), cause })?;
+        let text = crate::input::read_to_string(path).map_err(|cause| RecordError::Io { path: path.to_path_buf(), cause })?;
         parse_csv_with(&text, path, delimiter)
     }
 }
@@ -238,29 +238,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RecordError> {
     write_atomic_with(path, |f| f.write_all(bytes))
 }
 
-/// Write to `path` through a temporary file in the same directory, filled by `write`, and a rename; on any error
-/// the temporary file is removed and `path` is left as it was. `path` must be new or a regular file, or a symlink
-/// to one (its target is written: `crate::output::target`).
+/// Write to `path` through a temporary file beside it, filled by `write` (`crate::output::write_with`: renamed
+/// over it at once, or with the command's other outputs); on any error `path` is left as it was.
 pub fn write_atomic_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>) -> Result<(), RecordError> {
-    let io = |cause| RecordError::Io { path: path.to_path_buf(), cause };
-    let path = &crate::output::target(path).map_err(io)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let fname = path.file_name().ok_or_else(|| io(std::io::Error::other("not a file path")))?;
-    let tmp = dir.join(format!(".{}.{}.tmp", fname.to_string_lossy(), std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        write(&mut f)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io(e));
-    }
-    Ok(())
+    crate::output::write_with(path, write).map_err(|cause| RecordError::Io { path: path.to_path_buf(), cause })
 }
 
 /// Linear interpolation of (t, y) at the instants `at` (end values held outside).

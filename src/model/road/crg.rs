@@ -87,6 +87,7 @@ impl CrgRoad {
         if !path.is_file() {
             return Err(RoadError::MissingFile { path: path.to_path_buf() });
         }
+        crate::input::note(path).map_err(|e| RoadError::Crg { path: path.to_path_buf(), message: e.to_string() })?;
         let grid = CrgGrid::from_path(path).map_err(|e| RoadError::Crg { path: path.to_path_buf(), message: e.to_string() })?;
         let (nu, nv) = grid.dims();
         if nu < 2 || nv < 1 {

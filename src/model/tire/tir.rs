@@ -17,15 +17,15 @@
 //! definition (slip angles in rad) and are returned unchanged, as MF-Tyre and ADAMS do.
 //! [`TirFile::get_raw`] gives the value as written.
 //!
-//! Robustness: odd content never panics. Lines that are neither `KEY = value`, a table header or
-//! a table row, and bare numeric blocks without a `{...}` header (seen in some hand-edited files,
-//! e.g. an "8 9" size line followed by a matrix), are kept as anonymous tables and listed in
-//! [`TirFile::warnings`] with their line numbers. Real errors ([`TireError::Parse`]) name the
+//! Robustness: odd content never panics. Bare numeric blocks without a `{...}` header (seen in some
+//! hand-edited files, e.g. an "8 9" size line followed by a matrix) are kept as anonymous tables and
+//! listed in [`TirFile::warnings`] with their line numbers. Real errors ([`TireError::Parse`]) name the
 //! source, the 1-based line and what is wrong: an unterminated `[SECTION` or quote, `KEY =` without
-//! a value, an entry before the first section, a non-numeric token in a table row, a table row whose
-//! column count differs from its `{...}` header, an unknown unit name.
-//! Limits: a repeated key in one section keeps the last value (and a warning); nested/multi-line
-//! values are not part of the format and are not supported.
+//! a value, an entry before the first section, a line that is neither `KEY = value`, a table header nor
+//! a row of numbers, a non-numeric token in a table row, a table row whose column count differs from
+//! its `{...}` header, an unknown unit name, a section or a key in one section given twice (which one
+//! the file means cannot be known).
+//! Limits: nested/multi-line values are not part of the format and are not supported.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -287,8 +287,8 @@ impl TirFile {
                 if !after.is_empty() {
                     return Err(err(ln, format!("unexpected text after section header [{name}]: {after}")));
                 }
-                if file.sections.iter().any(|s| s.name == name) {
-                    file.warnings.push(format!("{source}:{ln}: section [{name}] appears twice; entries are merged"));
+                if let Some(first) = file.sections.iter().find(|s| s.name == name) {
+                    return Err(err(ln, format!("section [{name}] appears twice (first at line {}): which one holds the tyre's data?", first.line)));
                 }
                 file.sections.push(TirSection { name, line: ln, ..Default::default() });
                 continue;
@@ -334,7 +334,7 @@ impl TirFile {
                     }
                 };
                 if let Some(old) = section.entries.get(&key) {
-                    file.warnings.push(format!("{source}:{ln}: [{}] {key} repeated (first at line {}); the last value is used", section.name, old.line));
+                    return Err(err(ln, format!("[{}] {key} appears twice (first at line {}): which value is meant?", section.name, old.line)));
                 }
                 section.entries.insert(key, TirEntry { value, line: ln });
                 continue;
@@ -378,7 +378,7 @@ impl TirFile {
                     section.tables.last_mut().expect("just pushed").rows.push(row);
                 }
                 (None, None) => {
-                    file.warnings.push(format!("{source}:{ln}: [{}] line ignored (not KEY = value, not a table row): {body}", section.name));
+                    return Err(err(ln, format!("[{}] not KEY = value nor a row of numbers: {body}", section.name)));
                 }
             }
         }
@@ -411,7 +411,7 @@ impl TirFile {
     /// Read and parse a `.tir` file from disk.
     pub fn from_path(path: impl AsRef<Path>) -> Result<TirFile, TireError> {
         let p = path.as_ref();
-        let text = std::fs::read(p).map_err(|e| TireError::Io { path: p.display().to_string(), err: e })?;
+        let text = crate::input::read(p).map_err(|e| TireError::Io { path: p.display().to_string(), err: e })?;
         // Tyre files are ASCII; tolerate Latin-1 comments.
         let text = String::from_utf8_lossy(&text);
         TirFile::parse(&text, &p.display().to_string())
@@ -437,7 +437,7 @@ impl TirFile {
         &self.sections
     }
 
-    /// A section by name (case-insensitive). If a section appears twice, the first one.
+    /// A section by name (case-insensitive).
     pub fn section(&self, name: &str) -> Option<&TirSection> {
         let n = name.trim_matches(['[', ']']).to_ascii_uppercase();
         self.sections.iter().find(|s| s.name == n)

@@ -59,7 +59,7 @@ pub fn load(name_or_path: &str) -> Result<(Maneuver, PathBuf), ManeuverError> {
         let list = BUILTINS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ");
         return Err(ManeuverError::NotFound { name: name_or_path.to_string(), list });
     }
-    let text = std::fs::read_to_string(path).map_err(|cause| ManeuverError::Io { file: path.display().to_string(), cause })?;
+    let text = crate::input::read_to_string(path).map_err(|cause| ManeuverError::Io { file: path.display().to_string(), cause })?;
     let m = Maneuver::from_toml(&text, &path.display().to_string())?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     Ok((m, base))
@@ -74,6 +74,6 @@ pub fn read_input(base_dir: &Path, file: &str) -> Result<(String, String), Maneu
     }
     let p = if base_dir == Path::new(BUILTIN_DIR) { PathBuf::from(file) } else { base_dir.join(file) };
     let shown = p.display().to_string();
-    let text = std::fs::read_to_string(&p).map_err(|cause| ManeuverError::Io { file: shown.clone(), cause })?;
+    let text = crate::input::read_to_string(&p).map_err(|cause| ManeuverError::Io { file: shown.clone(), cause })?;
     Ok((text, shown))
 }

@@ -97,6 +97,7 @@ impl MagicFormula {
     /// The sections are read in this order; it decides which error a file with several faults reports.
     pub fn from_tir(f: &TirFile) -> Result<(MagicFormula, Vec<String>), TireError> {
         let mut notes: Vec<String> = Vec::new();
+        require_force_coefficients(f)?;
         let mut ld = Loader { f, used: Default::default() };
         let mut c = Coefs::default();
 
@@ -259,6 +260,7 @@ fn read_vertical(ld: &mut Loader, c: &mut Coefs, notes: &mut Vec<String>) -> Res
     };
     let cz_file = ld.num("VERTICAL_STIFFNESS")?;
     c.CDAMP = match ld.num("VERTICAL_DAMPING")? {
+        Some(d) if !(d >= 0.0) => return Err(value_err(ld.f, "VERTICAL_DAMPING", &format!("{d} N s/m: a damping must not be negative"))),
         Some(d) => d,
         None => {
             notes.push("VERTICAL_DAMPING is missing: the tyre has no vertical damping (0 N s/m)".into());
@@ -291,6 +293,17 @@ fn read_deflection_load_curve(f: &TirFile, notes: &mut Vec<String>) -> Result<Op
                     source_name: f.source().to_string(),
                     line: t.line,
                     msg: "[DEFLECTION_LOAD_CURVE]: deflections must be distinct".into(),
+                });
+            }
+            // A load that falls with deflection is a tyre that collapses: the car sinks through the road.
+            if let Some(w) = pts.windows(2).find(|w| w[1].1 <= w[0].1) {
+                return Err(TireError::Parse {
+                    source_name: f.source().to_string(),
+                    line: t.line,
+                    msg: format!(
+                        "[DEFLECTION_LOAD_CURVE]: the load must rise with the deflection, but falls from {} N at {} m to {} N at {} m",
+                        w[0].1, w[0].0, w[1].1, w[1].0
+                    ),
                 });
             }
             notes.push(format!(
@@ -603,6 +616,23 @@ fn relaxation_formulas(c: &Coefs, mf52: bool, notes: &mut Vec<String>) -> (Relax
         ));
     }
     (relax_x, relax_y)
+}
+
+/// The coefficients without which a force or moment is zero (its shape, peak and stiffness factors, C·D·B = 0),
+/// by section: a file cut short, or a key misspelt, would otherwise give a tyre without grip.
+const REQUIRED: [(&str, &[&str]); 3] = [
+    ("LONGITUDINAL_COEFFICIENTS", &["PCX1", "PDX1", "PKX1"]),
+    ("LATERAL_COEFFICIENTS", &["PCY1", "PDY1", "PKY1"]),
+    ("ALIGNING_COEFFICIENTS", &["QBZ1", "QCZ1", "QDZ1"]),
+];
+
+fn require_force_coefficients(f: &TirFile) -> Result<(), TireError> {
+    for (section, keys) in REQUIRED {
+        if let Some(key) = keys.iter().find(|k| f.find(k).is_none()) {
+            return Err(TireError::Missing { source_name: f.source().to_string(), section: section.into(), key: key.to_string() });
+        }
+    }
+    Ok(())
 }
 
 /// Notes on missing coefficient groups, on FZMAX, on validity ranges and on pressure terms without pressures.
