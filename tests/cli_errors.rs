@@ -269,3 +269,32 @@ fn a_tyre_file_that_cannot_be_right_is_refused_naming_key_and_line() {
         assert!(!ok && !exists && err.contains("bad.tir") && err.contains(said), "{name}: {err}");
     }
 }
+
+#[test]
+fn a_constant_compared_channel_is_refused_by_every_command_that_reads_it() {
+    // A dead force sensor: the travel moves, the force reads 100 N throughout.
+    let dir = scratch("constant");
+    let mut csv = String::from("time,susp.FL.travel,bench.force\n");
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        csv.push_str(&format!("{t},{},100\n", 0.02 * (2.0 * std::f64::consts::PI * t).sin()));
+    }
+    std::fs::write(dir.join("meas.csv"), csv).unwrap();
+    let exp = dir.join("exp.toml");
+    std::fs::write(
+        &exp,
+        "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    for args in [&["compare"][..], &["diagnose"], &["fit", "--add", "strut_friction", "--out"], &["report", "--out"]] {
+        let mut cmd = wheelload();
+        cmd.arg(args[0]).arg(&exp).args(&args[1..]);
+        if args.last() == Some(&"--out") {
+            cmd.arg(&out);
+        }
+        let o = cmd.output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && !out.exists() && err.contains("column 'bench.force'") && err.contains("is constant"), "{args:?}: {err}");
+    }
+}

@@ -256,3 +256,33 @@ fn placement_offsets_and_spec() {
     let e = CrgRoad::load(&bad, 0.0, 0.0, 0.0, 0.0).unwrap_err().to_string();
     assert!(e.contains("Cargo.toml"), "{e}");
 }
+
+/// A small ASCII OpenCRG file (LRFI): 11 cross sections 1 m apart, long sections at v = -1, 0, 1 m, elevations
+/// from `z(i, j)` written as 10-character fields.
+fn ascii_crg(z: impl Fn(usize, usize) -> String) -> String {
+    let mut s = String::from("$CT\nsmall test road\n$\n$ROAD_CRG\nreference_line_start_u = 0.0\nreference_line_end_u = 10.0\nreference_line_increment = 1.0\n");
+    s.push_str("long_section_v_right = -1.0\nlong_section_v_left = 1.0\nlong_section_v_increment = 1.0\n$\n");
+    s.push_str("$KD_DEFINITION\n#:LRFI\nU:reference line u,m,0.000,1.000\nD:long section 1,m\nD:long section 2,m\nD:long section 3,m\n$\n");
+    s.push_str("$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$\n");
+    for i in 0..11 {
+        s.push_str(&(0..3).map(|j| format!("{:>10}", z(i, j))).collect::<String>());
+        s.push('\n');
+    }
+    s
+}
+
+#[test]
+fn elevations_no_road_has_are_refused_naming_the_node() {
+    let dir = std::env::temp_dir().join(format!("wheelload-crg-values-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.crg");
+    std::fs::write(&good, ascii_crg(|i, _| format!("{:.4}", 0.001 * i as f64))).unwrap();
+    let road = CrgRoad::load(&good, 0.0, 0.0, 0.0, 0.0).unwrap();
+    assert_eq!(road.grid().dims(), (11, 3));
+    for (name, bad) in [("huge", "1.000E+300"), ("one_km", "2000.0000")] {
+        let p = dir.join(format!("{name}.crg"));
+        std::fs::write(&p, ascii_crg(|i, j| if i == 4 && j == 1 { bad.to_string() } else { "0.0010".to_string() })).unwrap();
+        let e = CrgRoad::load(&p, 0.0, 0.0, 0.0, 0.0).unwrap_err().to_string();
+        assert!(e.contains(&format!("{name}.crg")) && e.contains("cross section 5, long section 2") && e.contains("is not a road's"), "{name}: {e}");
+    }
+}

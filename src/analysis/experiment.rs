@@ -295,6 +295,18 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
     }
     let mut notes = Vec::new();
     let (time, cols) = clean(&raw.time, cols, &names, spec.max_gap, &mpath.display().to_string(), &mut notes)?;
+    // A compared channel that never moves is a dead or unplugged sensor: its error measures (normalised by its
+    // range) are undefined, and nothing could be fitted to it.
+    for (n, c) in names.iter().zip(&cols).filter(|(n, _)| spec.compare.contains(n)) {
+        let (lo, hi) = c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(*v), hi.max(*v)));
+        if !(hi > lo) {
+            let col = spec.channels.get(n).and_then(|m| m.column.clone()).unwrap_or_else(|| n.clone());
+            return Err(data(
+                &mpath.display().to_string(),
+                format!("column '{col}' (compared channel {n} of {f}) is constant ({lo}) over the whole record: nothing to compare with"),
+            ));
+        }
+    }
     let dt = (time[time.len() - 1] - time[0]) / (time.len() - 1) as f64;
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let mut meas = Record::new(&refs, &[]);

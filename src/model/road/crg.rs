@@ -93,6 +93,14 @@ impl CrgRoad {
         if nu < 2 || nv < 1 {
             return Err(RoadError::Crg { path: path.to_path_buf(), message: format!("grid of {nu} x {nv} nodes is too small") });
         }
+        // Elevations beyond any road (|z| > 1 km: 1e300 read into the grid's f32 is infinite) or not numbers would
+        // make a flat or absurd road silently.
+        let z = grid.z_values();
+        if let Some(k) = z.iter().position(|v| !v.is_finite() || v.abs() > 1e3) {
+            let (i, j) = (k / nv.max(1), k % nv.max(1));
+            let message = format!("elevation {} at node {} of {} (cross section {}, long section {}) is not a road's", z[k], k + 1, z.len(), i + 1, j + 1);
+            return Err(RoadError::Crg { path: path.to_path_buf(), message });
+        }
         let straight = detect_straight(&grid);
         Ok(Self {
             grid,
