@@ -41,6 +41,8 @@ struct Pending {
     created: Vec<PathBuf>,
     /// The output files `begin` was given, resolved.
     planned: Vec<PathBuf>,
+    /// Files written at once (`write_now`), removed if the command fails.
+    written: Vec<PathBuf>,
 }
 
 static PENDING: Mutex<Option<Pending>> = Mutex::new(None);
@@ -132,8 +134,8 @@ pub fn finish(success: bool) -> io::Result<()> {
         }
         return Ok(());
     }
-    for (tmp, _) in &p.staged {
-        let _ = std::fs::remove_file(tmp);
+    for f in p.staged.iter().map(|(tmp, _)| tmp).chain(&p.written) {
+        let _ = std::fs::remove_file(f);
     }
     for d in p.created.iter().rev() {
         let _ = std::fs::remove_dir_all(d);
@@ -161,6 +163,16 @@ pub fn create_dir_all(dir: &Path) -> io::Result<()> {
 /// transaction) renamed over it, or (in one) staged for `finish`. A target that is an input of the command or
 /// already written by it is refused. On any error the temporary file is removed and `path` left as it was.
 pub fn write_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Result<()>) -> io::Result<()> {
+    write_as(path, write, true)
+}
+
+/// As `write_with`, but renamed over its target at once even in a transaction: an intermediate file the command
+/// reads back as an input (the demo's generated bench record); it is removed if the command fails.
+pub fn write_now(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Result<()>) -> io::Result<()> {
+    write_as(path, write, false)
+}
+
+fn write_as(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Result<()>, stage: bool) -> io::Result<()> {
     // (The caller's error names the path.)
     let refuse = |what: String| io::Error::new(io::ErrorKind::InvalidInput, what);
     let to = resolved(path).map_err(|e| refuse(e.to_string().trim_start_matches(&format!("{}: ", path.display())).to_string()))?;
@@ -185,13 +197,19 @@ pub fn write_with(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Res
         return Err(e);
     }
     match guard.as_mut() {
-        Some(p) => {
+        Some(p) if stage => {
             p.staged.push((tmp, to));
             Ok(())
         }
-        None => std::fs::rename(&tmp, &to).inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        }),
+        pending => {
+            std::fs::rename(&tmp, &to).inspect_err(|_| {
+                let _ = std::fs::remove_file(&tmp);
+            })?;
+            if let Some(p) = pending {
+                p.written.push(to);
+            }
+            Ok(())
+        }
     }
 }
 

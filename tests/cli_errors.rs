@@ -298,3 +298,20 @@ fn a_constant_compared_channel_is_refused_by_every_command_that_reads_it() {
         assert!(!o.status.success() && !out.exists() && err.contains("column 'bench.force'") && err.contains("is constant"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_bad_road_in_a_maneuver_file_is_named_with_the_file_once() {
+    let dir = scratch("road");
+    let text = String::from_utf8(wheelload().args(["maneuvers", "iso8608_road"]).output().unwrap().stdout).unwrap();
+    let m = dir.join("m.toml");
+    std::fs::write(&m, text.replace("seed = 1", "seed = -1")).unwrap();
+    let out = dir.join("o.csv");
+    let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && !out.exists() && err.contains("m.toml") && err.contains("[road]") && err.contains("-1"), "{err}");
+    let text = String::from_utf8(wheelload().args(["maneuvers", "ride_bump"]).output().unwrap().stdout).unwrap();
+    std::fs::write(&m, text.replace("height = 0.06", "height = -0.06")).unwrap();
+    let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.matches("field `height` must be > 0 m").count() == 1, "{err}");
+}

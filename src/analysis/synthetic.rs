@@ -68,11 +68,13 @@ pub fn add_noise_and_drift(c: &mut [f64], noise: f64, drift: f64, rng: &mut impl
 }
 
 /// Writes the record as `dir/meas.csv` and the experiment `text` as `dir/exp.toml`; returns the latter.
+/// They are written at once, since they are read back as inputs (`crate::output::write_now`).
 fn write_files(dir: &Path, rec: &Record, text: &str) -> Result<PathBuf, AnalysisError> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    rec.write_csv(&dir.join("meas.csv")).map_err(|e| e.to_string())?;
+    crate::output::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let m = dir.join("meas.csv");
+    crate::output::write_now(&m, |f| rec.write_csv_into(f)).map_err(|e| format!("{}: {e}", m.display()))?;
     let p = dir.join("exp.toml");
-    std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+    crate::output::write_now(&p, |f| std::io::Write::write_all(f, text.as_bytes())).map_err(|e| format!("{}: {e}", p.display()))?;
     Ok(p)
 }
 

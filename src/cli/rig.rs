@@ -29,7 +29,9 @@ pub struct Args<'a> {
 pub fn run(a: &Args) -> Result<(), CliError> {
     simulate_rig(a)?;
     let Some(j) = a.json else { return Ok(()) };
-    let rec = Record::read_csv(a.out)?;
+    // The record as written (staged until the command ends).
+    let written = crate::output::read_back(a.out).map_err(CliError::file(a.out))?;
+    let rec = crate::sim::record::parse_csv_with(&String::from_utf8_lossy(&written), a.out, None)?;
     let channels: Vec<_> = rec
         .names
         .iter()

@@ -23,7 +23,8 @@ pub enum SimError {
     RingHeavierThanWheel { ring_mass: f64, ring_spin_inertia: f64, wheel_mass: f64, wheel_spin_inertia: f64 },
     #[error(transparent)]
     Tire(#[from] TireError),
-    #[error("[road]: {0}")]
+    /// (The road's error follows as the source.)
+    #[error("[road]")]
     Road(#[from] RoadError),
     #[error("[road]: {0}")]
     RoadSpec(toml::de::Error),

@@ -104,22 +104,25 @@ impl Record {
         (a.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt() / range
     }
 
-    /// Write as CSV (temporary file in the same directory, then rename).
+    /// Write as CSV (temporary file in the same directory, then rename; `crate::output::write_with`).
     pub fn write_csv(&self, path: &Path) -> Result<(), RecordError> {
-        write_atomic_with(path, |f| {
-            let mut w = csv::WriterBuilder::new().from_writer(f);
-            w.write_record(std::iter::once("time").chain(self.names.iter().map(String::as_str)))?;
-            let mut cell = String::with_capacity(32);
-            for (t, row) in self.time.iter().zip(&self.rows) {
-                for v in std::iter::once(t).chain(row) {
-                    cell.clear();
-                    let _ = write!(cell, "{v:?}");
-                    w.write_field(&cell)?;
-                }
-                w.write_record(None::<&[u8]>)?;
+        write_atomic_with(path, |f| self.write_csv_into(f))
+    }
+
+    /// The CSV text into an open file.
+    pub fn write_csv_into(&self, f: &mut std::fs::File) -> std::io::Result<()> {
+        let mut w = csv::WriterBuilder::new().from_writer(f);
+        w.write_record(std::iter::once("time").chain(self.names.iter().map(String::as_str)))?;
+        let mut cell = String::with_capacity(32);
+        for (t, row) in self.time.iter().zip(&self.rows) {
+            for v in std::iter::once(t).chain(row) {
+                cell.clear();
+                let _ = write!(cell, "{v:?}");
+                w.write_field(&cell)?;
             }
-            w.flush()
-        })
+            w.write_record(None::<&[u8]>)?;
+        }
+        w.flush()
     }
 
     /// Read a CSV written by [`Record::write_csv`] or any CSV with a header line and a `time` column, its delimiter

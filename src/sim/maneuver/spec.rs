@@ -410,7 +410,16 @@ fn d_rate() -> f64 {
 impl Maneuver {
     /// Parse and check a manoeuvre; `file` names the source in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Maneuver, ManeuverError> {
-        let m: Maneuver = toml::from_str(text).map_err(|e| ManeuverError::Parse { file: file.to_string(), msg: e.to_string() })?;
+        let parse = |e: toml::de::Error| ManeuverError::Parse { file: file.to_string(), msg: e.to_string() };
+        let m: Maneuver = toml::from_str(text).map_err(parse)?;
+        // The road is kept as a table for the road module; read it as its spec here too, from the text, so a
+        // wrong field is named with its line (`seed = -1`) rather than later without one.
+        #[derive(serde::Deserialize)]
+        struct Road {
+            #[allow(dead_code)]
+            road: Option<crate::model::road::RoadSpec>,
+        }
+        toml::from_str::<Road>(text).map_err(parse)?;
         m.validate(file)?;
         Ok(m)
     }
