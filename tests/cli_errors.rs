@@ -1,6 +1,6 @@
 //! Bad input to the CLI: a clear message naming the file and field, a non-zero exit, no output file.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn wheelload() -> Command {
@@ -314,4 +314,96 @@ fn a_bad_road_in_a_maneuver_file_is_named_with_the_file_once() {
     let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && err.matches("field `height` must be > 0 m").count() == 1, "{err}");
+}
+
+/// A bench experiment of a sine travel and a spring-like force, with `channels` text appended and the CSV's
+/// header lines `header` (a units row may follow the names).
+fn bench_experiment(name: &str, header: &str, channels: &str) -> PathBuf {
+    let dir = scratch(name);
+    let mut csv = format!("{header}\n");
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        let z = 0.02 * (2.0 * std::f64::consts::PI * t).sin();
+        csv.push_str(&format!("{t},{z},{}\n", 30000.0 * z));
+    }
+    std::fs::write(dir.join("meas.csv"), csv).unwrap();
+    let exp = dir.join("exp.toml");
+    let text = format!(
+        "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n{channels}"
+    );
+    std::fs::write(&exp, text).unwrap();
+    exp
+}
+
+#[test]
+fn a_unit_of_another_dimension_than_its_channel_is_refused_naming_both() {
+    let cases = [
+        ("deg_on_travel", "time,susp.FL.travel,bench.force", "[channels.\"susp.FL.travel\"]\nunit = \"deg\"\n", "channels.susp.FL.travel.unit", "an angle"),
+        ("s_on_force", "time,susp.FL.travel,bench.force", "[channels.\"bench.force\"]\nunit = \"s\"\n", "channels.bench.force.unit", "a time"),
+        ("units_row", "time,susp.FL.travel,bench.force\ns,m,Nm", "", "units row, column 'bench.force'", "a moment"),
+    ];
+    for (name, header, channels, field, said) in cases {
+        let exp = bench_experiment(name, header, channels);
+        let o = wheelload().arg("compare").arg(&exp).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(field) && err.contains(said), "{name}: {err}");
+    }
+    // The same units in their own dimension are converted: millimetres and kilonewtons from a units row.
+    let exp = bench_experiment("mm_kn", "time,susp.FL.travel,bench.force\ns,m,N", "[channels.\"susp.FL.travel\"]\nunit = \"mm\"\n");
+    let o = wheelload().arg("compare").arg(&exp).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// A manoeuvre driving over the OpenCRG road in `file`.
+fn crg_maneuver(file: &str) -> String {
+    format!("name = \"crg\"\nduration = 1.0\ninitial_speed = 10.0\n[road]\nkind = \"crg\"\nfile = \"{file}\"\n")
+}
+
+#[test]
+fn export_road_from_refuses_a_road_the_fmu_could_not_build_and_bundles_a_crg_file() {
+    let dir = scratch("road_from");
+    let fmu = dir.join("car.fmu");
+    let export = |maneuver: &Path| wheelload().arg("export").arg("--road-from").arg(maneuver).arg("--out").arg(&fmu).output().unwrap();
+    let text = |name: &str| String::from_utf8(wheelload().args(["maneuvers", name]).output().unwrap().stdout).unwrap();
+    let bad = [
+        ("negative_bump", text("ride_bump").replace("height = 0.06", "height = -0.06"), "height"),
+        ("class_z", text("iso8608_road").replace("class = \"C\"", "class = \"Z\""), "unknown class `Z`"),
+        ("missing_crg", crg_maneuver("nowhere.crg"), "nowhere.crg"),
+    ];
+    for (name, maneuver, said) in bad {
+        let m = dir.join(format!("{name}.toml"));
+        std::fs::write(&m, maneuver).unwrap();
+        let o = export(&m);
+        let err = String::from_utf8_lossy(&o.stderr);
+        // Named with the manoeuvre file (a wrong field where it is read) or with --road-from (a road that cannot be built).
+        let named = err.contains("--road-from") || err.contains(&format!("{name}.toml"));
+        assert!(!o.status.success() && !fmu.exists() && named && err.contains(said), "{name}: {err}");
+    }
+    // A CRG road travels inside the FMU: resources/road.crg, named by road.toml.
+    let crg_text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/crg/handmade_straight.crg")).unwrap();
+    std::fs::write(dir.join("flat.crg"), &crg_text).unwrap();
+    let m = dir.join("crg.toml");
+    std::fs::write(&m, crg_maneuver("flat.crg")).unwrap();
+    let o = export(&m);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let mut road = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("resources/road.toml").unwrap(), &mut road).unwrap();
+    assert!(road.contains("file = \"road.crg\""), "{road}");
+    let mut crg = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("resources/road.crg").unwrap(), &mut crg).unwrap();
+    assert_eq!(crg, crg_text);
+}
+
+#[test]
+fn a_duration_no_run_can_mean_is_refused_before_it_allocates() {
+    let dir = scratch("duration");
+    let text = String::from_utf8(wheelload().args(["maneuvers", "ride_bump"]).output().unwrap().stdout).unwrap();
+    let m = dir.join("m.toml");
+    let line = text.lines().find(|l| l.starts_with("duration")).unwrap().to_string();
+    std::fs::write(&m, text.replace(&line, "duration = 1e300")).unwrap();
+    let out = dir.join("o.csv");
+    let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && !out.exists() && err.contains("duration") && err.contains("more than a day"), "{err}");
 }

@@ -9,7 +9,7 @@ use fmi::traits::{FmiImport, FmiInstance};
 use std::path::{Path, PathBuf};
 use wheelload::cli::export;
 use wheelload::fmu::package;
-use wheelload::fmu::resources::ResourceFiles;
+use wheelload::fmu::resources::{ResourceFiles, ResourceRoad};
 use wheelload::model::vehicle::Vehicle;
 use wheelload::sim::maneuver;
 use wheelload::sim::run::{run, RunOptions};
@@ -188,7 +188,10 @@ fn worst_error(a: &[Vec<f64>], b: &[Vec<f64>]) -> (f64, String) {
 }
 
 fn export_all(v: &Vehicle, road_from: Option<&str>, dir: &Path) -> PathBuf {
-    let road = road_from.map(|m| maneuver::load(m).unwrap().0.road.unwrap());
+    let road = road_from.map(|m| {
+        let (m, base) = maneuver::load(m).unwrap();
+        ResourceRoad::of(m.road.as_ref().unwrap(), &base).unwrap()
+    });
     export::split(v, road.as_ref(), &package::find_binary().unwrap(), dir).unwrap();
     let files = ResourceFiles::for_vehicle(v, road.as_ref()).unwrap();
     let mono = dir.join("wheelload.fmu");

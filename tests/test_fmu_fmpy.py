@@ -3,6 +3,7 @@ native `wheelload simulate` (inputs held; and ramped, with fmpy's input derivati
 two instances, and misuse."""
 import csv
 import os
+import shutil
 import subprocess
 import threading
 
@@ -242,9 +243,18 @@ def test_misuse_gives_error_statuses_not_crashes(work):
 
 def test_invalid_state_gives_discard_with_terminated_and_last_successful_time(work):
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import fmi2Terminated, fmi2LastSuccessfulTime
+    from fmpy.fmi2 import fmi2Terminated, fmi2LastSuccessfulTime, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
+    from ctypes import byref
+    logged = []
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: logged.append(message.decode()))
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    from fmpy.logging import addLoggerProxy  # formats the logger's variadic arguments before Python sees them
+    addLoggerProxy(byref(callbacks))
     s, vr, d = slave(work)
-    s.instantiate()
+    s.instantiate(callbacks=callbacks, loggingOn=True)
     s.setupExperiment(startTime=0.0)
     s.setBoolean([vr["fmu.external_road"]], [True])
     s.enterInitializationMode()
@@ -258,4 +268,26 @@ def test_invalid_state_gives_discard_with_terminated_and_last_successful_time(wo
     assert e.value.status == 2  # fmi2Discard
     assert s.getBooleanStatus(fmi2Terminated)
     assert abs(s.getRealStatus(fmi2LastSuccessfulTime) - 0.01) < 1e-12
+    # The plausibility guard of the native run, with its cause: the step is stable, the road input is not.
+    text = " ".join(logged)
+    assert "wheel FL is" in text and "into the road" in text and "the step is not the cause" in text, text
     s.freeInstance()
+
+
+def test_an_opencrg_road_travels_inside_the_fmu(tmp_path):
+    # The manoeuvre and its road file live in one directory, the FMU is simulated from another: the road must be
+    # inside the FMU's resources. The hand-made straight CRG road has bumps of 1-3 cm: the wheel feels them.
+    src = tmp_path / "maneuver"
+    src.mkdir()
+    shutil.copy(os.path.join(ROOT, "tests", "data", "crg", "handmade_straight.crg"), src / "straight.crg")
+    (src / "crg.toml").write_text('name = "crg"\nduration = 1.0\ninitial_speed = 10.0\n'
+                                  '[road]\nkind = "crg"\nfile = "straight.crg"\n')
+    fmu = str(tmp_path / "crg.fmu")
+    subprocess.run([BIN, "export", "--road-from", str(src / "crg.toml"), "--out", fmu], check=True)
+    flat = str(tmp_path / "flat.fmu")
+    subprocess.run([BIN, "export", "--out", flat], check=True)
+    shutil.rmtree(src)
+    out = dict(stop_time=0.5, output_interval=0.01, start_values={"fmu.initial_speed": 10.0}, output=["wheel.FL.Fz"])
+    on_crg = simulate_fmu(fmu, **out)["wheel.FL.Fz"]
+    on_flat = simulate_fmu(flat, **out)["wheel.FL.Fz"]
+    assert np.all(np.isfinite(on_crg)) and np.max(np.abs(on_crg - on_flat)) > 50.0

@@ -37,7 +37,9 @@
 //! (error); non-uniform steps (any step off the median by > 1e-6 relative) are resampled linearly onto the
 //! median step (note); fewer than 50 samples or less than 1 s (error). Relative paths resolve against the
 //! experiment file's directory. Units: m, mm, cm, km, N, kN, rad, deg, s, ms, m/s, mm/s, km/h, rad/s, deg/s,
-//! m/s^2, g, N.m (Nm), kN.m, bar, Pa, kPa, "-" and "" (SI as is); anything else is an error naming it.
+//! m/s^2, g, N.m (Nm), kN.m, bar, Pa, kPa, "-" and "" (SI as is); anything else is an error naming it, and so is a
+//! unit of another dimension than the channel's (`analysis::channel_units`).
+use crate::analysis::channel_units::{to_si, ChannelUnits};
 use crate::analysis::vehicle_sensors::SensorSpec;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
@@ -143,27 +145,6 @@ pub struct Experiment {
     pub meas: Record,
     pub dt: f64,
     pub notes: Vec<String>,
-}
-
-/// Factor to SI of a unit name.
-pub fn unit_factor(u: &str) -> Option<f64> {
-    Some(match u.trim() {
-        "" | "-" | "1" | "m" | "N" | "rad" | "s" | "m/s" | "rad/s" | "m/s^2" | "m/s2" | "N.m" | "Nm" | "Pa" => 1.0,
-        "mm" => 1e-3,
-        "cm" => 1e-2,
-        "km" => 1e3,
-        "kN" => 1e3,
-        "deg" => std::f64::consts::PI / 180.0,
-        "ms" => 1e-3,
-        "mm/s" => 1e-3,
-        "km/h" => 1.0 / 3.6,
-        "deg/s" => std::f64::consts::PI / 180.0,
-        "g" => 9.80665,
-        "kN.m" | "kNm" => 1e3,
-        "bar" => 1e5,
-        "kPa" => 1e3,
-        _ => return None,
-    })
 }
 
 /// Reads and checks an experiment file.
@@ -284,13 +265,21 @@ pub fn from_toml_str(text: &str, file: &Path, base_dir: &Path) -> Result<Experim
             names.push(c.clone());
         }
     }
+    let units = ChannelUnits::of(spec.rig, &vehicle);
     let mut cols = Vec::new();
     for n in &names {
         let map = spec.channels.get(n).cloned().unwrap_or_default();
         let col = map.column.clone().unwrap_or_else(|| n.clone());
-        let unit = map.unit.clone().unwrap_or_default();
-        let k = unit_factor(&unit).ok_or_else(|| field(&f, &format!("channels.{n}.unit"), format!("unknown unit '{unit}'")))?;
         let x = raw.channel(&col).ok_or_else(|| data(&mpath.display().to_string(), format!("no column '{col}' (channel {n} of {f})")))?;
+        // The experiment's unit, or else the one the CSV's units row gives the column.
+        let (unit, at) = match &map.unit {
+            Some(u) => (u.clone(), (f.clone(), format!("channels.{n}.unit"))),
+            None => (raw.unit(&col).unwrap_or_default().to_string(), (mpath.display().to_string(), format!("units row, column '{col}'"))),
+        };
+        let (k, _) = to_si(&unit).ok_or_else(|| field(&at.0, &at.1, format!("unknown unit '{unit}'")))?;
+        if let Some(problem) = units.mismatch(n, &unit) {
+            return Err(field(&at.0, &at.1, problem));
+        }
         cols.push(x.into_iter().map(|v| v * k).collect::<Vec<f64>>());
     }
     let mut notes = Vec::new();

@@ -11,6 +11,7 @@
 pub mod add_effect;
 pub mod bench_fit;
 pub mod candidates;
+pub mod channel_units;
 pub mod compare;
 pub mod diagnose;
 pub mod differentiate;

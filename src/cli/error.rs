@@ -64,6 +64,13 @@ pub enum CliError {
     /// A record the command reads that does not hold what it needs (a column, a uniform time).
     #[error("{}: {problem}", path.display())]
     Input { path: PathBuf, problem: InputProblem },
+    /// The road of `export --road-from`, which the FMU could not build.
+    #[error("--road-from {maneuver}")]
+    RoadFrom {
+        maneuver: String,
+        #[source]
+        cause: Box<SimError>,
+    },
     /// The command line itself: an option that does not fit, a name not in its list.
     #[error("{0}")]
     Usage(String),

@@ -3,10 +3,11 @@
 
 use super::CliError;
 use crate::fmu::package;
-use crate::fmu::resources::ResourceFiles;
+use crate::fmu::resources::{ResourceFiles, ResourceRoad};
 use crate::fmu::ssp;
 use crate::model::corner::Corner;
 use crate::model::vehicle::Vehicle;
+use crate::sim::assembly::{SteeringInput, VehicleModel};
 use crate::sim::maneuver;
 use crate::sim::subsystem::{split_members, Kind};
 use std::path::{Path, PathBuf};
@@ -34,11 +35,14 @@ pub fn run(a: &Args) -> Result<(), CliError> {
 /// Writes what the arguments ask for; returns the FMUs written and the SSP, if any.
 fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliError> {
     let vehicle = super::load_vehicle(a.vehicle, a.set)?;
+    // Built once from the user's files, so what the FMU would refuse is named with them (not with its resources).
+    VehicleModel::new(&vehicle, SteeringInput::Angle)?;
     let road = match a.road_from {
         None => None,
-        Some(m) => {
-            let (m, _) = maneuver::load(m)?;
-            Some(m.road.ok_or_else(|| format!("manoeuvre '{}' has no [road] table", m.name))?)
+        Some(name) => {
+            let (m, base) = maneuver::load(name)?;
+            let table = m.road.as_ref().ok_or_else(|| format!("manoeuvre '{}' has no [road] table", m.name))?;
+            Some(ResourceRoad::of(table, &base).map_err(|e| CliError::RoadFrom { maneuver: name.to_string(), cause: Box::new(e) })?)
         }
     };
     let binary = package::find_binary()?;
@@ -82,7 +86,7 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
 
 pub fn write_member(
     vehicle: &Vehicle,
-    road: Option<&toml::Table>,
+    road: Option<&ResourceRoad>,
     kind: Kind,
     corner: Option<Corner>,
     binary: &Path,
@@ -95,7 +99,7 @@ pub fn write_member(
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
-pub fn split(vehicle: &Vehicle, road: Option<&toml::Table>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
+pub fn split(vehicle: &Vehicle, road: Option<&ResourceRoad>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
     let mut exported = Vec::new();
     crate::output::create_dir_all(dir).map_err(CliError::file(dir))?;
     let mut components = Vec::new();

@@ -8,6 +8,7 @@ use crate::model::road::RoadError;
 use crate::model::vehicle::VehicleError;
 use crate::params::ParamError;
 use crate::sim::error::SimError;
+use crate::sim::plausibility::Implausible;
 use crate::sim::subsystem::{SubsystemError, Unwired};
 use std::path::PathBuf;
 
@@ -62,10 +63,8 @@ pub enum RuntimeError {
     NotAnInput { name: String },
     #[error("not initialised")]
     NotInitialised,
-    #[error("the state became NaN or infinite at t = {t:.4} s")]
-    Diverged { t: f64 },
-    #[error("wheel {wheel} is {deflection:.3} m into the road at t = {t:.4} s (tyre deflection beyond 60 % of its radius)")]
-    WheelInRoad { wheel: &'static str, deflection: f64, t: f64 },
+    #[error(transparent)]
+    Implausible(Implausible),
     #[error("resources road.toml: {0}")]
     RoadSpec(toml::de::Error),
     #[error("resources road.toml")]

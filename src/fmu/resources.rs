@@ -1,7 +1,8 @@
 //! The FMU's resources directory: what the binary builds its model from at fmi2Instantiate.
 //!
 //! `fmu.toml` names the model kind (vehicle, tire, corner, steering, chassis) and corner; `vehicle.toml` is the full documented vehicle file,
-//! `tire.tir` the tyre property file, `road.toml` (optional) the internal road as a manoeuvre's `[road]` table.
+//! `tire.tir` the tyre property file, `road.toml` (optional) the internal road as a manoeuvre's `[road]` table, with
+//! the file it reads beside it (an OpenCRG road's data as `road.crg`).
 //! The exporter writes these files and the binary reads the same bytes, so the GUID both derive agrees.
 
 use crate::fmi::model::{CoSimModel, Variable};
@@ -10,7 +11,9 @@ use crate::fmu::guid;
 use crate::fmu::subsystem_fmu::SubsystemFmu;
 use crate::fmu::vehicle_fmu::VehicleFmu;
 use crate::model::corner::Corner;
+use crate::model::road::{RoadError, RoadSpec};
 use crate::model::vehicle::Vehicle;
+use crate::sim::error::SimError;
 use crate::sim::subsystem::Kind;
 use std::path::Path;
 
@@ -18,6 +21,31 @@ pub const CONFIG: &str = "fmu.toml";
 pub const VEHICLE: &str = "vehicle.toml";
 pub const TIRE: &str = "tire.tir";
 pub const ROAD: &str = "road.toml";
+pub const ROAD_CRG: &str = "road.crg";
+
+/// A road for the resources: its `[road]` table and the files the table names, by those names.
+#[derive(Debug, Clone)]
+pub struct ResourceRoad {
+    pub table: toml::Table,
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+impl ResourceRoad {
+    /// The road of a manoeuvre's `[road]` table, whose files are relative to `base_dir`: built once, so a road the
+    /// FMU could not build is refused at export; an OpenCRG file is read to be bundled as `road.crg`.
+    pub fn of(table: &toml::Table, base_dir: &Path) -> Result<Self, SimError> {
+        let spec: RoadSpec = toml::Value::Table(table.clone()).try_into().map_err(SimError::RoadSpec)?;
+        spec.build(base_dir)?;
+        let mut road = ResourceRoad { table: table.clone(), files: Vec::new() };
+        if let RoadSpec::Crg { file, .. } = &spec {
+            let path = base_dir.join(file);
+            let bytes = crate::input::read(&path).map_err(|e| SimError::Road(RoadError::Crg { path: path.clone(), message: e.to_string() }))?;
+            road.table.insert("file".into(), toml::Value::String(ROAD_CRG.into()));
+            road.files.push((ROAD_CRG.to_string(), bytes));
+        }
+        Ok(road)
+    }
+}
 
 /// The files of a vehicle FMU's resources, as (name, bytes).
 pub struct ResourceFiles(pub Vec<(String, Vec<u8>)>);
@@ -27,19 +55,19 @@ fn resource(name: &str, problem: impl std::fmt::Display) -> FmuError {
 }
 
 impl ResourceFiles {
-    pub fn for_vehicle(vehicle: &Vehicle, road: Option<&toml::Table>) -> Result<Self, FmuError> {
+    pub fn for_vehicle(vehicle: &Vehicle, road: Option<&ResourceRoad>) -> Result<Self, FmuError> {
         Self::with_config(vehicle, road, "kind = \"vehicle\"\n")
     }
 
     /// Resources of a subsystem FMU: the whole vehicle file (its neighbours' design data), the tyre file and,
     /// for a tyre, its road.
-    pub fn for_subsystem(vehicle: &Vehicle, road: Option<&toml::Table>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
+    pub fn for_subsystem(vehicle: &Vehicle, road: Option<&ResourceRoad>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
         let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
         let road = if kind == Kind::Tire { road } else { None };
         Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}", kind.name()))
     }
 
-    fn with_config(vehicle: &Vehicle, road: Option<&toml::Table>, config: &str) -> Result<Self, FmuError> {
+    fn with_config(vehicle: &Vehicle, road: Option<&ResourceRoad>, config: &str) -> Result<Self, FmuError> {
         let mut v = vehicle.clone();
         v.params.tire.file = TIRE.to_string();
         let mut files = vec![
@@ -48,18 +76,20 @@ impl ResourceFiles {
             (TIRE.to_string(), vehicle.tire_text.clone().into_bytes()),
         ];
         if let Some(r) = road {
-            files.push((ROAD.to_string(), toml::to_string(r).map_err(|e| resource(ROAD, e))?.into_bytes()));
+            files.push((ROAD.to_string(), toml::to_string(&r.table).map_err(|e| resource(ROAD, e))?.into_bytes()));
+            files.extend(r.files.iter().cloned());
         }
         Ok(Self(files))
     }
 
     pub fn read(dir: &Path) -> Result<Self, FmuError> {
         let mut files = Vec::new();
-        for name in [CONFIG, VEHICLE, TIRE, ROAD] {
+        // In the order `with_config` writes them: the GUID is derived from the files in order.
+        for name in [CONFIG, VEHICLE, TIRE, ROAD, ROAD_CRG] {
             let p = dir.join(name);
             match std::fs::read(&p) {
                 Ok(b) => files.push((name.to_string(), b)),
-                Err(_) if name == ROAD => {}
+                Err(_) if name == ROAD || name == ROAD_CRG => {}
                 Err(cause) => return Err(FmuError::Io { path: p, cause }),
             }
         }

@@ -19,7 +19,6 @@ use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, V
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
 use crate::fmu::error::RuntimeError;
-use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -27,6 +26,7 @@ use crate::params::{self, FlatParam};
 use crate::ports::{input_table, InputValues, Port};
 use crate::sim::assembly::{layout, InputRamp, Inputs, SteeringInput, VehicleModel};
 use crate::sim::inputs::{self, InputUse};
+use crate::sim::plausibility::Guard;
 use crate::sim::simulation::Simulation;
 use std::path::Path;
 
@@ -58,6 +58,8 @@ pub struct VehicleFmu {
     input_rates: Vec<f64>,
     n_outputs: usize,
     sim: Option<Simulation>,
+    /// Checks each communication point; reset with the simulation.
+    guard: Guard,
     outputs: Vec<f64>,
     outputs_valid: bool,
 }
@@ -135,6 +137,7 @@ impl VehicleFmu {
             input_rates: vec![0.0; n_inputs],
             n_outputs: ports.len(),
             sim: None,
+            guard: Guard::default(),
             outputs: Vec::new(),
             outputs_valid: false,
         })
@@ -177,22 +180,15 @@ impl VehicleFmu {
         self.outputs_valid = true;
     }
 
-    /// The worst wheel position relative to the road: a wheel centre far below the surface means the state
-    /// is no longer physical.
+    /// The plausibility guard at a communication point (`sim::plausibility`, as in the native run): a state that
+    /// is no longer physical discards the step.
     fn check_state(&mut self) -> Result<(), StepError> {
         let inp = self.current_inputs();
         let Some(sim) = self.sim.as_mut() else { return Ok(()) };
-        if !sim.is_finite() {
-            return Err(StepError::Discard(Box::new(RuntimeError::Diverged { t: sim.t })));
-        }
-        let deflections = sim.refresh(&inp).corners.map(|c| c.contact.deflection);
-        for c in Corner::ALL {
-            let deflection = deflections[c.index()];
-            let r0 = sim.model.tire(c).unloaded_radius();
-            if deflection > 0.6 * r0 {
-                return Err(StepError::Discard(Box::new(RuntimeError::WheelInRoad { wheel: c.name(), deflection, t: sim.t })));
-            }
-        }
+        let discard = |e| StepError::Discard(Box::new(RuntimeError::Implausible(e)));
+        self.guard.after_step(sim).map_err(discard)?;
+        sim.refresh(&inp);
+        self.guard.check(sim, &inp).map_err(discard)?;
         sim.output_values(&inp, &mut self.outputs);
         self.outputs_valid = true;
         Ok(())
@@ -331,6 +327,7 @@ impl CoSimModel for VehicleFmu {
         let mut sim = self.build_sim()?;
         sim.t = start_time;
         self.sim = Some(sim);
+        self.guard = Guard::default();
         self.outputs_valid = false;
         Ok(())
     }
@@ -441,6 +438,7 @@ impl VehicleFmu {
         sim.disc.effects = EffectState::from_slice(&rest[14..14 + ne]).expect("the rest holds the effects' memory");
         sim.x.copy_from_slice(&rest[14 + ne..]);
         self.sim = Some(sim);
+        self.guard = Guard::default();
         Ok(())
     }
 }

@@ -67,6 +67,27 @@ pub mod layout {
     pub fn ring(i: usize, k: usize) -> usize {
         RING0 + i * PER_RING + k
     }
+
+    /// What state `i` is, in words (for messages).
+    pub fn name(i: usize) -> String {
+        const CORNER_STATES: [&str; PER_CORNER] = ["travel", "travel rate", "spin", "longitudinal relaxation", "lateral relaxation"];
+        const STEERING_STATES: [&str; 4] = ["rack", "rack rate", "steering-wheel angle", "steering-wheel rate"];
+        let corner = |k: usize| crate::model::corner::Corner::ALL[k].name();
+        match i {
+            POS..QUAT => format!("body position {}", ["x", "y", "z"][i - POS]),
+            QUAT..VEL => format!("body attitude quaternion {}", i - QUAT),
+            VEL..OMEGA => format!("body velocity {}", ["x", "y", "z"][i - VEL]),
+            OMEGA..CORNER0 => format!("body angular velocity {}", ["x", "y", "z"][i - OMEGA]),
+            CORNER0..STEER => format!("wheel {} {}", corner((i - CORNER0) / PER_CORNER), CORNER_STATES[(i - CORNER0) % PER_CORNER]),
+            STEER..RING0 => STEERING_STATES[i - STEER].to_string(),
+            RING0..LEN => {
+                let k = (i - RING0) % PER_RING;
+                let what = if k < 6 { "deflection" } else { "deflection rate" };
+                format!("wheel {} ring {what} {}", corner((i - RING0) / PER_RING), ["x", "y", "z", "rx", "ry", "rz"][k % 6])
+            }
+            _ => format!("state {i}"),
+        }
+    }
 }
 
 /// How the steering is driven.
@@ -297,12 +318,27 @@ impl VehicleModel {
             cams: [None; 4],
         };
         m.solve_design();
+        m.check_tyres_carry_the_car()?;
         // The cams' spacing follows the static contact length, known once the design loads are.
         let env = &m.p.tire.enveloping;
         if env.enabled {
             m.cams = std::array::from_fn(|i| Some(Cams::new(env, m.tires[i].unloaded_radius(), m.design[i].static_deflection)));
         }
         Ok(m)
+    }
+
+    /// Every tyre carries its static load within half its radius of deflection (the static solution's range; the
+    /// plausibility guard stops a run at 60 %).
+    fn check_tyres_carry_the_car(&self) -> Result<(), SimError> {
+        for c in Corner::ALL {
+            let tire = &self.tires[c.index()];
+            let capacity = tire.vertical_force(STATIC_DEFLECTION_RANGE * tire.unloaded_radius(), 0.0);
+            let load = self.design[c.index()].static_load;
+            if load > capacity {
+                return Err(SimError::Overloaded { wheel: c.name(), load, capacity });
+            }
+        }
+        Ok(())
     }
 
     pub fn total_mass(&self) -> f64 {
@@ -543,9 +579,12 @@ pub(crate) fn sample_road(road: &dyn Road, x: f64, y: f64) -> RoadSample {
     RoadSample { height: h, grad: [gx, gy], tilt: [0.0, 0.0] }
 }
 
+/// Deflections a static solution searches, as a share of the unloaded radius.
+const STATIC_DEFLECTION_RANGE: f64 = 0.5;
+
 /// Static tyre deflection under a load, by bisection on the tyre's vertical characteristic.
 pub fn static_deflection(tire: &MagicFormula, load: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0, 0.5 * tire.unloaded_radius());
+    let (mut lo, mut hi) = (0.0, STATIC_DEFLECTION_RANGE * tire.unloaded_radius());
     for _ in 0..100 {
         let mid = 0.5 * (lo + hi);
         if tire.vertical_force(mid, 0.0) < load {

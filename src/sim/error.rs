@@ -6,6 +6,7 @@ use crate::model::tire::ring::CarcassTooSoft;
 use crate::model::tire::tir::TireError;
 use crate::params::RelationError;
 use crate::sim::maneuver::ManeuverError;
+use crate::sim::plausibility::Implausible;
 use crate::sim::record::RecordError;
 
 #[derive(Debug, thiserror::Error)]
@@ -23,6 +24,8 @@ pub enum SimError {
     RingHeavierThanWheel { ring_mass: f64, ring_spin_inertia: f64, wheel_mass: f64, wheel_spin_inertia: f64 },
     #[error(transparent)]
     Tire(#[from] TireError),
+    #[error("body.mass: the static load of wheel {wheel}, {:.1} kN (body mass, unsprung mass, CG position), is more than its tyre carries at half its radius deflected ({:.1} kN by the tyre file's load curve)", load / 1e3, capacity / 1e3)]
+    Overloaded { wheel: &'static str, load: f64, capacity: f64 },
     /// (The road's error follows as the source.)
     #[error("[road]")]
     Road(#[from] RoadError),
@@ -32,7 +35,7 @@ pub enum SimError {
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
     Record(#[from] RecordError),
-    /// A state became NaN or infinite.
-    #[error("the simulation diverged at t = {t:.4} s (a state became NaN or infinite)")]
-    Diverged { t: f64 },
+    /// A state not finite, or a wheel far into or above the road, with the likely cause.
+    #[error(transparent)]
+    Implausible(#[from] Implausible),
 }

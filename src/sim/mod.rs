@@ -7,6 +7,7 @@ pub mod interface;
 pub mod maneuver;
 pub mod metrics;
 pub mod outputs;
+pub mod plausibility;
 pub mod record;
 pub mod rigs;
 pub mod run;

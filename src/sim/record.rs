@@ -75,6 +75,11 @@ impl Record {
     }
 
     /// Copy of one channel's samples; `"time"` gives the time vector.
+    /// The unit a channel's units row gives ("" without one).
+    pub fn unit(&self, name: &str) -> Option<&str> {
+        self.index(name).map(|j| self.units[j].as_str())
+    }
+
     pub fn channel(&self, name: &str) -> Option<Vec<f64>> {
         if name == "time" {
             return Some(self.time.clone());

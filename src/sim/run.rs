@@ -18,6 +18,7 @@ use crate::model::vehicle::Vehicle;
 use crate::sim::assembly::{InputRamp, Inputs, SteeringInput, VehicleModel};
 use crate::sim::error::SimError;
 use crate::sim::maneuver::{Driver, DriverCommand, InputsWithinStep, Maneuver, SteeringMode, VehicleInfo, VehicleView};
+use crate::sim::plausibility::Guard;
 use crate::sim::record::Record;
 use crate::sim::simulation::Simulation;
 use std::path::Path;
@@ -101,6 +102,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
     let mut closed_loop = SampledCommand { period: driver_every as f64 * h, ..SampledCommand::default() };
     // The inputs at the end of the last step: the start of the next one unless the driver sampled in between.
     let mut carried: Option<Inputs> = None;
+    let mut guard = Guard::default();
     for k in 0..=n_steps {
         let sampled = k % driver_every == 0;
         if sampled {
@@ -124,6 +126,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
         if k % every == 0 || k == n_steps {
             let now = ramp.at(0.0, h);
             sim.refresh(&now);
+            guard.check(&mut sim, &now)?;
             sim.record_values(&now, &mut values);
             rec.push(sim.t, &values);
         }
@@ -133,9 +136,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
         sim.step_ramp(&ramp, h);
         // A held step's end is its start, not the input at the next step: carry only a ramp's.
         carried = (m.inputs_within_step == InputsWithinStep::Ramp).then_some(ramp.end);
-        if !sim.is_finite() {
-            return Err(SimError::Diverged { t: sim.t });
-        }
+        guard.after_step(&mut sim)?;
         if k % 1000 == 0 {
             bar.set_position(k as u64);
         }

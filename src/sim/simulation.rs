@@ -147,4 +147,29 @@ impl Simulation {
     pub fn is_finite(&self) -> bool {
         self.x.iter().all(|v| v.is_finite())
     }
+
+    /// The evaluation of the latest `refresh` (or of the last stage of the latest step).
+    pub fn evaluation(&self) -> &Eval {
+        &self.ev
+    }
+
+    /// Everything a step reads and writes, to come back to (see `restore`).
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint { x: self.x.clone(), t: self.t, disc: self.disc, yaw_unwrapped: self.yaw_unwrapped }
+    }
+
+    pub fn restore(&mut self, c: &Checkpoint) {
+        self.x.copy_from_slice(&c.x);
+        (self.t, self.disc, self.yaw_unwrapped) = (c.t, c.disc, c.yaw_unwrapped);
+        self.refreshed = None;
+    }
+}
+
+/// A simulation's state at one instant: continuous states, time, discrete state.
+#[derive(Debug, Clone)]
+pub struct Checkpoint {
+    pub x: Vec<f64>,
+    pub t: f64,
+    pub disc: Discrete,
+    yaw_unwrapped: f64,
 }

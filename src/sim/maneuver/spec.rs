@@ -407,6 +407,9 @@ fn d_rate() -> f64 {
     100.0
 }
 
+/// The longest run a manoeuvre may ask for (s): a day of driving at the default step is 35 million steps.
+pub const MAX_DURATION: f64 = 86_400.0;
+
 impl Maneuver {
     /// Parse and check a manoeuvre; `file` names the source in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Maneuver, ManeuverError> {
@@ -431,6 +434,9 @@ impl Maneuver {
         let nonneg = |field: &str, v: f64| if v.is_finite() && v >= 0.0 { Ok(()) } else { bad(field, format!("must be >= 0, got {v}")) };
         let finite = |field: &str, v: f64| if v.is_finite() { Ok(()) } else { bad(field, format!("must be finite, got {v}")) };
         pos("duration", self.duration)?;
+        if self.duration > MAX_DURATION {
+            return bad("duration", format!("{} s is more than a day ({MAX_DURATION} s): split the run", self.duration));
+        }
         nonneg("initial_speed", self.initial_speed)?;
         pos("output.sample_rate", self.output.sample_rate)?;
         pos("driver_sample_time", self.driver_sample_time)?;
