@@ -39,6 +39,16 @@ fn short_random_road(dir: &Path, duration: f64) -> String {
     f.to_str().unwrap().to_string()
 }
 
+/// The built-in random road without its lane-keeping driver (the car on its own, as a user without a path has it).
+fn random_road_without_steering(dir: &Path) -> String {
+    let o = wheelload().args(["maneuvers", "iso8608_road"]).output().unwrap();
+    let mut m: toml::Table = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
+    m.insert("steering".into(), toml::Value::Table(toml::toml! { kind = "none" }));
+    let f = dir.join("no_steering.toml");
+    std::fs::write(&f, toml::to_string(&m).unwrap()).unwrap();
+    f.to_str().unwrap().to_string()
+}
+
 /// The step the error advises (`solver.step = … s keeps …`).
 fn advised_step(err: &str) -> f64 {
     let after = err.rsplit("solver.step = ").next().filter(|_| err.contains("keeps")).unwrap_or_else(|| panic!("no advised step in: {err}"));
@@ -77,14 +87,15 @@ fn stiff_springs_are_named_a_step_near_its_limit_and_the_advised_step_gets_furth
     // the tyres' damping) and on a class C road it leaves the ground at any step; at the default step it also
     // gains energy from the numbers (the body rises tens of metres without the guard).
     let dir = scratch("springs");
+    let road = random_road_without_steering(&dir);
     let sets = ["axle.front.spring.rate=1e7", "axle.rear.spring.rate=1e7"];
-    let (ok, err, exists) = simulate(&dir, "iso8608_road", &sets);
+    let (ok, err, exists) = simulate(&dir, &road, &sets);
     assert!(!ok && !exists, "{err}");
     assert!(err.contains("within a factor 2 of the stiffest mode's stability limit"), "{err}");
     let (h, t) = (advised_step(&err), breach_time(&err));
     assert!(h < 0.0025, "{err}");
     let step = format!("solver.step={h}");
-    let (ok, err, _) = simulate(&dir, "iso8608_road", &[sets[0], sets[1], &step]);
+    let (ok, err, _) = simulate(&dir, &road, &[sets[0], sets[1], &step]);
     assert!(ok || (breach_time(&err) > t && err.contains("the step is not the cause")), "the advised step {h} s ends before t = {t} s: {err}");
 }
 

@@ -29,7 +29,11 @@ pub fn run(a: &Args) -> Result<(), CliError> {
     for note in crate::cli::tire_notes(&vehicle)? {
         eprintln!("note: {}: {note}", vehicle.tire_source);
     }
-    let (rec, info) = run::run_with_info(&vehicle, &m, &base, &RunOptions { sample_rate: a.sample_rate, progress: a.progress })?;
+    let run::RunOutput { record: rec, info, notes } =
+        run::run_with_info(&vehicle, &m, &base, &RunOptions { sample_rate: a.sample_rate, progress: a.progress })?;
+    for note in notes {
+        eprintln!("note: {note}");
+    }
     let wall = t0.elapsed().as_secs_f64();
     // Samples fall on integration steps: say so when that is not the rate asked for.
     let requested = a.sample_rate.unwrap_or_else(|| m.sample_rate());

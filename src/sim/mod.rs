@@ -13,3 +13,4 @@ pub mod rigs;
 pub mod run;
 pub mod simulation;
 pub mod subsystem;
+pub mod track_watch;

@@ -21,6 +21,7 @@ use crate::sim::maneuver::{Driver, DriverCommand, InputsWithinStep, Maneuver, St
 use crate::sim::plausibility::Guard;
 use crate::sim::record::Record;
 use crate::sim::simulation::Simulation;
+use crate::sim::track_watch::TrackWatch;
 use std::path::Path;
 
 /// Builds the road a manoeuvre names (flat when it names none).
@@ -73,11 +74,19 @@ pub struct RunOptions {
 
 /// Simulates a manoeuvre and records every output channel.
 pub fn run(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<Record, SimError> {
-    run_with_info(vehicle, m, base_dir, opt).map(|(r, _)| r)
+    run_with_info(vehicle, m, base_dir, opt).map(|r| r.record)
 }
 
-/// As [`run`], also returning the vehicle summary the driver and the metrics use.
-pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<(Record, VehicleInfo), SimError> {
+/// A native run's record, the vehicle summary the driver and the metrics use, and what the run noticed about
+/// the road it drove (`track_watch`).
+pub struct RunOutput {
+    pub record: Record,
+    pub info: VehicleInfo,
+    pub notes: Vec<String>,
+}
+
+/// As [`run`], with the vehicle summary and the notes.
+pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<RunOutput, SimError> {
     let mode = match m.steering_mode {
         SteeringMode::Angle => SteeringInput::Angle,
         SteeringMode::Torque => SteeringInput::Torque,
@@ -103,6 +112,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
     // The inputs at the end of the last step: the start of the next one unless the driver sampled in between.
     let mut carried: Option<Inputs> = None;
     let mut guard = Guard::default();
+    let mut tracks = TrackWatch::default();
     for k in 0..=n_steps {
         let sampled = k % driver_every == 0;
         if sampled {
@@ -127,6 +137,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
             let now = ramp.at(0.0, h);
             sim.refresh(&now);
             guard.check(&mut sim, &now)?;
+            tracks.observe(&sim);
             sim.record_values(&now, &mut values);
             rec.push(sim.t, &values);
         }
@@ -142,7 +153,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
         }
     }
     bar.finish_and_clear();
-    Ok((rec, info))
+    Ok(RunOutput { record: rec, info, notes: tracks.notes(&sim) })
 }
 
 /// Integration steps of `h` per driver sample: the sample period rounded to whole steps (at least one).

@@ -525,6 +525,19 @@ impl Road for Iso8608Road {
             r + t * (l - r)
         }
     }
+
+    /// A left wheel's track is y > 0, a right wheel's y < 0 (the centre of the blend).
+    fn on_own_track(&self, _x: f64, y: f64, left: bool) -> bool {
+        if left {
+            y > 0.0
+        } else {
+            y < 0.0
+        }
+    }
+
+    fn repeats_after(&self) -> Option<f64> {
+        (self.outside == Outside::Repeat).then_some(self.length)
+    }
 }
 
 #[cfg(test)]

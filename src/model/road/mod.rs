@@ -47,6 +47,15 @@ pub trait Road: Send + Sync {
     fn friction(&self, _x: f64, _y: f64) -> f64 {
         1.0
     }
+    /// Whether a wheel of the left (y > 0) or the right side at (x, y) is on its own track: a two-track road has a
+    /// profile per side; a road without tracks is everywhere every wheel's.
+    fn on_own_track(&self, _x: f64, _y: f64, _left: bool) -> bool {
+        true
+    }
+    /// The length (m) after which the road repeats itself, if it does.
+    fn repeats_after(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// What went wrong building a road; each message names the road kind and field, or the file.

@@ -196,6 +196,9 @@ impl Maneuver {
         if let Some(s) = &p.slalom {
             return Ok(PathLine::slalom(s));
         }
+        if p.straight {
+            return Ok(PathLine::straight());
+        }
         let file = p.file.as_deref().unwrap_or_default();
         let (text, shown) = read_input(base_dir, file)?;
         let pts = PathLine::parse(&text).map_err(|msg| ManeuverError::Parse { file: shown.clone(), msg })?;

@@ -1,7 +1,7 @@
 //! Path geometry for path-following manoeuvres: a centre line resampled to a uniform 0.25 m polyline with heading
 //! and curvature, generators for the standard courses, a file reader, and projection of a point onto the path.
 //!
-//! Generators (x forward, y left, m): `circle` (ISO 4138 constant radius, closed), `lane_change` (ISO 3888-1 section
+//! Generators (x forward, y left, m): `straight` (lane keeping on a straight-ahead run), `circle` (ISO 4138 constant radius, closed), `lane_change` (ISO 3888-1 section
 //! lengths 15/30/25/25/15/15 m with half-cosine transitions; the standard fixes cones, not the driven line, so the
 //! centre line through the lanes is used), `slalom` (GB/T 6323 cones at a fixed pitch, sine line with |y| =
 //! amplitude at the cones, half-cosine entry and exit over pitch/sqrt 2 so the curvature is continuous at the first
@@ -142,6 +142,11 @@ impl PathLine {
             }
         };
         from_function(f, end)
+    }
+
+    /// The straight line along +x (open: it continues beyond its ends).
+    pub fn straight() -> PathLine {
+        from_function(|_| 0.0, 10.0)
     }
 
     /// Slalom centre line (see [`SlalomSpec`]).

@@ -125,7 +125,7 @@ fn d_steer_col() -> String {
     "steer".into()
 }
 
-/// Path geometry (exactly one of `file`, `circle`, `lane_change`, `slalom`) and the follower's settings.
+/// Path geometry (exactly one of `file`, `circle`, `lane_change`, `slalom`, `straight`) and the follower's settings.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PathSpec {
@@ -138,6 +138,9 @@ pub struct PathSpec {
     pub lane_change: Option<LaneChangeSpec>,
     #[serde(default)]
     pub slalom: Option<SlalomSpec>,
+    /// `straight = true`: the straight line the vehicle starts on (lane keeping on a straight-ahead run).
+    #[serde(default)]
+    pub straight: bool,
     /// "start": the path is moved so that its first point and direction coincide with the vehicle at t = 0;
     /// "world": path coordinates are world coordinates.
     #[serde(default)]
@@ -464,9 +467,9 @@ impl Maneuver {
                 check_table(file, "steering", &t.file, &t.time, &[("value", &t.value)])?;
             }
             SteeringSpec::Path(p) => {
-                let n = p.file.is_some() as u8 + p.circle.is_some() as u8 + p.lane_change.is_some() as u8 + p.slalom.is_some() as u8;
+                let n = p.file.is_some() as u8 + p.circle.is_some() as u8 + p.lane_change.is_some() as u8 + p.slalom.is_some() as u8 + p.straight as u8;
                 if n != 1 {
-                    return bad("steering", format!("a path needs exactly one of `file`, `circle`, `lane_change`, `slalom` ({n} given)"));
+                    return bad("steering", format!("a path needs exactly one of `file`, `circle`, `lane_change`, `slalom`, `straight` ({n} given)"));
                 }
                 if let Some(c) = &p.circle {
                     pos("steering.circle.radius", c.radius)?;
