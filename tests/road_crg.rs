@@ -286,3 +286,28 @@ fn elevations_no_road_has_are_refused_naming_the_node() {
         assert!(e.contains(&format!("{name}.crg")) && e.contains("cross section 5, long section 2") && e.contains("is not a road's"), "{name}: {e}");
     }
 }
+
+#[test]
+fn text_among_the_numbers_all_missing_values_and_missing_rows_are_refused_with_the_line() {
+    let dir = std::env::temp_dir().join(format!("wheelload-crg-ascii-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let load = |name: &str, text: String| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        CrgRoad::load(&p, 0.0, 0.0, 0.0, 0.0).map(|_| ()).map_err(|e| e.to_string())
+    };
+    // The header and definitions take 18 lines, the separator the 19th: cross section i is on line 20 + i.
+    let e = load("text.crg", ascii_crg(|i, j| if i == 3 && j == 2 { "road".into() } else { "0.0010".into() })).unwrap_err();
+    assert!(e.contains("text.crg") && e.contains("line 23, value 3: `road`"), "{e}");
+    let e = load("missing.crg", ascii_crg(|_, _| "*missing*".into())).unwrap_err();
+    assert!(e.contains("every one of the 33 values"), "{e}");
+    // Five of the eleven cross sections the reference line (0 .. 10 m by 1 m) needs.
+    let short: String = ascii_crg(|_, _| "0.0010".into()).lines().take(19 + 5).map(|l| format!("{l}\n")).collect();
+    let e = load("short.crg", short).unwrap_err();
+    assert!(e.contains("holds 5 cross sections") && e.contains("needs 11"), "{e}");
+    // Every file of the OpenCRG distribution in tests/data passes.
+    for f in std::fs::read_dir(crg_dir()).unwrap() {
+        let p = f.unwrap().path();
+        CrgRoad::load(&p, 0.0, 0.0, 0.0, 0.0).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    }
+}

@@ -93,6 +93,10 @@ impl CrgRoad {
         if nu < 2 || nv < 1 {
             return Err(RoadError::Crg { path: path.to_path_buf(), message: format!("grid of {nu} x {nv} nodes is too small") });
         }
+        // An ASCII file is read once more for what the reader lets through (text, all missing, rows short).
+        if let Ok(text) = std::str::from_utf8(&std::fs::read(path).unwrap_or_default()) {
+            super::crg_ascii::check(text, nu).map_err(|message| RoadError::Crg { path: path.to_path_buf(), message })?;
+        }
         // Elevations beyond any road (|z| > 1 km: 1e300 read into the grid's f32 is infinite) or not numbers would
         // make a flat or absurd road silently.
         let z = grid.z_values();

@@ -28,6 +28,7 @@
 //! than the steps of rectangular bumps and track edges); the friction scaling is 1 on every kind.
 
 pub mod crg;
+mod crg_ascii;
 pub mod iso8608;
 pub mod obstacles;
 
