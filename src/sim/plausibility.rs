@@ -2,16 +2,20 @@
 //! finite, a wheel far into the road or far above it, a suspension travel no car has, stops the run with the
 //! time, the quantity and the likely cause.
 //!
-//! **Cause.** The guard keeps the state of its last passed check. At a breach it linearises the one-step map
-//! z → z' from there (z: the continuous states, the held tyre forces and the effects' memory, so a stiff element
-//! updated per step counts as much as one integrated; forward differences, inputs held) and takes the spectral
-//! radius ρ of its Jacobian. A mode the integrator amplifies has ρ well above 1; the physics of a car grows
-//! nothing faster than e per [`PHYSICAL_GROWTH`]⁻¹ s, so the step is stable where ln ρ / h stays below it.
-//! - stable at the step: the numbers are not the cause, the parameters or inputs are (a load the tyres cannot
-//!   carry, a road that jumps);
-//! - stable at some h / 2^k: the step is too large for the stiffest mode; the largest such step is named, with the
-//!   mode's rate |λ| = |ln μ| / h at it;
-//! - stable at no step tried: the linearised vehicle itself grows (a negative stiffness, an unphysical input).
+//! **Cause.** The guard keeps the state of its first and its last passed check. At a breach it linearises the
+//! one-step map z → z' from each (z: the continuous states, the held tyre forces and the effects' memory, so a stiff
+//! element updated per step counts as much as one integrated; forward differences, inputs held) and takes the
+//! spectral radius ρ of its Jacobian. A mode the integrator amplifies has ρ well above 1; the physics of a car grows
+//! nothing faster than e per [`PHYSICAL_GROWTH`]⁻¹ s, so a step is stable where ln ρ / h stays below it.
+//! - stable at twice the step: the numbers are not the cause, the parameters or inputs are (a load the tyres
+//!   cannot carry, a road that jumps);
+//! - stable at the step but not at twice it: the step is within a factor 2 of its limit, which a stiffening the
+//!   linearisation does not see (a contact, a bump stop, sticking friction) crosses; half the step is advised;
+//! - unstable at the step, stable at h / 2^k: the step is too large; h / 2^(k+1) keeps a factor 2 to spare;
+//! - stable at no step down to h / 2^10: the linearised vehicle itself grows (a negative stiffness).
+//!
+//! Of the two checks' causes the likelier is given: a step that is unstable (the smaller advised step first), then
+//! a growth, then a step near its limit, then not the step.
 
 use crate::model::corner::Corner;
 use crate::sim::assembly::{layout, Inputs};
@@ -162,17 +166,17 @@ impl Guard {
         }
     }
 
-    /// The verdict for `breach`, with the cause from the last passed check (`sim` is left there).
+    /// The verdict for `breach`, with the cause from the passed checks (`sim` is left at the breach).
     fn explain(&self, sim: &mut Simulation, breach: Breach) -> Implausible {
-        let t = sim.t;
-        // The first passed check is the design state, the last the nearest to the breach: the likelier cause of
-        // the two (a step that is too large at either, the smaller step; then a growth; then not the step).
+        let (t, at_breach) = (sim.t, sim.checkpoint());
+        // The first passed check is the design state, the last the nearest to the breach (module docs).
         let cause = [&self.first_passed, &self.last_passed]
             .into_iter()
             .flatten()
             .map(|(cp, inputs)| cause(sim, cp, inputs))
             .min_by(|a, b| a.rank().total_cmp(&b.rank()))
             .unwrap_or(Cause::Unknown);
+        sim.restore(&at_breach);
         Implausible { t, breach, cause }
     }
 }
