@@ -308,7 +308,7 @@ fn a_bad_road_in_a_maneuver_file_is_named_with_the_file_once() {
     let out = dir.join("o.csv");
     let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && !out.exists() && err.contains("m.toml") && err.contains("[road]") && err.contains("-1"), "{err}");
+    assert!(!o.status.success() && !out.exists() && err.contains("m.toml") && err.contains("field `road.seed`") && err.contains("-1"), "{err}");
     let text = String::from_utf8(wheelload().args(["maneuvers", "ride_bump"]).output().unwrap().stdout).unwrap();
     std::fs::write(&m, text.replace("height = 0.06", "height = -0.06")).unwrap();
     let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
@@ -406,4 +406,25 @@ fn a_duration_no_run_can_mean_is_refused_before_it_allocates() {
     let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && !out.exists() && err.contains("duration") && err.contains("more than a day"), "{err}");
+}
+
+#[test]
+fn a_wrong_road_value_is_named_by_its_key() {
+    let dir = scratch("road_key");
+    let text = |name: &str| String::from_utf8(wheelload().args(["maneuvers", name]).output().unwrap().stdout).unwrap();
+    let cases = [
+        ("seed", text("iso8608_road").replace("seed = 1", "seed = -1"), "field `road.seed`: invalid value: integer `-1`"),
+        ("class", text("iso8608_road").replace("class = \"C\"", "class = 7"), "field `road.class`: invalid type: integer `7`"),
+        ("typo", text("ride_bump").replace("height = 0.06", "heigth = 0.06"), "field `road.heigth`: unknown field `heigth`"),
+        // A missing field is at no key: toml's message names it, with the table's line.
+        ("missing", text("ride_bump").replace("height = 0.06", ""), "missing field `height`"),
+    ];
+    for (name, maneuver, said) in cases {
+        let m = dir.join(format!("{name}.toml"));
+        std::fs::write(&m, maneuver).unwrap();
+        let out = dir.join("o.csv");
+        let o = wheelload().args(["simulate", "--quiet", "--maneuver"]).arg(&m).arg("--out").arg(&out).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && !out.exists() && err.contains(&format!("{name}.toml")) && err.contains(said), "{name}: {err}");
+    }
 }

@@ -410,6 +410,21 @@ fn d_rate() -> f64 {
     100.0
 }
 
+/// The key of a `[road]` table whose value gives the spec's error `message`: the one without which the error is
+/// another or gone (an error in a value is raised as the value is read, before any missing field is). A missing
+/// field is at no key, and its message names it.
+fn road_key_at_fault(road: &toml::Table, message: &str) -> Option<String> {
+    if message.starts_with("missing field") {
+        return None;
+    }
+    road.keys().filter(|k| k.as_str() != "kind").find_map(|k| {
+        let mut without = road.clone();
+        without.remove(k);
+        let still = toml::Value::Table(without).try_into::<crate::model::road::RoadSpec>().err().map(|e| e.message().to_string());
+        (still.as_deref() != Some(message)).then(|| k.clone())
+    })
+}
+
 /// The longest run a manoeuvre may ask for (s): a day of driving at the default step is 35 million steps.
 pub const MAX_DURATION: f64 = 86_400.0;
 
@@ -425,7 +440,13 @@ impl Maneuver {
             #[allow(dead_code)]
             road: Option<crate::model::road::RoadSpec>,
         }
-        toml::from_str::<Road>(text).map_err(parse)?;
+        if let Err(e) = toml::from_str::<Road>(text) {
+            // The road is internally tagged, so toml's message loses the key: name the one whose removal clears it.
+            return Err(match m.road.as_ref().and_then(|road| road_key_at_fault(road, e.message())) {
+                Some(key) => ManeuverError::invalid(file, &format!("road.{key}"), e.message()),
+                None => parse(e),
+            });
+        }
         m.validate(file)?;
         Ok(m)
     }
