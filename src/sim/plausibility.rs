@@ -106,14 +106,14 @@ impl std::fmt::Display for Cause {
 }
 
 impl Cause {
-    /// Lower is likelier (see `Guard::explain`).
-    fn rank(&self) -> f64 {
+    /// Lower is likelier (see `Guard::explain`): the kind first, then the smaller advised step.
+    fn rank(&self) -> (u8, f64) {
         match self {
-            Cause::StepTooLarge { stable_step, growth: Some(_), .. } => *stable_step,
-            Cause::Unstable { .. } => 1e3,
-            Cause::StepTooLarge { stable_step, growth: None, .. } => 1e3 + stable_step,
-            Cause::NotTheStep => 1e4,
-            Cause::Unknown => 1e5,
+            Cause::StepTooLarge { stable_step, growth: Some(_), .. } => (0, *stable_step),
+            Cause::Unstable { .. } => (1, 0.0),
+            Cause::StepTooLarge { stable_step, growth: None, .. } => (2, *stable_step),
+            Cause::NotTheStep => (3, 0.0),
+            Cause::Unknown => (4, 0.0),
         }
     }
 }
@@ -159,7 +159,14 @@ impl Guard {
                 if self.first_passed.is_none() {
                     self.first_passed = Some((sim.checkpoint(), *inputs));
                 }
-                self.last_passed = Some((sim.checkpoint(), *inputs));
+                // Kept at every sample: overwritten in place, not allocated anew.
+                match &mut self.last_passed {
+                    Some((cp, last)) => {
+                        sim.checkpoint_into(cp);
+                        *last = *inputs;
+                    }
+                    None => self.last_passed = Some((sim.checkpoint(), *inputs)),
+                }
                 Ok(())
             }
             Some(breach) => Err(self.explain(sim, breach)),
@@ -174,7 +181,7 @@ impl Guard {
             .into_iter()
             .flatten()
             .map(|(cp, inputs)| cause(sim, cp, inputs))
-            .min_by(|a, b| a.rank().total_cmp(&b.rank()))
+            .min_by(|a, b| a.rank().partial_cmp(&b.rank()).unwrap_or(std::cmp::Ordering::Equal))
             .unwrap_or(Cause::Unknown);
         sim.restore(&at_breach);
         Implausible { t, breach, cause }

@@ -158,6 +158,12 @@ impl Simulation {
         Checkpoint { x: self.x.clone(), t: self.t, disc: self.disc, yaw_unwrapped: self.yaw_unwrapped }
     }
 
+    /// As `checkpoint`, into an existing one (no allocation).
+    pub fn checkpoint_into(&self, c: &mut Checkpoint) {
+        c.x.clone_from(&self.x);
+        (c.t, c.disc, c.yaw_unwrapped) = (self.t, self.disc, self.yaw_unwrapped);
+    }
+
     pub fn restore(&mut self, c: &Checkpoint) {
         self.x.copy_from_slice(&c.x);
         (self.t, self.disc, self.yaw_unwrapped) = (c.t, c.disc, c.yaw_unwrapped);

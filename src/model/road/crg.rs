@@ -93,7 +93,8 @@ impl CrgRoad {
         if nu < 2 || nv < 1 {
             return Err(RoadError::Crg { path: path.to_path_buf(), message: format!("grid of {nu} x {nv} nodes is too small") });
         }
-        // An ASCII file is read once more for what the reader lets through (text, all missing, rows short).
+        // An ASCII file is read once more for what the reader lets through (text, all missing, rows short): the
+        // crate reads from the path itself, since it resolves the includes a file names relative to it.
         if let Ok(text) = std::str::from_utf8(&std::fs::read(path).unwrap_or_default()) {
             super::crg_ascii::check(text, nu).map_err(|message| RoadError::Crg { path: path.to_path_buf(), message })?;
         }
