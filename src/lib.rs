@@ -24,5 +24,6 @@ pub mod model;
 pub mod output;
 pub mod params;
 pub mod ports;
+pub mod progress;
 pub mod rig;
 pub mod sim;

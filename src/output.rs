@@ -173,42 +173,77 @@ pub fn write_now(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Resu
 }
 
 fn write_as(path: &Path, write: impl FnOnce(&mut std::fs::File) -> io::Result<()>, stage: bool) -> io::Result<()> {
-    // (The caller's error names the path.)
-    let refuse = |what: String| io::Error::new(io::ErrorKind::InvalidInput, what);
-    let to = resolved(path).map_err(|e| refuse(e.to_string().trim_start_matches(&format!("{}: ", path.display())).to_string()))?;
-    let mut guard = pending();
-    if let Some(p) = guard.as_ref() {
-        if crate::input::was_read(&to) {
-            return Err(refuse(an_input(path, &to)));
-        }
-        if p.staged.iter().any(|(_, t)| *t == to) {
-            return Err(refuse("is written twice by this command".into()));
-        }
+    let mut out = Staged::open(path, stage)?;
+    write(out.file())?;
+    out.commit()
+}
+
+/// An output being written: a temporary file beside its target, filled through `file`, renamed over the target
+/// (or, in a transaction, staged for `finish`) by `commit`, and removed if dropped uncommitted. For an output
+/// written while the command runs (a record streamed to disk); `write_with` for one written at once.
+pub struct Staged {
+    tmp: PathBuf,
+    to: PathBuf,
+    file: Option<std::fs::File>,
+    /// Staged in the transaction (else renamed at once).
+    stage: bool,
+}
+
+impl Staged {
+    /// The output at `path`, checked as `write_with` checks it.
+    pub fn create(path: &Path) -> io::Result<Staged> {
+        Self::open(path, true)
     }
-    let name = to.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = to.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        write(&mut f)?;
-        f.sync_all()
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    match guard.as_mut() {
-        Some(p) if stage => {
-            p.staged.push((tmp, to));
-            Ok(())
-        }
-        pending => {
-            std::fs::rename(&tmp, &to).inspect_err(|_| {
-                let _ = std::fs::remove_file(&tmp);
-            })?;
-            if let Some(p) = pending {
-                p.written.push(to);
+
+    fn open(path: &Path, stage: bool) -> io::Result<Staged> {
+        // (The caller's error names the path.)
+        let refuse = |what: String| io::Error::new(io::ErrorKind::InvalidInput, what);
+        let to = resolved(path).map_err(|e| refuse(e.to_string().trim_start_matches(&format!("{}: ", path.display())).to_string()))?;
+        if let Some(p) = pending().as_ref() {
+            if crate::input::was_read(&to) {
+                return Err(refuse(an_input(path, &to)));
             }
-            Ok(())
+            if p.staged.iter().any(|(_, t)| *t == to) {
+                return Err(refuse("is written twice by this command".into()));
+            }
+        }
+        let name = to.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let tmp = to.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+        let file = std::fs::File::create(&tmp)?;
+        Ok(Staged { tmp, to, file: Some(file), stage })
+    }
+
+    /// The temporary file.
+    pub fn file(&mut self) -> &mut std::fs::File {
+        self.file.as_mut().expect("Staged::file after commit")
+    }
+
+    /// Synced to disk, then renamed over the target or staged in the transaction; on an error the temporary
+    /// file is removed and the target left as it was.
+    pub fn commit(mut self) -> io::Result<()> {
+        if let Some(f) = self.file.take() {
+            f.sync_all()?;
+        }
+        let mut guard = pending();
+        match guard.as_mut() {
+            Some(p) if self.stage => p.staged.push((std::mem::take(&mut self.tmp), self.to.clone())),
+            pending => {
+                std::fs::rename(&self.tmp, &self.to)?;
+                self.tmp = PathBuf::new();
+                if let Some(p) = pending {
+                    p.written.push(self.to.clone());
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if !self.tmp.as_os_str().is_empty() {
+            self.file = None;
+            let _ = std::fs::remove_file(&self.tmp);
         }
     }
 }

@@ -1,17 +1,12 @@
 //! Bad input to the CLI: a clear message naming the file and field, a non-zero exit, no output file.
 
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn wheelload() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelload"))
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("cli", name)
 }
 
 /// Runs `simulate` with a vehicle file of the given text; returns (exit ok, stderr, output exists).

@@ -2,18 +2,13 @@
 //! each case of the corpus below is run through the binary, and must exit non-zero with an error naming the
 //! output, leave every input byte for byte as it was, and leave no output (nor a temporary file) behind.
 
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn wheelload() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelload"))
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-outputs-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("outputs", name)
 }
 
 /// A suspension-bench experiment (its measurement from the rig) and a vehicle file in `dir`.

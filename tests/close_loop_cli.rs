@@ -2,20 +2,14 @@
 //! writes a vehicle file that, compared again, has the lower error; `report` writes one self-contained page;
 //! bad `--add`/`--free` are named and write nothing.
 
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
 use std::path::PathBuf;
-use std::process::Command;
 use wheelload::analysis::synthetic::BenchData;
 use wheelload::model::vehicle::Vehicle;
 
-fn wheelload() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelload"))
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-loop-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("loop", name)
 }
 
 #[test]

@@ -6,7 +6,7 @@
 //! NRMSE floor ≈ 0.0106). The diagnosis must rank the hidden effect first and confirm it by refit, `fit --add`
 //! must at least halve the error and end within 1.5x the floor; the control case must end with "no missing
 //! effect found".
-use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};
+use wheelload::analysis::diagnose::{diagnose, diagnose_reporting, report, Diagnosis};
 use wheelload::analysis::experiment;
 use wheelload::analysis::synthetic::{BenchData, DRIFT};
 use wheelload::model::vehicle::Vehicle;
@@ -23,7 +23,13 @@ fn case_with(name: &str, data: BenchData) -> Diagnosis {
     let _ = std::fs::remove_dir_all(&d);
     let p = data.write(&Vehicle::default_car(), &d).unwrap();
     let e = experiment::load(&p).unwrap();
-    let dg = diagnose(&e).unwrap();
+    let stages = std::cell::RefCell::new(Vec::<String>::new());
+    let dg = diagnose_reporting(&e, &|s| stages.borrow_mut().push(s.to_string())).unwrap();
+    // The progress a user sees: every candidate scored is told, numbered of the whole list.
+    let scored: Vec<String> = stages.into_inner().into_iter().filter(|s| s.starts_with("scoring candidate")).collect();
+    let n = dg.candidates.len();
+    assert_eq!(scored.len(), n, "{scored:?}");
+    assert!(scored.iter().enumerate().all(|(i, s)| s.starts_with(&format!("scoring candidate {} of {n}: ", i + 1))), "{scored:?}");
     println!("== {name}\n{}", report(&dg));
     println!("{}", serde_json::to_string(&dg).unwrap());
     let _ = std::fs::remove_dir_all(&d);

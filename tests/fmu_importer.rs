@@ -1,6 +1,8 @@
 //! The full-vehicle FMU through the Rust `fmi` crate as importer: it runs the same manoeuvre as the native
 //! simulation and matches it, and refuses misuse with error statuses.
 
+mod common_cli;
+use common_cli::scratch_in;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
@@ -20,10 +22,7 @@ fn export(dir: &Path) -> PathBuf {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-importer-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("importer", name)
 }
 
 #[test]

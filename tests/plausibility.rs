@@ -2,18 +2,12 @@
 //! before it runs, with the load the lever rule gives; a run that breaks down stops with the quantity, the time and
 //! the cause; where the cause is the step, the step it advises runs.
 
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn wheelload() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelload"))
-}
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-plausibility-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("plausibility", name)
 }
 
 /// `simulate` of `maneuver` with `--set`s; returns (exit ok, stderr, output exists).
@@ -124,4 +118,25 @@ fn a_negative_stiffness_is_named_a_growth_at_every_step() {
     let (ok, err, exists) = simulate(&dir, "iso8608_road", &["axle.front.spring.cubic=-1e9"]);
     assert!(!ok && !exists, "{err}");
     assert!(err.contains("grows at") && err.contains("at every step tried") && err.contains("negative stiffness"), "{err}");
+}
+
+/// A case the guard's thresholds were not set on: anti-roll bars of 1e7 N/m lock each axle's wheels together, so
+/// the unsprung masses' anti-phase mode has ω² = 2 k_arb / m_u (tyre and damper neglected): 790 1/s at the rear
+/// (32 kg), beyond RK3's imaginary-axis bound √3 / h at the default 2.5 ms step (h_max = 2.2 ms).
+#[test]
+fn locked_anti_roll_bars_are_named_a_step_too_large_and_the_advised_step_runs() {
+    let dir = scratch("anti_roll_bars");
+    let road = short_random_road(&dir, 2.0);
+    let sets = ["axle.front.anti_roll_bar_rate=1e7", "axle.rear.anti_roll_bar_rate=1e7"];
+    let (ok, err, exists) = simulate(&dir, &road, &sets);
+    assert!(!ok && !exists, "{err}");
+    assert!(err.contains("is too large for the stiffest mode"), "{err}");
+    let omega = (2.0 * 1e7 / default_param("axle.rear.unsprung_mass")).sqrt();
+    let h_max = 3f64.sqrt() / omega;
+    assert!(default_param("solver.step") > h_max, "the case no longer exceeds the bound");
+    let h = advised_step(&err);
+    assert!(h <= 0.5 * h_max && h > h_max / 8.0, "advised {h} s for a mode whose bound is {h_max:.5} s: {err}");
+    let step = format!("solver.step={h}");
+    let (ok, err, exists) = simulate(&dir, &road, &[sets[0], sets[1], &step]);
+    assert!(ok && exists, "the advised step {h} s does not run: {err}");
 }

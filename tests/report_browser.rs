@@ -3,16 +3,15 @@
 //! drawn strokes, its legend sits below the plotting area (clear of the data), the residual maps have their
 //! colour bars, the residual tests have both correlation charts per channel, and the page raised no error.
 
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use wheelload::analysis::synthetic::BenchData;
 use wheelload::model::vehicle::Vehicle;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-browser-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    scratch_in("browser", name)
 }
 
 /// The browser's measurements of the page, appended as a script to a copy (the page itself has none).
@@ -86,7 +85,7 @@ fn every_figure_of_the_report_is_drawn_with_its_legend_below_it_and_the_page_has
     let exp = BenchData { hidden: &["effects.strut_friction.enabled=true"], seed: 11, ..BenchData::default() }.write(&Vehicle::default_car(), &d).unwrap();
     let page = d.join("report.html");
     let json = d.join("report.json");
-    let o = Command::new(env!("CARGO_BIN_EXE_wheelload")).arg("report").arg(&exp).arg("--out").arg(&page).arg("--json").arg(&json).output().unwrap();
+    let o = wheelload().arg("report").arg(&exp).arg("--out").arg(&page).arg("--json").arg(&json).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let tests = v["diagnosis"]["residual_tests"].as_array().expect("residual_tests in the JSON");

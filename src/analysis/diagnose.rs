@@ -231,6 +231,11 @@ pub fn effective_samples(r: &[f64]) -> f64 {
 
 /// Runs OSR on an experiment of any rig (see the module doc).
 pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
+    diagnose_reporting(exp, &|_| {})
+}
+
+/// As [`diagnose`], telling `progress` each stage as it starts (a long record takes minutes).
+pub fn diagnose_reporting(exp: &Experiment, progress: &dyn Fn(&str)) -> Result<Diagnosis, AnalysisError> {
     let file = exp.file.display().to_string();
     // Candidates are the rig's effects the vehicle does not have yet; those it has stay in the baseline (a
     // second round after `fit --add` looks for the next effect), their amplitudes re-tuned with the base
@@ -274,6 +279,7 @@ pub fn diagnose(exp: &Experiment) -> Result<Diagnosis, AnalysisError> {
         noisier: noisier.as_ref().map(|m| m as &ModelFn),
         added_drive_noise: more_noise.as_ref().map(|(_, n)| n.as_slice()),
         free_curve: curve.as_ref(),
+        progress,
     })?;
     let curve_base = d.free_curve.as_ref().filter(|c| c.preferred).map(|c| &c.base);
     let base = d.winner.as_ref().map(|w| &w.base).or(curve_base).unwrap_or(&d.baseline);
@@ -318,6 +324,8 @@ pub struct Problem<'a> {
     pub added_drive_noise: Option<&'a [f64]>,
     /// A base table the record may show a curve of other than the vehicle's (`analysis::free_curve`).
     pub free_curve: Option<&'a FreeCurve>,
+    /// Told each stage as it starts.
+    pub progress: &'a dyn Fn(&str),
 }
 
 /// Held-out samples: every fourth of 40 blocks in each of `segments` equal stacked segments of `n` samples,
@@ -401,11 +409,13 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     } else {
         Vec::new()
     };
+    (pb.progress)("estimating the sensor drift");
     let drift = drift::nuisance(y, &base_model, free, pb.segments, pb.drift_max_degree, &candidate_shapes)
         .ok_or_else(|| format!("{f}: diagnose: the vehicle as given does not run"))?;
     let resid = |m: &[f64]| -> Vec<f64> { drift.remove(&y.iter().zip(m).map(|(a, b)| a - b).collect::<Vec<_>>()) };
 
     // 1. Baseline re-tune.
+    (pb.progress)("re-tuning the base parameters");
     let base_fit = fit(free, &mut |x: &[f64]| base_model(x).map(|m| resid(&m))).map_err(|e| format!("{f}: diagnose: baseline fit: {e}"))?;
     let theta0 = base_fit.values.clone();
     let baseline: Vec<BaseValue> =
@@ -494,7 +504,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     let mut not_identifiable = Vec::new();
     // Per library entry, the shapes the scan kept for the refit (one per formulation, the best first).
     let mut formulations: Vec<Vec<Shape>> = Vec::new();
-    for (l, axes) in pb.library.iter().zip(pb.shapes) {
+    for (i, (l, axes)) in pb.library.iter().zip(pb.shapes).enumerate() {
+        (pb.progress)(&format!("scoring candidate {} of {}: {}", i + 1, pb.library.len(), l.name));
         // The shape the effect explains the most of the residual at (`analysis::shape_scan`), and the score
         // threshold for the best of that many tries.
         let sensitivity = |shape: &[(String, f64)]| -> Option<(Vec<f64>, Vec<f64>)> {
@@ -745,6 +756,7 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
     };
     let mut formulation_flags: Vec<(usize, String)> = Vec::new();
     for (k, c) in cands.iter().enumerate().filter(|(_, c)| screened(c)) {
+        (pb.progress)(&format!("refitting with {}", c.name));
         let (lib, axes) = entry(c);
         let start = if c.amplitude > 0.0 || lib.signed { c.amplitude } else { lib.delta };
         // Each formulation the scan kept is refitted, the one of lowest error is what the data support; for a

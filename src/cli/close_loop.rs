@@ -46,8 +46,10 @@ fn write_vehicle(a: &AddedFit, out: &Path) -> Result<(), CliError> {
 }
 
 /// Diagnosis, then the refit with `add` (or with the diagnosed winner), then the page.
-fn story(e: &Experiment, add: Option<&str>) -> Result<(Diagnosis, Option<AddedFit>, String), CliError> {
-    let d = diagnose::diagnose(e)?;
+/// `progress` is told each stage.
+fn story(e: &Experiment, add: Option<&str>, progress: &dyn Fn(&str)) -> Result<(Diagnosis, Option<AddedFit>, String), CliError> {
+    let d = diagnose::diagnose_reporting(e, &|s| progress(&format!("diagnosis: {s}")))?;
+    progress("refit and page");
     let effect = add.map(str::to_string).or_else(|| d.winner.as_ref().map(|w| w.name.clone()));
     let a = match effect {
         Some(eff) => Some(add_effect::fit_with_effect(e, &eff, &[])?),
@@ -60,7 +62,9 @@ fn story(e: &Experiment, add: Option<&str>) -> Result<(Diagnosis, Option<AddedFi
 /// `wheelload report EXPERIMENT --out report.html [--add EFFECT] [--json FILE]`.
 pub fn report_command(path: &Path, out: &Path, add: Option<&str>, json: Option<&Path>) -> Result<(), CliError> {
     let e = experiment::load(path)?;
-    let (d, a, page) = story(&e, add)?;
+    let spinner = crate::progress::Spinner::start(&format!("report {}", path.display()), true);
+    let (d, a, page) = story(&e, add, &|s| spinner.stage(s))?;
+    drop(spinner);
     write_atomic(out, page.as_bytes())?;
     println!("verdict: {}\nreport written: {}", d.verdict, out.display());
     write_json(json, &serde_json::json!({ "diagnosis": d, "refit": a }))
@@ -87,7 +91,7 @@ pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), CliError> {
     step("comparing with the default vehicle");
     let given = compare_records(&e, &simulate(&e)?)?;
     step("diagnosing, refitting, reporting");
-    let (d, a, page) = story(&e, None)?;
+    let (d, a, page) = story(&e, None, &|s| bar.set_message(s.to_string()))?;
     step("writing the report");
     let report_path = dir.join("report.html");
     write_atomic(&report_path, page.as_bytes())?;

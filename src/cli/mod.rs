@@ -38,7 +38,9 @@ pub fn params(path: Option<&Path>) -> Result<(), CliError> {
 /// `wheelload diagnose`: which effect of the catalogue the model lacks, for an experiment.
 pub fn diagnose(experiment: &Path, json: Option<&Path>) -> Result<(), CliError> {
     let exp = crate::analysis::experiment::load(experiment)?;
-    let d = crate::analysis::diagnose::diagnose(&exp)?;
+    let spinner = crate::progress::Spinner::start(&format!("diagnose {}", experiment.display()), true);
+    let d = crate::analysis::diagnose::diagnose_reporting(&exp, &|s| spinner.stage(s))?;
+    drop(spinner);
     print!("{}", crate::analysis::diagnose::report(&d));
     if let Some(j) = json {
         let text = serde_json::to_string_pretty(&d)?;

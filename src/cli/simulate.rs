@@ -1,9 +1,13 @@
-//! `wheelload simulate`: one manoeuvre, every output channel to CSV, the manoeuvre's metrics to the terminal
-//! (and JSON).
+//! `wheelload simulate`: one manoeuvre, every output channel streamed to CSV, the manoeuvre's metrics to the
+//! terminal (and JSON).
 
 use super::CliError;
+use crate::output;
+use crate::sim::error::SimError;
 use crate::sim::maneuver;
-use crate::sim::metrics;
+use crate::sim::metrics::sink::MetricsSink;
+use crate::sim::record::RecordError;
+use crate::sim::record_sink::{CsvStream, Tee};
 use crate::sim::run::{self, RunOptions};
 use std::path::Path;
 
@@ -29,19 +33,27 @@ pub fn run(a: &Args) -> Result<(), CliError> {
     for note in crate::cli::tire_notes(&vehicle)? {
         eprintln!("note: {}: {note}", vehicle.tire_source);
     }
-    let run::RunOutput { record: rec, info, notes } =
-        run::run_with_info(&vehicle, &m, &base, &RunOptions { sample_rate: a.sample_rate, progress: a.progress })?;
-    for note in notes {
+    // Streamed: the samples go to the staged CSV as they are produced and only the metrics' running state stays
+    // in memory, so a long run's memory does not grow with its duration.
+    let named = |cause: std::io::Error| CliError::from(RecordError::Io { path: a.out.to_path_buf(), cause });
+    let mut out = output::Staged::create(a.out).map_err(named)?;
+    let mut metrics = MetricsSink::new(m.metrics_spec());
+    let mut csv = CsvStream::new(out.file());
+    let opt = RunOptions { sample_rate: a.sample_rate, progress: a.progress };
+    let run = run::run_into(&vehicle, &m, &base, &opt, &mut Tee(&mut csv, &mut metrics)).and_then(|s| csv.finish().map(|_| s).map_err(SimError::Output));
+    let summary = run.map_err(|e| match e {
+        SimError::Output(cause) => named(cause),
+        e => e.into(),
+    })?;
+    for note in &summary.notes {
         eprintln!("note: {note}");
     }
     let wall = t0.elapsed().as_secs_f64();
     // Samples fall on integration steps: say so when that is not the rate asked for.
     let requested = a.sample_rate.unwrap_or_else(|| m.sample_rate());
-    if rec.time.len() > 2 {
-        let actual = 1.0 / (rec.time[1] - rec.time[0]);
-        if (actual / requested - 1.0).abs() > 1e-6 {
-            eprintln!("note: recording at {actual:.4} Hz, the nearest whole number of integration steps to the {requested} Hz asked for");
-        }
+    let actual = 1.0 / summary.sample_interval;
+    if (actual / requested - 1.0).abs() > 1e-6 {
+        eprintln!("note: recording at {actual:.4} Hz, the nearest whole number of integration steps to the {requested} Hz asked for");
     }
     // The driver samples on integration steps too.
     let h = crate::sim::assembly::VehicleModel::new(&vehicle, crate::sim::assembly::SteeringInput::Angle)?.step;
@@ -54,8 +66,8 @@ pub fn run(a: &Args) -> Result<(), CliError> {
             1e3 * m.driver_sample_time
         );
     }
-    let metrics = metrics::compute(&m, &rec, &info)?;
-    rec.write_csv(a.out)?;
+    let metrics = metrics.finish(&summary.info)?;
+    out.commit().map_err(named)?;
     if let Some(j) = a.json {
         metrics.write_json(j)?;
     }
@@ -65,7 +77,7 @@ pub fn run(a: &Args) -> Result<(), CliError> {
         m.duration,
         wall,
         m.duration / wall.max(1e-9),
-        rec.names.len(),
+        summary.channels,
         a.out.display()
     );
     print!("{metrics}");

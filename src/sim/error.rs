@@ -35,6 +35,9 @@ pub enum SimError {
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
     Record(#[from] RecordError),
+    /// Writing the samples of a run as it runs (the error names the file).
+    #[error("{0}")]
+    Output(std::io::Error),
     /// A state not finite, or a wheel far into or above the road, with the likely cause.
     #[error(transparent)]
     Implausible(#[from] Implausible),

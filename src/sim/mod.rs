@@ -9,6 +9,7 @@ pub mod metrics;
 pub mod outputs;
 pub mod plausibility;
 pub mod record;
+pub mod record_sink;
 pub mod rigs;
 pub mod run;
 pub mod simulation;

@@ -15,10 +15,9 @@
 //! the first data line into as many). An optional second line whose first cell is not a number (e.g. `s,rad/s,N`)
 //! is taken as a units row; the `time` column may be anywhere; a column name given twice is an error. Errors name
 //! the file and the 1-based line.
-//! Limits: the whole record is held in memory; numbers need a decimal point (`0.5`, not `0,5`, also in
-//! `;`-separated files); names lose surrounding white space.
+//! Limits: a `Record` is held in memory (a run streams to disk through `record_sink` instead); numbers need a
+//! decimal point (`0.5`, not `0,5`, also in `;`-separated files); names lose surrounding white space.
 use std::collections::HashSet;
-use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -114,20 +113,16 @@ impl Record {
         write_atomic_with(path, |f| self.write_csv_into(f))
     }
 
-    /// The CSV text into an open file.
+    /// The CSV text into an open file (`record_sink::CsvStream`).
     pub fn write_csv_into(&self, f: &mut std::fs::File) -> std::io::Result<()> {
-        let mut w = csv::WriterBuilder::new().from_writer(f);
-        w.write_record(std::iter::once("time").chain(self.names.iter().map(String::as_str)))?;
-        let mut cell = String::with_capacity(32);
+        use crate::sim::record_sink::{CsvStream, RecordSink};
+        let mut w = CsvStream::new(f);
+        let names: Vec<&str> = self.names.iter().map(String::as_str).collect();
+        w.start(&names, &[])?;
         for (t, row) in self.time.iter().zip(&self.rows) {
-            for v in std::iter::once(t).chain(row) {
-                cell.clear();
-                let _ = write!(cell, "{v:?}");
-                w.write_field(&cell)?;
-            }
-            w.write_record(None::<&[u8]>)?;
+            w.push(*t, row)?;
         }
-        w.flush()
+        w.finish()
     }
 
     /// Read a CSV written by [`Record::write_csv`] or any CSV with a header line and a `time` column, its delimiter

@@ -20,6 +20,7 @@ use crate::sim::error::SimError;
 use crate::sim::maneuver::{Driver, DriverCommand, InputsWithinStep, Maneuver, SteeringMode, VehicleInfo, VehicleView};
 use crate::sim::plausibility::Guard;
 use crate::sim::record::Record;
+use crate::sim::record_sink::RecordSink;
 use crate::sim::simulation::Simulation;
 use crate::sim::track_watch::TrackWatch;
 use std::path::Path;
@@ -87,6 +88,23 @@ pub struct RunOutput {
 
 /// As [`run`], with the vehicle summary and the notes.
 pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions) -> Result<RunOutput, SimError> {
+    let mut record = Record::default();
+    let RunSummary { info, notes, .. } = run_into(vehicle, m, base_dir, opt, &mut record)?;
+    Ok(RunOutput { record, info, notes })
+}
+
+/// What a run tells besides its samples.
+pub struct RunSummary {
+    pub info: VehicleInfo,
+    pub notes: Vec<String>,
+    /// The time between recorded samples (s): a whole number of integration steps.
+    pub sample_interval: f64,
+    pub channels: usize,
+}
+
+/// Simulates a manoeuvre, every output channel's samples passed to `sink` as they are produced (a run streamed
+/// to disk keeps none in memory). A sink's error stops the run (`SimError::Output`).
+pub fn run_into(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptions, sink: &mut dyn RecordSink) -> Result<RunSummary, SimError> {
     let mode = match m.steering_mode {
         SteeringMode::Angle => SteeringInput::Angle,
         SteeringMode::Torque => SteeringInput::Torque,
@@ -105,7 +123,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
     let ports = sim.record_ports();
     let names: Vec<&str> = ports.iter().map(|p| p.name.as_str()).collect();
     let units: Vec<&str> = ports.iter().map(|p| p.unit.as_str()).collect();
-    let mut rec = Record::new(&names, &units);
+    sink.start(&names, &units).map_err(SimError::Output)?;
     let bar = progress_bar(opt.progress, n_steps as u64, &m.name);
     let mut values = Vec::with_capacity(ports.len());
     let mut closed_loop = SampledCommand { period: driver_every as f64 * h, ..SampledCommand::default() };
@@ -139,7 +157,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
             guard.check(&mut sim, &now)?;
             tracks.observe(&sim);
             sim.record_values(&now, &mut values);
-            rec.push(sim.t, &values);
+            sink.push(sim.t, &values).map_err(SimError::Output)?;
         }
         if k == n_steps {
             break;
@@ -153,7 +171,7 @@ pub fn run_with_info(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &Run
         }
     }
     bar.finish_and_clear();
-    Ok(RunOutput { record: rec, info, notes: tracks.notes(&sim) })
+    Ok(RunSummary { info, notes: tracks.notes(&sim), sample_interval: every as f64 * h, channels: names.len() })
 }
 
 /// Integration steps of `h` per driver sample: the sample period rounded to whole steps (at least one).

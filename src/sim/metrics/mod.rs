@@ -22,8 +22,13 @@
 //!   stopping distance and time (NaN if not stopped below `stop_speed`), peak deceleration, peak pitch change.
 //!
 //! Assumes uniform sampling for means and the DFT.
+mod bump;
+pub mod sink;
+
 use std::fmt;
 use std::path::Path;
+
+use bump::BumpStats;
 
 use serde::{Deserialize, Serialize};
 
@@ -100,6 +105,19 @@ fn d_stop() -> f64 {
 }
 
 impl MetricsSpec {
+    /// The channels the metric reads (required or optional); `bump` reads the four wheel loads.
+    pub fn channels(&self) -> Vec<String> {
+        let names: &[&str] = match self {
+            MetricsSpec::None => &[],
+            MetricsSpec::Iso7401Step { .. } => &["steer.sw_angle", "body.yaw_rate", "body.ay", "body.vx", "body.vy"],
+            MetricsSpec::Iso7401Pulse { .. } => &["steer.sw_angle", "body.yaw_rate", "body.ay"],
+            MetricsSpec::Iso4138 { .. } => &["steer.sw_angle", "body.ay", "body.yaw_rate", "body.vx", "body.vy", "body.roll"],
+            MetricsSpec::Bump { .. } => return bump::channels().to_vec(),
+            MetricsSpec::Braking { .. } => &["body.vx", "body.ax", "body.pitch"],
+        };
+        names.iter().map(|n| n.to_string()).collect()
+    }
+
     /// Range checks; error = (field, message).
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |f: &str, m: &str| Err((f.to_string(), m.to_string()));
@@ -211,7 +229,7 @@ pub fn compute_spec(rec: &Record, spec: &MetricsSpec, info: &VehicleInfo) -> Res
         MetricsSpec::Iso7401Step { ss_window } => iso7401_step(rec, *ss_window),
         MetricsSpec::Iso7401Pulse { f_max, df, f_phase } => iso7401_pulse(rec, *f_max, *df, *f_phase),
         MetricsSpec::Iso4138 { fit_range, radius } => iso4138(rec, *fit_range, *radius, info),
-        MetricsSpec::Bump { static_window } => bump(rec, *static_window),
+        MetricsSpec::Bump { static_window } => BumpStats::of(rec, *static_window),
         MetricsSpec::Braking { t_start, stop_speed } => braking(rec, *t_start, *stop_speed),
     }
 }
@@ -416,35 +434,6 @@ fn iso4138(rec: &Record, range: [f64; 2], radius: Option<f64>, info: &VehicleInf
     }
     m.add("ay_max", ay.iter().map(|v| s * v).fold(f64::NEG_INFINITY, f64::max), "m/s^2");
     m.add("fit_samples", idx.len() as f64, "-");
-    Ok(m)
-}
-
-fn bump(rec: &Record, window: Option<[f64; 2]>) -> Result<Metrics, MetricsError> {
-    const K: &str = "bump";
-    let t = &rec.time;
-    let (ka, kb) = match window {
-        Some([a, b]) => (t.partition_point(|&x| x < a), t.partition_point(|&x| x <= b)),
-        None => (0, t.len()),
-    };
-    let corners = ["FL", "FR", "RL", "RR"];
-    let fzs = corners.iter().map(|c| ch(rec, K, &format!("wheel.{c}.Fz"))).collect::<Result<Vec<_>, _>>()?;
-    if kb <= ka {
-        return Err(MetricsError::Invalid { kind: K, msg: "no samples in the static window".into() });
-    }
-    let mut m = Metrics::new(K);
-    for (c, fz) in corners.iter().zip(&fzs) {
-        let st = mean(&fz[ka..kb]);
-        let max = fz.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        let min = fz.iter().cloned().fold(f64::INFINITY, f64::min);
-        let mu = mean(fz);
-        let sd = (fz.iter().map(|v| (v - mu).powi(2)).sum::<f64>() / fz.len() as f64).sqrt();
-        m.add(format!("{c}.Fz_static"), st, "N");
-        m.add(format!("{c}.Fz_max"), max, "N");
-        m.add(format!("{c}.Fz_min"), min, "N");
-        m.add(format!("{c}.peak_ratio"), max / st, "-");
-        m.add(format!("{c}.min_ratio"), min / st, "-");
-        m.add(format!("{c}.dynamic_load_coefficient"), sd / st, "-");
-    }
     Ok(m)
 }
 
