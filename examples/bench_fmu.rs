@@ -46,7 +46,7 @@ fn main() {
     std::fs::create_dir_all(&dir).unwrap();
     let fmu = dir.join("wheelload.fmu");
     let files = ResourceFiles::for_vehicle(&v, None).unwrap();
-    package::write_fmu(&files, "wheelload", "bench", H, &package::find_binary().unwrap(), &fmu).unwrap();
+    package::write_fmu(&files, "wheelload", "bench", H, &wheelload::fmu::binaries::find().unwrap(), &fmu).unwrap();
     let import: Fmi2Import = fmi::import::from_path(&fmu).unwrap();
     let vr = |s: &str| import.model_description().model_variable_by_name(s).unwrap().value_reference;
     let loads: Vec<_> =

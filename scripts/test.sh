@@ -7,6 +7,8 @@ cd "$here"
 bash scripts/setup.sh
 # Build first: `cargo test` leaves the FMU binary (the cdylib) only under target/release/deps.
 cargo build --release
+# The FMU libraries every export ships (linux64 for glibc 2.17, win64), which the platform tests check.
+bash scripts/build-fmu-binaries.sh
 cargo test --release --all-targets
 if compgen -G "tests/*.py" >/dev/null || compgen -G "scripts/test_*.py" >/dev/null; then
   .venv/bin/python -m pytest -q tests scripts

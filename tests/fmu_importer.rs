@@ -17,7 +17,7 @@ fn export(dir: &Path) -> PathBuf {
     let v = Vehicle::default_car();
     let files = ResourceFiles::for_vehicle(&v, None).unwrap();
     let out = dir.join("wheelload.fmu");
-    package::write_fmu(&files, "wheelload", "test", v.params.solver.step, &package::find_binary().unwrap(), &out).unwrap();
+    package::write_fmu(&files, "wheelload", "test", v.params.solver.step, &wheelload::fmu::binaries::find().unwrap(), &out).unwrap();
     out
 }
 

@@ -12,6 +12,11 @@ fn default_vehicle_model_description_matches_the_reviewed_snapshot() {
     let files = ResourceFiles::for_vehicle(&v, None).unwrap();
     let desc = format!("{}: full-vehicle wheel-centre loads (wheelload)", v.params.name);
     let (xml, guid, n, _) = package::describe(&files, "wheelload", &desc, v.params.solver.step).unwrap();
+    // The generation time is the one attribute that changes from one export to the next: kept at a fixed instant.
+    let at = xml.find("generationDateAndTime=\"").unwrap() + "generationDateAndTime=\"".len();
+    let stamp = &xml[at..at + xml[at..].find('"').unwrap()];
+    assert!(chrono::DateTime::parse_from_rfc3339(stamp).is_ok(), "generationDateAndTime {stamp}");
+    let xml = xml.replacen(stamp, "2026-01-01T00:00:00Z", 1);
     assert!(xml.contains(&guid) && n > 200, "{n} variables");
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/wheelload.xml");
     if std::env::var("UPDATE_SNAPSHOTS").is_ok() {

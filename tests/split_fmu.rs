@@ -192,10 +192,10 @@ fn export_all(v: &Vehicle, road_from: Option<&str>, dir: &Path) -> PathBuf {
         let (m, base) = maneuver::load(m).unwrap();
         ResourceRoad::of(m.road.as_ref().unwrap(), &base).unwrap()
     });
-    export::split(v, road.as_ref(), &package::find_binary().unwrap(), dir).unwrap();
+    export::split(v, road.as_ref(), &wheelload::fmu::binaries::find().unwrap(), dir).unwrap();
     let files = ResourceFiles::for_vehicle(v, road.as_ref()).unwrap();
     let mono = dir.join("wheelload.fmu");
-    package::write_fmu(&files, "wheelload", "monolithic", v.params.solver.step, &package::find_binary().unwrap(), &mono).unwrap();
+    package::write_fmu(&files, "wheelload", "monolithic", v.params.solver.step, &wheelload::fmu::binaries::find().unwrap(), &mono).unwrap();
     mono
 }
 

@@ -9,7 +9,6 @@ use quick_xml::events::Event;
 use std::collections::BTreeSet;
 use std::io::Read;
 use wheelload::cli::export;
-use wheelload::fmu::package;
 use wheelload::model::corner::Corner;
 use wheelload::model::effects::CATALOGUE;
 use wheelload::model::road::FlatRoad;
@@ -123,7 +122,7 @@ fn each_subsystem_fmu_exposes_exactly_the_effects_that_act_in_it() {
     let inputs = recorded_inputs(&base);
     let dir = std::env::temp_dir().join(format!("wheelload-subsystem-effects-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let binary = package::find_binary().unwrap();
+    let binary = wheelload::fmu::binaries::find().unwrap();
     let members = split_members();
     let exposed: Vec<BTreeSet<String>> = members
         .iter()

@@ -7,6 +7,7 @@ import glob
 import os
 import shutil
 import subprocess
+import zipfile
 
 import numpy as np
 import pytest
@@ -53,6 +54,21 @@ def test_every_subsystem_fmu_validates(split):
     assert len(fmus) == 10
     for f in fmus:
         assert validate_fmu(f) == [], f
+
+
+def test_every_subsystem_fmu_has_its_own_model_identifier_and_libraries(split):
+    """A tool holding the whole split system at once (fmpy's SSP master above does, in this one process) keys
+    loaded libraries on the modelIdentifier, and Windows keys a loaded DLL on its name: each FMU has its own, and
+    its libraries carry it for both platforms."""
+    ids = []
+    for f in sorted(glob.glob(os.path.join(split["dir"], "*.fmu"))):
+        md = read_model_description(f)
+        ids.append(md.coSimulation.modelIdentifier)
+        with zipfile.ZipFile(f) as z:
+            names = set(z.namelist())
+        for lib in (f"binaries/linux64/{ids[-1]}.so", f"binaries/win64/{ids[-1]}.dll"):
+            assert lib in names, (f, sorted(n for n in names if n.startswith("binaries/")))
+    assert len(set(ids)) == 10 and "wheelload_tire_FL" in ids and "wheelload_chassis" in ids, ids
 
 
 def test_fmpy_runs_the_ssp_and_settles_to_the_full_vehicle(split):

@@ -2,6 +2,7 @@
 //! (tire, corner, steering, chassis) per FMU; with `--split`, all ten and an SSP that reconnects them.
 
 use super::CliError;
+use crate::fmu::binaries::{self, Binaries};
 use crate::fmu::package;
 use crate::fmu::resources::{ResourceFiles, ResourceRoad};
 use crate::fmu::ssp;
@@ -45,16 +46,19 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
             Some(ResourceRoad::of(table, &base).map_err(|e| CliError::RoadFrom { maneuver: name.to_string(), cause: Box::new(e) })?)
         }
     };
-    let binary = package::find_binary()?;
+    let libraries = &binaries::find()?;
+    for note in libraries.notes() {
+        eprintln!("note: {note}");
+    }
     if a.split {
-        let (fmus, ssp) = split(&vehicle, road.as_ref(), &binary, a.out)?;
+        let (fmus, ssp) = split(&vehicle, road.as_ref(), libraries, a.out)?;
         return Ok((fmus, Some(ssp)));
     }
     let Some(kind) = a.subsystem else {
         let files = ResourceFiles::for_vehicle(&vehicle, road.as_ref())?;
         let desc = format!("{}: full-vehicle wheel-centre loads (wheelload)", vehicle.params.name);
-        let e = package::write_fmu(&files, "wheelload", &desc, vehicle.params.solver.step, &binary, a.out)?;
-        println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
+        let e = package::write_fmu(&files, "wheelload", &desc, vehicle.params.solver.step, libraries, a.out)?;
+        println!("FMU written: {} ({} variables, GUID {}; {})", e.path.display(), e.n_variables, e.guid, libraries.summary());
         return Ok((vec![e], None));
     };
     let kind = Kind::parse(kind).ok_or_else(|| format!("--subsystem {kind}: one of tire, corner, steering, chassis"))?;
@@ -69,16 +73,16 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
         a.corners.iter().map(|c| Corner::parse(c).map(Some).ok_or_else(|| format!("--corner {c}: one of FL, FR, RL, RR"))).collect::<Result<_, _>>()?
     };
     if corners.len() == 1 {
-        let e = write_member(&vehicle, road.as_ref(), kind, corners[0], &binary, a.out)?;
-        println!("FMU written: {} ({} variables, GUID {})", e.path.display(), e.n_variables, e.guid);
+        let e = write_member(&vehicle, road.as_ref(), kind, corners[0], libraries, a.out)?;
+        println!("FMU written: {} ({} variables, GUID {}; {})", e.path.display(), e.n_variables, e.guid, libraries.summary());
         return Ok((vec![e], None));
     }
     crate::output::create_dir_all(a.out).map_err(CliError::file(a.out))?;
     let mut out = Vec::new();
     for c in corners {
         let path = a.out.join(format!("{}.fmu", kind.instance(c)));
-        let e = write_member(&vehicle, road.as_ref(), kind, c, &binary, &path)?;
-        println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
+        let e = write_member(&vehicle, road.as_ref(), kind, c, libraries, &path)?;
+        println!("FMU written: {} ({} variables; {})", e.path.display(), e.n_variables, libraries.summary());
         out.push(e);
     }
     Ok((out, None))
@@ -89,24 +93,24 @@ pub fn write_member(
     road: Option<&ResourceRoad>,
     kind: Kind,
     corner: Option<Corner>,
-    binary: &Path,
+    libraries: &Binaries,
     out: &Path,
 ) -> Result<package::Exported, CliError> {
     let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
     let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
     let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
-    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, binary, out)?)
+    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, libraries, out)?)
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.
-pub fn split(vehicle: &Vehicle, road: Option<&ResourceRoad>, binary: &Path, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
+pub fn split(vehicle: &Vehicle, road: Option<&ResourceRoad>, libraries: &Binaries, dir: &Path) -> Result<(Vec<package::Exported>, PathBuf), CliError> {
     let mut exported = Vec::new();
     crate::output::create_dir_all(dir).map_err(CliError::file(dir))?;
     let mut components = Vec::new();
     for (kind, corner) in split_members() {
         let name = kind.instance(corner);
         let path = dir.join(format!("{name}.fmu"));
-        let e = write_member(vehicle, road, kind, corner, binary, &path)?;
+        let e = write_member(vehicle, road, kind, corner, libraries, &path)?;
         let fmu = crate::output::read_back(&path).map_err(CliError::file(&path))?;
         println!("FMU written: {} ({} variables)", e.path.display(), e.n_variables);
         components.push(ssp::Component { name, fmu, vars: e.variables.clone() });
@@ -117,6 +121,6 @@ pub fn split(vehicle: &Vehicle, road: Option<&ResourceRoad>, binary: &Path, dir:
     let ssv = ssp::parameter_values(&components, &[])?;
     let out = dir.join("wheelload_split.ssp");
     ssp::write_ssp(&out, &ssd, &ssv, &components)?;
-    println!("SSP written: {} ({} components)", out.display(), components.len());
+    println!("SSP written: {} ({} components; {})", out.display(), components.len(), libraries.summary());
     Ok((exported, out))
 }

@@ -223,6 +223,8 @@ const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+    // Read here so the linker keeps the library's source identity (`fmi::source_id`).
+    std::hint::black_box(crate::fmi::source_id::MARK);
     fmi2Version.as_ptr() as *const c_char
 }
 const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);

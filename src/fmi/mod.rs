@@ -32,6 +32,7 @@ pub mod logging;
 pub mod model;
 pub mod registry;
 pub mod snapshot;
+pub mod source_id;
 pub mod state_bytes;
 pub mod status;
 pub mod table;

@@ -1,5 +1,6 @@
 //! FMU packaging: the models the FMU binary can instantiate (from its resources), modelDescription.xml,
 //! the GUID, and the zip. The FMI C ABI itself is in `src/fmi/`.
+pub mod binaries;
 pub mod error;
 pub mod factory;
 pub mod guid;

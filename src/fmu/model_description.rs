@@ -18,6 +18,8 @@ use std::collections::BTreeSet;
 pub struct Description<'a> {
     pub model_name: &'a str,
     pub model_identifier: &'a str,
+    /// When the FMU was generated (xs:dateTime, UTC).
+    pub generated: &'a str,
     pub description: &'a str,
     pub guid: &'a str,
     pub stop_time: f64,
@@ -64,7 +66,9 @@ pub fn write(d: &Description, vars: &[Variable]) -> Result<String, FmuError> {
             ("guid", d.guid.into()),
             ("description", d.description.into()),
             ("author", "wheelload".into()),
+            ("version", env!("CARGO_PKG_VERSION").into()),
             ("generationTool", format!("wheelload {}", env!("CARGO_PKG_VERSION"))),
+            ("generationDateAndTime", d.generated.into()),
             ("variableNamingConvention", "structured".into()),
             ("numberOfEventIndicators", "0".into()),
         ],

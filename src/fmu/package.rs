@@ -1,8 +1,9 @@
-//! Writes an FMU: modelDescription.xml, the binary under binaries/<platform>/<modelIdentifier>.so, the
+//! Writes an FMU: modelDescription.xml, the libraries under binaries/<platform>/<modelIdentifier>.<so|dll>, the
 //! resources, and documentation/index.html (from the template in `fmu/`). The zip is written to a temporary
 //! file and renamed, so a failed export leaves no partial FMU.
 
 use crate::fmi::model::{Causality, Variable};
+use crate::fmu::binaries::Binaries;
 use crate::fmu::error::FmuError;
 use crate::fmu::model_description::{self, Description};
 use crate::fmu::resources::ResourceFiles;
@@ -12,7 +13,6 @@ use std::path::{Path, PathBuf};
 const DOC_TEMPLATE: &str = include_str!("../../fmu/documentation.html");
 const USE_VEHICLE: &str = include_str!("../../fmu/use_vehicle.html");
 const USE_SUBSYSTEM: &str = include_str!("../../fmu/use_subsystem.html");
-pub const MODEL_IDENTIFIER: &str = "wheelload";
 
 /// What an export produced.
 pub struct Exported {
@@ -21,17 +21,6 @@ pub struct Exported {
     pub n_variables: usize,
     pub model_description: String,
     pub variables: Vec<Variable>,
-}
-
-/// The platform folder of this build, as FMI 2.0 names it.
-pub fn platform() -> &'static str {
-    if cfg!(target_os = "windows") {
-        "win64"
-    } else if cfg!(target_os = "macos") {
-        "darwin64"
-    } else {
-        "linux64"
-    }
 }
 
 fn escape(s: &str) -> String {
@@ -74,7 +63,8 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
     let guid = files.guid(&vars);
     let d = Description {
         model_name: name,
-        model_identifier: MODEL_IDENTIFIER,
+        model_identifier: &files.model_identifier(),
+        generated: &generation_time(),
         description,
         guid: &guid,
         stop_time: 10.0,
@@ -85,19 +75,20 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
     Ok((xml, guid, vars.len(), vars))
 }
 
-/// Writes `out` (an .fmu) from resources and the FMU binary (the crate's cdylib).
-pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binary: &Path, out: &Path) -> Result<Exported, FmuError> {
+/// Now, or `$SOURCE_DATE_EPOCH` (seconds since 1970, the reproducible-builds convention) when it is set, as
+/// xs:dateTime in UTC (`2026-12-18T04:40:00Z`).
+fn generation_time() -> String {
+    let fixed = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.trim().parse::<i64>().ok()).and_then(|t| chrono::DateTime::from_timestamp(t, 0));
+    fixed.unwrap_or_else(chrono::Utc::now).to_rfc3339_opts(chrono::SecondsFormat::Secs, true)
+}
+
+/// Writes `out` (an .fmu) from resources and the FMU libraries (the crate's cdylib, one per platform found).
+pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binaries: &Binaries, out: &Path) -> Result<Exported, FmuError> {
     let (xml, guid, n, vars) = describe(files, name, description, step)?;
-    let so = std::fs::read(binary).map_err(|e| FmuError::Binary(format!("FMU binary {}: {e} (build it with `cargo build --release`)", binary.display())))?;
-    let suffix = if cfg!(target_os = "windows") {
-        "dll"
-    } else if cfg!(target_os = "macos") {
-        "dylib"
-    } else {
-        "so"
-    };
-    let mut entries: Vec<(String, &[u8])> =
-        vec![("modelDescription.xml".into(), xml.as_bytes()), (format!("binaries/{}/{MODEL_IDENTIFIER}.{suffix}", platform()), &so)];
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    for b in &binaries.found {
+        entries.push((format!("binaries/{}/{}.{}", b.platform.name, files.model_identifier(), b.platform.extension), &b.bytes));
+    }
     entries.extend(files.0.iter().map(|(fname, bytes)| (format!("resources/{fname}"), bytes.as_slice())));
     let doc = documentation(name, description, &guid, &vars, &files.kind());
     entries.push(("documentation/index.html".into(), doc.as_bytes()));
@@ -117,35 +108,4 @@ pub(crate) fn write_zip_atomic(out: &Path, entries: &[(String, &[u8])]) -> Resul
     }
     let bytes = archive.finish().map_err(|e| zip_err(&e))?.into_inner();
     crate::output::write_with(out, |f| f.write_all(&bytes)).map_err(|cause| FmuError::Io { path: out.to_path_buf(), cause })
-}
-
-/// Where the FMU binary (the crate's cdylib) is: `$WHEELLOAD_FMU_BINARY`, else next to the running executable
-/// (or one level up, for test executables in target/<profile>/deps).
-pub fn find_binary() -> Result<PathBuf, FmuError> {
-    if let Ok(p) = std::env::var("WHEELLOAD_FMU_BINARY") {
-        return Ok(PathBuf::from(p));
-    }
-    let name = if cfg!(target_os = "windows") {
-        "wheelload.dll"
-    } else if cfg!(target_os = "macos") {
-        "libwheelload.dylib"
-    } else {
-        "libwheelload.so"
-    };
-    let exe = std::env::current_exe().map_err(|e| FmuError::Binary(format!("the running executable: {e}")))?;
-    let mut dir = exe.parent().map(Path::to_path_buf);
-    for _ in 0..2 {
-        if let Some(d) = &dir {
-            for p in [d.join(name), d.join("deps").join(name)] {
-                if p.is_file() {
-                    return Ok(p);
-                }
-            }
-            dir = d.parent().map(Path::to_path_buf);
-        }
-    }
-    Err(FmuError::Binary(format!(
-        "cannot find the FMU binary {name} next to {}: build with `cargo build --release` or set WHEELLOAD_FMU_BINARY",
-        exe.display()
-    )))
 }

@@ -134,6 +134,19 @@ impl ResourceFiles {
             .unwrap_or_else(|| "vehicle".into())
     }
 
+    /// The FMU's modelIdentifier, which names its library: `wheelload` for the full vehicle,
+    /// `wheelload_<kind>[_<corner>]` for a subsystem (`wheelload_tire_FL`), so that a tool holding several FMUs at
+    /// once (and Windows, which keys a loaded DLL by its name) tells their libraries apart.
+    pub fn model_identifier(&self) -> String {
+        let config = self.text(CONFIG).ok().and_then(|t| t.parse::<toml::Table>().ok()).unwrap_or_default();
+        let field = |k: &str| config.get(k).and_then(|v| v.as_str()).map(str::to_string);
+        match (field("kind").filter(|k| k != "vehicle"), field("corner")) {
+            (Some(kind), Some(corner)) => format!("wheelload_{kind}_{corner}"),
+            (Some(kind), None) => format!("wheelload_{kind}"),
+            (None, _) => "wheelload".into(),
+        }
+    }
+
     pub fn guid(&self, vars: &[Variable]) -> String {
         let files: Vec<(&str, &[u8])> = self.0.iter().map(|(n, b)| (n.as_str(), b.as_slice())).collect();
         guid::guid(vars, &files)
