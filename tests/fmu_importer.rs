@@ -110,3 +110,35 @@ fn importer_cannot_instantiate_with_a_wrong_guid() {
     let import: Fmi2Import = fmi::import::from_path(&bad).unwrap();
     assert!(import.instantiate_cs("wrong-guid", false, true).is_err(), "fmi2Instantiate must return NULL");
 }
+
+/// FMI 2.0 §4.2.4: in Initialization Mode the initial unknowns are computed from the parameters and inputs set so
+/// far. The four wheel-centre loads read there carry the car's weight less the rims and tyres outboard of the
+/// wheel-force transducers (`wheel_mass`), within 1 % (the start is not yet the static equilibrium), and follow a
+/// mass set in the same mode; after exit they are the values the running model starts from, bit for bit.
+#[test]
+fn initial_unknowns_are_computed_in_initialization_mode() {
+    let dir = scratch("initial_unknowns");
+    let fmu = export(&dir);
+    let import: Fmi2Import = fmi::import::from_path(&fmu).unwrap();
+    let vr = |n: &str| import.model_description().model_variable_by_name(n).unwrap_or_else(|_| panic!("{n}")).value_reference;
+    let loads: Vec<_> = ["FL", "FR", "RL", "RR"].iter().map(|c| vr(&format!("wheel.{c}.Fz"))).collect();
+    let p = &Vehicle::default_car().params;
+    let (front, rear) = (&p.axle.front, &p.axle.rear);
+    let weight = |body: f64| 9.80665 * (body + 2.0 * (front.unsprung_mass - front.wheel_mass) + 2.0 * (rear.unsprung_mass - rear.wheel_mass));
+    let mut inst = import.instantiate_cs("initial-unknowns", false, true).unwrap();
+    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    let mut fz = [0.0; 4];
+    inst.get_real(&loads, &mut fz).unwrap();
+    let sum: f64 = fz.iter().sum();
+    println!("in Initialization Mode: Fz = {fz:?} N, sum {sum:.1} N against a weight of {:.1} N", weight(p.body.mass));
+    assert!((sum / weight(p.body.mass) - 1.0).abs() < 0.01, "{fz:?}");
+    let heavier = p.body.mass + 300.0;
+    inst.set_real(&[vr("body.mass")], &[heavier]).unwrap();
+    inst.get_real(&loads, &mut fz).unwrap();
+    let sum: f64 = fz.iter().sum();
+    assert!((sum / weight(heavier) - 1.0).abs() < 0.01, "with body.mass = {heavier}: {fz:?}");
+    FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+    let mut after = [0.0; 4];
+    inst.get_real(&loads, &mut after).unwrap();
+    assert_eq!(after, fz, "the model starts from what Initialization Mode reported");
+}

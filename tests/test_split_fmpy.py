@@ -139,3 +139,43 @@ def test_every_subsystem_alone_reproduces_its_recorded_outputs(split):
         shutil.rmtree(unzipped, ignore_errors=True)
         print(f"{name}: {n_steps} steps replayed alone, worst relative difference {worst:.1e}")
         assert worst < 1e-6, name
+
+
+def test_an_initialisation_exchange_starts_the_split_vehicle_at_the_full_vehicles_loads(split):
+    """FMI 2.0 §4.2.4: the subsystem FMUs compute their outputs in Initialization Mode from the inputs set so far.
+    A master that, as SSP tools do, exchanges the connected values there until they settle starts the split
+    vehicle at the full vehicle's wheel loads (the native run's first sample)."""
+    system = read_ssd(split["ssp"]).system
+    slaves, vrs = {}, {}
+    for c in system.elements:
+        unzipped = extract(os.path.join(split["dir"], os.path.basename(c.source)))
+        md = read_model_description(unzipped)
+        vrs[c.name] = {v.name: v.valueReference for v in md.modelVariables}
+        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=c.name)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        for p in split["params"].parameters:
+            if p.name.startswith(c.name + "."):
+                s.setReal([vrs[c.name][p.name[len(c.name) + 1:]]], [float(p.value)])
+        s.enterInitializationMode()
+        slaves[c.name] = s
+    get = lambda e, n: slaves[e].getReal([vrs[e][n]])[0]
+    links = [(k.startElement, k.startConnector, k.endElement, k.endConnector) for k in system.connections if k.startElement and k.endElement]
+    sweeps, change = 0, 1.0
+    while change > 1e-12 and sweeps < 200:
+        change, sweeps = 0.0, sweeps + 1
+        for a, ca, b, cb in links:
+            v, old = get(a, ca), get(b, cb)
+            slaves[b].setReal([vrs[b][cb]], [v])
+            change = max(change, abs(v - old) / max(1.0, abs(v)))
+    assert change <= 1e-12, f"the exchange did not settle in {sweeps} sweeps (last change {change:.2e})"
+    outputs = {k.endConnector: get(k.startElement, k.startConnector) for k in system.connections if not k.endElement and k.endConnector in LOADS}
+    nat = split["native"]
+    fz = {n: outputs[n] for n in LOADS if n.endswith("Fz")}
+    print(f"settled in {sweeps} sweeps: " + ", ".join(f"{n} {v:.1f} N (full vehicle {nat[n][0]:.1f})" for n, v in fz.items()))
+    for n, v in fz.items():
+        assert abs(v / nat[n][0] - 1) < 1e-3, (n, v, nat[n][0])
+    for s in slaves.values():
+        s.exitInitializationMode()
+        s.terminate()
+        s.freeInstance()

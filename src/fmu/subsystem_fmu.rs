@@ -39,8 +39,10 @@ pub struct SubsystemFmu {
     param_values: Vec<f64>,
     initial_speed: f64,
     inputs: Vec<f64>,
-    n_outputs: usize,
     sim: Option<SubsystemSim>,
+    /// In Initialization Mode, the subsystem built from the parameters set so far, for outputs read there (the
+    /// initial unknowns are computed on request from the inputs set so far); dropped when a parameter changes.
+    provisional: Option<SubsystemSim>,
     outputs: Vec<f64>,
     outputs_valid: bool,
 }
@@ -81,8 +83,8 @@ impl SubsystemFmu {
             vars,
             initial_speed: 0.0,
             inputs,
-            n_outputs: ports.len(),
             sim: None,
+            provisional: None,
             outputs: Vec::new(),
             outputs_valid: false,
         })
@@ -103,18 +105,18 @@ impl SubsystemFmu {
         Ok(build(kind, corner, v, road, speed)?)
     }
 
-    fn refresh_outputs(&mut self) {
+    fn refresh_outputs(&mut self) -> Result<(), RuntimeError> {
         if self.outputs_valid {
-            return;
+            return Ok(());
         }
-        match self.sim.as_mut() {
-            Some(sim) => {
-                sim.u.copy_from_slice(&self.inputs);
-                sim.outputs(&mut self.outputs);
-            }
-            None => self.outputs = vec![0.0; self.n_outputs],
+        if self.sim.is_none() && self.provisional.is_none() {
+            self.provisional = Some(self.build_sim()?);
         }
+        let sim = self.sim.as_mut().or(self.provisional.as_mut()).expect("built above");
+        sim.u.copy_from_slice(&self.inputs);
+        sim.outputs(&mut self.outputs);
         self.outputs_valid = true;
+        Ok(())
     }
 
     fn build_sim(&self) -> Result<SubsystemSim, RuntimeError> {
@@ -140,8 +142,10 @@ impl CoSimModel for SubsystemFmu {
             Slot::Parameter(i) if i < np => {
                 params::set_flat(&mut self.params, &self.flat_keys[i], value).map_err(RuntimeError::from)?;
                 self.param_values[i] = value;
+                (self.provisional, self.outputs_valid) = (None, false);
             }
             Slot::Parameter(_) => {
+                (self.provisional, self.outputs_valid) = (None, false);
                 if !(0.0..=100.0).contains(&value) {
                     return Err(Box::new(initial_speed_out_of_range(value)));
                 }
@@ -163,13 +167,14 @@ impl CoSimModel for SubsystemFmu {
             Slot::Parameter(_) => self.initial_speed,
             Slot::Input(i) => self.inputs[i],
             Slot::Output(i) => {
-                self.refresh_outputs();
+                self.refresh_outputs()?;
                 self.outputs[i]
             }
         })
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.provisional = None;
         let mut sim = self.build_sim()?;
         sim.t = start_time;
         self.sim = Some(sim);
@@ -207,6 +212,7 @@ impl CoSimModel for SubsystemFmu {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        self.provisional = None;
         Ok(self.restore(bytes)?)
     }
 

@@ -56,8 +56,10 @@ pub struct VehicleFmu {
     inputs: Vec<f64>,
     /// First time derivatives of the inputs (1/s times their unit), 0 = held.
     input_rates: Vec<f64>,
-    n_outputs: usize,
     sim: Option<Simulation>,
+    /// In Initialization Mode, the simulation built from the parameters set so far, for outputs read there (the
+    /// initial unknowns are computed on request); dropped when a parameter changes.
+    provisional: Option<Simulation>,
     /// Checks each communication point; reset with the simulation.
     guard: Guard,
     outputs: Vec<f64>,
@@ -135,8 +137,8 @@ impl VehicleFmu {
             fmu_params: fmu_starts,
             inputs: input_ports.iter().map(|p| p.start.unwrap_or(0.0)).collect(),
             input_rates: vec![0.0; n_inputs],
-            n_outputs: ports.len(),
             sim: None,
+            provisional: None,
             guard: Guard::default(),
             outputs: Vec::new(),
             outputs_valid: false,
@@ -166,18 +168,19 @@ impl VehicleFmu {
         Ok(Simulation::new(model, road, self.fmu_params[0]))
     }
 
-    fn refresh_outputs(&mut self) {
+    fn refresh_outputs(&mut self) -> Result<(), RuntimeError> {
         if self.outputs_valid {
-            return;
+            return Ok(());
         }
         let inp = self.current_inputs();
-        if let Some(sim) = self.sim.as_mut() {
-            sim.refresh(&inp);
-            sim.output_values(&inp, &mut self.outputs);
-        } else {
-            self.outputs = vec![0.0; self.n_outputs];
+        if self.sim.is_none() && self.provisional.is_none() {
+            self.provisional = Some(self.build_sim()?);
         }
+        let sim = self.sim.as_mut().or(self.provisional.as_mut()).expect("built above");
+        sim.refresh(&inp);
+        sim.output_values(&inp, &mut self.outputs);
         self.outputs_valid = true;
+        Ok(())
     }
 
     /// The plausibility guard at a communication point (`sim::plausibility`, as in the native run): a state that
@@ -289,9 +292,11 @@ impl CoSimModel for VehicleFmu {
             Slot::Parameter(i) if i < np => {
                 params::set_flat(&mut self.params, &self.flat_keys[i], value).map_err(RuntimeError::from)?;
                 self.param_values[i] = value;
+                (self.provisional, self.outputs_valid) = (None, false);
             }
             Slot::Parameter(i) => {
                 let i = i - np;
+                (self.provisional, self.outputs_valid) = (None, false);
                 if i == 1 && value != 0.0 && value != 1.0 {
                     return Err(Box::new(RuntimeError::FmuParameter { name: "fmu.steering_mode", value, allowed: "0 (angle) or 1 (torque)" }));
                 }
@@ -317,13 +322,14 @@ impl CoSimModel for VehicleFmu {
             Slot::Parameter(i) => self.fmu_params[i - np],
             Slot::Input(i) => self.inputs[i],
             Slot::Output(i) => {
-                self.refresh_outputs();
+                self.refresh_outputs()?;
                 self.outputs[i]
             }
         })
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.provisional = None;
         let mut sim = self.build_sim()?;
         sim.t = start_time;
         self.sim = Some(sim);
@@ -399,6 +405,7 @@ impl CoSimModel for VehicleFmu {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        self.provisional = None;
         Ok(self.restore(bytes)?)
     }
 
