@@ -56,8 +56,7 @@ pub fn run(a: &Args) -> Result<(), CliError> {
         eprintln!("note: recording at {actual:.4} Hz, the nearest whole number of integration steps to the {requested} Hz asked for");
     }
     // The driver samples on integration steps too.
-    let h = crate::sim::assembly::VehicleModel::new(&vehicle, crate::sim::assembly::SteeringInput::Angle)?.step;
-    let period = run::driver_steps(m.driver_sample_time, h) as f64 * h;
+    let (h, period) = (summary.step, summary.driver_period);
     if (period / m.driver_sample_time - 1.0).abs() > 1e-6 {
         eprintln!(
             "note: the driver samples every {:.4} ms, the nearest whole number of {:.4} ms steps to its driver_sample_time of {:.4} ms",

@@ -86,8 +86,9 @@ fn generation_time() -> String {
 pub fn write_fmu(files: &ResourceFiles, name: &str, description: &str, step: f64, binaries: &Binaries, out: &Path) -> Result<Exported, FmuError> {
     let (xml, guid, n, vars) = describe(files, name, description, step)?;
     let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    let id = files.model_identifier();
     for b in &binaries.found {
-        entries.push((format!("binaries/{}/{}.{}", b.platform.name, files.model_identifier(), b.platform.extension), &b.bytes));
+        entries.push((format!("binaries/{}/{id}.{}", b.platform.name, b.platform.extension), &b.bytes));
     }
     entries.extend(files.0.iter().map(|(fname, bytes)| (format!("resources/{fname}"), bytes.as_slice())));
     let doc = documentation(name, description, &guid, &vars, &files.kind());

@@ -99,6 +99,9 @@ pub struct RunSummary {
     pub notes: Vec<String>,
     /// The time between recorded samples (s): a whole number of integration steps.
     pub sample_interval: f64,
+    /// The integration step (s) and the driver's sample period (s), a whole number of them.
+    pub step: f64,
+    pub driver_period: f64,
     pub channels: usize,
 }
 
@@ -171,11 +174,11 @@ pub fn run_into(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptio
         }
     }
     bar.finish_and_clear();
-    Ok(RunSummary { info, notes: tracks.notes(&sim), sample_interval: every as f64 * h, channels: names.len() })
+    Ok(RunSummary { info, notes: tracks.notes(&sim), sample_interval: every as f64 * h, step: h, driver_period: closed_loop.period, channels: names.len() })
 }
 
 /// Integration steps of `h` per driver sample: the sample period rounded to whole steps (at least one).
-pub fn driver_steps(sample_time: f64, h: f64) -> usize {
+fn driver_steps(sample_time: f64, h: f64) -> usize {
     (sample_time / h).round().max(1.0) as usize
 }
 
