@@ -29,8 +29,14 @@ pub fn tire_notes(v: &Vehicle) -> Result<Vec<String>, CliError> {
     crate::model::tire::magic_formula::MagicFormula::from_tir_str(&v.tire_text, &v.tire_source).map(|(_, notes)| notes).map_err(CliError::from)
 }
 
+/// `wheelload params`: the vehicle's parameters as a documented file. The model is built from them first, so a
+/// vehicle that cannot run (its tyre file, an overload) is refused here rather than at the first run.
 pub fn params(path: Option<&Path>) -> Result<(), CliError> {
     let mut v = load_vehicle(path, &[])?;
+    let model = crate::sim::assembly::VehicleModel::new(&v, crate::sim::assembly::SteeringInput::Angle)?;
+    for note in &model.tire_notes {
+        eprintln!("note: {}: {note}", v.tire_source);
+    }
     print!("{}", v.to_documented_toml());
     Ok(())
 }

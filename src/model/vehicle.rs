@@ -118,12 +118,20 @@ pub struct Vehicle {
     pub tire_source: String,
     /// Directory of the vehicle file (resolves relative paths), None for the embedded default.
     pub base_dir: Option<PathBuf>,
+    /// The vehicle file it was read from (for messages), None for the embedded default.
+    pub source: Option<String>,
 }
 
 impl Vehicle {
     /// The embedded default C-segment car.
     pub fn default_car() -> Self {
-        Self { params: VehicleParams::default(), tire_text: DEFAULT_TIRE.to_string(), tire_source: "embedded default_tire.tir".into(), base_dir: None }
+        Self {
+            params: VehicleParams::default(),
+            tire_text: DEFAULT_TIRE.to_string(),
+            tire_source: "embedded default_tire.tir".into(),
+            base_dir: None,
+            source: None,
+        }
     }
 
     /// Reads a vehicle file; the error names the file and the key.
@@ -151,7 +159,7 @@ impl Vehicle {
         let table: toml::Table = text.parse().map_err(|e| VehicleError::Toml { file: source.to_string(), source: e })?;
         let mut params = VehicleParams::default();
         params::from_toml(&mut params, &table).map_err(|e| VehicleError::In { file: source.to_string(), source: Box::new(e.into()) })?;
-        Ok(Self { params, tire_text: String::new(), tire_source: String::new(), base_dir })
+        Ok(Self { params, tire_text: String::new(), tire_source: String::new(), base_dir, source: Some(source.to_string()) })
     }
 
     /// Reads the tyre file named by `tire.file` (the embedded default when it is the default name and no file

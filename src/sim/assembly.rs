@@ -251,7 +251,15 @@ fn integration_step(largest: f64, method: Method, ring: Option<&Ring>) -> Result
 }
 
 impl VehicleModel {
+    /// The model of vehicle `v`; an error names the vehicle file when the vehicle came from one.
     pub fn new(v: &Vehicle, steering_input: SteeringInput) -> Result<Self, SimError> {
+        Self::assemble(v, steering_input).map_err(|e| match &v.source {
+            Some(file) => SimError::InVehicle { file: file.clone(), source: Box::new(e) },
+            None => e,
+        })
+    }
+
+    fn assemble(v: &Vehicle, steering_input: SteeringInput) -> Result<Self, SimError> {
         let p = v.params.clone();
         let (mf, notes) = MagicFormula::from_tir_str(&v.tire_text, &v.tire_source)?;
         let mf = if p.tire.vertical_stiffness_scale != 1.0 { mf.with_vertical_stiffness_scaled(p.tire.vertical_stiffness_scale) } else { mf };

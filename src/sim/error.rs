@@ -29,6 +29,9 @@ pub enum SimError {
     /// (The road's error follows as the source.)
     #[error("[road]")]
     Road(#[from] RoadError),
+    /// A manoeuvre's road that cannot be built, named with the manoeuvre file (the road's error follows).
+    #[error("{file}: [road]")]
+    ManeuverRoad { file: String, source: RoadError },
     #[error("[road]: {0}")]
     RoadSpec(toml::de::Error),
     #[error(transparent)]
@@ -38,6 +41,9 @@ pub enum SimError {
     /// Writing the samples of a run as it runs (the error names the file).
     #[error("{0}")]
     Output(std::io::Error),
+    /// A vehicle file's parameters that cannot build the model, named with the file (the cause follows).
+    #[error("{file}")]
+    InVehicle { file: String, source: Box<SimError> },
     /// A state not finite, or a wheel far into or above the road, with the likely cause.
     #[error(transparent)]
     Implausible(#[from] Implausible),

@@ -31,7 +31,7 @@ pub fn build_road(m: &Maneuver, base_dir: &Path) -> Result<Box<dyn Road>, SimErr
         None => Ok(Box::new(FlatRoad)),
         Some(t) => {
             let spec: RoadSpec = toml::Value::Table(t.clone()).try_into().map_err(SimError::RoadSpec)?;
-            Ok(spec.build(base_dir)?)
+            spec.build(base_dir).map_err(|source| SimError::ManeuverRoad { file: m.source.clone(), source })
         }
     }
 }

@@ -19,6 +19,9 @@ use crate::sim::metrics::MetricsSpec;
 #[serde(deny_unknown_fields)]
 pub struct Maneuver {
     pub name: String,
+    /// The file it was read from (`builtin:NAME` for a built-in), to name it in errors found later (its road).
+    #[serde(skip)]
+    pub source: String,
     #[serde(default)]
     pub description: String,
     /// Simulated time (s), > 0.
@@ -432,7 +435,8 @@ impl Maneuver {
     /// Parse and check a manoeuvre; `file` names the source in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Maneuver, ManeuverError> {
         let parse = |e: toml::de::Error| ManeuverError::Parse { file: file.to_string(), msg: e.to_string() };
-        let m: Maneuver = toml::from_str(text).map_err(parse)?;
+        let mut m: Maneuver = toml::from_str(text).map_err(parse)?;
+        m.source = file.to_string();
         // The road is kept as a table for the road module; read it as its spec here too, from the text, so a
         // wrong field is named with its line (`seed = -1`) rather than later without one.
         #[derive(serde::Deserialize)]
