@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{7da14dcb-b961-e797-c7df-766558728aa2}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" version="0.1.0" generationTool="wheelload 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wheelload" guid="{a5388167-1bfe-7a34-a5ba-b0ab19a121f3}" description="C-segment hatchback (wheelload default): full-vehicle wheel-centre loads (wheelload)" author="wheelload" version="0.1.0" generationTool="wheelload 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="wheelload" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -895,709 +895,711 @@
     <ScalarVariable name="solver.order" valueReference="261" description="explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step" causality="parameter" variability="fixed" initial="exact">
       <Real min="2.0" max="4.0" nominal="3.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.initial_speed" valueReference="262" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.static_equilibrium" valueReference="262" description="start in static equilibrium with the first inputs; off: at the design state (wheels at design height under the lever-rule loads), as the split vehicle&apos;s subsystems start" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="fmu.initial_speed" valueReference="263" description="forward speed at the start, rolling straight at design ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.steering_mode" valueReference="263" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.steering_mode" valueReference="264" description="0: the steering input is driver.sw_angle; 1: driver.sw_torque" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fmu.external_road" valueReference="264" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fmu.external_road" valueReference="265" description="false: the road in the FMU&apos;s resources; true: road.&lt;corner&gt;.height inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_angle" valueReference="265" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="driver.sw_angle" valueReference="266" description="steering-wheel angle, + left (steering mode 0)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-12.566370614359172" max="12.566370614359172" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.sw_torque" valueReference="266" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
-      <Real unit="N.m" nominal="100.0" start="0.0"/>
+    <ScalarVariable name="driver.sw_torque" valueReference="267" description="driver&apos;s steering-wheel torque (steering mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" min="-200.0" max="200.0" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.drive_torque" valueReference="267" description="total drive torque at the driven wheels" causality="input" variability="continuous">
-      <Real unit="N.m" nominal="100.0" start="0.0"/>
+    <ScalarVariable name="driver.drive_torque" valueReference="268" description="total drive torque at the driven wheels (negative: engine braking)" causality="input" variability="continuous">
+      <Real unit="N.m" min="-100000.0" max="100000.0" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="driver.brake_torque" valueReference="268" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
-      <Real unit="N.m" nominal="100.0" start="0.0"/>
+    <ScalarVariable name="driver.brake_torque" valueReference="269" description="total brake torque at the wheels, &gt;= 0" causality="input" variability="continuous">
+      <Real unit="N.m" min="0.0" max="100000.0" nominal="100.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FL.height" valueReference="269" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FL.height" valueReference="270" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.FR.height" valueReference="270" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.FR.height" valueReference="271" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RL.height" valueReference="271" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RL.height" valueReference="272" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.RR.height" valueReference="272" description="road height under the wheel (external road only)" causality="input" variability="continuous">
+    <ScalarVariable name="road.RR.height" valueReference="273" description="road height under the wheel (external road only)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fx" valueReference="273" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fx" valueReference="274" description="wheel-centre longitudinal force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fy" valueReference="274" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fy" valueReference="275" description="wheel-centre lateral force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Fz" valueReference="275" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Fz" valueReference="276" description="wheel-centre vertical force, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mx" valueReference="276" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mx" valueReference="277" description="wheel-centre overturning moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.My" valueReference="277" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.My" valueReference="278" description="wheel-centre spin-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.Mz" valueReference="278" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.Mz" valueReference="279" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.x" valueReference="279" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.x" valueReference="280" description="wheel-centre position x, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.y" valueReference="280" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.y" valueReference="281" description="wheel-centre position y, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.z" valueReference="281" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.z" valueReference="282" description="wheel-centre position z, world (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.toe" valueReference="282" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.toe" valueReference="283" description="toe angle relative to the body, toe-in +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.camber" valueReference="283" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.camber" valueReference="284" description="camber angle relative to the body, top-out +, incl. compliance (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.steer" valueReference="284" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.steer" valueReference="285" description="road-wheel angle about body z, + left, incl. toe (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FL.spin" valueReference="285" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FL.spin" valueReference="286" description="wheel spin speed (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fx" valueReference="286" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fx" valueReference="287" description="contact-patch longitudinal force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fy" valueReference="287" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fy" valueReference="288" description="contact-patch lateral force, contact axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Fz" valueReference="288" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Fz" valueReference="289" description="contact-patch normal force (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mx" valueReference="289" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mx" valueReference="290" description="contact-patch overturning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.My" valueReference="290" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.My" valueReference="291" description="contact-patch rolling-resistance moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.Mz" valueReference="291" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.Mz" valueReference="292" description="contact-patch aligning moment (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_ratio" valueReference="292" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_ratio" valueReference="293" description="longitudinal slip after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.slip_angle" valueReference="293" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.slip_angle" valueReference="294" description="slip angle after relaxation (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.inclination" valueReference="294" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.inclination" valueReference="295" description="inclination angle to the road (ISO) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.deflection" valueReference="295" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.deflection" valueReference="296" description="radial tyre deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.rolling_radius" valueReference="296" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.rolling_radius" valueReference="297" description="effective rolling radius (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dx" valueReference="297" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dx" valueReference="298" description="carcass (ring - rim) longitudinal deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dy" valueReference="298" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dy" valueReference="299" description="carcass lateral deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_dz" valueReference="299" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_dz" valueReference="300" description="carcass vertical deflection, carrier axes (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rx" valueReference="300" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rx" valueReference="301" description="carcass camber deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_ry" valueReference="301" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_ry" valueReference="302" description="carcass wind-up deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FL.carcass_rz" valueReference="302" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FL.carcass_rz" valueReference="303" description="carcass yaw deflection (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel" valueReference="303" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel" valueReference="304" description="wheel travel relative to the body, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.travel_rate" valueReference="304" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.travel_rate" valueReference="305" description="wheel travel rate, jounce + (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.spring_force" valueReference="305" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.spring_force" valueReference="306" description="spring force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.damper_force" valueReference="306" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.damper_force" valueReference="307" description="damper force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.arb_force" valueReference="307" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.arb_force" valueReference="308" description="anti-roll bar force at the wheel (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FL.effects_force" valueReference="308" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FL.effects_force" valueReference="309" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fx" valueReference="309" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fx" valueReference="310" description="wheel-centre longitudinal force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fy" valueReference="310" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fy" valueReference="311" description="wheel-centre lateral force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Fz" valueReference="311" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Fz" valueReference="312" description="wheel-centre vertical force, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mx" valueReference="312" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mx" valueReference="313" description="wheel-centre overturning moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.My" valueReference="313" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.My" valueReference="314" description="wheel-centre spin-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.Mz" valueReference="314" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.Mz" valueReference="315" description="wheel-centre vertical-axis moment, carrier frame (WFT) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.x" valueReference="315" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.x" valueReference="316" description="wheel-centre position x, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.y" valueReference="316" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.y" valueReference="317" description="wheel-centre position y, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.z" valueReference="317" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.z" valueReference="318" description="wheel-centre position z, world (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.toe" valueReference="318" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.toe" valueReference="319" description="toe angle relative to the body, toe-in +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.camber" valueReference="319" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.camber" valueReference="320" description="camber angle relative to the body, top-out +, incl. compliance (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.steer" valueReference="320" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.steer" valueReference="321" description="road-wheel angle about body z, + left, incl. toe (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.FR.spin" valueReference="321" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.FR.spin" valueReference="322" description="wheel spin speed (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fx" valueReference="322" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fx" valueReference="323" description="contact-patch longitudinal force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fy" valueReference="323" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fy" valueReference="324" description="contact-patch lateral force, contact axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Fz" valueReference="324" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Fz" valueReference="325" description="contact-patch normal force (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mx" valueReference="325" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mx" valueReference="326" description="contact-patch overturning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.My" valueReference="326" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.My" valueReference="327" description="contact-patch rolling-resistance moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.Mz" valueReference="327" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.Mz" valueReference="328" description="contact-patch aligning moment (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_ratio" valueReference="328" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_ratio" valueReference="329" description="longitudinal slip after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.slip_angle" valueReference="329" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.slip_angle" valueReference="330" description="slip angle after relaxation (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.inclination" valueReference="330" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.inclination" valueReference="331" description="inclination angle to the road (ISO) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.deflection" valueReference="331" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.deflection" valueReference="332" description="radial tyre deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.rolling_radius" valueReference="332" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.rolling_radius" valueReference="333" description="effective rolling radius (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dx" valueReference="333" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dx" valueReference="334" description="carcass (ring - rim) longitudinal deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dy" valueReference="334" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dy" valueReference="335" description="carcass lateral deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_dz" valueReference="335" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_dz" valueReference="336" description="carcass vertical deflection, carrier axes (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rx" valueReference="336" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rx" valueReference="337" description="carcass camber deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_ry" valueReference="337" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_ry" valueReference="338" description="carcass wind-up deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.FR.carcass_rz" valueReference="338" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.FR.carcass_rz" valueReference="339" description="carcass yaw deflection (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel" valueReference="339" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel" valueReference="340" description="wheel travel relative to the body, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.travel_rate" valueReference="340" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.travel_rate" valueReference="341" description="wheel travel rate, jounce + (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.spring_force" valueReference="341" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.spring_force" valueReference="342" description="spring force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.damper_force" valueReference="342" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.damper_force" valueReference="343" description="damper force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.arb_force" valueReference="343" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.arb_force" valueReference="344" description="anti-roll bar force at the wheel (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.FR.effects_force" valueReference="344" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.FR.effects_force" valueReference="345" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (FR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fx" valueReference="345" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fx" valueReference="346" description="wheel-centre longitudinal force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fy" valueReference="346" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fy" valueReference="347" description="wheel-centre lateral force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Fz" valueReference="347" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Fz" valueReference="348" description="wheel-centre vertical force, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mx" valueReference="348" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mx" valueReference="349" description="wheel-centre overturning moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.My" valueReference="349" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.My" valueReference="350" description="wheel-centre spin-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.Mz" valueReference="350" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.Mz" valueReference="351" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.x" valueReference="351" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.x" valueReference="352" description="wheel-centre position x, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.y" valueReference="352" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.y" valueReference="353" description="wheel-centre position y, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.z" valueReference="353" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.z" valueReference="354" description="wheel-centre position z, world (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.toe" valueReference="354" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.toe" valueReference="355" description="toe angle relative to the body, toe-in +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.camber" valueReference="355" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.camber" valueReference="356" description="camber angle relative to the body, top-out +, incl. compliance (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.steer" valueReference="356" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.steer" valueReference="357" description="road-wheel angle about body z, + left, incl. toe (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RL.spin" valueReference="357" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RL.spin" valueReference="358" description="wheel spin speed (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fx" valueReference="358" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fx" valueReference="359" description="contact-patch longitudinal force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fy" valueReference="359" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fy" valueReference="360" description="contact-patch lateral force, contact axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Fz" valueReference="360" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Fz" valueReference="361" description="contact-patch normal force (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mx" valueReference="361" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mx" valueReference="362" description="contact-patch overturning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.My" valueReference="362" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.My" valueReference="363" description="contact-patch rolling-resistance moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.Mz" valueReference="363" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.Mz" valueReference="364" description="contact-patch aligning moment (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_ratio" valueReference="364" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_ratio" valueReference="365" description="longitudinal slip after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.slip_angle" valueReference="365" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.slip_angle" valueReference="366" description="slip angle after relaxation (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.inclination" valueReference="366" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.inclination" valueReference="367" description="inclination angle to the road (ISO) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.deflection" valueReference="367" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.deflection" valueReference="368" description="radial tyre deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.rolling_radius" valueReference="368" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.rolling_radius" valueReference="369" description="effective rolling radius (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dx" valueReference="369" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dx" valueReference="370" description="carcass (ring - rim) longitudinal deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dy" valueReference="370" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dy" valueReference="371" description="carcass lateral deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_dz" valueReference="371" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_dz" valueReference="372" description="carcass vertical deflection, carrier axes (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rx" valueReference="372" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rx" valueReference="373" description="carcass camber deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_ry" valueReference="373" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_ry" valueReference="374" description="carcass wind-up deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RL.carcass_rz" valueReference="374" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RL.carcass_rz" valueReference="375" description="carcass yaw deflection (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel" valueReference="375" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel" valueReference="376" description="wheel travel relative to the body, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.travel_rate" valueReference="376" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.travel_rate" valueReference="377" description="wheel travel rate, jounce + (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.spring_force" valueReference="377" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.spring_force" valueReference="378" description="spring force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.damper_force" valueReference="378" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.damper_force" valueReference="379" description="damper force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.arb_force" valueReference="379" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.arb_force" valueReference="380" description="anti-roll bar force at the wheel (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RL.effects_force" valueReference="380" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RL.effects_force" valueReference="381" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RL)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fx" valueReference="381" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fx" valueReference="382" description="wheel-centre longitudinal force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fy" valueReference="382" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fy" valueReference="383" description="wheel-centre lateral force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Fz" valueReference="383" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Fz" valueReference="384" description="wheel-centre vertical force, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mx" valueReference="384" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mx" valueReference="385" description="wheel-centre overturning moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.My" valueReference="385" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.My" valueReference="386" description="wheel-centre spin-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.Mz" valueReference="386" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.Mz" valueReference="387" description="wheel-centre vertical-axis moment, carrier frame (WFT) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.x" valueReference="387" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.x" valueReference="388" description="wheel-centre position x, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.y" valueReference="388" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.y" valueReference="389" description="wheel-centre position y, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.z" valueReference="389" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.z" valueReference="390" description="wheel-centre position z, world (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.toe" valueReference="390" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.toe" valueReference="391" description="toe angle relative to the body, toe-in +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.camber" valueReference="391" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.camber" valueReference="392" description="camber angle relative to the body, top-out +, incl. compliance (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.steer" valueReference="392" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.steer" valueReference="393" description="road-wheel angle about body z, + left, incl. toe (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.RR.spin" valueReference="393" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.RR.spin" valueReference="394" description="wheel spin speed (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fx" valueReference="394" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fx" valueReference="395" description="contact-patch longitudinal force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fy" valueReference="395" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fy" valueReference="396" description="contact-patch lateral force, contact axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Fz" valueReference="396" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Fz" valueReference="397" description="contact-patch normal force (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mx" valueReference="397" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mx" valueReference="398" description="contact-patch overturning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.My" valueReference="398" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.My" valueReference="399" description="contact-patch rolling-resistance moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.Mz" valueReference="399" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.Mz" valueReference="400" description="contact-patch aligning moment (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_ratio" valueReference="400" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_ratio" valueReference="401" description="longitudinal slip after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.slip_angle" valueReference="401" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.slip_angle" valueReference="402" description="slip angle after relaxation (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.inclination" valueReference="402" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.inclination" valueReference="403" description="inclination angle to the road (ISO) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.deflection" valueReference="403" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.deflection" valueReference="404" description="radial tyre deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.rolling_radius" valueReference="404" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.rolling_radius" valueReference="405" description="effective rolling radius (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dx" valueReference="405" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dx" valueReference="406" description="carcass (ring - rim) longitudinal deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dy" valueReference="406" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dy" valueReference="407" description="carcass lateral deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_dz" valueReference="407" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_dz" valueReference="408" description="carcass vertical deflection, carrier axes (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rx" valueReference="408" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rx" valueReference="409" description="carcass camber deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_ry" valueReference="409" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_ry" valueReference="410" description="carcass wind-up deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.RR.carcass_rz" valueReference="410" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tire.RR.carcass_rz" valueReference="411" description="carcass yaw deflection (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel" valueReference="411" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel" valueReference="412" description="wheel travel relative to the body, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.travel_rate" valueReference="412" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.travel_rate" valueReference="413" description="wheel travel rate, jounce + (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.spring_force" valueReference="413" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.spring_force" valueReference="414" description="spring force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.damper_force" valueReference="414" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.damper_force" valueReference="415" description="damper force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.arb_force" valueReference="415" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.arb_force" valueReference="416" description="anti-roll bar force at the wheel (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="susp.RR.effects_force" valueReference="416" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.RR.effects_force" valueReference="417" description="force of the switched-on suspension effects at the wheel (friction, stops, damper asymmetry) (RR)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="body.x" valueReference="417" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.x" valueReference="418" description="CG position x, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.y" valueReference="418" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="419" description="CG position y, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.z" valueReference="419" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="420" description="CG position z, world" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll" valueReference="420" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="421" description="roll angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="421" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="422" description="pitch angle (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw" valueReference="422" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw" valueReference="423" description="yaw angle (ISO 8855), in (−π, π]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vx" valueReference="423" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vx" valueReference="424" description="CG velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vy" valueReference="424" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vy" valueReference="425" description="CG velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.vz" valueReference="425" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.vz" valueReference="426" description="CG velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_rate" valueReference="426" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_rate" valueReference="427" description="angular velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_rate" valueReference="427" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_rate" valueReference="428" description="angular velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.yaw_rate" valueReference="428" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.yaw_rate" valueReference="429" description="angular velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ax" valueReference="429" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ax" valueReference="430" description="CG acceleration, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ay" valueReference="430" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.ay" valueReference="431" description="CG acceleration, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.az" valueReference="431" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.az" valueReference="432" description="CG acceleration, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sideslip" valueReference="432" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.sideslip" valueReference="433" description="sideslip angle at the CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_angle" valueReference="433" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_angle" valueReference="434" description="steering-wheel angle, + left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.sw_torque" valueReference="434" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.sw_torque" valueReference="435" description="steering-wheel (torsion-bar) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack" valueReference="435" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack" valueReference="436" description="rack travel, + steers left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_rate" valueReference="436" description="rack velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_rate" valueReference="437" description="rack velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.rack_force" valueReference="437" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.rack_force" valueReference="438" description="rack force from the tyres (kingpin moments through the steer curve)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" nominal="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="steer.assist_torque" valueReference="438" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steer.assist_torque" valueReference="439" description="power-assist torque at the pinion (steering_assist effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="331"/>
-      <Unknown index="332"/>
-      <Unknown index="333"/>
-      <Unknown index="334"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
-      <Unknown index="337"/>
-      <Unknown index="338"/>
-      <Unknown index="339"/>
-      <Unknown index="340"/>
-      <Unknown index="341"/>
-      <Unknown index="342"/>
-      <Unknown index="343"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="347"/>
-      <Unknown index="348"/>
-      <Unknown index="349"/>
-      <Unknown index="350"/>
-      <Unknown index="351"/>
-      <Unknown index="352"/>
-      <Unknown index="353"/>
-      <Unknown index="354"/>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-      <Unknown index="371"/>
-      <Unknown index="372"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="375"/>
-      <Unknown index="376"/>
-      <Unknown index="377"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
-      <Unknown index="383"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
-      <Unknown index="393"/>
-      <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
-      <Unknown index="401"/>
-      <Unknown index="402"/>
-      <Unknown index="403"/>
-      <Unknown index="404"/>
-      <Unknown index="405"/>
-      <Unknown index="406"/>
-      <Unknown index="407"/>
-      <Unknown index="408"/>
-      <Unknown index="409"/>
-      <Unknown index="410"/>
-      <Unknown index="411"/>
-      <Unknown index="412"/>
-      <Unknown index="413"/>
-      <Unknown index="414"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
-      <Unknown index="418"/>
-      <Unknown index="419"/>
-      <Unknown index="420"/>
-      <Unknown index="421"/>
-      <Unknown index="422"/>
-      <Unknown index="423"/>
-      <Unknown index="424"/>
-      <Unknown index="425"/>
-      <Unknown index="426"/>
-      <Unknown index="427"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
-      <Unknown index="437"/>
-      <Unknown index="438"/>
-      <Unknown index="439"/>
+      <Unknown index="275" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="276" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="277" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="278" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="279" dependencies="269 270 271" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="280" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="289" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="290" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="293" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="298" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="312" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="313" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="314" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="315" dependencies="269 270 272" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="316" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="325" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="326" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="329" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="334" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="348" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="349" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="350" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="351" dependencies="270 273" dependenciesKind="dependent dependent"/>
+      <Unknown index="352" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="361" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="362" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="365" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="370" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="384" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="385" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="386" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="387" dependencies="270 274" dependenciesKind="dependent dependent"/>
+      <Unknown index="388" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="397" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="398" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="401" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="406" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="432" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="433" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="434" dependencies=""/>
+      <Unknown index="435" dependencies="267" dependenciesKind="dependent"/>
+      <Unknown index="436" dependencies="267" dependenciesKind="dependent"/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies="271 272" dependenciesKind="dependent dependent"/>
+      <Unknown index="440" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
       <Unknown index="277"/>
@@ -1763,6 +1765,7 @@
       <Unknown index="437"/>
       <Unknown index="438"/>
       <Unknown index="439"/>
+      <Unknown index="440"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

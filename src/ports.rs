@@ -97,6 +97,11 @@ impl PortDecl {
     pub const fn new(group: &'static str, quantity: &'static str, unit: &'static str, doc: &'static str) -> Self {
         PortDecl { group, quantity, unit, doc, min: None, max: None }
     }
+
+    /// The same port with the range its value must keep (an input outside it is refused, `fmi::instance`).
+    pub const fn within(self, min: f64, max: f64) -> Self {
+        PortDecl { min: Some(min), max: Some(max), ..self }
+    }
 }
 
 /// Answers inputs in declaration order.

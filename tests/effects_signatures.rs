@@ -373,8 +373,9 @@ fn study_shows_each_effect_changing_the_loads_it_should() {
     // The large bump drives the front wheels into the bumper: removing it lowers the peak vertical load.
     let b = row("bump_stop", "wheel.FL.Fz");
     assert!(b.peak_without < b.peak_all, "{b:?}");
-    // Straight ahead with no steering input the assist has nothing to do: the loads are identical.
+    // Straight ahead with no steering input the assist has nothing to do: the loads are the same (to the
+    // round-off of the static solution each run starts from).
     let a = row("steering_assist", "wheel.FL.Fz");
-    assert_eq!(a.peak_without, a.peak_all);
+    assert!((a.peak_without / a.peak_all - 1.0).abs() < 1e-12, "{a:?}");
     assert!((a.damage_ratio - 1.0).abs() < 1e-12);
 }

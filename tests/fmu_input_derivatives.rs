@@ -25,15 +25,23 @@ fn vr(inst: &Instance, name: &str) -> u32 {
     inst.model().variables().iter().position(|v| v.name == name).unwrap_or_else(|| panic!("{name}")) as u32
 }
 
-fn started(speed: f64) -> Instance {
+/// An initialised instance rolling at `speed`, with the steering angle and drive torque of the start time set in
+/// Initialization Mode (the FMU starts in equilibrium with them).
+fn started_with(speed: f64, sw: f64, drive: f64) -> Instance {
     let model = VehicleFmu::new(Vehicle::default_car(), None, Path::new(".")).unwrap();
     let mut inst = Instance::new("derivatives", Box::new(model), Logger::capture("derivatives", true));
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     let v = vr(&inst, "fmu.initial_speed");
     assert_eq!(inst.set_real(&[v], &[speed]), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    let inputs = [vr(&inst, "driver.sw_angle"), vr(&inst, "driver.drive_torque")];
+    assert_eq!(inst.set_real(&inputs, &[sw, drive]), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     inst
+}
+
+fn started(speed: f64) -> Instance {
+    started_with(speed, 0.0, 0.0)
 }
 
 /// Worst difference, relative to each channel's peak, between the FMU stepped at `h` and the native run.
@@ -43,7 +51,7 @@ fn worst_against_native(with_derivatives: bool) -> f64 {
     let native = run(&Vehicle::default_car(), &m, Path::new("."), &RunOptions { sample_rate: Some(1.0 / h), progress: false }).unwrap();
     let (sw, drive) = (native.channel("driver.sw_angle").unwrap(), native.channel("driver.drive_torque").unwrap());
     let cols: Vec<Vec<f64>> = NAMES.iter().map(|n| native.channel(n).unwrap()).collect();
-    let mut inst = started(m.initial_speed);
+    let mut inst = started_with(m.initial_speed, sw[0], drive[0]);
     let (v_sw, v_drive) = (vr(&inst, "driver.sw_angle"), vr(&inst, "driver.drive_torque"));
     let vrs: Vec<u32> = NAMES.iter().map(|n| vr(&inst, n)).collect();
     let mut worst = 0.0f64;

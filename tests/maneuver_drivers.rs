@@ -13,7 +13,7 @@ const LR: f64 = 0.0; // reference point to rear axle: the classic kinematic bicy
 const RATIO: f64 = 15.0;
 
 fn info() -> VehicleInfo {
-    VehicleInfo { wheelbase: L, steer_ratio: RATIO, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0 }
+    VehicleInfo { wheelbase: L, steer_ratio: RATIO, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0, settled_start: true }
 }
 
 /// Point-mass longitudinal model + kinematic bicycle driven by `driver`; returns the CG track

@@ -5,7 +5,7 @@ use wheelload::sim::metrics::{compute, compute_spec, MetricsSpec};
 use wheelload::sim::record::Record;
 
 fn info() -> VehicleInfo {
-    VehicleInfo { wheelbase: 2.65, steer_ratio: 15.0, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0 }
+    VehicleInfo { wheelbase: 2.65, steer_ratio: 15.0, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0, settled_start: true }
 }
 
 #[test]

@@ -11,7 +11,7 @@ const DT: f64 = 1e-3;
 const T0: f64 = 1.0005; // step instant, midway between samples: the interpolated 50 % crossing is exact
 
 fn info() -> VehicleInfo {
-    VehicleInfo { wheelbase: 2.65, steer_ratio: 15.0, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0 }
+    VehicleInfo { wheelbase: 2.65, steer_ratio: 15.0, mass: 1500.0, wheel_radius: 0.3, max_drive_torque: 3000.0, max_brake_torque: 9000.0, settled_start: true }
 }
 
 fn step_record(sw: f64, yaw: impl Fn(f64) -> f64, ay: impl Fn(f64) -> f64, duration: f64) -> Record {

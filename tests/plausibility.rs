@@ -75,22 +75,35 @@ fn breach_time(err: &str) -> f64 {
     err.split(" at t = ").nth(1).unwrap_or_else(|| panic!("no time in: {err}")).split(' ').next().unwrap().parse().unwrap()
 }
 
+/// Height excursion (largest distance from the first sample, m) and RMS about the mean of `body.z` in `csv`.
+fn body_height_excursion_and_rms(csv: &Path) -> (f64, f64) {
+    let z = wheelload::sim::record::Record::read_csv(csv).unwrap().channel("body.z").unwrap();
+    let mean = z.iter().sum::<f64>() / z.len() as f64;
+    let rms = (z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64).sqrt();
+    (z.iter().map(|v| (v - z[0]).abs()).fold(0.0, f64::max), rms)
+}
+
 #[test]
-fn stiff_springs_are_named_a_step_near_its_limit_and_the_advised_step_gets_further() {
+fn stiff_springs_are_a_car_hopping_on_its_tyres_not_a_numerical_blow_up() {
     // Springs of 1e7 N/m lock the suspension: the car bounces on its tyres alone (ride mode about 4 Hz with only
-    // the tyres' damping) and on a class C road it leaves the ground at any step; at the default step it also
-    // gains energy from the numbers (the body rises tens of metres without the guard).
+    // the tyres' damping) and on a class C road at 80 km/h its wheels leave the ground. That is physics the guard
+    // must let run: the wheel-hop mode (ω² ≈ 1e7 / 40 kg, h_max = √3 / ω = 3.5 ms) is stable at the default
+    // 2.5 ms step, so the motion stays bounded and a quarter of the step gives the same hop.
     let dir = scratch("springs");
     let road = random_road_without_steering(&dir);
     let sets = ["axle.front.spring.rate=1e7", "axle.rear.spring.rate=1e7"];
     let (ok, err, exists) = simulate(&dir, &road, &sets);
-    assert!(!ok && !exists, "{err}");
-    assert!(err.contains("within a factor 2 of the stiffest mode's stability limit"), "{err}");
-    let (h, t) = (advised_step(&err), breach_time(&err));
-    assert!(h < 0.0025, "{err}");
-    let step = format!("solver.step={h}");
-    let (ok, err, _) = simulate(&dir, &road, &[sets[0], sets[1], &step]);
-    assert!(ok || (breach_time(&err) > t && err.contains("the step is not the cause")), "the advised step {h} s ends before t = {t} s: {err}");
+    assert!(ok && exists, "{err}");
+    let (excursion, rms) = body_height_excursion_and_rms(&dir.join("out.csv"));
+    let quarter = format!("solver.step={}", default_param("solver.step") / 4.0);
+    let (ok, err, _) = simulate(&dir, &road, &[sets[0], sets[1], &quarter]);
+    assert!(ok, "{err}");
+    let (excursion_fine, rms_fine) = body_height_excursion_and_rms(&dir.join("out.csv"));
+    println!("body height: excursion {excursion:.3} m, RMS {rms:.4} m at the default step; {excursion_fine:.3} m, {rms_fine:.4} m at a quarter of it");
+    // Bounded: the hop is centimetres, where a numerical energy gain throws the body metres.
+    assert!(excursion < 0.3 && excursion_fine < 0.3, "body height excursion {excursion} m, {excursion_fine} m");
+    // The hop is chaotic (the wheels leave the ground), so sample by sample the runs part; their statistics agree.
+    assert!((rms / rms_fine).ln().abs() < 1.5f64.ln(), "body height RMS {rms} m at the default step, {rms_fine} m at a quarter of it");
 }
 
 #[test]

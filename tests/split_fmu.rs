@@ -33,11 +33,15 @@ struct FmuMember {
     last_inputs: Vec<f64>,
 }
 
-fn instantiate(path: &Path, name: &str, speed: f64) -> (&'static Fmi2Import, InstanceCS) {
+/// An initialised instance of the FMU at `path`, starting at `speed`, with the Boolean parameters `flags` set.
+fn instantiate(path: &Path, name: &str, speed: f64, flags: &[(&str, bool)]) -> (&'static Fmi2Import, InstanceCS) {
     let import: &'static Fmi2Import = Box::leak(Box::new(fmi::import::from_path(path).unwrap()));
     let mut inst = import.instantiate_cs(name, false, true).unwrap();
-    let vr = import.model_description().model_variable_by_name("fmu.initial_speed").unwrap().value_reference;
-    inst.set_real(&[vr], &[speed]).unwrap();
+    let vr = |n: &str| import.model_description().model_variable_by_name(n).unwrap().value_reference;
+    inst.set_real(&[vr("fmu.initial_speed")], &[speed]).unwrap();
+    for (n, on) in flags {
+        inst.set_boolean(&[vr(n)], &[*on as i32]).unwrap();
+    }
     FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
     FmiInstance::exit_initialization_mode(&mut inst).unwrap();
     // The import is leaked (the instance borrows it for the whole test), so its TempDir is never dropped: remove
@@ -60,7 +64,7 @@ fn variables(import: &Fmi2Import, causality: &str) -> Vec<(String, u32)> {
 
 impl FmuMember {
     fn new(path: &Path, name: &str, speed: f64, record: bool) -> Self {
-        let (import, inst) = instantiate(path, name, speed);
+        let (import, inst) = instantiate(path, name, speed, &[]);
         Self {
             name: name.into(),
             inst,
@@ -121,9 +125,9 @@ fn driver_inputs(name: &str, h: f64) -> (f64, f64, Vec<[f64; 3]>) {
     (m.duration, m.initial_speed, (0..=n).map(|k| [at(&sw, k as f64 * h), at(&dr, k as f64 * h), at(&br, k as f64 * h)]).collect())
 }
 
-/// Wheel loads of the full-vehicle FMU at communication step h.
+/// Wheel loads of the full-vehicle FMU at communication step h, started at the design state as the split is.
 fn monolithic(fmu: &Path, speed: f64, inputs: &[[f64; 3]], h: f64) -> Vec<Vec<f64>> {
-    let (import, mut inst) = instantiate(fmu, "mono", speed);
+    let (import, mut inst) = instantiate(fmu, "mono", speed, &[("solver.static_equilibrium", false)]);
     let vr = |n: &str| import.model_description().model_variable_by_name(n).unwrap().value_reference;
     let ins = [vr("driver.sw_angle"), vr("driver.drive_torque"), vr("driver.brake_torque")];
     let outs: Vec<u32> = load_names().iter().map(|n| vr(n)).collect();

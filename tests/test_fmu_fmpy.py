@@ -110,7 +110,7 @@ def test_input_derivatives_bring_the_fmu_closer_to_the_ramped_native_run(work):
     errors = {}
     for derivatives in (False, True):
         s, vr, _ = slave(work, f"ramp{derivatives}")
-        start(s, vr)
+        start(s, vr, inputs={"driver.sw_angle": sw[0], "driver.drive_torque": 160.0})
         rows = []
         for tc in t_comm:
             u = np.interp(tc, t, sw)
@@ -138,11 +138,15 @@ def slave(work, name="inst"):
     return s, vr, unzipped
 
 
-def start(s, vr, speed=22.2222):
+def start(s, vr, speed=22.2222, inputs=None):
+    """Instantiates and initialises; `inputs` (name: value) are set in Initialization Mode, so the FMU starts in
+    equilibrium with them as the native run does with its first inputs."""
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.setReal([vr["fmu.initial_speed"]], [speed])
     s.enterInitializationMode()
+    for name, value in (inputs or {}).items():
+        s.setReal([vr[name]], [value])
     s.exitInitializationMode()
 
 
@@ -179,6 +183,27 @@ def test_state_save_restore_and_serialize(work):
     for x in (s, s2):
         x.terminate()
         x.freeInstance()
+
+
+def test_a_serialized_state_with_one_flipped_byte_is_refused(work):
+    s, vr, d = slave(work)
+    start(s, vr)
+    run(s, vr, 0.0, 0.5)
+    state = s.getFMUstate()
+    blob = bytes(s.serializeFMUstate(state))
+    s.freeFMUstate(state)
+    for at in (0, 20, len(blob) // 2, len(blob) - 1):
+        bad = bytearray(blob)
+        bad[at] ^= 0x01
+        with pytest.raises(Exception):
+            s.deSerializeFMUstate(bytes(bad))
+    # The instance is unharmed and the intact bytes still restore.
+    restored = s.deSerializeFMUstate(blob)
+    s.setFMUstate(restored)
+    run(s, vr, 0.5, 0.6)
+    s.freeFMUstate(restored)
+    s.terminate()
+    s.freeInstance()
 
 
 def test_reset_and_rerun_is_identical(work):

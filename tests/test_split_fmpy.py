@@ -37,7 +37,9 @@ def split(tmp_path_factory):
     d = tmp_path_factory.mktemp("split")
     subprocess.run([BIN, "export", "--split", "--road-from", "ride_bump", "--out", str(d)], check=True)
     native = str(d / "native.csv")
-    subprocess.run([BIN, "simulate", "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--quiet", "--out", native], check=True)
+    # The full vehicle started at the design state, as the split vehicle's subsystems start.
+    subprocess.run([BIN, "simulate", "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--set", "solver.static_equilibrium=false",
+                    "--quiet", "--out", native], check=True)
     ssp = str(d / "wheelload_split.ssp")
     params = read_ssv(ssp, resource="resources/parameters.ssv")
     for p in params.parameters:
@@ -92,7 +94,7 @@ def test_fmpy_runs_the_ssp_and_settles_to_the_full_vehicle(split):
             assert abs(np.mean(res[n][before]) / np.mean(ref[before]) - 1) < 5e-3, n
     # fmpy's Jacobi master exchanges once per step, so each link of the chain body -> corner -> tyre -> corner
     # adds a step of delay (the Rust master of tests/split_fmu.rs iterates the exchange and stays within 1 %):
-    # here the peak loads of the bump are compared, not the time histories.
+    # here the peak loads of the bump are compared, not the time histories; the delays raise them by 4 to 5 %.
     for c in ("FL", "RL"):
         n = f"wheel.{c}.Fz"
         peak, ref_peak = np.max(res[n]), np.max(nat[n][nat["time"] <= STOP])
@@ -158,6 +160,9 @@ def test_an_initialisation_exchange_starts_the_split_vehicle_at_the_full_vehicle
             if p.name.startswith(c.name + "."):
                 s.setReal([vrs[c.name][p.name[len(c.name) + 1:]]], [float(p.value)])
         s.enterInitializationMode()
+        # The system input at the start time (the native run's speed-hold driver starts at its coast torque).
+        if "driver.drive_torque" in vrs[c.name]:
+            s.setReal([vrs[c.name]["driver.drive_torque"]], [float(split["native"]["driver.drive_torque"][0])])
         slaves[c.name] = s
     get = lambda e, n: slaves[e].getReal([vrs[e][n]])[0]
     links = [(k.startElement, k.startConnector, k.endElement, k.endConnector) for k in system.connections if k.startElement and k.endElement]

@@ -35,8 +35,8 @@ fn static_wheel_loads_sum_to_weight_and_split_by_the_cg() {
     // The wheel-centre (WFT) load is the contact load less the weight of rim and tyre outboard of the WFT.
     let wft = s.get("wheel.FL.Fz");
     assert!((wft - (fz("FL") - p.axle.front.wheel_mass * G)).abs() < 1e-3 * wft, "wft {wft}");
-    // The car sits at design ride height, within the jacking of the static camber thrust through the
-    // half-track slope (rear: ~40 N x 0.2 / 20 N/mm = 0.4 mm; the MF gives camber thrust even at standstill).
+    // The car sits at design ride height, within what the static equilibrium moves it from the lever-rule
+    // design (the K&C curves and the tyre radii: a fraction of a millimetre).
     for c in ["FL", "FR", "RL", "RR"] {
         let z = s.get(&format!("susp.{c}.travel"));
         assert!(z.abs() < 1e-3, "{c} travel {z}");

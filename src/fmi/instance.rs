@@ -10,7 +10,8 @@
 //!   before fmi2ExitInitializationMode, tunable parameters also while stepping; inputs always there;
 //!   outputs never. Getters: InitializationMode, Stepping, StepFailed, Terminated, Error (diagnostics).
 //! - Every value reference must exist and have the getter's/setter's type; set values must be finite.
-//!   Range checks are the model's (`set_value`). All references and values are checked before any is set.
+//!   An input outside its `min`/`max` of modelDescription.xml is refused here, for every model alike; the
+//!   parameters' ranges are the model's (`set_value`). All references and values are checked before any is set.
 //! - fmi2DoStep only while Stepping, with finite h > 0, currentCommunicationPoint equal to the FMU time
 //!   within 1e-9·max(1,|t|) + 1e-12, and not past the stop time (same tolerance) when it is defined.
 //!   `StepError::Discard` → fmi2Discard, state StepFailed, fmi2Terminated = true, fmi2LastSuccessfulTime
@@ -381,6 +382,9 @@ impl Instance {
             if !v.is_finite() {
                 return Err(Failure::misuse(format!("value reference {vr} ('{}'): value {v} is not finite", var.name)));
             }
+            if var.causality == Causality::Input {
+                check_input_range(vr, var, v)?;
+            }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
             self.model.set_value(vr as usize, v).map_err(|e| {
@@ -689,4 +693,14 @@ impl Instance {
         });
         self.finish("fmi2DeSerializeFMUstate", r)
     }
+}
+
+/// An input's value against the bounds modelDescription.xml gives it.
+fn check_input_range(vr: u32, var: &Variable, v: f64) -> Res<()> {
+    let (min, max) = (var.min.unwrap_or(f64::NEG_INFINITY), var.max.unwrap_or(f64::INFINITY));
+    if (min..=max).contains(&v) {
+        return Ok(());
+    }
+    let unit = if var.unit.is_empty() { String::new() } else { format!(" {}", var.unit) };
+    Err(Failure::misuse(format!("value reference {vr} ('{}'): {v}{unit} is outside its range [{min}, {max}]{unit} (modelDescription.xml)", var.name)))
 }

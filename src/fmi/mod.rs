@@ -27,6 +27,7 @@
 //! For modelDescription.xml: `<LogCategories>` from [`logging::LOG_CATEGORIES`], the `<CoSimulation>`
 //! capability attributes from [`abi::COSIMULATION_CAPABILITIES`].
 pub mod abi;
+pub mod feedthrough;
 pub mod instance;
 pub mod logging;
 pub mod model;

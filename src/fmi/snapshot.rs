@@ -2,29 +2,32 @@
 //! State") and its self-contained, versioned byte format for fmi2SerializeFMUstate/fmi2DeSerializeFMUstate.
 //!
 //! A [`Snapshot`] is the instance part (machine state, time, experiment, last successful time, terminated)
-//! plus the model's own `save_state()` bytes. Byte format, version 1, little-endian:
+//! plus the model's own `save_state()` bytes. Byte format, version 2, little-endian:
 //!
 //! | offset | size | content |
 //! |---|---|---|
 //! | 0  | 5 | magic `"WLFMU"` |
-//! | 5  | 4 | format version (u32) = 1 |
+//! | 5  | 4 | format version (u32) = 2 |
 //! | 9  | 8 | model fingerprint (u64, FNV-1a of the variable table: a state only fits the same model) |
 //! | 17 | 1 | machine state (u8) |
 //! | 18 | 1 | flags: bit0 terminated, bit1 stop time defined, bit2 tolerance defined, bit3 experiment set up |
 //! | 19 | 8·5 | time, start time, stop time, tolerance, last successful time (f64 bits) |
 //! | 59 | 8 | n = length of the model bytes (u64) |
 //! | 67 | n | model bytes |
+//! | 67 + n | 4 | CRC-32 (IEEE) of all bytes before it |
 //!
 //! Everything is by value (no pointers), so the bytes work across instances and processes. Decoding rejects
-//! a wrong magic, version, machine state, flags or total size.
+//! a wrong magic or version, then any change to the bytes (the checksum: a flipped bit or byte, a burst of up to
+//! 32 bits, always), then a wrong machine state, flags or total size.
 
 use super::instance::MachineState;
 use super::model::{Causality, VarType, Variability, Variable};
 use super::registry;
 
 pub const FORMAT_MAGIC: &[u8; 5] = b"WLFMU";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 67;
+const CHECKSUM_LEN: usize = 4;
 
 /// The instance part of a snapshot.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,7 +63,7 @@ impl Snapshot {
     }
 
     pub fn serialized_len(&self) -> usize {
-        HEADER_LEN + self.model.len()
+        HEADER_LEN + self.model.len() + CHECKSUM_LEN
     }
 
     /// The byte format, for a buffer of `size` bytes, which must be exactly [`Snapshot::serialized_len`].
@@ -81,13 +84,14 @@ impl Snapshot {
         }
         w.extend_from_slice(&(self.model.len() as u64).to_le_bytes());
         w.extend_from_slice(&self.model);
+        w.extend_from_slice(&crc32fast::hash(&w).to_le_bytes());
         debug_assert_eq!(w.len(), size);
         Ok(w)
     }
 
     /// Parses the byte format.
     pub fn deserialize(b: &[u8]) -> Result<Snapshot, SnapshotError> {
-        if b.len() < HEADER_LEN {
+        if b.len() < HEADER_LEN + CHECKSUM_LEN {
             return Err(SnapshotError::TooShort { bytes: b.len() });
         }
         if &b[0..5] != FORMAT_MAGIC {
@@ -98,6 +102,11 @@ impl Snapshot {
         let version = u32::from_le_bytes(b[5..9].try_into().expect("4 bytes"));
         if version != FORMAT_VERSION {
             return Err(SnapshotError::Version { version });
+        }
+        let (b, trailer) = b.split_at(b.len() - CHECKSUM_LEN);
+        let (stored, computed) = (u32::from_le_bytes(trailer.try_into().expect("4 bytes")), crc32fast::hash(b));
+        if stored != computed {
+            return Err(SnapshotError::Checksum { stored, computed });
         }
         let machine = MachineState::from_u8(b[17]).filter(|m| *m != MachineState::Fatal).ok_or(SnapshotError::MachineState { code: b[17] })?;
         let flags = b[18];
@@ -128,12 +137,14 @@ impl Snapshot {
 pub enum SnapshotError {
     #[error("size = {size} but the serialized FMU state is {needed} bytes (see fmi2SerializedFMUstateSize)")]
     BufferSize { size: usize, needed: usize },
-    #[error("serialized FMU state too short: {bytes} bytes, the header alone is {HEADER_LEN}")]
+    #[error("serialized FMU state too short: {bytes} bytes, header and checksum alone are {}", HEADER_LEN + CHECKSUM_LEN)]
     TooShort { bytes: usize },
     #[error("not a serialized FMU state of this FMU (wrong magic, expected \"WLFMU\")")]
     Magic,
     #[error("serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}")]
     Version { version: u32 },
+    #[error("serialized FMU state is corrupted: its checksum is {stored:#010x}, its bytes give {computed:#010x}")]
+    Checksum { stored: u32, computed: u32 },
     #[error("serialized FMU state has an invalid machine state {code}")]
     MachineState { code: u8 },
     #[error("serialized FMU state has unknown flags {flags:#04x}")]
@@ -217,20 +228,39 @@ mod tests {
         wrong_magic[0] = b'X';
         assert!(Snapshot::deserialize(&wrong_magic).unwrap_err().to_string().contains("magic"));
         let mut wrong_version = b.clone();
-        wrong_version[5] = 2;
-        assert!(Snapshot::deserialize(&wrong_version).unwrap_err().to_string().contains("version 2"));
-        assert!(Snapshot::deserialize(&b[..b.len() - 1]).unwrap_err().to_string().contains("size mismatch"));
-        let mut longer = b.clone();
-        longer.push(0);
-        assert!(Snapshot::deserialize(&longer).unwrap_err().to_string().contains("size mismatch"));
+        wrong_version[5] = 1;
+        assert!(Snapshot::deserialize(&wrong_version).unwrap_err().to_string().contains("version 1"));
+        assert!(Snapshot::deserialize(&b[..b.len() - 1]).unwrap_err().to_string().contains("corrupted"));
         assert!(Snapshot::deserialize(&b[..10]).unwrap_err().to_string().contains("too short"));
+        // Bytes that pass the checksum but not the decoding (a state written by something else).
+        let resealed = |mut v: Vec<u8>| {
+            let n = v.len() - CHECKSUM_LEN;
+            let sum = crc32fast::hash(&v[..n]);
+            v[n..].copy_from_slice(&sum.to_le_bytes());
+            v
+        };
+        let mut longer = b.clone();
+        longer.insert(b.len() - CHECKSUM_LEN, 0);
+        assert!(Snapshot::deserialize(&resealed(longer)).unwrap_err().to_string().contains("size mismatch"));
         let mut bad_state = b.clone();
         bad_state[17] = 99;
-        assert!(Snapshot::deserialize(&bad_state).unwrap_err().to_string().contains("machine state"));
+        assert!(Snapshot::deserialize(&resealed(bad_state)).unwrap_err().to_string().contains("machine state"));
         let mut bad_flags = b.clone();
         bad_flags[18] |= 0x80;
-        assert!(Snapshot::deserialize(&bad_flags).unwrap_err().to_string().contains("flags"));
+        assert!(Snapshot::deserialize(&resealed(bad_flags)).unwrap_err().to_string().contains("flags"));
         assert!(s.serialize(s.serialized_len() + 1).unwrap_err().to_string().contains("size"));
+    }
+
+    #[test]
+    fn every_flipped_byte_is_refused() {
+        let b = bytes(&sample());
+        for at in 0..b.len() {
+            for bit in [0x01, 0x80] {
+                let mut c = b.clone();
+                c[at] ^= bit;
+                assert!(Snapshot::deserialize(&c).is_err(), "byte {at} with bit {bit:#04x} flipped was accepted");
+            }
+        }
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! | 1 | c | parameter tunable (>= 0) | Real | 2 N·s/m |
 //! | 2 | x_max | parameter fixed | Real | 10 m: |x| above it → `StepError::Discard` |
 //! | 3 | fail_mode | parameter fixed | Integer | 0 (1: do_step → `StepError::Error`, 2: do_step panics) |
-//! | 4 | F | input continuous | Real | 0 N |
+//! | 4 | F | input continuous | Real | 0 N, within ±1e12 N |
 //! | 5 | brake | input discrete | Boolean | false (adds 50 N·s/m damping) |
 //! | 6 | x | output continuous | Real | |
 //! | 7 | v | output continuous | Real | |
@@ -67,7 +67,7 @@ impl Oscillator {
             var("c", Parameter, Tunable, Real, Some(2.0)),
             var("x_max", Parameter, Fixed, Real, Some(10.0)),
             var("fail_mode", Parameter, Fixed, Integer, Some(0.0)),
-            var("F", Input, Continuous, Real, Some(0.0)),
+            Variable { min: Some(-1e12), max: Some(1e12), ..var("F", Input, Continuous, Real, Some(0.0)) },
             var("brake", Input, Discrete, Boolean, Some(0.0)),
             var("x", Output, Continuous, Real, None),
             var("v", Output, Continuous, Real, None),

@@ -26,6 +26,9 @@ pub struct Description<'a> {
     pub step_size: f64,
     /// The model follows input derivatives (`canInterpolateInputs`).
     pub can_interpolate_inputs: bool,
+    /// Per output (variable order), the variable indices (0-based) of the inputs it depends on directly
+    /// (`fmi::feedthrough`); None: not declared, every output depends on every input.
+    pub dependencies: Option<&'a [Vec<usize>]>,
 }
 
 fn attr_num(x: f64) -> String {
@@ -178,8 +181,16 @@ pub fn write(d: &Description, vars: &[Variable]) -> Result<String, FmuError> {
     let outputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     if !outputs.is_empty() {
         open(&mut w, "Outputs", &[])?;
-        for i in &outputs {
-            empty(&mut w, "Unknown", &[("index", i.to_string())])?;
+        for (k, i) in outputs.iter().enumerate() {
+            let mut attrs = vec![("index", i.to_string())];
+            if let Some(on) = d.dependencies.map(|all| &all[k]) {
+                attrs.push(("dependencies", on.iter().map(|j| (j + 1).to_string()).collect::<Vec<_>>().join(" ")));
+                // Each a nonlinear function of its inputs (FMI 2.0 §2.2.8: "dependent"); an empty list has none.
+                if !on.is_empty() {
+                    attrs.push(("dependenciesKind", vec!["dependent"; on.len()].join(" ")));
+                }
+            }
+            empty(&mut w, "Unknown", &attrs)?;
         }
         close(&mut w, "Outputs")?;
         open(&mut w, "InitialUnknowns", &[])?;

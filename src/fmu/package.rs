@@ -57,9 +57,22 @@ fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable], k
 
 /// The model description of a set of resources (the XML the snapshot test compares).
 pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64) -> Result<(String, String, usize, Vec<Variable>), FmuError> {
-    let dir = std::env::temp_dir();
-    let model = files.model(&dir)?;
+    // The model runs here (its dependencies are probed), reading its road's files from its resources as the
+    // importer will: they are unpacked into a directory of their own.
+    static DESCRIBED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = DESCRIBED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("wheelload-describe-{}-{n}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|cause| FmuError::Io { path: dir.clone(), cause })?;
+    let described = describe_in(files, name, description, step, &dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    described
+}
+
+fn describe_in(files: &ResourceFiles, name: &str, description: &str, step: f64, dir: &Path) -> Result<(String, String, usize, Vec<Variable>), FmuError> {
+    files.write_into(dir)?;
+    let mut model = files.model(dir)?;
     let vars = model.variables().to_vec();
+    let dependencies = crate::fmi::feedthrough::dependencies(model.as_mut()).map_err(FmuError::Feedthrough)?;
     let guid = files.guid(&vars);
     let d = Description {
         model_name: name,
@@ -70,6 +83,7 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
         stop_time: 10.0,
         step_size: step,
         can_interpolate_inputs: model.can_interpolate_inputs(),
+        dependencies: dependencies.as_deref(),
     };
     let xml = model_description::write(&d, &vars)?;
     Ok((xml, guid, vars.len(), vars))

@@ -96,6 +96,15 @@ impl ResourceFiles {
         Ok(Self(files))
     }
 
+    /// Writes the files into `dir` (an FMU's `resources/` as an importer unpacks it).
+    pub fn write_into(&self, dir: &Path) -> Result<(), FmuError> {
+        for (name, bytes) in &self.0 {
+            let p = dir.join(name);
+            std::fs::write(&p, bytes).map_err(|cause| FmuError::Io { path: p, cause })?;
+        }
+        Ok(())
+    }
+
     fn get(&self, name: &str) -> Option<&[u8]> {
         self.0.iter().find(|(n, _)| n == name).map(|(_, b)| b.as_slice())
     }

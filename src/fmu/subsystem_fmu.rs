@@ -11,7 +11,7 @@ use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, V
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
 use crate::fmu::error::RuntimeError;
-use crate::fmu::vehicle_fmu::{flag_keys, initial_speed_out_of_range, input_var, output_var, param_var, resource_road};
+use crate::fmu::vehicle_fmu::{flag_keys, initial_speed_out_of_range, input_var, output_var, param_var, resource_road, saved_params};
 use crate::model::corner::Corner;
 use crate::model::road::{FlatRoad, Road};
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -194,6 +194,32 @@ impl CoSimModel for SubsystemFmu {
         Ok(())
     }
 
+    /// Rolling at 20 m/s and creeping at standstill (where the tyre's low-speed damping acts on the slip
+    /// velocities directly): the inputs' starts of the design motion at that speed, those that start at zero moved
+    /// off it by a share of their nominal value (a pose turned by a few degrees, forces of tens of newtons, a
+    /// creep of centimetres per second), the others by a tenth of that share: points where no dependency vanishes
+    /// by a product of zeros; a dependency that is weak at one shows at another.
+    fn feedthrough_probes(&self) -> Vec<Vec<(usize, f64)>> {
+        let first_input = self.vars.iter().position(|v| v.causality == Causality::Input).unwrap_or(self.vars.len());
+        let speed_vr = self.vars.iter().position(|v| v.name == "fmu.initial_speed").expect("the FMU's own parameter");
+        let mut probes = Vec::new();
+        for speed in [20.0, 0.0] {
+            let Ok(design) = Self::build_subsystem(self.kind, self.corner, &self.base, self.road_spec.as_ref(), &self.resources, speed) else {
+                return Vec::new();
+            };
+            for share in [0.02, 0.05, 0.12] {
+                let mut probe = vec![(speed_vr, speed)];
+                probe.extend(design.inputs().iter().enumerate().map(|(k, p)| {
+                    let start = p.start.unwrap_or(0.0);
+                    let nominal = self.vars[first_input + k].nominal.unwrap_or(1.0);
+                    (first_input + k, if start == 0.0 { share * nominal } else { start * (1.0 + 0.1 * share) })
+                }));
+                probes.push(probe);
+            }
+        }
+        probes
+    }
+
     fn save_state(&self) -> Vec<u8> {
         let mut w = StateWriter::new(STATE_MAGIC, STATE_VERSION);
         w.put_all(&self.param_values);
@@ -225,11 +251,10 @@ impl SubsystemFmu {
     fn restore(&mut self, bytes: &[u8]) -> Result<(), RuntimeError> {
         let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "subsystem")?;
         let values = r.take(self.flat_keys.len())?.to_vec();
-        let mut params = self.base.params.clone();
-        for (k, v) in self.flat_keys.iter().zip(&values) {
-            params::set_flat(&mut params, k, *v).map_err(RuntimeError::StateParameter)?;
-        }
         let initial_speed = r.value()?;
+        // The parameters the instance has: a copy of the states, as `VehicleFmu::restore`.
+        let same_model = values == self.param_values && initial_speed == self.initial_speed;
+        let params = if same_model { self.params.clone() } else { saved_params(&self.base.params, &self.flat_keys, &values)? };
         let inputs = r.take(self.inputs.len())?.to_vec();
         let running = r.value()? != 0.0;
         self.params = params;
@@ -241,7 +266,10 @@ impl SubsystemFmu {
             self.sim = None;
             return Ok(());
         }
-        let mut sim = self.build_sim()?;
+        let mut sim = match self.sim.take() {
+            Some(sim) if same_model => sim,
+            _ => self.build_sim()?,
+        };
         let (nx, nm) = (sim.x.len(), sim.sub.memory().len());
         let rest = r.rest(1 + nx + nm)?;
         sim.t = rest[0];

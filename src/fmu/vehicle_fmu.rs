@@ -19,6 +19,7 @@ use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, V
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
 use crate::fmu::error::RuntimeError;
+use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -27,7 +28,7 @@ use crate::ports::{input_table, InputValues, Port};
 use crate::sim::assembly::{layout, InputRamp, Inputs, SteeringInput, VehicleModel};
 use crate::sim::inputs::{self, InputUse};
 use crate::sim::plausibility::Guard;
-use crate::sim::simulation::Simulation;
+use crate::sim::simulation::{Checkpoint, Simulation};
 use std::path::Path;
 
 /// FMU-specific parameters after the vehicle's.
@@ -157,6 +158,13 @@ impl VehicleFmu {
     }
 
     fn build_sim(&self) -> Result<Simulation, RuntimeError> {
+        let mut sim = self.build_sim_at_design()?;
+        // In equilibrium with the inputs set so far: those of the start time once initialisation ends.
+        sim.settle(&self.current_inputs());
+        Ok(sim)
+    }
+
+    fn build_sim_at_design(&self) -> Result<Simulation, RuntimeError> {
         let mut v = self.base.clone();
         v.params = self.params.clone();
         let mode = if self.fmu_params[1] == 1.0 { SteeringInput::Torque } else { SteeringInput::Angle };
@@ -165,7 +173,7 @@ impl VehicleFmu {
             (Some(t), false) => resource_road(t, &self.resources)?,
             _ => Box::new(FlatRoad),
         };
-        Ok(Simulation::new(model, road, self.fmu_params[0]))
+        Ok(Simulation::at_design(model, road, self.fmu_params[0]))
     }
 
     fn refresh_outputs(&mut self) -> Result<(), RuntimeError> {
@@ -202,6 +210,15 @@ impl VehicleFmu {
 pub(crate) fn resource_road(spec: &toml::Table, dir: &Path) -> Result<Box<dyn Road>, RuntimeError> {
     let spec: RoadSpec = toml::Value::Table(spec.clone()).try_into().map_err(RuntimeError::RoadSpec)?;
     spec.build(dir).map_err(RuntimeError::Road)
+}
+
+/// The parameters a saved state holds (`keys[i] = values[i]` over `base`), each checked as when it is set.
+pub(crate) fn saved_params(base: &VehicleParams, keys: &[String], values: &[f64]) -> Result<VehicleParams, RuntimeError> {
+    let mut params = base.clone();
+    for (k, v) in keys.iter().zip(values) {
+        params::set_flat(&mut params, k, *v).map_err(RuntimeError::StateParameter)?;
+    }
+    Ok(params)
 }
 
 /// `fmu.initial_speed` outside its range (m/s).
@@ -355,9 +372,8 @@ impl CoSimModel for VehicleFmu {
             let ramp = InputRamp { start: self.inputs_after(k as f64 * sub), end: self.inputs_after((k + 1) as f64 * sub) };
             let sim = self.sim.as_mut().expect("checked above");
             sim.step_ramp(&ramp, sub);
-            if !sim.is_finite() {
-                break;
-            }
+            // In the sub-step it happens: a state gone NaN or infinite is not carried into the next one.
+            self.guard.after_step(sim).map_err(|e| StepError::Discard(Box::new(RuntimeError::Implausible(e))))?;
         }
         if let Some(sim) = self.sim.as_mut() {
             sim.t = t_end;
@@ -382,6 +398,29 @@ impl CoSimModel for VehicleFmu {
     fn reset(&mut self) -> Result<(), ModelError> {
         *self = VehicleFmu::new(self.base.clone(), self.road_spec.clone(), &self.resources.clone())?;
         Ok(())
+    }
+
+    /// Rolling at 20 m/s with every input away from zero, in each steering mode, with the road of the resources
+    /// and from the inputs.
+    fn feedthrough_probes(&self) -> Vec<Vec<(usize, f64)>> {
+        let vr = |name: &str| self.vars.iter().position(|v| v.name == name).expect("the FMU's own variables");
+        let mut operating_point = vec![
+            (vr("fmu.initial_speed"), 20.0),
+            (vr("driver.sw_angle"), 0.05),
+            (vr("driver.sw_torque"), 1.0),
+            (vr("driver.drive_torque"), 300.0),
+            (vr("driver.brake_torque"), 200.0),
+        ];
+        operating_point.extend(Corner::ALL.iter().enumerate().map(|(k, c)| (vr(&format!("road.{}.height", c.name())), 0.001 * k as f64)));
+        let mut probes = Vec::new();
+        for mode in [0.0, 1.0] {
+            for external_road in [0.0, 1.0] {
+                let mut p = operating_point.clone();
+                p.extend([(vr("fmu.steering_mode"), mode), (vr("fmu.external_road"), external_road)]);
+                probes.push(p);
+            }
+        }
+        probes
     }
 
     fn save_state(&self) -> Vec<u8> {
@@ -418,11 +457,11 @@ impl VehicleFmu {
     fn restore(&mut self, bytes: &[u8]) -> Result<(), RuntimeError> {
         let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "vehicle")?;
         let values = r.take(self.flat_keys.len())?.to_vec();
-        let mut params = self.base.params.clone();
-        for (k, v) in self.flat_keys.iter().zip(&values) {
-            params::set_flat(&mut params, k, *v).map_err(RuntimeError::StateParameter)?;
-        }
         let fmu_params = r.take(FMU_PARAMS.len())?.to_vec();
+        // A master that rolls back every step restores the parameters it has: then the model is the one built,
+        // and restoring is a copy of the states (no parameter set by name, no model built).
+        let same_model = values == self.param_values && fmu_params == self.fmu_params;
+        let params = if same_model { self.params.clone() } else { saved_params(&self.base.params, &self.flat_keys, &values)? };
         let inputs = r.take(self.inputs.len())?.to_vec();
         let rates = r.take(self.inputs.len())?.to_vec();
         let running = r.value()? != 0.0;
@@ -436,14 +475,16 @@ impl VehicleFmu {
             self.sim = None;
             return Ok(());
         }
-        let mut sim = self.build_sim()?;
         let ne = EffectState::LEN;
         let rest = r.rest(2 + 12 + ne + layout::LEN)?;
-        sim.t = rest[0];
-        sim.yaw_unwrapped = rest[1];
-        sim.disc.held.as_flattened_mut().copy_from_slice(&rest[2..14]);
-        sim.disc.effects = EffectState::from_slice(&rest[14..14 + ne]).expect("the rest holds the effects' memory");
-        sim.x.copy_from_slice(&rest[14 + ne..]);
+        let mut sim = match self.sim.take() {
+            Some(sim) if same_model => sim,
+            _ => self.build_sim_at_design()?,
+        };
+        let mut disc = sim.disc;
+        disc.held.as_flattened_mut().copy_from_slice(&rest[2..14]);
+        disc.effects = EffectState::from_slice(&rest[14..14 + ne]).expect("the rest holds the effects' memory");
+        sim.restore(&Checkpoint { x: rest[14 + ne..].to_vec(), t: rest[0], disc, yaw_unwrapped: rest[1] });
         self.sim = Some(sim);
         self.guard = Guard::default();
         Ok(())

@@ -41,6 +41,7 @@ params! {
     pub struct SolverParams {
         step: f64 = 0.0025 => real("s", 1e-5, 0.01, "largest fixed integration step; the model divides it by the smallest whole number that keeps stiff effects (the ring carcass) stable"),
         order: f64 = 3.0 => real("-", 2.0, 4.0, "explicit Runge-Kutta method by its order: 2 (midpoint), 3 (Kutta), 4 (classical); as many evaluations per step"),
+        static_equilibrium: bool = true => flag("", 0.0, 1.0, "start in static equilibrium with the first inputs; off: at the design state (wheels at design height under the lever-rule loads), as the split vehicle's subsystems start"),
     }
     check(|s: &Self| crate::sim::integrator::Method::from_order(s.order).map(|_| ()))
 }

@@ -7,8 +7,14 @@ use crate::ports::{InputSource, PortDecl};
 use crate::sim::assembly::Inputs;
 use crate::sim::interface::{BRAKE_TORQUE, DRIVE_TORQUE};
 
-pub const SW_ANGLE: PortDecl = PortDecl::new("driver", "sw_angle", "rad", "steering-wheel angle, + left (steering mode 0)");
-pub const SW_TORQUE: PortDecl = PortDecl::new("driver", "sw_torque", "N.m", "driver's steering-wheel torque (steering mode 1)");
+/// Steering-wheel angle bound (rad): two turns either way, beyond any car's lock (1.2 to 2 turns).
+pub const SW_ANGLE_LIMIT: f64 = 4.0 * std::f64::consts::PI;
+/// Driver's steering-wheel torque bound (N·m): a driver or a steering robot applies tens of newton-metres.
+const SW_TORQUE_LIMIT: f64 = 200.0;
+pub const SW_ANGLE: PortDecl =
+    PortDecl::new("driver", "sw_angle", "rad", "steering-wheel angle, + left (steering mode 0)").within(-SW_ANGLE_LIMIT, SW_ANGLE_LIMIT);
+pub const SW_TORQUE: PortDecl =
+    PortDecl::new("driver", "sw_torque", "N.m", "driver's steering-wheel torque (steering mode 1)").within(-SW_TORQUE_LIMIT, SW_TORQUE_LIMIT);
 /// The road itself under each wheel, when the vehicle takes its road from outside (`fmu.external_road`).
 pub const ROAD_HEIGHT: PortDecl = PortDecl::new("road", "height", "m", "road height under the wheel (external road only)");
 

@@ -10,8 +10,12 @@ const fn p(group: &'static str, quantity: &'static str, unit: &'static str, doc:
 }
 
 // Driver commands (system inputs): the full vehicle's and the corners'.
-pub const DRIVE_TORQUE: PortDecl = p("driver", "drive_torque", "N.m", "total drive torque at the driven wheels");
-pub const BRAKE_TORQUE: PortDecl = p("driver", "brake_torque", "N.m", "total brake torque at the wheels, >= 0");
+/// Torque bound (N·m at the wheels): a car's drive or brake torque is a few thousand newton-metres; 1e5 leaves
+/// room for any road vehicle and refuses a value in the wrong unit or scale.
+const WHEEL_TORQUE_LIMIT: f64 = 1e5;
+pub const DRIVE_TORQUE: PortDecl =
+    p("driver", "drive_torque", "N.m", "total drive torque at the driven wheels (negative: engine braking)").within(-WHEEL_TORQUE_LIMIT, WHEEL_TORQUE_LIMIT);
+pub const BRAKE_TORQUE: PortDecl = p("driver", "brake_torque", "N.m", "total brake torque at the wheels, >= 0").within(0.0, WHEEL_TORQUE_LIMIT);
 
 /// The body's motion (the body reference point is the sprung mass's CG): chassis → corners (and the speed →
 /// steering); position, velocity and angular velocity are also full-vehicle outputs.

@@ -1,5 +1,6 @@
 //! Assembly, integration, manoeuvres, recording.
 pub mod assembly;
+pub mod equilibrium;
 pub mod error;
 pub mod inputs;
 pub mod integrator;

@@ -13,20 +13,31 @@ use crate::sim::interface::{BODY_MOTION, BODY_POS, BODY_V, BODY_W, CONTACT_WRENC
 use nalgebra::{Matrix3, Vector3};
 
 impl VehicleModel {
+    /// The wheel-centre force and moment of each corner as a hub wheel-force transducer reports them (carrier
+    /// frame, the unsprung inertia outboard of the transducer included): the `wheel.<corner>.*` outputs.
+    pub fn wheel_loads(&self, x: &[f64], ev: &Eval) -> [(Vector3<f64>, Vector3<f64>); 4] {
+        use layout::QUAT;
+        let rot: Matrix3<f64> = *body::attitude(&x[QUAT..QUAT + 4]).to_rotation_matrix().matrix();
+        let g_b = rot.transpose() * Vector3::new(0.0, 0.0, -GRAVITY);
+        std::array::from_fn(|i| {
+            let ce = &ev.corners[i];
+            self.transducer_loads(i, &ce.carrier, (ce.wc_force, ce.wc_moment), rot * ce.accel, rot * g_b, ce.spin_accel)
+        })
+    }
+
     /// Writes every output of the current evaluation (see `ports`). The order here is the port table.
     pub fn outputs(&self, t: f64, x: &[f64], inp: &Inputs, ev: &Eval, out: &mut dyn OutputSink) {
         use layout::*;
         let _ = t;
         let q = body::attitude(&x[QUAT..QUAT + 4]);
         let (roll, pitch, yaw) = body::euler_angles(&q);
-        let rot: Matrix3<f64> = *q.to_rotation_matrix().matrix();
         let v = Vector3::new(x[VEL], x[VEL + 1], x[VEL + 2]);
         let w = Vector3::new(x[OMEGA], x[OMEGA + 1], x[OMEGA + 2]);
-        let g_b = rot.transpose() * Vector3::new(0.0, 0.0, -GRAVITY);
+        let loads = self.wheel_loads(x, ev);
         for c in Corner::ALL {
             let i = c.index();
             let ce = &ev.corners[i];
-            let (fc, mc) = self.transducer_loads(i, &ce.carrier, (ce.wc_force, ce.wc_moment), rot * ce.accel, rot * g_b, ce.spin_accel);
+            let (fc, mc) = loads[i];
             let co = Some(c);
             put_wheel_loads(out, c, fc, mc);
             out.put("wheel", co, "x", "m", "wheel-centre position x, world", ce.centre.x);

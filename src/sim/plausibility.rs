@@ -1,10 +1,12 @@
 //! The plausibility guard of a running simulation, the same for the native run and the FMU: a state that is not
-//! finite, a wheel far into the road or far above it, a suspension travel no car has, stops the run with the
+//! finite, a wheel far into the road or far above it, a suspension travel or a wheel-centre force no car has, stops the run with the
 //! time, the quantity and the likely cause.
 //!
 //! **Cause.** The guard keeps the state of its first and its last passed check. At a breach it linearises the
 //! one-step map z → z' from each (z: the continuous states, the held tyre forces and the effects' memory, so a stiff
-//! element updated per step counts as much as one integrated; forward differences, inputs held) and takes the
+//! element updated per step counts as much as one integrated; central differences, inputs held: a car starts in
+//! equilibrium, where the dampers' bump and rebound branches meet, and a one-sided difference there would see one
+//! branch's damping only) and takes the
 //! spectral radius ρ of its Jacobian. A mode the integrator amplifies has ρ well above 1; the physics of a car grows
 //! nothing faster than e per [`PHYSICAL_GROWTH`]⁻¹ s, so a step is stable where ln ρ / h stays below it.
 //! - stable at twice the step: the numbers are not the cause, the parameters or inputs are (a load the tyres
@@ -29,6 +31,9 @@ pub const DEFLECTION_LIMIT: f64 = 0.6;
 pub const LIFT_LIMIT: f64 = 1.0;
 /// Wheel travel from design (m) beyond which a suspension is "through its stops": no car has half a metre.
 pub const TRAVEL_LIMIT: f64 = 0.5;
+/// Wheel-centre force, in multiples of the whole car's weight, beyond which a load is no car's: a pothole at
+/// speed gives a few times a corner's static load, a quarter of the car's weight.
+pub const LOAD_LIMIT: f64 = 20.0;
 /// Fastest growth (1/s) a physical mode of a car is taken to have at a stable step.
 pub const PHYSICAL_GROWTH: f64 = 10.0;
 /// Step halvings tried for a stable step.
@@ -41,6 +46,7 @@ pub enum Breach {
     WheelInRoad { wheel: &'static str, deflection: f64, radius: f64 },
     WheelAboveRoad { wheel: &'static str, height: f64 },
     TravelBeyond { wheel: &'static str, travel: f64 },
+    LoadBeyond { wheel: &'static str, force: f64, weight: f64 },
 }
 
 impl std::fmt::Display for Breach {
@@ -55,6 +61,9 @@ impl std::fmt::Display for Breach {
             Breach::WheelAboveRoad { wheel, height } => write!(f, "wheel {wheel}'s tyre is {height:.2} m above the road (beyond {LIFT_LIMIT} m)"),
             Breach::TravelBeyond { wheel, travel } => {
                 write!(f, "wheel {wheel}'s suspension travel is {travel:.2} m from design (beyond {TRAVEL_LIMIT} m, + jounce)")
+            }
+            Breach::LoadBeyond { wheel, force, weight } => {
+                write!(f, "wheel {wheel}'s wheel-centre force is {:.3e} N (beyond {LOAD_LIMIT} times the car's weight of {:.0} N)", force, weight)
             }
         }
     }
@@ -153,7 +162,7 @@ impl Guard {
     /// At a checked instant, just after `sim.refresh(inputs)`: states finite and every wheel near the road.
     /// A passed check is the state a later breach is explained from.
     pub fn check(&mut self, sim: &mut Simulation, inputs: &Inputs) -> Result<(), Implausible> {
-        let breach = first_non_finite(sim).or_else(|| wheel_off_road(sim)).or_else(|| travel_beyond(sim));
+        let breach = first_non_finite(sim).or_else(|| wheel_off_road(sim)).or_else(|| travel_beyond(sim)).or_else(|| load_beyond(sim));
         match breach {
             None => {
                 if self.first_passed.is_none() {
@@ -214,6 +223,16 @@ fn travel_beyond(sim: &Simulation) -> Option<Breach> {
     })
 }
 
+fn load_beyond(sim: &Simulation) -> Option<Breach> {
+    let weight = sim.model.total_mass() * crate::sim::assembly::GRAVITY;
+    let loads = sim.model.wheel_loads(&sim.x, sim.evaluation());
+    Corner::ALL.into_iter().find_map(|c| {
+        let force = loads[c.index()].0.norm();
+        // Also a NaN force: `!(a <= b)`.
+        (!(force <= LOAD_LIMIT * weight)).then_some(Breach::LoadBeyond { wheel: c.name(), force, weight })
+    })
+}
+
 /// The cause of a breach after `cp` (see the module docs): the step is trusted when the map is stable at twice
 /// the step, since a stiffening the linearisation does not see (a contact, a bump stop, friction sticking) can
 /// take a step nearer its limit beyond it.
@@ -256,16 +275,18 @@ fn multipliers(sim: &mut Simulation, cp: &Checkpoint, inputs: &Inputs, h: f64) -
         sim.step(inputs, h);
         Some(pack(&sim.checkpoint()))
     };
-    let f0 = image(&z0, sim)?;
     let n = z0.len();
     let mut jac = DMatrix::zeros(n, n);
     for j in 0..n {
         let delta = 1e-7 * z0[j].abs().max(1e-2);
-        let mut z = z0.clone();
-        z[j] += delta;
-        let f = image(&z, sim)?;
+        let mut at = |by: f64| {
+            let mut z = z0.clone();
+            z[j] += by;
+            image(&z, sim)
+        };
+        let (ahead, behind) = (at(delta)?, at(-delta)?);
         for i in 0..n {
-            jac[(i, j)] = (f[i] - f0[i]) / delta;
+            jac[(i, j)] = (ahead[i] - behind[i]) / (2.0 * delta);
         }
     }
     sim.restore(cp);

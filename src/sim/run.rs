@@ -45,6 +45,7 @@ pub fn vehicle_info(model: &VehicleModel) -> VehicleInfo {
         wheel_radius: model.tire(crate::model::corner::Corner::FL).unloaded_radius(),
         max_drive_torque: p.driveline.max_drive_torque,
         max_brake_torque: p.driveline.max_brake_torque,
+        settled_start: p.solver.static_equilibrium,
     }
 }
 
@@ -150,6 +151,10 @@ pub fn run_into(vehicle: &Vehicle, m: &Maneuver, base_dir: &Path, opt: &RunOptio
             Some(end) if !sampled => end,
             _ => inputs(&driver.at(sim.t, &closed_loop.at(sim.t))),
         };
+        if k == 0 {
+            // The run starts in equilibrium with the driver's first inputs (a held speed's drive torque).
+            sim.settle(&start);
+        }
         let ramp = match m.inputs_within_step {
             InputsWithinStep::Ramp => InputRamp { start, end: inputs(&driver.at(sim.t + h, &closed_loop.at(sim.t + h))) },
             InputsWithinStep::Hold => InputRamp::hold(&start),

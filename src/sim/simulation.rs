@@ -5,6 +5,7 @@ use crate::model::body;
 use crate::model::road::Road;
 use crate::ports::{OutputSink, Port, PortCollector, ValueCollector};
 use crate::sim::assembly::{layout, Discrete, Eval, InputRamp, Inputs, SteeringInput, VehicleModel};
+use crate::sim::equilibrium;
 use crate::sim::integrator::ExplicitRk;
 
 pub struct Simulation {
@@ -27,8 +28,17 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Starts at rest on the road (or rolling straight at `speed`), at design ride height.
+    /// Starts on the road at rest (or rolling straight at `speed`), in static equilibrium with the driver's inputs
+    /// at rest (`settle` moves it to the equilibrium with others).
     pub fn new(model: VehicleModel, road: Box<dyn Road>, speed: f64) -> Self {
+        let mut sim = Self::at_design(model, road, speed);
+        sim.settle(&Inputs::default());
+        sim
+    }
+
+    /// Starts at the design state (wheels at design height under the lever-rule loads), not settled: the split
+    /// vehicle's start, and the one a restored state overwrites.
+    pub fn at_design(model: VehicleModel, road: Box<dyn Road>, speed: f64) -> Self {
         let h0 = road.height(0.0, 0.0);
         let x = model.initial_state(speed, h0);
         let n = x.len();
@@ -38,12 +48,26 @@ impl Simulation {
         let rk = ExplicitRk::new(n, model.method).with_active(active);
         let mut sim =
             Self { model, road, x, t: 0.0, disc, yaw_unwrapped: 0.0, rk, ev: Eval::default(), dx: vec![0.0; n], refreshed: None, refreshed_x: vec![0.0; n] };
-        // The compliance starts from the tyre forces of the initial state (held forces of a step before the
-        // first), not from zero: no spurious jump of toe and wheel-centre offsets after the first step.
-        sim.refresh(&Inputs::default());
-        sim.disc.held = VehicleModel::held_forces(&sim.ev);
-        sim.refreshed = None;
+        sim.hold_forces_of_the_state(&Inputs::default());
         sim
+    }
+
+    /// Moves the car to its static equilibrium under the inputs `inp` (`sim::equilibrium`): the start of a run
+    /// whose inputs at its first instant are these; with `solver.static_equilibrium` off it stays at the design
+    /// state.
+    pub fn settle(&mut self, inp: &Inputs) {
+        if self.model.p.solver.static_equilibrium {
+            equilibrium::settle(&self.model, self.road.as_ref(), inp, &mut self.x, &mut self.disc);
+        }
+        self.hold_forces_of_the_state(inp);
+    }
+
+    /// The compliance starts from the tyre forces of the initial state (held forces of a step before the first),
+    /// not from zero: no spurious jump of toe and wheel-centre offsets after the first step.
+    fn hold_forces_of_the_state(&mut self, inp: &Inputs) {
+        self.refresh(inp);
+        self.disc.held = VehicleModel::held_forces(&self.ev);
+        self.refreshed = None;
     }
 
     /// The step the model integrates (see `VehicleModel::step`).
@@ -177,5 +201,5 @@ pub struct Checkpoint {
     pub x: Vec<f64>,
     pub t: f64,
     pub disc: Discrete,
-    yaw_unwrapped: f64,
+    pub yaw_unwrapped: f64,
 }

@@ -8,54 +8,8 @@
  *
  * Inputs: initial speed 22.2222 m/s, a steering-wheel step of 0.63 rad from t = 0.5 s over 0.15 s (linear ramp),
  * drive torque 160 N m. Output: a line per sample, the time and the outputs, at 17 significant digits.
- * Types are declared here as the FMI 2.0 headers define them (fmi2TypesPlatform.h, fmi2FunctionTypes.h). */
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#ifdef _WIN32
-#include <windows.h>
-#define LOAD(p) ((void *)LoadLibraryA(p))
-#define SYM(h, n) ((void *)GetProcAddress((HMODULE)(h), n))
-#else
-#include <dlfcn.h>
-#define LOAD(p) dlopen(p, RTLD_NOW | RTLD_LOCAL)
-#define SYM(h, n) dlsym(h, n)
-#endif
-
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
-typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef struct {
-  void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-  void *(*allocateMemory)(size_t, size_t);
-  void (*freeMemory)(void *);
-  void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-  fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category, fmi2String message, ...) {
-  va_list args;
-  (void)env;
-  va_start(args, message);
-  fprintf(stderr, "[%s %d %s] ", name, (int)status, category);
-  vfprintf(stderr, message, args);
-  fprintf(stderr, "\n");
-  va_end(args);
-}
-
-static void *sym(void *lib, const char *name) {
-  void *f = SYM(lib, name);
-  if (!f) {
-    fprintf(stderr, "master: the library has no %s\n", name);
-    exit(2);
-  }
-  return f;
-}
+ * Types and library loading: fmi2_master.h. */
+#include "fmi2_master.h"
 
 static void check(fmi2Status s, const char *what) {
   if (s != fmi2OK) {
@@ -103,6 +57,9 @@ int main(int argc, char **argv) {
   check(set_real(c, &speed, 1, &v0), "fmi2SetReal(initial speed)");
   check(setup(c, 0, 0.0, 0.0, 1, n * h), "fmi2SetupExperiment");
   check(enter(c), "fmi2EnterInitializationMode");
+  /* The inputs at the start time are set in Initialization Mode: the FMU starts in equilibrium with them. */
+  fmi2Real u0[2] = {0.0, 160.0};
+  check(set_real(c, inputs, 2, u0), "fmi2SetReal(start inputs)");
   check(leave(c), "fmi2ExitInitializationMode");
   for (int k = 0; k <= n; k++) {
     double t = k * h, ramp = (t - 0.5) / 0.15;

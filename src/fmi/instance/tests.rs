@@ -159,6 +159,13 @@ fn unknown_references_and_non_finite_values() {
     assert_eq!(i.set_real(&[C], &[-1.0]), Status::Error, "model range check");
     assert!(last_msg(&i).contains("c = -1 must be >= 0"), "{}", last_msg(&i));
     assert_eq!(i.set_real(&[F], &[1.0, 2.0]), Status::Error, "length mismatch");
+    // An input outside its min/max is refused, and nothing of the call is set.
+    assert_eq!(i.set_real(&[C, F], &[4.0, 2e12]), Status::Error);
+    assert!(last_msg(&i).contains("value reference 4 ('F'): 2000000000000 is outside its range [-1000000000000, 1000000000000]"), "{}", last_msg(&i));
+    assert_eq!(i.set_real(&[F], &[-1e12]), Status::Ok, "the bounds themselves are allowed");
+    let mut c = [0.0];
+    assert_eq!(i.get_real(&[C], &mut c), Status::Ok);
+    assert_ne!(c[0], 4.0);
     assert_eq!(i.state(), S::Stepping);
 }
 

@@ -68,6 +68,9 @@ pub struct VehicleInfo {
     pub wheel_radius: f64,
     pub max_drive_torque: f64,
     pub max_brake_torque: f64,
+    /// The run starts in static equilibrium (`solver.static_equilibrium`), so the car's first acceleration is its
+    /// coast-down; from the design state it is the settling's.
+    pub settled_start: bool,
 }
 
 /// A driver: a sampled-data controller plus open-loop signals.

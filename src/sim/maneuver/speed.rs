@@ -4,7 +4,9 @@
 //!
 //! Speed control: a_cmd = a_ff + kp (v_t - vx) + ki integral(v_t - vx) dt (kp 1/s, ki 1/s^2; defaults 2 and 1 give
 //! a critically damped loop with a 1 rad/s natural frequency on a point mass); the integral stops while the torque
-//! saturates or the error exceeds 1 m/s (anti-windup) and takes up driving resistances. Braking (from `t_start`): drive torque 0; brake torque
+//! saturates or the error exceeds 1 m/s (anti-windup) and takes up driving resistances; it starts at the
+//! deceleration the car shows at the start when that is its coast-down (a start in static equilibrium), so a held
+//! speed needs no wind-up, and at zero from the design state. Braking (from `t_start`): drive torque 0; brake torque
 //! ramps linearly over `ramp_time` to m r decel (`hold = true`: held there, open loop, no ABS-like modulation) or is
 //! corrected by a PI loop on the measured deceleration -ax (`hold = false`; gains 0.5 and 2 1/s, integral frozen
 //! below 1 m/s); a given
@@ -48,6 +50,8 @@ pub struct SpeedController {
     radius: f64,
     max_drive: f64,
     max_brake: f64,
+    /// Whether the car's first acceleration is its coast-down (`VehicleInfo::settled_start`).
+    settled_start: bool,
     integ: f64,
     last_t: Option<f64>,
     stopped_brake: Option<f64>,
@@ -74,6 +78,7 @@ impl SpeedController {
             radius: info.wheel_radius,
             max_drive: info.max_drive_torque,
             max_brake: info.max_brake_torque,
+            settled_start: info.settled_start,
             integ: 0.0,
             last_t: None,
             stopped_brake: None,
@@ -88,6 +93,11 @@ impl SpeedController {
 
     /// (drive torque, brake torque) in Nm.
     pub fn command(&mut self, v: &VehicleView) -> (f64, f64) {
+        if self.last_t.is_none() && self.ki > 0.0 && self.settled_start {
+            // The car starts in equilibrium rolling freely (`sim::equilibrium`), decelerating by its driving
+            // resistances: the integral starts there, so a held speed starts without a dip while it winds up.
+            self.integ = -v.ax / self.ki;
+        }
         let dt = self.last_t.map_or(0.0, |t| (v.t - t).max(0.0));
         self.last_t = Some(v.t);
         match &self.mode {

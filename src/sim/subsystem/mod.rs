@@ -86,7 +86,9 @@ impl Kind {
             (Kind::Chassis, _) => &["body."],
         };
         let own_effect = || CATALOGUE.iter().any(|d| d.split && self.component().is_some_and(|c| d.acts_in.contains(&c)) && key.starts_with(&d.prefix()));
-        key.starts_with("solver.") || groups.iter().any(|p| key.starts_with(p)) || own_effect()
+        // A subsystem starts at the design state (none holds the whole car, whose equilibrium that would be).
+        let solver = key.starts_with("solver.") && key != "solver.static_equilibrium";
+        solver || groups.iter().any(|p| key.starts_with(p)) || own_effect()
     }
 
     /// Instance name in a system: `tire_FL`, `steering`.

@@ -27,7 +27,7 @@ impl MagicFormula {
         }
         let (f, scale) = self.load(fz);
         let dfz = (f - self.fz0p) * self.inv_fz0p;
-        self.fx0(f, dfz, 0.0, 0.0).1 * scale
+        self.fx0(f, dfz, 0.0, 0.0, 1.0).1 * scale
     }
 
     /// Horizontal shift SHx (-) of the pure Fx curve (the curve centre is at kappa = -SHx).
@@ -48,7 +48,7 @@ impl MagicFormula {
         let (f, _) = self.load(fz);
         let dfz = (f - self.fz0p) * self.inv_fz0p;
         let (_, gy, _, _) = self.inputs(0.0, gamma);
-        self.fy0(f, dfz, 0.0, gy).shy
+        self.fy0(f, dfz, 0.0, gy, 1.0).shy
     }
 
     /// Relaxation lengths (sigma_kappa, sigma_alpha) in m, docs/physics.md §2.3:
@@ -68,7 +68,7 @@ impl MagicFormula {
             Relax::Stiffness(c0) => {
                 let cx = c0 * (1.0 + c.PCFX1 * dfz + c.PCFX2 * dfz * dfz) * (1.0 + c.PCFX3 * self.dpi);
                 if f > 0.0 {
-                    (self.fx0(f, dfz, 0.0, 0.0).1 / cx).abs()
+                    (self.fx0(f, dfz, 0.0, 0.0, 1.0).1 / cx).abs()
                 } else {
                     0.0
                 }

@@ -112,18 +112,19 @@ impl MagicFormula {
         }
     }
 
-    /// Pure longitudinal force; returns (Fx0, Kxk, mu_x).
+    /// Pure longitudinal force; returns (Fx0, Kxk, mu_x). `shifts` scales SHx and SVx (the low-speed fade,
+    /// [`MagicFormula::low_speed_shift_scale`]; 1 in rolling).
     #[inline(always)]
-    pub(super) fn fx0(&self, fz: f64, dfz: f64, kappa: f64, gx: f64) -> (f64, f64, f64) {
+    pub(super) fn fx0(&self, fz: f64, dfz: f64, kappa: f64, gx: f64, shifts: f64) -> (f64, f64, f64) {
         let c = &self.c;
-        let shx = (c.PHX1 + c.PHX2 * dfz) * c.LHX;
+        let shx = (c.PHX1 + c.PHX2 * dfz) * c.LHX * shifts;
         let kx = kappa + shx;
         let mux = (c.PDX1 + c.PDX2 * dfz) * (1.0 - c.PDX3 * gx * gx) * self.mux_p;
         let dx = mux * fz;
         let ex = ((c.PEX1 + c.PEX2 * dfz + c.PEX3 * dfz * dfz) * (1.0 - c.PEX4 * sgn(kx)) * c.LEX).min(1.0);
         let kxk = fz * (c.PKX1 + c.PKX2 * dfz) * (c.PKX3 * dfz).exp() * self.kx_p;
         let bx = kxk / guard(self.cx * dx);
-        let svx = fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * c.LMUX;
+        let svx = fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * c.LMUX * shifts;
         (dx * mf_sin(bx, self.cx, ex, kx) + svx, kxk, mux)
     }
 
@@ -139,9 +140,9 @@ impl MagicFormula {
         self.ky_p * (1.0 - c.PKY3 * gy.abs()) * shape
     }
 
-    /// Pure lateral force and its intermediates.
+    /// Pure lateral force and its intermediates; `shifts` scales SHy and SVy as in [`MagicFormula::fx0`].
     #[inline(always)]
-    pub(super) fn fy0(&self, fz: f64, dfz: f64, a: f64, gy: f64) -> Fy0 {
+    pub(super) fn fy0(&self, fz: f64, dfz: f64, a: f64, gy: f64, shifts: f64) -> Fy0 {
         let c = &self.c;
         let kya = self.kya(fz, gy);
         let (shy, svyg) = match self.version {
@@ -152,7 +153,7 @@ impl MagicFormula {
                 ((c.PHY1 + c.PHY2 * dfz) * c.LHY + (kyg0 * gy - svyg) / guard(kya), svyg)
             }
         };
-        let svy = fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * c.LMUY + svyg;
+        let (shy, svy) = (shy * shifts, (fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * c.LMUY + svyg) * shifts);
         let ay = a + shy;
         let muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 - c.PDY3 * gy * gy) * self.muy_p;
         let dy = muy * fz;
@@ -195,10 +196,11 @@ impl MagicFormula {
         let kappa = s.kappa;
         let cos_a = s.alpha.cos();
         let vsign = self.low_speed_sign(s.vx);
+        let shifts = self.low_speed_shift_scale(s.vx);
 
         // pure slip
-        let (fx0, kxk, _mux) = self.fx0(fz, dfz, kappa, gx);
-        let y = self.fy0(fz, dfz, a, gy);
+        let (fx0, kxk, _mux) = self.fx0(fz, dfz, kappa, gx, shifts);
+        let y = self.fy0(fz, dfz, a, gy, shifts);
 
         // combined Fx (4.E50-57)
         let fx = if self.combined_x {
@@ -212,7 +214,7 @@ impl MagicFormula {
         // combined Fy (4.E58-67)
         let dvyk = y.muy * fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gy) * cos_atan(c.RVY4 * a);
         // sin(RVY5 atan(RVY6 κ)) is exactly 0 when RVY6 κ = 0 (many files have RVY6 = 0).
-        let svyk = if dvyk != 0.0 && c.RVY6 * kappa != 0.0 { dvyk * (c.RVY5 * (c.RVY6 * kappa).atan()).sin() * c.LVYKA } else { 0.0 };
+        let svyk = if dvyk != 0.0 && c.RVY6 * kappa != 0.0 { dvyk * (c.RVY5 * (c.RVY6 * kappa).atan()).sin() * c.LVYKA * shifts } else { 0.0 };
         let gyk = if self.combined_y {
             let shyk = c.RHY1 + c.RHY2 * dfz;
             let byk = (c.RBY1 + c.RBY4 * gy * gy) * cos_atan(c.RBY2 * (a - c.RBY3)) * c.LYKA;
@@ -248,7 +250,8 @@ impl MagicFormula {
                 if gy == 0.0 {
                     gyk * y.fy0
                 } else {
-                    gyk * self.fy0(fz, dfz, a, 0.0).fy0
+                    // Unfaded, as MFeval evaluates it: the trail carries sgn(vx) and vanishes at standstill anyway.
+                    gyk * self.fy0(fz, dfz, a, 0.0, 1.0).fy0
                 }
             }
         };
@@ -295,6 +298,20 @@ impl MagicFormula {
         }
     }
 
+    /// The factor on the Magic Formula's horizontal and vertical shifts (SHx, SVx, SHy, SVy, SVyk): 1 from VXLOW
+    /// up, fading as ½(1 − cos(π Vx/VXLOW)) to 0 at standstill (MF 6.1's low-speed treatment, as MFeval and the
+    /// TNO model apply it). The shifts are rolling effects (ply-steer, conicity, the camber thrust of a rolling
+    /// tyre); left at full value they would push a parked car, 114 N per wheel from PHX1 on the default tyre.
+    #[inline(always)]
+    fn low_speed_shift_scale(&self, vx: f64) -> f64 {
+        let x = vx.abs() / self.c.VXLOW;
+        if x >= 1.0 {
+            1.0
+        } else {
+            0.5 * (1.0 - (std::f64::consts::PI * x).cos())
+        }
+    }
+
     /// Rolling resistance moment (negative for forward rolling).
     #[inline(always)]
     fn my(&self, fz: f64, fx: f64, gamma: f64, vx: f64) -> f64 {
@@ -321,7 +338,7 @@ impl MagicFormula {
         let (f, scale) = self.load(fz);
         let dfz = (f - self.fz0p) * self.inv_fz0p;
         let (gx, _, _, _) = self.inputs(0.0, gamma);
-        self.fx0(f, dfz, kappa, gx).0 * scale
+        self.fx0(f, dfz, kappa, gx, 1.0).0 * scale
     }
 
     /// Pure lateral force Fy0 (N) at longitudinal slip 0.
@@ -332,7 +349,7 @@ impl MagicFormula {
         let (f, scale) = self.load(fz);
         let dfz = (f - self.fz0p) * self.inv_fz0p;
         let (_, gy, _, a) = self.inputs(alpha, gamma);
-        self.fy0(f, dfz, a, gy).fy0 * scale
+        self.fy0(f, dfz, a, gy, 1.0).fy0 * scale
     }
 
     /// Pure aligning moment Mz0 (N m) at longitudinal slip 0, forward rolling (4.E31-47).
@@ -343,7 +360,7 @@ impl MagicFormula {
         let (f, scale) = self.load(fz);
         let dfz = (f - self.fz0p) * self.inv_fz0p;
         let (_, gy, gz, a) = self.inputs(alpha, gamma);
-        let y = self.fy0(f, dfz, a, gy);
+        let y = self.fy0(f, dfz, a, gy, 1.0);
         let (bt, dt, et, at, br, dr) = self.mz_factors(f, dfz, a, gz, &y, 1.0);
         let cos_a = alpha.cos();
         let t0 = dt * mf_cos(bt, self.c.QCZ1, et, at) * cos_a;
@@ -355,7 +372,7 @@ impl MagicFormula {
                 if gy == 0.0 {
                     y.fy0
                 } else {
-                    self.fy0(f, dfz, a, 0.0).fy0
+                    self.fy0(f, dfz, a, 0.0, 1.0).fy0
                 }
             }
         };

@@ -10,7 +10,9 @@
 //! already make the forces oppose the slip velocity; My, the pneumatic trail and the residual torque take
 //! a smoothed sgn(vx) that is linear-cubic below VXLOW (`s = x(3 - x^2)/2`, `x = vx/VXLOW`), so My = 0
 //! at standstill and Mz does not flip sign with the creep of a vehicle held there (below VXLOW the
-//! formula is outside its validity anyway; the contact's low-speed slip damping governs).
+//! formula is outside its validity anyway; the contact's low-speed slip damping governs). Below VXLOW the
+//! shifts SHx, SVx, SHy, SVy and SVyk fade as ½(1 − cos(π|Vx|/VXLOW)) (MF 6.1's low-speed treatment, as in
+//! MFeval), so a tyre at standstill gives no force at zero slip.
 //!
 //! Versions, chosen from the file (`FITTYP` 6/21 or `PROPERTY_FILE_FORMAT` 'PAC2002'/'MF_05' = MF 5.2,
 //! `FITTYP` 61/62 = MF 6.1; neither = MF 5.2 with a note):

@@ -55,7 +55,7 @@ fn peak_force_is_d_plus_sv() {
         let fz = 4000.0;
         let dfz = (fz - m.fz0p) / m.fz0p;
         // lateral
-        let y = m.fy0(fz, dfz, 0.0, 0.0);
+        let y = m.fy0(fz, dfz, 0.0, 0.0, 1.0);
         let dy = y.muy * fz;
         let peak = (0..20000).map(|i| m.pure_fy(fz, -0.5 + i as f64 * 5e-5, 0.0)).fold(f64::MIN, f64::max);
         assert!((peak - (dy + y.svy)).abs() < 1e-3 * dy, "Fy peak {peak} vs D+SV {}", dy + y.svy);
