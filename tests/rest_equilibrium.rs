@@ -56,7 +56,7 @@ fn the_default_car_parked_for_an_hour_keeps_its_loads_and_its_place() {
 
 #[test]
 fn the_chrono_sedan_parked_keeps_its_loads_and_its_place() {
-    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data");
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
     let dir = common_cli::scratch_in("rest", "sedan");
     std::fs::copy(data.join("chrono_sedan/sedan.toml"), dir.join("sedan.toml")).unwrap();
     std::fs::copy(data.join("tir/Sedan_Pac02Tire.tir"), dir.join("Sedan_Pac02Tire.tir")).unwrap();

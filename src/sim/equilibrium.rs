@@ -29,7 +29,8 @@ use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 
 /// Largest acceleration left (m/s², rad/s²): near what double precision resolves in forces of kilonewtons on
 /// masses of tens of kilograms, so the solution keeps a symmetric car's left and right mirror images of each other
-/// and a parked car's loads within 1e-9 N (Newton stops earlier only when it reaches its iteration limit there).
+/// and a parked car's loads within 1e-9 N. Newton stops earlier where rounding in the residual is larger (a full
+/// step that no longer halves it: the ring carcass's stiff modes leave a few 1e-12) or at its iteration limit.
 const SETTLED: f64 = 1e-12;
 const MAX_ITERATIONS: usize = 40;
 /// Step of the Jacobian's central differences (m, rad). Central, not forward: at a kink (the carcass's
