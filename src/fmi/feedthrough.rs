@@ -4,9 +4,11 @@
 //! values set, initialised and stepped away from the start (so that no velocity sits at a kink of the model), each
 //! input is moved alone (by a hundredth of its magnitude) and the outputs that change by more than rounding are its
 //! dependants: an output that does not depend on an input can still move in its last bits when the moved input
-//! passes through a rotation into another component (a drive torque about the spin axis, resolved in the carrier
-//! frame), so a change counts from a billionth of the output's magnitude or nominal value on. The union over the
-//! probes covers inputs that only some modes use.
+//! passes through a rotation into another component, or a cancellation amplifies rounding (a contact point taken
+//! relative to a wheel centre metres from the origin): such changes reach a few 1e-12 of the output's magnitude.
+//! A change counts from 1e-10 of the output's magnitude or nominal value on: above that rounding, and low enough
+//! that a real coupling that is weak at a probe (a camber-like angle through a small steer angle) is kept. The
+//! union over the probes covers inputs that only some modes or regimes use.
 
 use super::model::{Causality, CoSimModel, ModelError};
 
@@ -15,8 +17,8 @@ const WARM_UP: f64 = 0.2;
 const WARM_UP_STEP: f64 = 0.01;
 /// Perturbation of an input: this share of its magnitude, or of its nominal value when that is larger.
 const RELATIVE_PROBE: f64 = 1e-2;
-/// Smallest change of an output that counts, as a share of its magnitude or nominal value (rounding is 1e-16).
-pub const DEPENDENT_CHANGE: f64 = 1e-9;
+/// Smallest change of an output that counts, as a share of its magnitude or nominal value (module doc).
+pub const DECLARED_CHANGE: f64 = 1e-10;
 
 /// For each output (in variable order), the indices of the inputs it depends on directly; None when the model
 /// names no probes.
@@ -54,7 +56,7 @@ pub fn dependencies(model: &mut dyn CoSimModel) -> Result<Option<Vec<Vec<usize>>
             model.set_value(i, u)?;
             for (j, (a, b)) in base.iter().zip(&changed).enumerate() {
                 let scale = a.abs().max(b.abs()).max(nominal[j]);
-                depends[j][k] |= !((a - b).abs() <= DEPENDENT_CHANGE * scale);
+                depends[j][k] |= !((a - b).abs() <= DECLARED_CHANGE * scale);
             }
         }
     }
