@@ -290,8 +290,9 @@ fn the_split_system_in_one_process_runs_alike_on_linux64_and_on_win64_under_wine
     assert_eq!(a.len(), 1501, "linux64 samples");
     assert_eq!(b.len(), a.len(), "win64 samples");
     let worst = worst_relative_difference(&a, &b);
-    // The system is the car: composed, the members start at the design state, where the front-left wheel centre
-    // carries what the full vehicle's does there, and the step steer turns it.
+    // The system is the car: composed, the members start at the design state (plus the offsets of the equilibrium
+    // at rest, a newton or two here), where the front-left wheel centre carries what the full vehicle's does there,
+    // and the step steer turns it.
     let fz_design = full_vehicle_at_design("wheel.FL.Fz", 22.2222);
     let (fz0, yaw) = (a[0][1], a.last().unwrap()[outputs.len()]);
     println!("split system, ten libraries in one process: win64 under wine vs linux64 worst relative difference {worst:.2e}; FL Fz at t = 0 {fz0:.1} N (full vehicle at design {fz_design:.1} N), final yaw rate {yaw:.4} rad/s");

@@ -37,9 +37,8 @@ def split(tmp_path_factory):
     d = tmp_path_factory.mktemp("split")
     subprocess.run([BIN, "export", "--split", "--road-from", "ride_bump", "--out", str(d)], check=True)
     native = str(d / "native.csv")
-    # The full vehicle started at the design state, as the split vehicle's subsystems start.
-    subprocess.run([BIN, "simulate", "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--set", "solver.static_equilibrium=false",
-                    "--quiet", "--out", native], check=True)
+    # The full vehicle starts in static equilibrium, as the split vehicle's subsystems do (their start offsets).
+    subprocess.run([BIN, "simulate", "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--quiet", "--out", native], check=True)
     ssp = str(d / "wheelload_split.ssp")
     params = read_ssv(ssp, resource="resources/parameters.ssv")
     for p in params.parameters:
@@ -143,10 +142,9 @@ def test_every_subsystem_alone_reproduces_its_recorded_outputs(split):
         assert worst < 1e-6, name
 
 
-def test_an_initialisation_exchange_starts_the_split_vehicle_at_the_full_vehicles_loads(split):
-    """FMI 2.0 §4.2.4: the subsystem FMUs compute their outputs in Initialization Mode from the inputs set so far.
-    A master that, as SSP tools do, exchanges the connected values there until they settle starts the split
-    vehicle at the full vehicle's wheel loads (the native run's first sample)."""
+def initialisation_exchange(split, speed, drive_torque):
+    """The split system in Initialization Mode at `speed`, connected values exchanged until they settle (as SSP
+    tools do): the system outputs then."""
     system = read_ssd(split["ssp"]).system
     slaves, vrs = {}, {}
     for c in system.elements:
@@ -158,11 +156,11 @@ def test_an_initialisation_exchange_starts_the_split_vehicle_at_the_full_vehicle
         s.setupExperiment(startTime=0.0)
         for p in split["params"].parameters:
             if p.name.startswith(c.name + "."):
-                s.setReal([vrs[c.name][p.name[len(c.name) + 1:]]], [float(p.value)])
+                value = speed if p.name.endswith(".fmu.initial_speed") else float(p.value)
+                s.setReal([vrs[c.name][p.name[len(c.name) + 1:]]], [value])
         s.enterInitializationMode()
-        # The system input at the start time (the native run's speed-hold driver starts at its coast torque).
         if "driver.drive_torque" in vrs[c.name]:
-            s.setReal([vrs[c.name]["driver.drive_torque"]], [float(split["native"]["driver.drive_torque"][0])])
+            s.setReal([vrs[c.name]["driver.drive_torque"]], [drive_torque])
         slaves[c.name] = s
     get = lambda e, n: slaves[e].getReal([vrs[e][n]])[0]
     links = [(k.startElement, k.startConnector, k.endElement, k.endConnector) for k in system.connections if k.startElement and k.endElement]
@@ -175,12 +173,41 @@ def test_an_initialisation_exchange_starts_the_split_vehicle_at_the_full_vehicle
             change = max(change, abs(v - old) / max(1.0, abs(v)))
     assert change <= 1e-12, f"the exchange did not settle in {sweeps} sweeps (last change {change:.2e})"
     outputs = {k.endConnector: get(k.startElement, k.startConnector) for k in system.connections if not k.endElement and k.endConnector in LOADS}
-    nat = split["native"]
-    fz = {n: outputs[n] for n in LOADS if n.endswith("Fz")}
-    print(f"settled in {sweeps} sweeps: " + ", ".join(f"{n} {v:.1f} N (full vehicle {nat[n][0]:.1f})" for n, v in fz.items()))
-    for n, v in fz.items():
-        assert abs(v / nat[n][0] - 1) < 1e-3, (n, v, nat[n][0])
     for s in slaves.values():
         s.exitInitializationMode()
         s.terminate()
         s.freeInstance()
+    return outputs, sweeps
+
+
+def full_vehicle_at_start(fmu, speed):
+    """The full-vehicle FMU's wheel loads in Initialization Mode (its static equilibrium) at `speed`."""
+    unzipped = extract(fmu)
+    md = read_model_description(unzipped)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="full")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["fmu.initial_speed"]], [speed])
+    s.enterInitializationMode()
+    loads = {n: s.getReal([vr[n]])[0] for n in LOADS}
+    s.exitInitializationMode()
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(unzipped, ignore_errors=True)
+    return loads
+
+
+def test_an_initialisation_exchange_starts_the_parked_split_vehicle_in_the_full_vehicles_equilibrium(split, tmp_path):
+    """FMI 2.0 §4.2.4: the subsystem FMUs compute their outputs in Initialization Mode from the inputs set so far,
+    from the start the export put in their `fmu.start_offset` parameters (the whole car's static equilibrium at
+    rest). A master that exchanges the connected values there until they settle starts the parked split vehicle
+    at the full vehicle's wheel loads."""
+    full = str(tmp_path / "full.fmu")
+    subprocess.run([BIN, "export", "--out", full], check=True, capture_output=True)
+    outputs, sweeps = initialisation_exchange(split, 0.0, 0.0)
+    ref = full_vehicle_at_start(full, 0.0)
+    fz = [n for n in LOADS if n.endswith("Fz")]
+    print(f"settled in {sweeps} sweeps: " + ", ".join(f"{n} {outputs[n]:.2f} N (full vehicle {ref[n]:.2f})" for n in fz))
+    for n in fz:
+        assert abs(outputs[n] - ref[n]) < 0.5, (n, outputs[n], ref[n])

@@ -66,6 +66,8 @@ pub enum RuntimeError {
     NotAnInput { name: String },
     #[error("not initialised")]
     NotInitialised,
+    #[error("resources fmu.toml: start_offset has {found} values, the subsystem {expected} states")]
+    StartOffsets { expected: usize, found: usize },
     #[error(transparent)]
     Implausible(Implausible),
     #[error("resources road.toml: {0}")]

@@ -14,7 +14,7 @@ use crate::model::corner::Corner;
 use crate::model::road::{RoadError, RoadSpec};
 use crate::model::vehicle::Vehicle;
 use crate::sim::error::SimError;
-use crate::sim::subsystem::Kind;
+use crate::sim::subsystem::{start_offsets, Kind};
 use std::path::Path;
 
 pub const CONFIG: &str = "fmu.toml";
@@ -60,11 +60,13 @@ impl ResourceFiles {
     }
 
     /// Resources of a subsystem FMU: the whole vehicle file (its neighbours' design data), the tyre file and,
-    /// for a tyre, its road.
+    /// for a tyre, its road; the configuration holds where the car's static equilibrium puts its states.
     pub fn for_subsystem(vehicle: &Vehicle, road: Option<&ResourceRoad>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
         let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
         let road = if kind == Kind::Tire { road } else { None };
-        Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}", kind.name()))
+        let offsets = start_offsets(kind, corner, vehicle).map_err(|e| resource(CONFIG, e))?;
+        let offsets = toml::Value::Array(offsets.into_iter().map(toml::Value::Float).collect());
+        Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\n", kind.name()))
     }
 
     fn with_config(vehicle: &Vehicle, road: Option<&ResourceRoad>, config: &str) -> Result<Self, FmuError> {
@@ -131,7 +133,15 @@ impl ResourceFiles {
             Some(c) => Some(Corner::parse(c).ok_or_else(|| resource(CONFIG, format!("unknown corner {c:?}")))?),
             None => None,
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir)?))
+        let start_offset = match config.get("start_offset") {
+            None => None,
+            Some(v) => Some(
+                v.as_array()
+                    .and_then(|a| a.iter().map(|x| x.as_float().filter(|f| f.is_finite())).collect::<Option<Vec<f64>>>())
+                    .ok_or_else(|| resource(CONFIG, "start_offset is not an array of finite numbers"))?,
+            ),
+        };
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, start_offset)?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).

@@ -1,6 +1,7 @@
 //! A subsystem (`sim::subsystem`) as an FMI co-simulation model. Variables, in value-reference order:
 //! 1. parameters: the vehicle parameters of the subsystem's groups (`Kind::exposes`, table elements
-//!    as `key[i]`), then `fmu.initial_speed`;
+//!    as `key[i]`), then `fmu.initial_speed` and `fmu.start_offset[k]`, the offset of each state from the design
+//!    state at the start (the export sets the whole car's static equilibrium there: `export::split`);
 //! 2. inputs: the subsystem's interface inputs (global names, `sim::subsystem` module doc);
 //! 3. outputs: its outputs.
 //!
@@ -16,6 +17,7 @@ use crate::model::corner::Corner;
 use crate::model::road::{FlatRoad, Road};
 use crate::model::vehicle::{Vehicle, VehicleParams};
 use crate::params;
+use crate::sim::assembly::layout;
 use crate::sim::error::SimError;
 use crate::sim::integrator::Method;
 use crate::sim::subsystem::runner::SubsystemSim;
@@ -24,7 +26,7 @@ use std::path::{Path, PathBuf};
 
 const STATE_MAGIC: &[u8; 4] = b"WLSS";
 /// Version of the layout of `save_state` (the memory is `EffectState::to_vec`, in catalogue order).
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 pub struct SubsystemFmu {
     kind: Kind,
@@ -38,6 +40,9 @@ pub struct SubsystemFmu {
     params: VehicleParams,
     param_values: Vec<f64>,
     initial_speed: f64,
+    /// Added to the design state at the start (`fmu.start_offset[k]`), and its start value (from the resources).
+    start_offset: Vec<f64>,
+    start_offset_default: Vec<f64>,
     inputs: Vec<f64>,
     sim: Option<SubsystemSim>,
     /// In Initialization Mode, the subsystem built from the parameters set so far, for outputs read there (the
@@ -48,7 +53,15 @@ pub struct SubsystemFmu {
 }
 
 impl SubsystemFmu {
-    pub fn new(kind: Kind, corner: Option<Corner>, base: Vehicle, road_spec: Option<toml::Table>, resources: &Path) -> Result<Self, RuntimeError> {
+    /// `start_offset`: the start's offset from the design state, one per state (None: the design state).
+    pub fn new(
+        kind: Kind,
+        corner: Option<Corner>,
+        base: Vehicle,
+        road_spec: Option<toml::Table>,
+        resources: &Path,
+        start_offset: Option<Vec<f64>>,
+    ) -> Result<Self, RuntimeError> {
         let mut params = base.params.clone();
         let flags = flag_keys(&mut params);
         let flat: Vec<_> = params::flatten(&mut params).into_iter().filter(|f| kind.exposes(&f.key, corner)).collect();
@@ -66,6 +79,23 @@ impl SubsystemFmu {
             nominal: None,
         });
         let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0)?;
+        let states = sub.vehicle_states();
+        let start_offset = start_offset.unwrap_or_else(|| vec![0.0; states.len()]);
+        if start_offset.len() != states.len() {
+            return Err(RuntimeError::StartOffsets { expected: states.len(), found: start_offset.len() });
+        }
+        vars.extend(states.iter().zip(&start_offset).enumerate().map(|(k, (&state, &offset))| Variable {
+            name: format!("fmu.start_offset[{k}]"),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            var_type: VarType::Real,
+            unit: String::new(),
+            description: format!("{} at the start, from the design state (SI units; the export sets the whole car's static equilibrium at rest)", layout::name(state)),
+            start: Some(offset),
+            min: None,
+            max: None,
+            nominal: None,
+        }));
         let inputs: Vec<f64> = sub.inputs().iter().map(|p| p.start.unwrap_or(0.0)).collect();
         vars.extend(sub.inputs().iter().map(input_var));
         let ports = sub.output_ports();
@@ -82,6 +112,8 @@ impl SubsystemFmu {
             resources: resources.to_path_buf(),
             vars,
             initial_speed: 0.0,
+            start_offset_default: start_offset.clone(),
+            start_offset,
             inputs,
             sim: None,
             provisional: None,
@@ -124,7 +156,11 @@ impl SubsystemFmu {
         v.params = self.params.clone();
         let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed)?;
         let method = Method::from_order(v.params.solver.order).map_err(|e| SimError::from(e.within("solver")))?;
-        Ok(SubsystemSim::new(sub, method))
+        let mut sim = SubsystemSim::new(sub, method);
+        for (x, offset) in sim.x.iter_mut().zip(&self.start_offset) {
+            *x += offset;
+        }
+        Ok(sim)
     }
 }
 
@@ -144,12 +180,16 @@ impl CoSimModel for SubsystemFmu {
                 self.param_values[i] = value;
                 (self.provisional, self.outputs_valid) = (None, false);
             }
-            Slot::Parameter(_) => {
+            Slot::Parameter(i) if i == np => {
                 (self.provisional, self.outputs_valid) = (None, false);
                 if !(0.0..=100.0).contains(&value) {
                     return Err(Box::new(initial_speed_out_of_range(value)));
                 }
                 self.initial_speed = value;
+            }
+            Slot::Parameter(i) => {
+                (self.provisional, self.outputs_valid) = (None, false);
+                self.start_offset[i - np - 1] = value;
             }
             Slot::Input(i) => {
                 self.inputs[i] = value;
@@ -164,7 +204,8 @@ impl CoSimModel for SubsystemFmu {
         let np = self.flat_keys.len();
         Ok(match self.vrs.slot(vr) {
             Slot::Parameter(i) if i < np => self.param_values[i],
-            Slot::Parameter(_) => self.initial_speed,
+            Slot::Parameter(i) if i == np => self.initial_speed,
+            Slot::Parameter(i) => self.start_offset[i - np - 1],
             Slot::Input(i) => self.inputs[i],
             Slot::Output(i) => {
                 self.refresh_outputs()?;
@@ -190,7 +231,7 @@ impl CoSimModel for SubsystemFmu {
     }
 
     fn reset(&mut self) -> Result<(), ModelError> {
-        *self = SubsystemFmu::new(self.kind, self.corner, self.base.clone(), self.road_spec.clone(), &self.resources.clone())?;
+        *self = SubsystemFmu::new(self.kind, self.corner, self.base.clone(), self.road_spec.clone(), &self.resources.clone(), Some(self.start_offset_default.clone()))?;
         Ok(())
     }
 
@@ -227,6 +268,7 @@ impl CoSimModel for SubsystemFmu {
         let mut w = StateWriter::new(STATE_MAGIC, STATE_VERSION);
         w.put_all(&self.param_values);
         w.put(self.initial_speed);
+        w.put_all(&self.start_offset);
         w.put_all(&self.inputs);
         match &self.sim {
             None => w.put(0.0),
@@ -260,14 +302,16 @@ impl SubsystemFmu {
         let mut r = StateReader::open(bytes, STATE_MAGIC, STATE_VERSION, "subsystem")?;
         let values = r.take(self.flat_keys.len())?.to_vec();
         let initial_speed = r.value()?;
+        let start_offset = r.take(self.start_offset.len())?.to_vec();
         // The parameters the instance has: a copy of the states, as `VehicleFmu::restore`.
-        let same_model = values == self.param_values && initial_speed == self.initial_speed;
+        let same_model = values == self.param_values && initial_speed == self.initial_speed && start_offset == self.start_offset;
         let params = if same_model { self.params.clone() } else { saved_params(&self.base.params, &self.flat_keys, &values)? };
         let inputs = r.take(self.inputs.len())?.to_vec();
         let running = r.value()? != 0.0;
         self.params = params;
         self.param_values = values;
         self.initial_speed = initial_speed;
+        self.start_offset = start_offset;
         self.inputs = inputs;
         self.outputs_valid = false;
         if !running {

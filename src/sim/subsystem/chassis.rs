@@ -70,6 +70,9 @@ impl Subsystem for ChassisSubsystem {
     fn initial_state(&self) -> Vec<f64> {
         self.x0.clone()
     }
+    fn vehicle_states(&self) -> Vec<usize> {
+        (0..layout::CORNER0).collect()
+    }
     fn derivatives(&self, x: &[f64], u: &[f64], _tau: f64, dx: &mut [f64]) {
         use layout::*;
         let rot: Matrix3<f64> = *body::attitude(&x[QUAT..QUAT + 4]).to_rotation_matrix().matrix();

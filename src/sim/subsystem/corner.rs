@@ -149,6 +149,9 @@ impl Subsystem for CornerSubsystem {
     fn initial_state(&self) -> Vec<f64> {
         self.x0.to_vec()
     }
+    fn vehicle_states(&self) -> Vec<usize> {
+        [layout::TRAVEL, layout::TRAVEL_RATE, layout::SPIN].map(|k| layout::corner(self.corner.index(), k)).to_vec()
+    }
     fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]) {
         let ev = self.eval(x, u, tau);
         dx[0] = x[1];

@@ -29,7 +29,7 @@ pub use error::{SubsystemError, Unwired};
 
 use crate::model::corner::Corner;
 use crate::model::effects::{Component, CATALOGUE};
-use crate::model::road::Road;
+use crate::model::road::{FlatRoad, Road};
 use crate::model::vehicle::Vehicle;
 use crate::ports::{OutputSink, Port, PortCollector};
 use crate::sim::assembly::{SteeringInput, VehicleModel};
@@ -109,6 +109,9 @@ pub trait Subsystem: Send {
     fn inputs(&self) -> &[Port];
     /// The initial continuous state.
     fn initial_state(&self) -> Vec<f64>;
+    /// Which state of the full vehicle (`assembly::layout`) each of its states is: how the whole car's static
+    /// equilibrium maps onto it.
+    fn vehicle_states(&self) -> Vec<usize>;
     fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]);
     /// After an internal step of `h` that ended in `x`: memory updates (effects), state projections.
     fn after_step(&mut self, _x: &mut [f64], _u: &[f64], _h: f64) {}
@@ -149,6 +152,17 @@ pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dy
         Kind::Steering => Box::new(steering::SteeringSubsystem::new(model, initial_speed)),
         Kind::Chassis => Box::new(chassis::ChassisSubsystem::new(model, initial_speed)),
     })
+}
+
+/// Where the whole car's static equilibrium at rest puts a subsystem's states, as offsets from its design state
+/// (`fmu.start_offset`): composed, the split vehicle then starts where the full vehicle does. Zero when the
+/// vehicle asks for the design start (`solver.static_equilibrium = false`).
+pub fn start_offsets(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle) -> Result<Vec<f64>, SubsystemError> {
+    let states = build(kind, corner, vehicle, Box::new(FlatRoad), 0.0)?.vehicle_states();
+    let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
+    let design = model.initial_state(0.0, 0.0);
+    let settled = crate::sim::simulation::Simulation::new(model, Box::new(FlatRoad), 0.0).x;
+    Ok(states.iter().map(|&i| settled[i] - design[i]).collect())
 }
 
 /// Every subsystem of a split vehicle, in the order a Gauss–Seidel master would step them.

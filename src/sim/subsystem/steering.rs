@@ -9,7 +9,7 @@ use super::{Kind, Subsystem, SubsystemError};
 use crate::model::corner::Corner;
 use crate::model::effects::{Effect, EffectState};
 use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port, PortDecl};
-use crate::sim::assembly::VehicleModel;
+use crate::sim::assembly::{layout, VehicleModel};
 use crate::sim::interface::{BODY_MOTION, BODY_V, KINGPIN_MOMENT, STEER_ANGLE, STEER_ANGLE_RATE};
 use crate::sim::outputs::{put_steering, SteeringChannels};
 
@@ -68,6 +68,9 @@ impl Subsystem for SteeringSubsystem {
     }
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0; 4]
+    }
+    fn vehicle_states(&self) -> Vec<usize> {
+        (layout::STEER..layout::STEER + 4).collect()
     }
     fn derivatives(&self, x: &[f64], u: &[f64], _tau: f64, dx: &mut [f64]) {
         let u = self.read(&mut InputValues::new(u));

@@ -112,6 +112,9 @@ impl Subsystem for TireSubsystem {
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0, 0.0]
     }
+    fn vehicle_states(&self) -> Vec<usize> {
+        [layout::RELAX_U, layout::RELAX_V].map(|k| layout::corner(self.corner.index(), k)).to_vec()
+    }
     fn derivatives(&self, x: &[f64], u: &[f64], tau: f64, dx: &mut [f64]) {
         let (_, ct) = self.contact(x, &self.read(&mut InputValues::new(u)), tau);
         dx[0] = ct.du;
