@@ -81,7 +81,12 @@ fn xml_of(fmu: &Path) -> String {
 /// With `off_start = Some(off)`, every input is first set (before initialisation) to `off(start, nominal)` within
 /// its range: away from the design pose (a unit quaternion, zero forces) where some dependencies vanish. Returns,
 /// per output, the inputs (1-based indices, as the XML's) that moved it, with the relative change.
-fn moved(fmu: &Path, setup: &[(&str, f64)], off_start: Option<&dyn Fn(f64, f64) -> f64>, drive: impl Fn(&mut InstanceCS, &dyn Fn(&str) -> u32, f64)) -> Vec<BTreeMap<usize, f64>> {
+fn moved(
+    fmu: &Path,
+    setup: &[(&str, f64)],
+    off_start: Option<&dyn Fn(f64, f64) -> f64>,
+    drive: impl Fn(&mut InstanceCS, &dyn Fn(&str) -> u32, f64),
+) -> Vec<BTreeMap<usize, f64>> {
     let import: &'static Fmi2Import = Box::leak(Box::new(fmi::import::from_path(fmu).unwrap()));
     let md = import.model_description();
     let vars: Vec<_> = md.get_model_variables().collect();
@@ -223,7 +228,11 @@ fn the_full_vehicle_declares_the_inputs_each_output_moves_with() {
 
 /// An input moved off its start: by `share` of its nominal value from zero, by a tenth of that share otherwise.
 fn shifted(start: f64, nominal: f64, share: f64) -> f64 {
-    if start == 0.0 { share * nominal } else { start * (1.0 + 0.1 * share) }
+    if start == 0.0 {
+        share * nominal
+    } else {
+        start * (1.0 + 0.1 * share)
+    }
 }
 
 /// A random operating point (seeds not used anywhere else): rolling at a speed between 2 and 30 m/s (odd seeds) or
@@ -259,4 +268,3 @@ fn every_subsystem_fmu_declares_the_inputs_each_output_moves_with() {
         println!("{name}: {pairs} of {} input-output pairs have direct feedthrough", ni * no);
     }
 }
-

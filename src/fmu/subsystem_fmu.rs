@@ -90,7 +90,10 @@ impl SubsystemFmu {
             variability: Variability::Fixed,
             var_type: VarType::Real,
             unit: String::new(),
-            description: format!("{} at the start, from the design state (SI units; the export sets the whole car's static equilibrium at rest)", layout::name(state)),
+            description: format!(
+                "{} at the start, from the design state (SI units; the export sets the whole car's static equilibrium at rest)",
+                layout::name(state)
+            ),
             start: Some(offset),
             min: None,
             max: None,
@@ -231,7 +234,14 @@ impl CoSimModel for SubsystemFmu {
     }
 
     fn reset(&mut self) -> Result<(), ModelError> {
-        *self = SubsystemFmu::new(self.kind, self.corner, self.base.clone(), self.road_spec.clone(), &self.resources.clone(), Some(self.start_offset_default.clone()))?;
+        *self = SubsystemFmu::new(
+            self.kind,
+            self.corner,
+            self.base.clone(),
+            self.road_spec.clone(),
+            &self.resources.clone(),
+            Some(self.start_offset_default.clone()),
+        )?;
         Ok(())
     }
 
