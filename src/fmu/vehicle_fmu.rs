@@ -40,7 +40,7 @@ const FMU_PARAMS: [(&str, &str, &str); 3] = [
 const STATE_MAGIC: &[u8; 4] = b"WLVH";
 /// Version of the layout below (`save_state`): a state of another version is refused, not misread. The effects'
 /// memory is `EffectState::to_vec`, in catalogue order.
-const STATE_VERSION: u32 = 4;
+const STATE_VERSION: u32 = 5;
 
 pub struct VehicleFmu {
     base: Vehicle,

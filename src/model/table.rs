@@ -35,15 +35,24 @@ impl Table1 {
     }
 
     pub fn eval(&self, x: f64) -> f64 {
-        let n = self.x.len();
-        // Segment index: binary search; tables are short, so this is a few comparisons.
-        let i = match self.x.partition_point(|&xi| xi <= x) {
-            0 => 0,
-            k if k >= n => n - 2,
-            k => k - 1,
-        };
+        let i = self.segment(x);
         let (x0, x1, y0, y1) = (self.x[i], self.x[i + 1], self.y[i], self.y[i + 1]);
         y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    }
+
+    /// The slope dy/dx of the segment `x` lies on (the end segments' beyond the table).
+    pub fn slope(&self, x: f64) -> f64 {
+        let i = self.segment(x);
+        (self.y[i + 1] - self.y[i]) / (self.x[i + 1] - self.x[i])
+    }
+
+    /// Index of the segment `x` lies on: binary search (tables are short, so this is a few comparisons).
+    fn segment(&self, x: f64) -> usize {
+        match self.x.partition_point(|&xi| xi <= x) {
+            0 => 0,
+            k if k >= self.x.len() => self.x.len() - 2,
+            k => k - 1,
+        }
     }
 
     /// Whether the ordinates never fall (the table is a non-decreasing function).

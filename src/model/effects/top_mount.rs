@@ -9,8 +9,13 @@
 //! - within a step, with s held, v solves F_d(v) + c_t v = k_t s + c_t MR_d ż (unique: F_d must not fall with v,
 //!   which `VehicleModel::new` checks when the effect is on;
 //!   `Table1::solve_plus_linear`), and the wheel feels MR_d·F_d(v);
-//! - after a step of h, backward Euler: v⁺ solves F_d(v⁺) + (c_t + k_t h) v⁺ = k_t s + (c_t + k_t h) MR_d ż⁺,
-//!   then s⁺ = s + h (MR_d ż⁺ − v⁺) (unconditionally stable at any step).
+//! - after a step of h, the θ-method on ṡ = MR_d ż − v: with S = s + (1 − θ) h ṡ (the rate at the step's start,
+//!   kept with s), v⁺ solves F_d(v⁺) + (c_t + θ k_t h) v⁺ = k_t S + (c_t + θ k_t h) MR_d ż⁺, then
+//!   s⁺ = S + θ h (MR_d ż⁺ − v⁺) and ṡ⁺ = MR_d ż⁺ − v⁺. θ = ½ (trapezoidal: second order, no phase lag; a
+//!   backward-Euler update, θ = 1, lags the mount by about half a step) while the step is within twice the
+//!   series mode's time constant τ = (F_d' + c_t)/k_t; beyond it θ = 1 − τ/h, which keeps the update's
+//!   amplification (1 − (1 − θ)h/τ)/(1 + θh/τ) from going negative: no ringing on a stiff mount, and backward
+//!   Euler's unconditional stability in the limit.
 //!
 //! Clearance g (free play in the damper path): the mount is reached only beyond |s| ≥ g/2 and then deflects by
 //! s_e = s − sgn(s) g/2; inside the gap nothing is transmitted (F = 0, the rod does not move in the tube: v = the
@@ -66,8 +71,9 @@ impl Effect for TopMount {
         acts_with: None,
         screening: Some(Screening {
             shape: &["mount.stiffness", "mount.damping", "mount.clearance", "mount.carries_spring"],
-            // The mount's damping is not scanned: on a 1 kHz bench record it trades with the force channel's delay
-            // (the backward-Euler mount update lags by about half a step), and the refit drives it to its bound.
+            // The mount's damping is not scanned: on a bench record it trades with the force channel's delay (a
+            // damping above the truth with a lag, below it with a lead), and with the delay free the scan and the
+            // refit run along that ridge to the damping's bound.
             scan: &[ShapeScan { key: "mount.carries_spring", grid: Grid::Choices(&[0.0, 1.0]) }],
             look_alikes: &[LookAlike {
                 other: None,
@@ -76,8 +82,8 @@ impl Effect for TopMount {
             ..Screening::linear(&[Rig::SuspensionBench], 0.2)
         }),
     };
-    /// Mount deflection per corner (m, along the damper, + compressed).
-    type Memory = [f64; 4];
+    /// Mount deflection (m, along the damper, + compressed) and its rate (m/s) per corner.
+    type Memory = [[f64; 2]; 4];
     type Built = ();
 
     crate::effect_switch!();
@@ -107,11 +113,11 @@ impl Effect for TopMount {
         Ok(())
     }
 
-    fn damper_force(&self, a: f64, mem: &[f64; 4], m: &CornerMotion) -> Option<f64> {
-        Some(m.damper.motion_ratio() * self.mount.damper_force(&self.mount.strut(m), a, mem[m.index]))
+    fn damper_force(&self, a: f64, mem: &[[f64; 2]; 4], m: &CornerMotion) -> Option<f64> {
+        Some(m.damper.motion_ratio() * self.mount.damper_force(&self.mount.strut(m), a, mem[m.index][0]))
     }
 
-    fn after_corner_step(&self, a: f64, mem: &mut [f64; 4], m: &CornerMotion) {
+    fn after_corner_step(&self, a: f64, mem: &mut [[f64; 2]; 4], m: &CornerMotion) {
         mem[m.index] = self.mount.deflection_after(&self.mount.strut(m), a, mem[m.index], m.step);
     }
 }
@@ -164,19 +170,26 @@ impl TopMountParams {
         strut.damper.table().eval(v) - ks * se
     }
 
-    /// Mount deflection after a step of `h` ending at the strut's travel and rate (backward Euler; inside the gap
-    /// the rod rests in the tube at the damper's zero-force velocity).
-    pub fn deflection_after(&self, strut: &Strut, amplitude: f64, s: f64, h: f64) -> f64 {
+    /// Mount deflection and its rate, `[s, ṡ]`, after a step of `h` ending at the strut's travel and rate, from
+    /// `[s, ṡ]` at its start (the θ-method of the module doc; inside the gap the rod rests in the tube at the
+    /// damper's zero-force velocity).
+    pub fn deflection_after(&self, strut: &Strut, amplitude: f64, [s, s_rate]: [f64; 2], h: f64) -> [f64; 2] {
         let mr = strut.damper.motion_ratio();
+        let table = strut.damper.table();
         let Some(se) = self.engaged(s) else {
-            let v0 = strut.damper.table().solve_plus_linear(1e-9, 0.0);
-            return s + h * (mr * strut.rate - v0);
+            let rate = mr * strut.rate - table.solve_plus_linear(1e-9, 0.0);
+            return [s + h * rate, rate];
         };
         let (k, c) = self.scaled(amplitude);
-        let ks = strut.spring_rate;
-        let b = c + (k + ks) * h;
-        let v = strut.damper.table().solve_plus_linear(b, (k + ks) * se - ks * mr * strut.travel + b * mr * strut.rate);
-        s + h * (mr * strut.rate - v)
+        let stiffness = k + strut.spring_rate;
+        // The series mode's time constant at the damper velocity of the step's start.
+        let tau = (table.slope(mr * strut.rate - s_rate).max(0.0) + c) / stiffness;
+        let theta = (1.0 - tau / h).max(0.5);
+        let start = se + (1.0 - theta) * h * s_rate;
+        let b = c + theta * stiffness * h;
+        let v = table.solve_plus_linear(b, stiffness * start - strut.spring_rate * mr * strut.travel + b * mr * strut.rate);
+        let rate = mr * strut.rate - v;
+        [s + (1.0 - theta) * h * s_rate + theta * h * rate, rate]
     }
 }
 
@@ -192,10 +205,11 @@ mod tests {
         let tm = TopMountParams::default();
         let (h, zd) = (1e-3, 0.05);
         let strut = Strut { damper: &d, spring_rate: 0.0, travel: 0.0, rate: zd };
-        let mut s = 0.0;
+        let mut s = [0.0; 2];
         for _ in 0..2000 {
             s = tm.deflection_after(&strut, 1.0, s, h);
         }
+        let s = s[0];
         let rigid = d.table().eval(d.motion_ratio() * zd);
         assert!((tm.damper_force(&strut, 1.0, s) - rigid).abs() < 1e-6 * rigid.abs());
         assert!((s - rigid / tm.stiffness).abs() < 1e-9);
@@ -209,12 +223,56 @@ mod tests {
         let tm = TopMountParams { carries_spring: true, stiffness: 4e5, ..TopMountParams::default() };
         let (ks, z, mr) = (26600.0, 0.02, d.motion_ratio());
         let strut = Strut { damper: &d, spring_rate: ks, travel: z, rate: 0.0 };
-        let mut s = 0.0;
+        let mut s = [0.0; 2];
         for _ in 0..20000 {
             s = tm.deflection_after(&strut, 1.0, s, 1e-3);
         }
+        let s = s[0];
         let wheel = mr * (ks * mr * z + tm.damper_force(&strut, 1.0, s));
         let series = mr * mr * ks * tm.stiffness / (ks + tm.stiffness) * z;
         assert!((wheel - series).abs() < 1e-6 * series, "{wheel} vs {series}");
+    }
+
+    /// The sampled response of a linear damper c_d through the mount to a sine travel rate at `f`, against the
+    /// series impedance Z = Z_d Z_t/(Z_d + Z_t) (Z_d = c_d, Z_t = c_t + k_t/(jω)): the worst error of the force
+    /// over the last two of four cycles, as a share of its amplitude.
+    fn sine_response_error(tm: &TopMountParams, h: f64, f: f64) -> f64 {
+        let c_d = 3000.0;
+        let d = Damper::new(&DamperParams { motion_ratio: 1.0, velocity: vec![-1.0, 1.0], force: vec![-c_d, c_d] }).unwrap();
+        let w = 2.0 * std::f64::consts::PI * f;
+        let (zt_re, zt_im) = (tm.damping, -tm.stiffness / w);
+        let (num_re, num_im) = (c_d * zt_re, c_d * zt_im);
+        let (den_re, den_im) = (c_d + zt_re, zt_im);
+        let den = den_re * den_re + den_im * den_im;
+        let z = ((num_re * den_re + num_im * den_im) / den, (num_im * den_re - num_re * den_im) / den);
+        let (amp, phase) = ((z.0 * z.0 + z.1 * z.1).sqrt(), z.1.atan2(z.0));
+        let n = (4.0 / (f * h)).round() as usize;
+        let mut s = [0.0; 2];
+        let mut worst = 0.0_f64;
+        for k in 0..=n {
+            let t = k as f64 * h;
+            let strut = Strut { damper: &d, spring_rate: 0.0, travel: 0.0, rate: (w * t).cos() };
+            if k >= n / 2 {
+                worst = worst.max((tm.damper_force(&strut, 1.0, s[0]) - amp * (w * t + phase).cos()).abs() / amp);
+            }
+            s = tm.deflection_after(&Strut { rate: (w * (t + h)).cos(), ..strut }, 1.0, s, h);
+        }
+        worst
+    }
+
+    #[test]
+    fn a_sine_through_the_mount_follows_the_series_impedance_without_the_update_adding_a_lag() {
+        // 1 kHz sampling, the mount's corner at k/(c_d + c_t) = 364 1/s (58 Hz). A lag of half a sample, what a
+        // backward-Euler update gives, would be an error of 2π f h/2 of the amplitude: 1.6 % at 5 Hz, 4.7 % at
+        // 15 Hz (measured with θ = 1: 0.12 % and 1.1 %, the lag partly offset by its damping).
+        let tm = TopMountParams::default();
+        for (f, bound) in [(5.0, 1e-4), (15.0, 5e-4), (40.0, 5e-3)] {
+            let worst = sine_response_error(&tm, 1e-3, f);
+            assert!(worst < bound, "{f} Hz: worst error {worst:.2e} of the amplitude");
+        }
+        // A stiff mount (τ ≈ 3 µs at a 1 ms step): the update leans to backward Euler and does not ring.
+        let stiff = TopMountParams { stiffness: 1e9, ..TopMountParams::default() };
+        let worst = sine_response_error(&stiff, 1e-3, 15.0);
+        assert!(worst < 1e-3, "stiff mount: worst error {worst:.2e}");
     }
 }
