@@ -103,6 +103,26 @@ fn hidden_dahl_friction_is_named_through_the_whole_measurement_chain() {
     assert_named(&dg, "strut_friction");
 }
 
+#[test]
+fn a_friction_whose_stribeck_velocity_is_far_from_the_catalogues_is_named_with_it() {
+    // Break-away at twice the sliding friction, falling over 30 mm/s (the catalogue's 150/120 N over 5 mm/s): the
+    // slow triangle (8 mm/s) meets the friction near its peak, the sweeps at its sliding level. Break-away,
+    // sliding level and Stribeck velocity come back from the scan and the refit (the amplitude scales both levels);
+    // seed 111 was looked at while building, 112 was not.
+    for seed in [111, 112] {
+        let hidden = Hidden::DahlStribeck { coulomb: 100.0, stiction: 200.0, stribeck: 0.03, stiffness: 5e5 };
+        let dg = run("stribeck", &Bench { hidden, seed, ..Bench::default() });
+        assert_named(&dg, "strut_friction");
+        let a = dg.winner.as_ref().unwrap().amplitude;
+        let (vs, sd) = shape_of(&dg, "lugre.stribeck_velocity");
+        let (stiction, _) = shape_of(&dg, "lugre.stiction");
+        let (sliding, break_away) = (a * 120.0, a * stiction);
+        println!("seed {seed}: sliding {sliding:.1} N (100), break-away {break_away:.1} N (200), Stribeck velocity {vs:.4} ± {sd:.4} m/s (0.03)");
+        assert!((vs - 0.03).abs() < 3.0 * sd, "Stribeck velocity {vs} ± {sd}");
+        assert!((sliding / 100.0 - 1.0).abs() < 0.05 && (break_away / 200.0 - 1.0).abs() < 0.05, "{sliding} N, {break_away} N");
+    }
+}
+
 /// The effect is named, and its refit brings the error within 1.5x the noise floor (else the verdict would say
 /// what is left).
 fn assert_named(dg: &Diagnosis, effect: &str) {

@@ -162,6 +162,8 @@ pub struct Diagnosis {
 pub struct BaseValue {
     pub name: String,
     pub value: f64,
+    /// NaN: a value held (a formulation choice); infinite: a freed shape parameter that ended on its scan's
+    /// bound, which the record does not fix (null in the JSON).
     pub std_dev: f64,
 }
 
@@ -730,10 +732,20 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         let shape = shape_at(&refit.values)
             .into_iter()
             .zip(axes)
-            .map(|((name, value), a)| BaseValue {
-                name,
-                value,
-                std_dev: if a.refit.is_some() { *std_of_freed.next().expect("σ of each freed key") } else { f64::NAN },
+            .map(|((name, value), a)| {
+                let std_dev = match a.refit {
+                    // Ended on its scan's bound: the record does not fix it there (σ infinite, `shape_text`).
+                    Some((lo, hi)) => {
+                        let sd = *std_of_freed.next().expect("σ of each freed key");
+                        if (value - lo).abs() <= 1e-6 * lo.abs() || (value - hi).abs() <= 1e-6 * hi.abs() {
+                            f64::INFINITY
+                        } else {
+                            sd
+                        }
+                    }
+                    None => f64::NAN,
+                };
+                BaseValue { name, value, std_dev }
             })
             .collect();
         let out = Refit {
@@ -925,19 +937,20 @@ fn look_alikes(refits: &[(usize, Refit, f64)], n: f64) -> Vec<(usize, String, f6
         .collect()
 }
 
-/// "; key = value ± σ, ..." of a refit's shape parameters ("" without any); a formulation choice without σ.
+/// "; key = value ± σ, ..." of a refit's shape parameters ("" without any); a formulation choice without σ; a
+/// value on its scan's bound (σ infinite) said to be one.
 pub fn shape_text(shape: &[BaseValue]) -> String {
     shape
         .iter()
-        .map(
-            |b| {
-                if b.std_dev.is_nan() {
-                    format!("; {} = {}", b.name, b.value)
-                } else {
-                    format!("; {} = {} ± {:.1e}", b.name, significant(b.value), b.std_dev)
-                }
-            },
-        )
+        .map(|b| {
+            if b.std_dev.is_nan() {
+                format!("; {} = {}", b.name, b.value)
+            } else if b.std_dev.is_infinite() {
+                format!("; {} = {} (on the bound of its scan: the record does not fix it)", b.name, significant(b.value))
+            } else {
+                format!("; {} = {} ± {:.1e}", b.name, significant(b.value), b.std_dev)
+            }
+        })
         .collect()
 }
 

@@ -29,7 +29,12 @@ impl Effect for StrutFriction {
         split: true,
         acts_with: None,
         screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
-            scan: &[ShapeScan { key: "lugre.presliding", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0]) }],
+            scan: &[
+                ShapeScan { key: "lugre.presliding", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0]) },
+                // The break-away against the sliding level (the amplitude scales both), then how fast it falls.
+                ShapeScan { key: "lugre.stiction", grid: Grid::Factors(&[0.8, 1.0, 1.25, 1.6, 2.0]) },
+                ShapeScan { key: "lugre.stribeck_velocity", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0, 8.0]) },
+            ],
             look_alikes: &[
                 LookAlike {
                     other: Some("damper_asymmetry"),
