@@ -57,6 +57,8 @@ enum Ay {
     AtCg,
     /// The offset body-fixed accelerometer, declared or not.
     Accelerometer { declared: bool },
+    /// The same accelerometer, declared, reading (1 + gain) times its signal, with `estimate_gain` or not.
+    Miscalibrated { gain: f64, estimated: bool },
 }
 
 /// How the FL wheel's vertical load was measured: in the carrier frame (as the model writes it) or by a
@@ -95,7 +97,11 @@ fn write(dir: &Path, ay: Ay, fz: Fz, seed: u64) -> PathBuf {
     for n in COMPARED {
         let theta = wheel_angle(&ch("body.vx"), dt);
         let mut c = match n {
-            "body.ay" if ay != Ay::AtCg => accelerometer_y(&ch, dt),
+            "body.ay" => match ay {
+                Ay::AtCg => ch(n),
+                Ay::Accelerometer { .. } => accelerometer_y(&ch, dt),
+                Ay::Miscalibrated { gain, .. } => accelerometer_y(&ch, dt).iter().map(|a| a * (1.0 + gain)).collect(),
+            },
             // The rim's axes turned by θ about the spin axis: F′z = Fx sin θ + Fz cos θ.
             "wheel.FL.Fz" if fz != Fz::Carrier => {
                 let (fx, fz) = (ch("wheel.FL.Fx"), ch("wheel.FL.Fz"));
@@ -128,11 +134,14 @@ fn write(dir: &Path, ay: Ay, fz: Fz, seed: u64) -> PathBuf {
     if fz == (Fz::Rotating { declared: true }) {
         exp.push_str("\n[sensors.\"wheel.FL.Fz\"]\nkind = \"wheel_force_transducer\"\nframe = \"rotating\"\nangle = \"wft.FL.angle\"\n");
     }
-    if ay == (Ay::Accelerometer { declared: true }) {
+    if matches!(ay, Ay::Accelerometer { declared: true } | Ay::Miscalibrated { .. }) {
         exp.push_str(&format!(
             "\n[sensors.\"body.ay\"]\nkind = \"accelerometer\"\nposition = [{}, {}, {}]\nframe = \"body\"\n",
             POSITION[0], POSITION[1], POSITION[2]
         ));
+    }
+    if let Ay::Miscalibrated { estimated: true, .. } = ay {
+        exp.push_str("estimate_gain = true\n");
     }
     let file = dir.join("exp.toml");
     std::fs::write(&file, exp).unwrap();
@@ -206,4 +215,22 @@ fn a_wheel_load_measured_in_the_rotating_rim_frame_names_no_effect_once_the_tran
     let ignored = diagnosed("wft_ignored", Ay::AtCg, Fz::Rotating { declared: false }, 91);
     println!("ignoring the transducer's rotation: {}", ignored.verdict);
     assert!(!ignored.verdict.starts_with("no missing effect"), "the turning frame is far above the noise");
+}
+
+#[test]
+fn a_miscalibrated_accelerometer_declared_uncertain_has_its_gain_estimated_and_names_no_effect() {
+    // The body-fixed accelerometer reading 4 % high (within a calibration's ±5 %); seeds 83 and 84 were run once
+    // this test was written, nothing tuned on them.
+    for seed in [83, 84] {
+        let dg = diagnosed(&format!("gain_{seed}"), Ay::Miscalibrated { gain: 0.04, estimated: true }, Fz::Carrier, seed);
+        let g = dg.sensors.gains.iter().find(|g| g.channel == "body.ay").unwrap_or_else(|| panic!("{}", report(&dg)));
+        println!("seed {seed}: {g}; {}", dg.verdict);
+        assert!(dg.winner.is_none() && dg.verdict.starts_with("no missing effect"), "{}", report(&dg));
+        // σ is the noise's alone: the drift (0.5 % of the range) stays on a channel that is itself a slow step
+        // (docs/diagnosis.md §6), where it cannot be told from a gain, and moves the gain by up to its size.
+        assert!((g.gain_error - 0.04).abs() < 0.005 + 3.0 * g.std, "{g}");
+    }
+    // Not declared uncertain: what the comparison would have said (for the validation notes).
+    let fixed = diagnosed("gain_fixed", Ay::Miscalibrated { gain: 0.04, estimated: false }, Fz::Carrier, 83);
+    println!("gain not estimated: {}", fixed.verdict);
 }

@@ -70,7 +70,7 @@ use crate::analysis::free_curve::{self, CurveFit, FreeCurve};
 use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::problem;
 use crate::analysis::residual_tests::{self, ResidualTests};
-use crate::analysis::sensors::ChannelDelay;
+use crate::analysis::sensors::{ChannelDelay, ChannelGain};
 use crate::analysis::shape_scan::{self, Shape, ShapeAxis};
 use crate::analysis::unexplained::{self, Unexplained};
 use nalgebra::DMatrix;
@@ -174,6 +174,8 @@ pub struct Sensors {
     /// Delays of the compared channels, from the winner's refit when there is one (a missing effect's lag would
     /// otherwise be read as a delay), else from the baseline.
     pub delays: Vec<ChannelDelay>,
+    /// Gain errors of the channels whose sensors declare them uncertain, taken as the delays are.
+    pub gains: Vec<ChannelGain>,
     pub drives: Vec<Differentiator>,
     /// Degree of the drift shapes the record chose (`drift::describe`).
     pub drift_degree: usize,
@@ -287,6 +289,7 @@ pub fn diagnose_reporting(exp: &Experiment, progress: &dyn Fn(&str)) -> Result<D
     let base = d.winner.as_ref().map(|w| &w.base).or(curve_base).unwrap_or(&d.baseline);
     let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
     d.sensors.delays = p.delays(&values, &std);
+    d.sensors.gains = p.gains(&values, &std);
     d.sensors.drives = p.drives();
     d.sensors.declared = exp.spec.sensors.iter().map(|(c, s)| s.describe(c)).collect();
     for (t, name) in d.residual_tests.iter_mut().zip(&exp.spec.compare) {
@@ -1026,6 +1029,9 @@ pub fn report(d: &Diagnosis) -> String {
     }
     for sensor in &d.sensors.declared {
         s.push_str(&format!("sensor declared: {sensor}\n"));
+    }
+    for gain in &d.sensors.gains {
+        s.push_str(&format!("sensor: {gain}\n"));
     }
     for delay in &d.sensors.delays {
         s.push_str(&format!("sensor: {delay}\n"));

@@ -21,7 +21,7 @@
 //! unit = "kN"                       # unit of that column (default SI)
 //! ```
 //! A vehicle test may declare the sensor of a compared channel (`[sensors."body.ay"]`: kind, position, frame,
-//! delay_ms; `analysis::vehicle_sensors`, docs/diagnosis.md §6).
+//! delay_ms, estimate_gain; `analysis::vehicle_sensors`, docs/diagnosis.md §6).
 //! Vehicle rig: the manoeuvre file is used as given (road, initial speed, duration, speed control), except that
 //! drive channels replace its inputs: `driver.sw_angle` (rad) or `driver.sw_torque` (N.m) become a `table`
 //! steering input, `driver.drive_torque` + `driver.brake_torque` (both, N.m) an `open` speed input, or the

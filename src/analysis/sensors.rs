@@ -6,7 +6,8 @@
 //!   is not re-run for it: a shift of the response it already computed.
 //! - Offset and slow drift: `analysis::drift`.
 //! - Gain: on the suspension bench a gain error of the force channel scales the spring and the damper forces
-//!   alike, which the base parameters already do; it is not told from them and not estimated separately.
+//!   alike, which the base parameters already do; it is not told from them and not estimated separately. A
+//!   vehicle test's channel whose sensor declares `estimate_gain` gets a free gain (`vehicle_sensors`).
 
 use serde::Serialize;
 
@@ -42,6 +43,21 @@ pub struct ChannelDelay {
     /// Delay (ms, positive when the channel lags) and its standard deviation.
     pub delay_ms: f64,
     pub std_ms: f64,
+}
+
+/// A channel's estimated gain error, for the report and the JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct ChannelGain {
+    pub channel: String,
+    /// The reading over the signal, less one, and its standard deviation.
+    pub gain_error: f64,
+    pub std: f64,
+}
+
+impl std::fmt::Display for ChannelGain {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{} reads {:.4} ± {:.4} times its signal ({:+.1} %)", self.channel, 1.0 + self.gain_error, self.std, 100.0 * self.gain_error)
+    }
 }
 
 impl std::fmt::Display for ChannelDelay {

@@ -14,6 +14,11 @@
 //!   about its spin axis (`angle`, a measured channel, rad, + rolling forward): F′ = R_y(θ)ᵀ F, so
 //!   F′x = Fx cos θ − Fz sin θ, F′z = Fx sin θ + Fz cos θ, and the same for Mx, Mz; Fy and My are unchanged.
 //! - Any of them may lag (`delay_ms`, the acquisition's skew): the reading at t is the signal at t − τ.
+//! - Any of them may have an uncertain calibration (`estimate_gain = true`): the reading is (1 + g) times the
+//!   signal, g estimated with the base parameters within ±[`MAX_GAIN_ERROR`] and reported (`sensors::ChannelGain`).
+//!   Declared only where the user doubts the calibration: a free gain absorbs any model error that scales the
+//!   channel (and on the suspension bench, whose force the spring and damper scales already scale, none is
+//!   offered).
 //!
 //! ω̇ is differentiated from the model's own (noise-free) angular velocity with the five-point
 //! Savitzky–Golay derivative.
@@ -61,7 +66,13 @@ pub struct SensorSpec {
     /// A rotating wheel-force transducer's measured wheel angle channel (rad).
     #[serde(default)]
     pub angle: Option<String>,
+    /// The channel's gain is uncertain: estimate it with the base parameters.
+    #[serde(default)]
+    pub estimate_gain: bool,
 }
+
+/// The largest gain error estimated, either way (a share of the signal).
+pub const MAX_GAIN_ERROR: f64 = 0.1;
 
 /// The largest declared lag (ms) and offset (m) a vehicle sensor can have.
 pub const MAX_DELAY_MS: f64 = 100.0;
@@ -149,7 +160,8 @@ impl SensorSpec {
             (SensorKind::WheelForceTransducer, Frame::Levelled) => "levelled",
         };
         let delay = if self.delay_ms != 0.0 { format!(", lagging by {} ms", self.delay_ms) } else { String::new() };
-        format!("{channel}: {kind}, {frame}{delay}")
+        let gain = if self.estimate_gain { ", gain estimated" } else { "" };
+        format!("{channel}: {kind}, {frame}{delay}{gain}")
     }
 
     /// The sensor's reading of the model record `rec` (sampled at `dt`), on its time base; `angle` is the
@@ -225,7 +237,7 @@ mod tests {
     }
 
     fn spec(kind: SensorKind, position: [f64; 3], frame: Frame) -> SensorSpec {
-        SensorSpec { kind, position, frame, delay_ms: 0.0, angle: None }
+        SensorSpec { kind, position, frame, delay_ms: 0.0, angle: None, estimate_gain: false }
     }
 
     #[test]
@@ -267,6 +279,7 @@ mod tests {
             frame: Frame::Rotating,
             delay_ms: 0.0,
             angle: Some("wft.FL.angle".into()),
+            estimate_gain: false,
         };
         let (fx, fz, fy) = (
             s.reading("wheel.FL.Fx", &rec, 0.01, Some(&theta)).unwrap(),
@@ -288,7 +301,8 @@ mod tests {
         assert!(spec(SensorKind::Accelerometer, [9.0, 0.0, 0.0], Frame::Body).problem("body.ay").unwrap().contains("position"));
         assert!(spec(SensorKind::Gyro, [0.4, 0.0, 0.0], Frame::Body).problem("body.yaw_rate").unwrap().contains("a gyro reads the same"));
         assert_eq!(acc.problem("body.ay"), None);
-        let wft = SensorSpec { kind: SensorKind::WheelForceTransducer, position: [0.0; 3], frame: Frame::Rotating, delay_ms: 0.0, angle: None };
+        let wft =
+            SensorSpec { kind: SensorKind::WheelForceTransducer, position: [0.0; 3], frame: Frame::Rotating, estimate_gain: false, delay_ms: 0.0, angle: None };
         assert!(wft.problem("wheel.FL.Fz").unwrap().contains("needs the measured wheel angle"));
         assert!(wft.problem("wheel.XX.Fz").unwrap().contains("wheel-force transducer measures"));
         assert!(spec(SensorKind::Gyro, [0.0; 3], Frame::Rotating).problem("body.yaw_rate").unwrap().contains("only a wheel-force transducer rotates"));

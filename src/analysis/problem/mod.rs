@@ -15,7 +15,7 @@ use crate::analysis::error::AnalysisError;
 use crate::analysis::experiment::{Experiment, Rig};
 use crate::analysis::fit::FreeParam;
 use crate::analysis::free_curve::FreeCurve;
-use crate::analysis::sensors::ChannelDelay;
+use crate::analysis::sensors::{ChannelDelay, ChannelGain};
 use crate::model::vehicle::Vehicle;
 use bench::Bench;
 use vehicle::VehicleProblem;
@@ -41,6 +41,10 @@ pub trait RigProblem {
     fn segments(&self) -> usize;
     /// The compared channels' delays among the base parameters θ (with their standard deviations `std`).
     fn delays(&self, _theta: &[f64], _std: &[f64]) -> Vec<ChannelDelay> {
+        Vec::new()
+    }
+    /// The gain errors of the channels whose sensors declare them uncertain, among θ (with `std`).
+    fn gains(&self, _theta: &[f64], _std: &[f64]) -> Vec<ChannelGain> {
         Vec::new()
     }
     /// Highest degree of the drift polynomials the record may choose (`analysis::drift::nuisance`): more than the

@@ -25,7 +25,8 @@ use crate::analysis::kc_fit;
 use crate::analysis::keys::free_by_key;
 use crate::analysis::problem::kept::Kept;
 use crate::analysis::problem::{EffectAt, RigProblem};
-use crate::analysis::sensors::{delayed, ChannelDelay, MAX_DELAY_MS};
+use crate::analysis::sensors::{delayed, ChannelDelay, ChannelGain, MAX_DELAY_MS};
+use crate::analysis::vehicle_sensors::MAX_GAIN_ERROR;
 use crate::model::vehicle::Vehicle;
 
 pub struct VehicleProblem<'a> {
@@ -34,8 +35,11 @@ pub struct VehicleProblem<'a> {
     scales: Vec<f64>,
     pub y: Vec<f64>,
     pub base: Vec<FreeParam>,
-    /// How many of `base` are vehicle keys; the rest are the compared channels' delays (ms), in their order.
+    /// How many of `base` are vehicle keys; after them the compared channels' delays (ms, the tyre rig's, in
+    /// their order), then the gain errors of the channels in `gained` (indices into `compare`).
     physical: usize,
+    delays: usize,
+    gained: Vec<usize>,
     /// Undelayed responses by (the vehicle keys' values, effect, extra).
     kept: Kept,
 }
@@ -74,7 +78,10 @@ impl<'a> VehicleProblem<'a> {
         if exp.spec.rig == Rig::TireRig {
             base.extend(exp.spec.compare.iter().map(|c| FreeParam::new(delay_name(c), 0.0, -MAX_DELAY_MS, MAX_DELAY_MS)));
         }
-        Ok(Self { exp, base_vehicle, scales, y, base, physical, kept: Kept::default() })
+        let delays = base.len() - physical;
+        let gained: Vec<usize> = (0..exp.spec.compare.len()).filter(|&i| exp.spec.sensors.get(&exp.spec.compare[i]).is_some_and(|s| s.estimate_gain)).collect();
+        base.extend(gained.iter().map(|&i| FreeParam::new(format!("{} gain error", exp.spec.compare[i]), 0.0, -MAX_GAIN_ERROR, MAX_GAIN_ERROR)));
+        Ok(Self { exp, base_vehicle, scales, y, base, physical, delays, gained, kept: Kept::default() })
     }
 }
 
@@ -108,7 +115,8 @@ impl RigProblem for VehicleProblem<'_> {
 
     /// Stacked, range-scaled model channels; None when the vehicle is invalid or the run fails.
     fn response(&self, theta: &[f64], effect: EffectAt, extra: &[(String, f64)]) -> Option<Vec<f64>> {
-        let (keys, delays) = theta.split_at(self.physical.min(theta.len()));
+        let (keys, nuisances) = theta.split_at(self.physical.min(theta.len()));
+        let (delays, gains) = nuisances.split_at(self.delays.min(nuisances.len()));
         let undelayed = self.kept.get_or(keys, effect, extra, || {
             let v = self.vehicle(keys, effect, extra).ok()?;
             let rec = simulate_with(self.exp, &v).ok()?;
@@ -118,19 +126,27 @@ impl RigProblem for VehicleProblem<'_> {
             }
             Some(out)
         })?;
-        if delays.is_empty() {
-            return Some(undelayed);
-        }
         let len = undelayed.len() / self.segments();
-        Some(undelayed.chunks(len).zip(delays).flat_map(|(seg, ms)| delayed(seg, self.exp.dt, ms * 1e-3)).collect())
+        let mut out =
+            if delays.is_empty() { undelayed } else { undelayed.chunks(len).zip(delays).flat_map(|(seg, ms)| delayed(seg, self.exp.dt, ms * 1e-3)).collect() };
+        for (&i, g) in self.gained.iter().zip(gains) {
+            out[i * len..(i + 1) * len].iter_mut().for_each(|v| *v *= 1.0 + g);
+        }
+        Some(out)
     }
 
     fn delays(&self, theta: &[f64], std: &[f64]) -> Vec<ChannelDelay> {
         let reference = self.exp.spec.drive.join(" and ");
         let at = |v: &[f64], i: usize| v.get(self.physical + i).copied().unwrap_or(f64::NAN);
-        (0..self.base.len() - self.physical)
+        (0..self.delays)
             .map(|i| ChannelDelay { channel: self.exp.spec.compare[i].clone(), reference: reference.clone(), delay_ms: at(theta, i), std_ms: at(std, i) })
             .collect()
+    }
+
+    fn gains(&self, theta: &[f64], std: &[f64]) -> Vec<ChannelGain> {
+        let at = |v: &[f64], k: usize| v.get(self.physical + self.delays + k).copied().unwrap_or(f64::NAN);
+        let channel = |i: usize| self.exp.spec.compare[i].clone();
+        self.gained.iter().enumerate().map(|(k, &i)| ChannelGain { channel: channel(i), gain_error: at(theta, k), std: at(std, k) }).collect()
     }
 
     /// RMS of the stacked range-normalised residual.
