@@ -86,7 +86,8 @@ impl Kind {
             (Kind::Chassis, _) => &["body."],
         };
         let own_effect = || CATALOGUE.iter().any(|d| d.split && self.component().is_some_and(|c| d.acts_in.contains(&c)) && key.starts_with(&d.prefix()));
-        // A subsystem starts at the design state (none holds the whole car, whose equilibrium that would be).
+        // None holds the whole car, whose equilibrium the switch would solve: the export solves it and gives each
+        // its share (`start_offsets`, the FMU's `fmu.start_offset`).
         let solver = key.starts_with("solver.") && key != "solver.static_equilibrium";
         solver || groups.iter().any(|p| key.starts_with(p)) || own_effect()
     }
