@@ -254,6 +254,8 @@ fn hidden_top_mount_is_named_with_its_formulation_and_not_taken_for_a_delay() {
         assert_named(&dg, "top_mount");
         assert_eq!(shape_of(&dg, "mount.carries_spring").0, carries_spring, "{}", report(&dg));
         println!("mount damping of the vehicle file: {}", dg.sensors.delays[0]);
+        // The verdict says what the delay was estimated with.
+        assert!(dg.sensors.caveats.iter().any(|c| c.contains("effects.top_mount.mount.damping held at the vehicle's 300 N s/m")), "{:?}", dg.sensors.caveats);
         // The truth's 200 N s/m at the compliance scale its 4e5 N/m gives against the catalogue's 1.2e6: 3.
         let dg = run_with("mount_damping", &bench, &["effects.top_mount.mount.damping=600"]);
         assert_named(&dg, "top_mount");

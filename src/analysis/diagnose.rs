@@ -181,6 +181,28 @@ pub struct Sensors {
     pub drift_degree: usize,
     /// The sensors the experiment declares, as the comparison modelled them (`analysis::vehicle_sensors`).
     pub declared: Vec<String>,
+    /// What the estimates above assume that the record does not fix (`delay_caveats`).
+    pub caveats: Vec<String>,
+}
+
+/// When the named effect has shape keys that trade with a channel's delay (`Screening::trades_with_delay`), held at
+/// the vehicle's values: the delays were estimated with them so held.
+fn delay_caveats(winner: Option<&str>, delays: &[ChannelDelay], v: &crate::model::vehicle::Vehicle) -> Vec<String> {
+    let Some(d) = winner.and_then(crate::model::effects::descriptor).filter(|_| !delays.is_empty()) else { return Vec::new() };
+    let Some(s) = d.screening else { return Vec::new() };
+    let mut p = v.params.clone();
+    let flat = crate::params::flatten(&mut p);
+    s.trades_with_delay
+        .iter()
+        .filter_map(|key| {
+            let key = format!("effects.{}.{key}", d.name);
+            let f = flat.iter().find(|f| f.key == key)?;
+            Some(format!(
+                "the delay is estimated with {key} held at the vehicle's {} {} (not scanned: the two trade; a delay known from another channel, or the value from a test of the part, separates them)",
+                f.value, f.meta.unit
+            ))
+        })
+        .collect()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -290,6 +312,7 @@ pub fn diagnose_reporting(exp: &Experiment, progress: &dyn Fn(&str)) -> Result<D
     let (values, std): (Vec<f64>, Vec<f64>) = base.iter().take(nb).map(|b| (b.value, b.std_dev)).unzip();
     d.sensors.delays = p.delays(&values, &std);
     d.sensors.gains = p.gains(&values, &std);
+    d.sensors.caveats = delay_caveats(d.winner.as_ref().map(|w| w.name.as_str()), &d.sensors.delays, p.base_vehicle());
     d.sensors.drives = p.drives();
     d.sensors.declared = exp.spec.sensors.iter().map(|(c, s)| s.describe(c)).collect();
     for (t, name) in d.residual_tests.iter_mut().zip(&exp.spec.compare) {
@@ -1035,6 +1058,9 @@ pub fn report(d: &Diagnosis) -> String {
     }
     for delay in &d.sensors.delays {
         s.push_str(&format!("sensor: {delay}\n"));
+    }
+    for caveat in &d.sensors.caveats {
+        s.push_str(&format!("sensor note: {caveat}\n"));
     }
     s.push_str(&format!("drift: {}, estimated with the base parameters\n", drift::describe(d.sensors.drift_degree)));
     for drive in &d.sensors.drives {

@@ -343,6 +343,7 @@ fn residual_figures(title: &str, tests: &[ResidualTests]) -> Result<String, Anal
 fn sensors(d: &Diagnosis) -> String {
     let mut items: Vec<String> = d.sensors.declared.iter().map(|x| format!("declared: {}", esc(x))).collect();
     items.extend(d.sensors.gains.iter().map(|x| esc(&x.to_string())));
+    items.extend(d.sensors.caveats.iter().map(|x| esc(x)));
     items.extend(d.sensors.delays.iter().map(|x| esc(&x.to_string())));
     items.push(format!("slow drift: {}, estimated with the base parameters", crate::analysis::drift::describe(d.sensors.drift_degree)));
     for x in &d.sensors.drives {

@@ -80,6 +80,9 @@ pub struct Screening {
     /// Its force is a function of the damper's velocity alone, as a damper table of other values is: the
     /// diagnosis names it only when it fits better than the table freed point by point (`analysis::free_curve`).
     pub velocity_curve: bool,
+    /// Shape keys held at the vehicle's values because they trade with a compared channel's delay: when the
+    /// effect is named, the delay is reported as estimated with them so held.
+    pub trades_with_delay: &'static [&'static str],
 }
 
 impl Screening {
@@ -97,6 +100,7 @@ impl Screening {
             scan: &[],
             look_alikes: &[],
             velocity_curve: false,
+            trades_with_delay: &[],
         }
     }
 }

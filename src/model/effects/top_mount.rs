@@ -79,6 +79,7 @@ impl Effect for TopMount {
                 other: None,
                 separate_by: "sweeps to higher frequency at a fixed damper-velocity amplitude (the mount's share grows with frequency, the other's does not)",
             }],
+            trades_with_delay: &["mount.damping"],
             ..Screening::linear(&[Rig::SuspensionBench], 0.2)
         }),
     };
