@@ -195,6 +195,11 @@ pub struct FlatParam {
     pub meta: Meta,
 }
 
+/// The flattened parameter `key` of `p` (None when it has none of that name).
+pub fn find_flat<P: Params + Clone>(p: &P, key: &str) -> Option<FlatParam> {
+    flatten(&mut p.clone()).into_iter().find(|f| f.key == key)
+}
+
 /// Every real and flag (as 0/1) and every table element (`key[i]`, 1-based as FMI arrays are), in tree order.
 pub fn flatten(p: &mut dyn Params) -> Vec<FlatParam> {
     struct F {

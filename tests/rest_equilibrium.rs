@@ -46,12 +46,17 @@ fn parked(v: &Vehicle, duration: f64) -> (f64, f64) {
     (worst, moved)
 }
 
-#[test]
-fn the_default_car_parked_for_an_hour_keeps_its_loads_and_its_place() {
-    let (worst, moved) = parked(&Vehicle::default_car(), 3600.0);
-    println!("default car parked 3600 s: loads within {worst:.2e} N of t = 0, moved {moved:.2e} m");
+/// Parks `v` for `duration` seconds: its loads stay within 0.5 N of t = 0 and it moves less than a millimetre.
+fn assert_stays_parked(what: &str, v: &Vehicle, duration: f64) {
+    let (worst, moved) = parked(v, duration);
+    println!("{what} parked {duration} s: loads within {worst:.2e} N of t = 0, moved {moved:.2e} m");
     assert!(worst < 0.5, "a wheel load changed by {worst} N");
     assert!(moved < 1e-3, "the car moved {moved} m");
+}
+
+#[test]
+fn the_default_car_parked_for_an_hour_keeps_its_loads_and_its_place() {
+    assert_stays_parked("default car", &Vehicle::default_car(), 3600.0);
 }
 
 #[test]
@@ -61,19 +66,13 @@ fn the_chrono_sedan_parked_keeps_its_loads_and_its_place() {
     std::fs::copy(data.join("chrono_sedan/sedan.toml"), dir.join("sedan.toml")).unwrap();
     std::fs::copy(data.join("tir/Sedan_Pac02Tire.tir"), dir.join("Sedan_Pac02Tire.tir")).unwrap();
     let v = Vehicle::load(&dir.join("sedan.toml")).unwrap();
-    let (worst, moved) = parked(&v, 600.0);
-    println!("Chrono Sedan parked 600 s: loads within {worst:.2e} N of t = 0, moved {moved:.2e} m");
-    assert!(worst < 0.5, "a wheel load changed by {worst} N");
-    assert!(moved < 1e-3, "the car moved {moved} m");
+    assert_stays_parked("Chrono Sedan", &v, 600.0);
 }
 
 #[test]
 fn a_car_with_the_ring_carcass_and_strut_friction_parked_keeps_its_loads() {
     let v = vehicle_with(&["effects.carcass.enabled=true", "effects.strut_friction.enabled=true"]);
-    let (worst, moved) = parked(&v, 60.0);
-    println!("ring carcass and strut friction parked 60 s: loads within {worst:.2e} N, moved {moved:.2e} m");
-    assert!(worst < 0.5, "a wheel load changed by {worst} N");
-    assert!(moved < 1e-3, "the car moved {moved} m");
+    assert_stays_parked("ring carcass and strut friction", &v, 60.0);
 }
 
 #[test]

@@ -258,7 +258,7 @@ fn apply(v: &mut Vehicle, assignments: &[(String, f64)]) -> Result<(), AnalysisE
 }
 
 fn flat_value(v: &mut Vehicle, key: &str) -> Result<(f64, params::Meta), ParamError> {
-    params::flatten(&mut v.params).into_iter().find(|p| p.key == key).map(|p| (p.value, p.meta)).ok_or_else(|| ParamError::Unknown(key.to_string()))
+    params::find_flat(&v.params, key).map(|p| (p.value, p.meta)).ok_or_else(|| ParamError::Unknown(key.to_string()))
 }
 
 /// Runs the stages in order from `base`; see the module doc.

@@ -190,16 +190,14 @@ pub struct Sensors {
 fn delay_caveats(winner: Option<&str>, delays: &[ChannelDelay], v: &crate::model::vehicle::Vehicle) -> Vec<String> {
     let Some(d) = winner.and_then(crate::model::effects::descriptor).filter(|_| !delays.is_empty()) else { return Vec::new() };
     let Some(s) = d.screening else { return Vec::new() };
-    let mut p = v.params.clone();
-    let flat = crate::params::flatten(&mut p);
     s.trades_with_delay
         .iter()
         .filter_map(|key| {
             let key = format!("effects.{}.{key}", d.name);
-            let f = flat.iter().find(|f| f.key == key)?;
+            let f = crate::params::find_flat(&v.params, &key)?;
+            let (value, unit) = (f.value, f.meta.unit);
             Some(format!(
-                "the delay is estimated with {key} held at the vehicle's {} {} (not scanned: the two trade; a delay known from another channel, or the value from a test of the part, separates them)",
-                f.value, f.meta.unit
+                "the delay is estimated with {key} held at the vehicle's {value} {unit} (not scanned: the two trade; a delay known from another channel, or the value from a test of the part, separates them)"
             ))
         })
         .collect()

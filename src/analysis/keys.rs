@@ -9,9 +9,7 @@ use crate::params;
 /// Start value and bounds of a parameter by key (its table's physical bounds); the start is moved strictly
 /// inside the bounds, as the transformed LM needs.
 pub fn free_by_key(v: &Vehicle, key: &str) -> Result<FreeParam, AnalysisError> {
-    let mut p = v.params.clone();
-    let flat = params::flatten(&mut p);
-    let f = flat.iter().find(|f| f.key == key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
+    let f = params::find_flat(&v.params, key).ok_or_else(|| format!("--free {key}: no such parameter (see `wheelload params`)"))?;
     let p = FreeParam::new(key, f.value, f.meta.min, f.meta.max);
     Ok(FreeParam { start: p.inside(f.value), ..p })
 }

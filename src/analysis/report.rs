@@ -69,7 +69,7 @@ impl Units<'_> {
         let in_record = |r: &Record| r.names.iter().position(|n| n == name).map(|i| r.units[i].clone()).filter(|u| !u.is_empty());
         let ports = || {
             self.ports.get_or_init(|| match VehicleModel::new(&self.e.vehicle, SteeringInput::Angle) {
-                Ok(model) => Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports(),
+                Ok(model) => Simulation::at_design(model, Box::new(FlatRoad), 0.0).output_ports(),
                 Err(_) => Vec::new(),
             })
         };

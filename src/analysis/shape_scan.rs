@@ -51,8 +51,7 @@ pub fn axes(v: &Vehicle, d: &Descriptor) -> Result<Vec<ShapeAxis>, AnalysisError
 }
 
 fn v_value(v: &Vehicle, key: &str) -> Result<f64, AnalysisError> {
-    let mut p = v.params.clone();
-    Ok(crate::params::flatten(&mut p).into_iter().find(|f| f.key == key).map(|f| f.value).ok_or_else(|| format!("no parameter {key}"))?)
+    Ok(crate::params::find_flat(&v.params, key).map(|f| f.value).ok_or_else(|| format!("no parameter {key}"))?)
 }
 
 /// The outcome of a scan: the best shape and how many distinct shapes were tried.

@@ -69,7 +69,7 @@ pub struct VehicleFmu {
 
 fn output_ports(vehicle: &Vehicle) -> Result<Vec<Port>, RuntimeError> {
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
-    Ok(Simulation::new(model, Box::new(FlatRoad), 0.0).output_ports())
+    Ok(Simulation::at_design(model, Box::new(FlatRoad), 0.0).output_ports())
 }
 
 pub(crate) fn param_var(f: &FlatParam, is_flag: bool) -> Variable {

@@ -55,8 +55,8 @@ const PER_KN: f64 = 1e-3;
 #[derive(Debug, Clone, Copy)]
 enum Unknown {
     /// A state variable, the derivative that must vanish at `accel` (its acceleration, or its own rate for a
-    /// first-order state).
-    State { at: usize, accel: usize },
+    /// first-order state), and its largest move per Newton step.
+    State { at: usize, accel: usize, max_move: f64 },
     /// A small rotation of the body about its own x (roll) or y (pitch) axis.
     Tilt { axis: usize },
     /// A held tyre force (`Discrete::held[corner][k]`, in kN).
@@ -76,11 +76,9 @@ impl Unknown {
 
     fn max_move(self) -> f64 {
         match self {
-            Unknown::State { at, .. } if (layout::CORNER0..layout::STEER).contains(&at) && (at - layout::CORNER0) % layout::PER_CORNER == layout::SPIN => {
-                MAX_SPIN_MOVE
-            }
+            Unknown::State { max_move, .. } => max_move,
             Unknown::Held { .. } => MAX_HELD_MOVE,
-            _ => MAX_MOVE,
+            Unknown::Tilt { .. } => MAX_MOVE,
         }
     }
 
@@ -106,19 +104,22 @@ impl Unknown {
 
 fn unknowns(model: &VehicleModel, rolling: bool) -> Vec<Unknown> {
     use layout::*;
-    let mut u = vec![Unknown::State { at: POS + 2, accel: VEL + 2 }, Unknown::Tilt { axis: 0 }, Unknown::Tilt { axis: 1 }];
-    u.extend((0..4).map(|i| Unknown::State { at: corner(i, TRAVEL), accel: corner(i, TRAVEL_RATE) }));
+    let position = |at: usize, accel: usize| Unknown::State { at, accel, max_move: MAX_MOVE };
+    let mut u = vec![position(POS + 2, VEL + 2), Unknown::Tilt { axis: 0 }, Unknown::Tilt { axis: 1 }];
+    u.extend((0..4).map(|i| position(corner(i, TRAVEL), corner(i, TRAVEL_RATE))));
     if rolling {
         for i in 0..4 {
-            u.extend([SPIN, RELAX_U, RELAX_V].map(|k| Unknown::State { at: corner(i, k), accel: corner(i, k) }));
+            let spin = corner(i, SPIN);
+            u.push(Unknown::State { at: spin, accel: spin, max_move: MAX_SPIN_MOVE });
+            u.extend([RELAX_U, RELAX_V].map(|k| position(corner(i, k), corner(i, k))));
         }
     }
-    u.push(Unknown::State { at: RACK, accel: RACK_RATE });
+    u.push(position(RACK, RACK_RATE));
     if model.steering_input == SteeringInput::Torque {
-        u.push(Unknown::State { at: SW_ANGLE, accel: SW_RATE });
+        u.push(position(SW_ANGLE, SW_RATE));
     }
     for i in (0..4).filter(|&i| !model.rings[i].is_rigid()) {
-        u.extend((0..6).map(|k| Unknown::State { at: ring(i, k), accel: ring(i, k + 6) }));
+        u.extend((0..6).map(|k| position(ring(i, k), ring(i, k + 6))));
     }
     u.extend((0..4).flat_map(|corner| (0..3).map(move |k| Unknown::Held { corner, k })));
     u
