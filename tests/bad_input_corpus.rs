@@ -3,6 +3,7 @@
 //! non-zero, its error names the corpus file and the field or line, it leaves no output (nor a temporary file)
 //! behind, and the input is byte for byte as it was.
 
+#[path = "common/cli.rs"]
 mod common_cli;
 use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};

@@ -2,6 +2,7 @@
 //! src/sim/assembly.rs): off = amplitude 0 bit for bit, stable on every built-in manoeuvre at 1 ms, and on the
 //! short cleat it changes the peak wheel-centre loads (the 40–80 Hz ring modes reach the wheel centre).
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use std::path::Path;

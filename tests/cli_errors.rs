@@ -1,11 +1,12 @@
 //! Bad input to the CLI: a clear message naming the file and field, a non-zero exit, no output file.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::{scratch_in, wheelload};
+use common_cli::{scratch_in, wheelload, Scratch};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("cli", name)
 }
 

@@ -2,12 +2,13 @@
 //! each case of the corpus below is run through the binary, and must exit non-zero with an error naming the
 //! output, leave every input byte for byte as it was, and leave no output (nor a temporary file) behind.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::{scratch_in, wheelload};
+use common_cli::{scratch_in, wheelload, Scratch};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("outputs", name)
 }
 

@@ -2,13 +2,14 @@
 //! writes a vehicle file that, compared again, has the lower error; `report` writes one self-contained page;
 //! bad `--add`/`--free` are named and write nothing.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::{scratch_in, wheelload};
+use common_cli::{scratch_in, wheelload, Scratch};
 use std::path::PathBuf;
 use wheelload::analysis::synthetic::BenchData;
 use wheelload::model::vehicle::Vehicle;
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("loop", name)
 }
 

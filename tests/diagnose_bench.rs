@@ -10,6 +10,9 @@ use wheelload::analysis::diagnose::{diagnose, diagnose_reporting, report, Diagno
 use wheelload::analysis::experiment;
 use wheelload::analysis::synthetic::{BenchData, DRIFT};
 use wheelload::model::vehicle::Vehicle;
+#[path = "common/scratch.rs"]
+mod scratch;
+use scratch::Scratch;
 
 const NOISE: f64 = 0.01;
 
@@ -152,8 +155,7 @@ fn adding_the_hidden_effect_brings_the_error_to_the_noise_floor() {
 #[test]
 fn a_drift_twice_the_noise_neither_hides_the_friction_nor_fakes_an_effect() {
     let drift = 0.02; // 2 % of the force range over the record
-    let d = std::env::temp_dir().join(format!("wheelload_diagnose_drift_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
+    let d = Scratch::new("diagnose-drift");
     let data = BenchData { hidden: &["effects.strut_friction.enabled=true"], noise: NOISE, seed: 31, drift, ..BenchData::default() };
     let e = experiment::load(&data.write(&Vehicle::default_car(), &d).unwrap()).unwrap();
     let dg = diagnose(&e).unwrap();
@@ -168,8 +170,7 @@ fn a_drift_twice_the_noise_neither_hides_the_friction_nor_fakes_an_effect() {
 
 #[test]
 fn two_hidden_effects_are_found_one_after_the_other() {
-    let d = std::env::temp_dir().join(format!("wheelload_diagnose_pair_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
+    let d = Scratch::new("diagnose-pair");
     let hidden = ["effects.strut_friction.enabled=true", "effects.bump_stop.enabled=true"];
     let data = BenchData { hidden: &hidden, noise: NOISE, seed: 51, ..BenchData::default() };
     let exp = data.write(&Vehicle::default_car(), &d).unwrap();
@@ -211,5 +212,4 @@ fn two_hidden_effects_are_found_one_after_the_other() {
     let clearance = fit2.names.iter().position(|n| n == "effects.bump_stop.stop.jounce_clearance").map(|i| fit2.values[i]);
     assert!(clearance.is_some_and(|c| (c - 0.06).abs() < 5e-4), "{clearance:?}");
     assert_eq!(third.verdict, "no missing effect found", "{}", report(&third));
-    let _ = std::fs::remove_dir_all(&d);
 }

@@ -3,6 +3,7 @@
 //! hysteresis (or nothing), bounce strokes with minor loops, white noise of 1 % and a slow drift of 0.5 % of each
 //! channel's range on toe, camber, wheel-centre lateral and longitudinal position. The hysteresis must be named and confirmed, its refit must at least halve
 //! the error and end at the noise floor with the loop scale near the truth (1); the control finds nothing.
+#[path = "common/diagnosis.rs"]
 mod common_diagnosis;
 use common_diagnosis::*;
 use wheelload::analysis::add_effect::fit_with_effect;

@@ -6,6 +6,7 @@
 //! not named as an effect; a hidden effect must be named and its refit end within 1.5x the noise floor.
 //! Seeds 101–105 were used while building the diagnosis; 201–203 (`held_out_seeds`) were run only once it was
 //! done, and their outcome was not tuned for.
+#[path = "common/independent_bench.rs"]
 mod common_independent_bench;
 
 use common_independent_bench::{Bench, Drift, Hidden, DAMPER_V};

@@ -4,6 +4,7 @@
 //! weave against the rig's rack spring; white noise of 1 % and a slow drift of 0.5 % of the range on
 //! steering-wheel torque and rack travel. The hidden effect must be named and confirmed and its refit must at
 //! least halve the error and end within 1.5x the floor of noise and drift; the control finds nothing.
+#[path = "common/diagnosis.rs"]
 mod common_diagnosis;
 use common_diagnosis::*;
 use wheelload::analysis::add_effect::fit_with_effect;

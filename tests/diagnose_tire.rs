@@ -5,6 +5,7 @@
 //! of the range on the wheel-centre Fz. On the flat-track, the load-dependent relaxation. The carcass must be named and confirmed, its
 //! refit must halve the error to the noise floor with the ring fraction near the truth (1); the control finds
 //! nothing.
+#[path = "common/diagnosis.rs"]
 mod common_diagnosis;
 use common_diagnosis::*;
 use wheelload::analysis::add_effect::fit_with_effect;

@@ -5,6 +5,7 @@
 //! compared on yaw rate, lateral acceleration, steering-wheel torque and front wheel loads; driven by the
 //! recorded steering-wheel angle and drive/brake torques. The hidden effect must rank first and its refit
 //! must end at the noise floor; with no hidden effect nothing is found.
+#[path = "common/diagnosis.rs"]
 mod common_diagnosis;
 use common_diagnosis::{floor, generated, NOISE};
 use wheelload::analysis::diagnose::{diagnose, report, Diagnosis};

@@ -1,5 +1,6 @@
 //! Effects: residual signatures against closed-form results, amplitude zero = switched off, stability.
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use std::path::Path;

@@ -1,6 +1,7 @@
 //! `fit EXPERIMENT --staged` (`analysis::staging`): the thesis's separation of static and dynamic parameters on
 //! generated rig records (seeded, two base mismatches, 1 % noise, 0.5 % drift): the static parameters come from
 //! the record's quasi-static part alone, the dynamic ones after with those held, and both land on the truth.
+#[path = "common/diagnosis.rs"]
 mod common_diagnosis;
 use common_diagnosis::*;
 use wheelload::analysis::add_effect::{fit_staged, report, AddedFit};

@@ -5,6 +5,7 @@
 //! relative change where a negligible coupling and amplified rounding cannot be told apart; and the listing is not
 //! "everything" (the point of declaring it: a master can order the split system's members).
 
+#[path = "common/cli.rs"]
 mod common_cli;
 use common_cli::scratch_in;
 use fmi::fmi2::import::Fmi2Import;
@@ -87,7 +88,7 @@ fn moved(
     off_start: Option<&dyn Fn(f64, f64) -> f64>,
     drive: impl Fn(&mut InstanceCS, &dyn Fn(&str) -> u32, f64),
 ) -> Vec<BTreeMap<usize, f64>> {
-    let import: &'static Fmi2Import = Box::leak(Box::new(fmi::import::from_path(fmu).unwrap()));
+    let import: Fmi2Import = fmi::import::from_path(fmu).unwrap();
     let md = import.model_description();
     let vars: Vec<_> = md.get_model_variables().collect();
     let vr = |n: &str| md.model_variable_by_name(n).unwrap_or_else(|_| panic!("{n}")).value_reference;

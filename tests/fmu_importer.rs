@@ -1,8 +1,9 @@
 //! The full-vehicle FMU through the Rust `fmi` crate as importer: it runs the same manoeuvre as the native
 //! simulation and matches it, and refuses misuse with error statuses.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::scratch_in;
+use common_cli::{scratch_in, Scratch};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance, FmiStatus};
@@ -21,7 +22,7 @@ fn export(dir: &Path) -> PathBuf {
     out
 }
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("importer", name)
 }
 

@@ -8,6 +8,7 @@
 //! lacks bcryptprimitives.dll (Windows 10 has it; Rust's standard library imports its ProcessPrng), so the test puts
 //! a stub of it beside the master (`tests/fmu/bcryptprimitives.c`).
 
+#[path = "common/cli.rs"]
 mod common_cli;
 use common_cli::{scratch_in, wheelload};
 use std::path::{Path, PathBuf};

@@ -5,6 +5,7 @@
 //! anti-lift in braking — and the dive shrinks by the anti-dive share of Gillespie's closed form.
 //! The slopes here come from the curve parameters, not from the model's pose code; the forces from the outputs.
 
+#[path = "common/sim.rs"]
 mod common_sim;
 
 use common_sim::{flat_sim, hold, vehicle_with, Snapshot};

@@ -4,6 +4,7 @@
 //! and the metrics printed are those of the record read back. The metrics computed while running equal those of
 //! the whole record for every kind of metric, so no channel a metric reads is left out of what it keeps.
 
+#[path = "common/cli.rs"]
 mod common_cli;
 use common_cli::{scratch_in, wheelload};
 use std::path::Path;

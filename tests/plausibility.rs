@@ -2,11 +2,12 @@
 //! before it runs, with the load the lever rule gives; a run that breaks down stops with the quantity, the time and
 //! the cause; where the cause is the step, the step it advises runs.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::{scratch_in, wheelload};
-use std::path::{Path, PathBuf};
+use common_cli::{scratch_in, wheelload, Scratch};
+use std::path::Path;
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("plausibility", name)
 }
 

@@ -3,14 +3,15 @@
 //! drawn strokes, its legend sits below the plotting area (clear of the data), the residual maps have their
 //! colour bars, the residual tests have both correlation charts per channel, and the page raised no error.
 
+#[path = "common/cli.rs"]
 mod common_cli;
-use common_cli::{scratch_in, wheelload};
+use common_cli::{scratch_in, wheelload, Scratch};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use wheelload::analysis::synthetic::BenchData;
 use wheelload::model::vehicle::Vehicle;
 
-fn scratch(name: &str) -> PathBuf {
+fn scratch(name: &str) -> Scratch {
     scratch_in("browser", name)
 }
 

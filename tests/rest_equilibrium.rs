@@ -3,7 +3,9 @@
 //! rolling, the loads start steady. Checked on the default car and on a vehicle file translated from Project
 //! Chrono's Sedan (../shared/data/chrono_sedan, written by others, held out of the solver's tuning).
 
+#[path = "common/cli.rs"]
 mod common_cli;
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::model::vehicle::Vehicle;

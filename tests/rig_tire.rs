@@ -2,6 +2,7 @@
 //! tyre file, the load-unload loop width against the ring's Dahl hysteresis (closed form), and the split of
 //! the pad displacement into carcass and contact deflection.
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::model::corner::Corner;

@@ -2,6 +2,7 @@
 //! cleat at 40 km/h the front wheel must feel the cleat earlier than the point contact does — the front cam's
 //! contour meets the cleat top d ≈ 0.10 m before its centre, which runs l_s ahead of the wheel centre — and with
 //! a lower, longer load peak (the enveloping filter of real tyres); on flat road nothing changes.
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::sim::maneuver;

@@ -16,11 +16,12 @@ use wheelload::sim::run::{run, RunOptions};
 use wheelload::sim::subsystem::master::{Master, Member};
 use wheelload::sim::subsystem::split_members;
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelload-split-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+#[path = "common/scratch.rs"]
+mod scratch;
+use scratch::Scratch;
+
+fn scratch(name: &str) -> Scratch {
+    Scratch::new(&format!("split-{name}"))
 }
 
 /// An imported FMU as a member of the master; records what it was given and what it gave.

@@ -6,6 +6,7 @@
 //!
 //! The references use only parameters and the tyre's own Magic Formula derivatives at the static loads.
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::model::corner::Corner;

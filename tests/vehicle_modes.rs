@@ -4,6 +4,7 @@
 //! (dynamic index 1), the K&C curves are purely vertical and damping is removed. The undamped two-mass
 //! quarter car m_s, m_u, k_w, k_t has ω² roots of m_s m_u ω⁴ − (m_s (k_w + k_t) + m_u k_w) ω² + k_w k_t = 0.
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::model::corner::Corner;

@@ -1,5 +1,6 @@
 //! Static equilibrium: wheel loads against the lever rule from the CG position (closed form).
 
+#[path = "common/sim.rs"]
 mod common_sim;
 use common_sim::*;
 use wheelload::sim::assembly::Inputs;

@@ -1,4 +1,4 @@
-//! Helpers shared by the vehicle tests (included with `mod common_sim;`).
+//! Helpers shared by the vehicle tests (included with `#[path = "common/sim.rs"] mod common_sim;`).
 #![allow(dead_code)]
 
 use wheelload::model::road::FlatRoad;

@@ -1,4 +1,4 @@
-//! Helpers shared by the diagnosis tests on generated records (included with `mod common_diagnosis;`).
+//! Helpers shared by the diagnosis tests on generated records (included with `#[path = "common/diagnosis.rs"] mod common_diagnosis;`).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};

@@ -1,6 +1,6 @@
-//! An independent suspension-bench record generator (included with `mod common_independent_bench;`), written from
-//! the equations and calling none of the model's code: the corner is fixed at the body and an actuator moves the
-//! wheel; the force at the wheel is the coil spring (k·MR²·z on a static load), the damper's F–v curve at MR·ż
+//! An independent suspension-bench record generator (included with
+//! `#[path = "common/independent_bench.rs"] mod common_independent_bench;`), written from the equations and
+//! calling none of the model's code: the corner is fixed at the body and an actuator moves the wheel; the force at the wheel is the coil spring (k·MR²·z on a static load), the damper's F–v curve at MR·ż
 //! (linear interpolation of the vehicle file's points), and optionally a hidden effect in formulations of its
 //! own: a Dahl friction with a Stribeck peak (the model uses LuGre), a top mount in series with the damper
 //! integrated by a bisection at every sub-step (the model solves it its own way), the same mount carrying the spring
