@@ -269,8 +269,7 @@ fn a_tyre_file_that_cannot_be_right_is_refused_naming_key_and_line() {
 #[test]
 fn a_constant_compared_channel_is_refused_by_every_command_that_reads_it() {
     // A dead force sensor: the travel moves, the force reads 100 N throughout.
-    let exp = bench_experiment("constant", "time,susp.FL.travel,bench.force", "", |_| 100.0);
-    let dir = exp.parent().unwrap().to_path_buf();
+    let (dir, exp) = bench_experiment("constant", "time,susp.FL.travel,bench.force", "", |_| 100.0);
     let out = dir.join("out");
     for args in [&["compare"][..], &["diagnose"], &["fit", "--add", "strut_friction", "--out"], &["report", "--out"]] {
         let mut cmd = wheelload();
@@ -302,8 +301,8 @@ fn a_bad_road_in_a_maneuver_file_is_named_with_the_file_once() {
 }
 
 /// A bench experiment of a sine travel z and the force `force(z)`, with `channels` text appended and the CSV's
-/// header lines `header` (a units row may follow the names).
-fn bench_experiment(name: &str, header: &str, channels: &str, force: impl Fn(f64) -> f64) -> PathBuf {
+/// header lines `header` (a units row may follow the names): its directory and the experiment file.
+fn bench_experiment(name: &str, header: &str, channels: &str, force: impl Fn(f64) -> f64) -> (Scratch, PathBuf) {
     let dir = scratch(name);
     let mut csv = format!("{header}\n");
     for k in 0..3000 {
@@ -317,7 +316,7 @@ fn bench_experiment(name: &str, header: &str, channels: &str, force: impl Fn(f64
         "rig = \"suspension_bench\"\nmeasurements = \"meas.csv\"\ncorner = \"FL\"\ndrive = [\"susp.FL.travel\"]\ncompare = [\"bench.force\"]\n{channels}"
     );
     std::fs::write(&exp, text).unwrap();
-    exp
+    (dir, exp)
 }
 
 /// A 30 kN/m spring's force.
@@ -333,13 +332,13 @@ fn a_unit_of_another_dimension_than_its_channel_is_refused_naming_both() {
         ("units_row", "time,susp.FL.travel,bench.force\ns,m,Nm", "", "units row, column 'bench.force'", "a moment"),
     ];
     for (name, header, channels, field, said) in cases {
-        let exp = bench_experiment(name, header, channels, spring);
+        let (_dir, exp) = bench_experiment(name, header, channels, spring);
         let o = wheelload().arg("compare").arg(&exp).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success() && err.contains(field) && err.contains(said), "{name}: {err}");
     }
     // The same units in their own dimension are converted: millimetres and kilonewtons from a units row.
-    let exp = bench_experiment("mm_kn", "time,susp.FL.travel,bench.force\ns,m,N", "[channels.\"susp.FL.travel\"]\nunit = \"mm\"\n", spring);
+    let (_dir, exp) = bench_experiment("mm_kn", "time,susp.FL.travel,bench.force\ns,m,N", "[channels.\"susp.FL.travel\"]\nunit = \"mm\"\n", spring);
     let o = wheelload().arg("compare").arg(&exp).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }

@@ -152,6 +152,11 @@ fn a_digressive_damper_is_named_with_its_knee() {
 fn preferred_curve(dg: &Diagnosis) -> Vec<(usize, f64, f64)> {
     let c = dg.free_curve.as_ref().filter(|c| c.preferred).unwrap_or_else(|| panic!("{}", report(dg)));
     assert!(dg.winner.is_none() && dg.unexplained.is_none() && dg.verdict.starts_with("the damper's curve is not"), "{}", report(dg));
+    curve_points(c)
+}
+
+/// A free curve's points by index (1-based) with σ.
+fn curve_points(c: &wheelload::analysis::free_curve::CurveFit) -> Vec<(usize, f64, f64)> {
     c.points
         .iter()
         .map(|p| {
@@ -162,14 +167,22 @@ fn preferred_curve(dg: &Diagnosis) -> Vec<(usize, f64, f64)> {
 }
 
 #[test]
-fn a_blow_off_on_a_table_point_is_read_as_the_table_it_makes() {
+fn a_blow_off_on_a_table_point_is_named_and_the_table_freed_point_by_point_agrees() {
     // Blow-off at 0.1 m/s, a velocity of the table: the generator's digressive curve is then the table with other
     // values beyond it, which the free curve fits exactly and the model's blow-off (a share of the table's rise
-    // cut) only nearly; the record supports the curve. Its points at the bench's velocities (0.1 and 0.3 m/s at
-    // the damper, both ways; the ±1 m/s points lie beyond the strokes) are the generator's forces within 2 %.
+    // cut) nearly. Both reach the noise floor; the curve takes less than 5 % of the noise's energy more, too
+    // little to prefer six points to one knee, so the blow-off is named at its knee. The curve's points at the
+    // bench's velocities (0.1 and 0.3 m/s at the damper, both ways; the ±1 m/s points lie beyond the strokes) are
+    // the generator's forces within 2 %.
     let b = Bench { hidden: Hidden::Digressive { knee: 0.1, slope_ratio: 0.1 }, seed: 105, ..Bench::default() };
     let dg = run("digressive_on_a_point", &b);
-    for (k, value, sigma) in preferred_curve(&dg).into_iter().filter(|(k, _, _)| DAMPER_V[k - 1].abs() < 0.5) {
+    assert_named(&dg, "damper_blow_off");
+    let (knee, sigma) = shape_of(&dg, "knee");
+    println!("knee {knee:.4} ± {sigma:.1e} m/s (truth 0.1)");
+    assert!((knee - 0.1).abs() < 0.005, "{}", report(&dg));
+    let c = dg.free_curve.as_ref().filter(|c| !c.preferred && c.against == "damper_blow_off").unwrap_or_else(|| panic!("{}", report(&dg)));
+    assert!(c.noise_share < 0.05, "{c:?}");
+    for (k, value, sigma) in curve_points(c).into_iter().filter(|(k, _, _)| DAMPER_V[k - 1].abs() < 0.5) {
         let truth = b.damper(DAMPER_V[k - 1]);
         println!("F({:+.1} m/s) = {value:.1} ± {sigma:.1} N (truth {truth:.1})", DAMPER_V[k - 1]);
         assert!((value - truth).abs() < 0.02 * truth.abs(), "point {k}: {value} against {truth}");

@@ -263,8 +263,13 @@ fn every_subsystem_fmu_declares_the_inputs_each_output_moves_with() {
         for share in [0.03, 0.08] {
             points.push(moved(&fmu, &[("fmu.initial_speed", 15.0)], Some(&|start: f64, nominal: f64| shifted(start, nominal, share)), |_, _, _| {}));
         }
-        // The front corners list the drive torque on the wheel-centre forces from a probe at standstill with the
-        // brake holding against a few newton metres (a stick-slip regime of the brake); these points miss it.
+        // Parked with the brake holding the drive torque: the brake's reaction, whatever the drive, passes to the
+        // wheel centre at once (random points rarely reach this regime; the export's probes do).
+        let xml = xml_of(&fmu);
+        if xml.contains("name=\"driver.drive_torque\"") && xml.contains("name=\"driver.brake_torque\"") {
+            let parked = [("fmu.initial_speed", 0.0), ("driver.drive_torque", 100.0), ("driver.brake_torque", 400.0)];
+            points.push(moved(&fmu, &parked, None, |_, _, _| {}));
+        }
         let (ni, no, pairs) = compare(&fmu, &points, 0.02);
         println!("{name}: {pairs} of {} input-output pairs have direct feedthrough", ni * no);
     }

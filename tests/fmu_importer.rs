@@ -69,7 +69,7 @@ fn importer_run_matches_the_native_simulation() {
 }
 
 #[test]
-fn the_fmu_parked_for_ten_minutes_keeps_the_loads_it_gave_in_initialization_mode() {
+fn the_fmu_parked_for_an_hour_keeps_the_loads_it_gave_in_initialization_mode() {
     let dir = scratch("parked");
     let fmu = export(&dir);
     let import: Fmi2Import = fmi::import::from_path(&fmu).unwrap();
@@ -81,16 +81,17 @@ fn the_fmu_parked_for_ten_minutes_keeps_the_loads_it_gave_in_initialization_mode
     let mut at_init = [0.0; 4];
     inst.get_real(&loads, &mut at_init).unwrap();
     FmiInstance::exit_initialization_mode(&mut inst).unwrap();
-    let (h, mut worst, mut moved) = (0.01, 0.0f64, 0.0f64);
+    // Communication steps of 50 ms (the FMU steps at its own 2.5 ms within them).
+    let (h, mut worst, mut moved) = (0.05, 0.0f64, 0.0f64);
     let (mut now, mut xy) = ([0.0; 4], [0.0; 2]);
-    for k in 0..60_000 {
+    for k in 0..72_000 {
         inst.do_step(k as f64 * h, h, true).unwrap();
         inst.get_real(&loads, &mut now).unwrap();
         inst.get_real(&position, &mut xy).unwrap();
         worst = now.iter().zip(&at_init).fold(worst, |w, (a, b)| w.max((a - b).abs()));
         moved = moved.max(xy[0].hypot(xy[1]));
     }
-    println!("FMU parked 600 s: wheel loads within {worst:.2e} N of Initialization Mode's {at_init:.1?}, moved {moved:.2e} m");
+    println!("FMU parked an hour: wheel loads within {worst:.2e} N of Initialization Mode's {at_init:.1?}, moved {moved:.2e} m");
     assert!(worst < 0.5, "a wheel load moved {worst} N from its value in Initialization Mode");
     assert!(moved < 1e-3, "the car moved {moved} m");
 }

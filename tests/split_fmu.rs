@@ -225,6 +225,25 @@ fn composed_split_matches_the_full_vehicle_within_one_percent_at_1ms() {
     }
 }
 
+/// The split system starts in the whole car's static equilibrium at rest (the export's `fmu.start_offset`), and
+/// stays in it: parked, with the explicit exchange at 1 ms, its loads stay within 0.5 N of their first values and
+/// the car does not creep.
+#[test]
+fn the_parked_split_vehicle_keeps_its_loads_and_its_place() {
+    let dir = scratch("parked");
+    export_all(&Vehicle::default_car(), None, &dir);
+    let (h, duration) = (0.001, 60.0);
+    let inputs = vec![[0.0; 3]; (duration / h) as usize + 1];
+    let (rows, master) = composed(&dir, 0.0, &inputs, h, false);
+    let worst = rows.iter().flat_map(|r| r.iter().zip(&rows[0]).map(|(a, b)| (a - b).abs())).fold(0.0f64, f64::max);
+    let fz: Vec<String> = load_names().iter().zip(&rows[0]).filter(|(n, _)| n.ends_with("Fz")).map(|(n, v)| format!("{n} {v:.2}")).collect();
+    let moved = ["body.x", "body.y"].map(|n| master.output(n).unwrap_or_else(|| panic!("{n}: not an output of the split")));
+    let moved = moved[0].hypot(moved[1]);
+    println!("split parked {duration} s: wheel loads within {worst:.2e} N of t = 0 ({}), moved {moved:.2e} m", fz.join(", "));
+    assert!(worst < 0.5, "a wheel load moved {worst} N");
+    assert!(moved < 1e-3, "the car moved {moved} m");
+}
+
 #[test]
 fn another_tyre_fmu_changes_the_loads_as_the_full_vehicle_with_that_tyre() {
     // The same car with 30 % less cornering stiffness (LKY) and 10 % less lateral friction (LMUY).

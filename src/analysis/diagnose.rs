@@ -696,6 +696,10 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         let sse1 = dot(r1, r1);
         let evidence = free_curve::evidence(effective_samples(r1), sse1, refitted.delta_p, sse_other, dp_other);
         let nf = n as f64;
+        // As for a drift shape or a residual at the floor (`drift::WORTH`): a curve that takes less than 5 % of
+        // the noise's energy beyond what it is weighed against is within what an imperfect drift estimate leaves
+        // (a random-walk zero gave evidence 10+ for 3 % on a control); the simpler explanation stands.
+        let noise_share = (sse_other - sse1) / (nf * unexplained::noise_std(r1).powi(2)).max(1e-300);
         let c = CurveFit {
             table: curve.table.clone(),
             points: refitted.points,
@@ -704,7 +708,8 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
             delta_bic: nf * (sse1.max(1e-300) / sse0.max(1e-300)).ln() + refitted.delta_p as f64 * nf.ln(),
             against: against.to_string(),
             evidence,
-            preferred: evidence >= 10.0,
+            noise_share,
+            preferred: evidence >= 10.0 && noise_share >= drift::WORTH,
         };
         if !c.preferred {
             return Ok(Some((c, None)));
@@ -887,7 +892,16 @@ pub fn osr(pb: &Problem) -> Result<Diagnosis, AnalysisError> {
         }
         let mut cands = cands;
         if let Some((c, _)) = &curve {
-            cands[0].flags.push(format!("fits better than {} point by point (evidence {:.1} for the curve)", c.table, c.evidence));
+            cands[0].flags.push(if c.evidence >= 10.0 {
+                format!(
+                    "{} point by point fits closer (evidence {:.1}) but takes {:.1} % of the noise's energy more: too little to prefer it",
+                    c.table,
+                    c.evidence,
+                    100.0 * c.noise_share
+                )
+            } else {
+                format!("fits better than {} point by point (evidence {:.1} for the curve)", c.table, c.evidence)
+            });
         }
         let (verdict, unexplained) = if unexplained::explained(&r1) {
             let mut verdict =
@@ -1041,7 +1055,13 @@ pub fn report(d: &Diagnosis) -> String {
             c.delta_bic,
             c.evidence,
             c.against,
-            if c.preferred { "preferred" } else { "not preferred" },
+            if c.preferred {
+                "preferred".to_string()
+            } else if c.evidence >= 10.0 {
+                format!("not preferred: {:.1} % of the noise's energy more", 100.0 * c.noise_share)
+            } else {
+                "not preferred".to_string()
+            },
             points.join(", ")
         ));
     }

@@ -42,7 +42,10 @@ pub struct CurveFit {
     /// Evidence for the curve against it: the difference of their BICs counted with the effective samples of
     /// the curve's residual (positive: the curve fits better by more than its extra parameters cost).
     pub evidence: f64,
-    /// Evidence of 10 or more: the record supports the curve rather than `against`.
+    /// The energy the curve's residual has less than `against`'s, as a share of the noise's energy.
+    pub noise_share: f64,
+    /// Evidence of 10 or more, and at least 5 % of the noise's energy taken beyond `against` (`drift::WORTH`): the
+    /// record supports the curve rather than `against`.
     pub preferred: bool,
 }
 
