@@ -6,6 +6,7 @@
 //! - [`rig`]: the kinds of experiment (test rigs and the vehicle), shared by the effect descriptors and the analysis.
 //! - [`model`]: the physics components (body, suspension, tire, steering, driveline, road).
 //! - [`sim`]: assembly of the full vehicle, the integrator, manoeuvres and drivers, recording.
+//! - [`sweep`]: design-of-experiment and durability sweeps over many runs.
 //! - [`output`]: which paths an output may replace.
 // `!(x > 0.0)` is how this crate rejects NaN together with the out-of-range values; `partial_cmp` spelled out
 // would hide that intent, not show it.
@@ -27,3 +28,4 @@ pub mod ports;
 pub mod progress;
 pub mod rig;
 pub mod sim;
+pub mod sweep;

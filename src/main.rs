@@ -199,6 +199,31 @@ enum Command {
         #[arg(long)]
         json: Option<PathBuf>,
     },
+    /// Run a design of experiments: manoeuvres x factors (vehicle parameters, effect switches, manoeuvre keys),
+    /// one row of wheel-load peaks, RMS and pseudo-damage per run in DIR/runs.csv.
+    Sweep {
+        /// The sweep spec (TOML); `wheelload sweep --example` prints a documented one.
+        #[arg(required_unless_present = "example")]
+        spec: Option<PathBuf>,
+        /// Output directory (new or empty; with --resume, the sweep's own).
+        #[arg(long, required_unless_present = "example")]
+        out: Option<PathBuf>,
+        /// Runs at once (default: every core).
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Continue the sweep in --out: its finished runs are kept, the rest run.
+        #[arg(long)]
+        resume: bool,
+        /// Also write every run as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Print a documented example spec on the embedded default, to copy and change.
+        #[arg(long, conflicts_with_all = ["spec", "out", "workers", "resume", "json"])]
+        example: bool,
+    },
     /// List the physical effects (the thesis's key-link models) with their keys and residual signatures.
     Effects,
     /// List the built-in manoeuvres, or print one as a file to copy.
@@ -237,6 +262,7 @@ fn paths(c: &Command) -> (Vec<PathBuf>, Vec<PathBuf>, Vec<PathBuf>) {
         Command::Report { experiment, out, json, .. } => (vec![experiment.clone()], [vec![out.clone()], some(&[json])].concat(), vec![]),
         Command::Demo { out, json } => (vec![], some(&[json]), vec![out.clone()]),
         Command::Compare { experiment, json } | Command::Diagnose { experiment, json } => (vec![experiment.clone()], some(&[json]), vec![]),
+        Command::Sweep { spec, out, json, .. } => (some(&[spec]), some(&[json]), some(&[out])),
         Command::Effects | Command::Maneuvers { .. } => (vec![], vec![], vec![]),
     }
 }
@@ -323,6 +349,18 @@ fn main() -> ExitCode {
             out: &out,
         }),
         Command::Maneuvers { show } => cli::maneuvers(show.as_deref()),
+        Command::Sweep { example: true, .. } => {
+            print!("{}", cli::sweep::EXAMPLE);
+            Ok(())
+        }
+        Command::Sweep { spec, out, workers, resume, json, quiet, .. } => cli::sweep::run(&cli::sweep::Args {
+            spec: spec.as_deref().expect("required without --example"),
+            out: out.as_deref().expect("required without --example"),
+            workers,
+            resume,
+            json: json.as_deref(),
+            quiet,
+        }),
     };
     // Every output is committed together, or none is.
     let committed = wheelload::output::finish(result.is_ok());

@@ -41,7 +41,8 @@ pub fn wheel_load_channels(rec: &Record) -> Vec<String> {
         .collect()
 }
 
-fn stats(x: &[f64]) -> (f64, f64) {
+/// Peak |x| and RMS about the mean.
+pub fn peak_and_rms(x: &[f64]) -> (f64, f64) {
     let peak = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
     let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len().max(1) as f64).sqrt();
@@ -70,8 +71,8 @@ pub fn run_study(vehicle: &Vehicle, m: &Maneuver, base: &Path, effects: &[String
         for ch in &channels {
             let a = all_on.channel(ch).ok_or("channel")?;
             let b = rec.channel(ch).ok_or("channel")?;
-            let (pa, ra) = stats(&a);
-            let (pb, rb) = stats(&b);
+            let (pa, ra) = peak_and_rms(&a);
+            let (pb, rb) = peak_and_rms(&b);
             let da = rainflow::pseudo_damage(&a, basquin);
             let db = rainflow::pseudo_damage(&b, basquin);
             rows.push(Influence {

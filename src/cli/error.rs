@@ -11,6 +11,7 @@ use crate::sim::error::SimError;
 use crate::sim::maneuver::ManeuverError;
 use crate::sim::metrics::MetricsError;
 use crate::sim::record::RecordError;
+use crate::sweep::error::SweepError;
 use std::path::PathBuf;
 
 /// What a rig's input record lacks.
@@ -51,6 +52,8 @@ pub enum CliError {
     #[error(transparent)]
     Fmu(Box<FmuError>),
     #[error(transparent)]
+    Sweep(Box<SweepError>),
+    #[error(transparent)]
     Metrics(#[from] MetricsError),
     #[error("cannot write JSON")]
     Json(#[source] serde_json::Error),
@@ -85,7 +88,8 @@ crate::error::boxed_from!(
     Record(RecordError),
     Maneuver(ManeuverError),
     Tire(TireError),
-    Fmu(FmuError)
+    Fmu(FmuError),
+    Sweep(SweepError)
 );
 
 impl From<serde_json::Error> for CliError {

@@ -8,6 +8,7 @@ pub mod fit;
 pub mod rig;
 pub mod simulate;
 pub mod study;
+pub mod sweep;
 
 pub use error::CliError;
 
