@@ -206,11 +206,21 @@ enum Command {
         #[arg(required_unless_present = "example")]
         spec: Option<PathBuf>,
         /// Output directory (new or empty; with --resume, the sweep's own).
-        #[arg(long, required_unless_present = "example")]
+        #[arg(long, required_unless_present_any = ["example", "worker_run"])]
         out: Option<PathBuf>,
         /// Runs at once (default: every core).
-        #[arg(long)]
+        #[arg(long, conflicts_with = "dask")]
         workers: Option<usize>,
+        /// Run on a dask.distributed cluster at this scheduler address (tcp://host:8786); its workers read the
+        /// spec and the files it names at the same paths.
+        #[arg(long, value_name = "ADDRESS")]
+        dask: Option<String>,
+        /// The Python with dask.distributed, for --dask.
+        #[arg(long, default_value = "python3", requires = "dask")]
+        python: String,
+        /// Runs N,M,... of the spec alone, each row printed as a JSON line (what a cluster worker runs).
+        #[arg(long, hide = true, value_name = "N,M,...", conflicts_with_all = ["out", "resume", "json", "dask"])]
+        worker_run: Option<String>,
         /// Continue the sweep in --out: its finished runs are kept, the rest run.
         #[arg(long)]
         resume: bool,
@@ -221,7 +231,7 @@ enum Command {
         #[arg(long)]
         quiet: bool,
         /// Print a documented example spec on the embedded default, to copy and change.
-        #[arg(long, conflicts_with_all = ["spec", "out", "workers", "resume", "json"])]
+        #[arg(long, conflicts_with_all = ["spec", "out", "workers", "resume", "json", "dask", "worker_run"])]
         example: bool,
     },
     /// List the physical effects (the thesis's key-link models) with their keys and residual signatures.
@@ -353,10 +363,13 @@ fn main() -> ExitCode {
             print!("{}", cli::sweep::EXAMPLE);
             Ok(())
         }
-        Command::Sweep { spec, out, workers, resume, json, quiet, .. } => cli::sweep::run(&cli::sweep::Args {
+        Command::Sweep { spec, worker_run: Some(runs), .. } => cli::sweep::worker_run(spec.as_deref().expect("required without --example"), &runs),
+        Command::Sweep { spec, out, workers, dask, python, resume, json, quiet, .. } => cli::sweep::run(&cli::sweep::Args {
             spec: spec.as_deref().expect("required without --example"),
-            out: out.as_deref().expect("required without --example"),
+            out: out.as_deref().expect("required without --example or --worker-run"),
             workers,
+            dask: dask.as_deref(),
+            python: &python,
             resume,
             json: json.as_deref(),
             quiet,

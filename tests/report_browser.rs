@@ -1,7 +1,8 @@
 //! The report page in a real browser: headless Chromium (the Debian package `scripts/setup.sh` installs) lays the
 //! page out and a check appended to a copy of it reads back what was drawn: every figure's chart has a size and
 //! drawn strokes, its legend sits below the plotting area (clear of the data), the residual maps have their
-//! colour bars, the residual tests have both correlation charts per channel, and the page raised no error.
+//! colour bars, the residual tests have both correlation charts per channel, and the page raised no error; the sweep
+//! summary draws a dot per run in each scatter chart and the bars of each damage histogram.
 
 #[path = "common/cli.rs"]
 mod common_cli;
@@ -34,7 +35,10 @@ const CHECK: &str = r#"<script>
     const legend = f.querySelector('.legend');
     const below = legend ? legend.getBoundingClientRect().top >= box.bottom - 0.5 : false;
     const title = svg && svg.querySelector('text') ? svg.querySelector('text').textContent : '';
-    return { width: box.width, height: box.height, curves, stems, dashes, keys, legend_below: below, title: title.trim() };
+    // A scatter chart's dots, a histogram's bars (the chart's background is a rectangle too).
+    const dots = svg ? svg.querySelectorAll('circle').length : 0;
+    const rects = svg ? [...svg.querySelectorAll('rect')].filter(r => r.getBoundingClientRect().height > 0).length : 0;
+    return { width: box.width, height: box.height, curves, stems, dashes, keys, legend_below: below, title: title.trim(), dots, rects };
   });
   const bars = [...document.querySelectorAll('.colourbar .bar')].filter(b => b.getBoundingClientRect().width > 0).length;
   const out = document.createElement('pre');
@@ -115,5 +119,34 @@ fn every_figure_of_the_report_is_drawn_with_its_legend_below_it_and_the_page_has
     let ccf = figures.iter().find(|f| f["title"].as_str().unwrap().contains("cross-correlation")).unwrap();
     assert_eq!(ccf["stems"].as_u64().unwrap(), tests[0]["cross_correlation"]["lags"].as_array().unwrap().len() as u64, "{ccf}");
     assert!(m["bars"].as_u64().unwrap() >= 1, "residual maps without a colour bar");
+    assert!(m["errors"].as_array().unwrap().is_empty() && console.is_empty(), "page errors: {} {console:?}", m["errors"]);
+}
+
+#[test]
+fn every_figure_of_the_sweep_summary_is_drawn_and_the_page_has_no_errors() {
+    let d = scratch("sweep");
+    let spec = d.join("spec.toml");
+    std::fs::write(&spec, wheelload().args(["sweep", "--example"]).output().unwrap().stdout).unwrap();
+    let out = d.join("out");
+    let o = wheelload().arg("sweep").arg(&spec).arg("--out").arg(&out).arg("--quiet").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (m, console) = measure(&out.join("summary.html"));
+    let figures = m["figures"].as_array().unwrap();
+    // The example: 12 runs, 3 factors; each wheel's Fz peak and damage against each factor, and each wheel's
+    // damage histogram.
+    let scatters: Vec<_> = figures.iter().filter(|f| f["dots"].as_u64().unwrap() > 0).collect();
+    let histograms: Vec<_> = figures.iter().filter(|f| f["dots"].as_u64().unwrap() == 0).collect();
+    assert_eq!((scatters.len(), histograms.len()), (4 * 2 * 3, 4), "{m}");
+    for f in &scatters {
+        assert!(f["width"].as_f64().unwrap() > 100.0 && f["dots"].as_u64().unwrap() == 12, "a scatter chart with a dot per run: {f}");
+    }
+    for f in &histograms {
+        assert!(
+            f["width"].as_f64().unwrap() > 100.0 && f["rects"].as_u64().unwrap() >= 3 && f["title"].as_str().unwrap().ends_with("Fz.damage"),
+            "a histogram with its bars: {f}"
+        );
+    }
+    let page = std::fs::read_to_string(out.join("summary.html")).unwrap();
+    assert!(page.contains("<table class=ranking>") && page.contains("<td>wheel.FL.Fz.peak</td>"), "the ranking table");
     assert!(m["errors"].as_array().unwrap().is_empty() && console.is_empty(), "page errors: {} {console:?}", m["errors"]);
 }

@@ -1,5 +1,5 @@
 //! Inline SVG charts with plotters (no fonts, no network) for HTML pages: overlays of time histories, x–y loops,
-//! correlation functions with their bands. Each chart's legend is HTML under it, outside the plotting area, so it
+//! correlation functions with their bands, scatter charts and histograms. Each chart's legend is HTML under it, outside the plotting area, so it
 //! never hides the data.
 
 use crate::analysis::error::AnalysisError;
@@ -73,6 +73,78 @@ fn lines(title: &str, x_desc: &str, y_desc: &str, size: (u32, u32), curves: &[(&
     }
     let keys: Vec<(&str, RGBColor, bool)> = curves.iter().enumerate().map(|(k, c)| (c.0, COLOURS[k % COLOURS.len()], false)).collect();
     Ok(figure(&svg, &legend(&keys)))
+}
+
+/// An SVG scatter chart of y against x (a metric against a factor, one dot per run).
+pub fn scatter(title: &str, x_desc: &str, y_desc: &str, x: &[f64], y: &[f64]) -> Result<String, AnalysisError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (300, 240)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (x0, x1) = padded_range(x.iter().copied());
+        let (y0, y1) = padded_range(y.iter().copied());
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 13))
+            .margin(6)
+            .x_label_area_size(28)
+            .y_label_area_size(56)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(x_desc)
+            .y_desc(y_desc)
+            .x_labels(4)
+            .y_labels(5)
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        chart.draw_series(x.iter().zip(y).map(|(&a, &b)| Circle::new((a, b), 2, BLUE.filled()))).map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(figure(&svg, ""))
+}
+
+/// An SVG histogram of `values` in `bins` equal bins over their range (the count of runs in each).
+pub fn histogram(title: &str, x_desc: &str, values: &[f64], bins: usize) -> Result<String, AnalysisError> {
+    let bins = bins.max(1);
+    let (lo, hi) = padded_range(values.iter().copied());
+    let width = (hi - lo) / bins as f64;
+    let mut counts = vec![0usize; bins];
+    for v in values {
+        counts[(((v - lo) / width) as usize).min(bins - 1)] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.1;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (300, 240)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 13))
+            .margin(6)
+            .x_label_area_size(28)
+            .y_label_area_size(40)
+            .build_cartesian_2d(lo..hi, 0.0..top)
+            .map_err(|e| e.to_string())?;
+        chart.configure_mesh().x_desc(x_desc).y_desc("runs").x_labels(4).x_label_formatter(&|v| tick(*v)).draw().map_err(|e| e.to_string())?;
+        let bars = counts.iter().enumerate().map(|(k, &n)| {
+            let x = lo + k as f64 * width;
+            Rectangle::new([(x, 0.0), (x + width, n as f64)], BLUE.mix(0.5).filled())
+        });
+        chart.draw_series(bars).map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(figure(&svg, ""))
+}
+
+/// A tick label short enough for a small chart: plain between 0.01 and 1e5, else in scientific notation.
+fn tick(v: f64) -> String {
+    if v == 0.0 || (1e-2..1e5).contains(&v.abs()) {
+        format!("{v:.4}").trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.2e}")
+    }
 }
 
 /// A chart and its legend as one figure of the page.

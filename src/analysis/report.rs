@@ -18,7 +18,7 @@ use crate::sim::record::Record;
 use crate::sim::simulation::Simulation;
 use std::fmt::Write;
 
-pub(super) fn esc(s: &str) -> String {
+pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 

@@ -1,7 +1,7 @@
 //! `wheelload sweep`: a design of experiments over manoeuvres, vehicle parameters and manoeuvre keys.
 
 use super::CliError;
-use crate::sweep::{self, spec::Spec, Options};
+use crate::sweep::{self, dask::Cluster, spec::Spec, Engine, Options};
 use std::path::Path;
 
 /// The documented example spec on the embedded default (`wheelload sweep --example`).
@@ -11,6 +11,9 @@ pub struct Args<'a> {
     pub spec: &'a Path,
     pub out: &'a Path,
     pub workers: Option<usize>,
+    /// A dask.distributed scheduler's address, and the Python with Dask.
+    pub dask: Option<&'a str>,
+    pub python: &'a str,
     pub resume: bool,
     pub json: Option<&'a Path>,
     pub quiet: bool,
@@ -23,10 +26,20 @@ pub fn run(a: &Args) -> Result<(), CliError> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
+    // The workers of a cluster read the spec where this process does.
+    let at = std::fs::canonicalize(a.spec).map_err(CliError::file(a.spec))?;
+    let engine = match a.dask {
+        Some(address) => Engine::Dask { cluster: Cluster { address, python: a.python }, spec: &at },
+        None => Engine::Local { workers },
+    };
+    let on = match a.dask {
+        Some(address) => format!("on the Dask cluster at {address}"),
+        None => format!("on {workers} worker{}", if workers == 1 { "" } else { "s" }),
+    };
     let total = sweep::runs(&spec).len();
     let bar = if a.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
     bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs, {elapsed} elapsed, {eta} left  {msg}").expect("a valid template"));
-    let outcome = sweep::run(&spec, a.out, &Options { workers, resume: a.resume }, &|row, done, _| {
+    let outcome = sweep::run(&spec, a.out, &Options { engine, resume: a.resume }, &|row, done, _| {
         bar.set_position(done as u64);
         if row.status != "ok" {
             bar.println(format!("run {} ({}) failed: {}", row.run, row.maneuver, row.error));
@@ -35,10 +48,9 @@ pub fn run(a: &Args) -> Result<(), CliError> {
     bar.finish_and_clear();
     let failed = outcome.rows.iter().filter(|r| r.status != "ok").count();
     println!(
-        "{} runs ({} run now on {workers} worker{}, {} already done), {failed} failed: {}",
+        "{} runs ({} run now {on}, {} already done), {failed} failed: {}",
         outcome.rows.len(),
         outcome.ran,
-        if workers == 1 { "" } else { "s" },
         outcome.resumed,
         a.out.join("runs.csv").display()
     );
@@ -49,6 +61,19 @@ pub fn run(a: &Args) -> Result<(), CliError> {
             "runs": outcome.rows,
         }))?;
         crate::sim::record::write_atomic(j, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `--worker-run N,M,...`: those runs of the spec alone, each row as a JSON line on stdout (a cluster worker's
+/// task).
+pub fn worker_run(spec: &Path, runs: &str) -> Result<(), CliError> {
+    let spec = Spec::load(spec)?;
+    let indices: Vec<usize> =
+        runs.split(',').map(|r| r.trim().parse().map_err(|_| format!("--worker-run {runs}: not a list of run numbers"))).collect::<Result<_, _>>()?;
+    let all = sweep::runs(&spec);
+    for index in indices {
+        println!("{}", serde_json::to_string(&sweep::one_run(&spec, &all, index)?)?);
     }
     Ok(())
 }

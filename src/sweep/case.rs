@@ -88,7 +88,7 @@ fn run_inner(spec: &Spec, id: RunId, values: &[Level], history: Option<&Path>) -
     Ok(metrics.into_iter().map(|(n, v)| (n, v.is_finite().then_some(v))).collect())
 }
 
-fn json_of(l: &Level) -> serde_json::Value {
+pub fn json_of(l: &Level) -> serde_json::Value {
     match l {
         Level::Number(x) => serde_json::json!(x),
         Level::Text(s) => serde_json::json!(s),

@@ -10,6 +10,9 @@ pub enum SweepError {
     /// The output directory cannot take the sweep.
     #[error("{}: {msg}", dir.display())]
     Dir { dir: PathBuf, msg: String },
+    /// The cluster, or the driver that talks to it.
+    #[error("--dask {address}: {msg}")]
+    Cluster { address: String, msg: String },
     #[error("{}: {cause}", path.display())]
     Io { path: PathBuf, cause: std::io::Error },
 }

@@ -4,25 +4,36 @@
 //! written in run order, so the same spec gives the same table whatever the number of workers or their order.
 
 pub mod case;
+pub mod dask;
 pub mod design;
 pub mod error;
 pub mod factor;
+pub mod parquet;
 pub mod spec;
+pub mod summary;
 pub mod table;
 
 use case::{Row, RunId};
 use error::SweepError;
 use factor::Level;
 use spec::Spec;
+use std::collections::HashSet;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-pub struct Options {
-    /// Threads running at once (at least 1).
-    pub workers: usize,
+pub struct Options<'a> {
+    pub engine: Engine<'a>,
     /// Continue the sweep already in the output directory: its finished runs are kept, the rest run.
     pub resume: bool,
+}
+
+/// Where the runs run.
+pub enum Engine<'a> {
+    /// Threads of this process, at least 1.
+    Local { workers: usize },
+    /// A `dask.distributed` cluster; the workers read the spec at `spec` (absolute) and the files it names.
+    Dask { cluster: dask::Cluster<'a>, spec: &'a Path },
 }
 
 pub struct Outcome {
@@ -42,6 +53,9 @@ pub fn runs(spec: &Spec) -> Vec<(RunId, Vec<Level>)> {
 
 /// Runs what is not finished yet in `out`, `progress` told of every run as it ends, and writes `out/runs.csv`.
 pub fn run(spec: &Spec, out: &Path, opt: &Options, progress: &(dyn Fn(&Row, usize, usize) + Sync)) -> Result<Outcome, SweepError> {
+    if matches!(opt.engine, Engine::Dask { .. }) && spec.metrics.histories {
+        return Err(SweepError::spec(&spec.file, "metrics.histories: the time histories are written by local runs only (run without --dask)"));
+    }
     prepare(spec, out, opt.resume)?;
     let all = runs(spec);
     let finished: Vec<Row> =
@@ -50,36 +64,82 @@ pub fn run(spec: &Spec, out: &Path, opt: &Options, progress: &(dyn Fn(&Row, usiz
     if spec.metrics.histories {
         std::fs::create_dir_all(out.join("histories")).map_err(|cause| SweepError::Io { path: out.join("histories"), cause })?;
     }
-    let next = AtomicUsize::new(0);
-    let rows = Mutex::new(Vec::with_capacity(pending.len()));
-    let failure: Mutex<Option<SweepError>> = Mutex::new(None);
-    let workers = opt.workers.max(1).min(pending.len().max(1));
-    std::thread::scope(|s| {
-        for _ in 0..workers {
-            s.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                let Some((id, values)) = pending.get(k) else { break };
-                let history = spec.metrics.histories.then(|| out.join("histories").join(format!("run-{:06}.csv", id.index)));
-                let row = case::run(spec, *id, values, history.as_deref());
-                if let Err(e) = table::save_run(out, &row) {
-                    failure.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(e);
-                }
-                let mut done = rows.lock().unwrap_or_else(|p| p.into_inner());
-                done.push(row);
-                progress(done.last().expect("just pushed"), finished.len() + done.len(), all.len());
-            });
+    let rows: Mutex<(Vec<Row>, HashSet<usize>)> = Mutex::new((Vec::with_capacity(pending.len()), HashSet::new()));
+    // Kept at once, told, and counted once (a run a cluster reports twice is kept the first time).
+    let keep = |row: Row| -> Result<(), SweepError> {
+        let mut guard = rows.lock().unwrap_or_else(|p| p.into_inner());
+        let (done, seen) = &mut *guard;
+        if !seen.insert(row.run) {
+            return Ok(());
         }
-    });
-    if let Some(e) = failure.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(e);
+        table::save_run(out, &row)?;
+        done.push(row);
+        progress(done.last().expect("just pushed"), finished.len() + done.len(), all.len());
+        Ok(())
+    };
+    match &opt.engine {
+        Engine::Local { workers } => run_local(spec, out, &pending, *workers, &keep)?,
+        Engine::Dask { cluster, spec: at } => {
+            let indices: Vec<usize> = pending.iter().map(|(id, _)| id.index).collect();
+            dask::run(cluster, at, &indices, &mut |row| keep(complete(row, &all, spec)))?;
+        }
     }
-    let ran = rows.into_inner().unwrap_or_else(|p| p.into_inner());
+    let (ran, seen) = rows.into_inner().unwrap_or_else(|p| p.into_inner());
+    if let Some((id, _)) = pending.iter().find(|(id, _)| !seen.contains(&id.index)) {
+        return Err(SweepError::Dir { dir: out.to_path_buf(), msg: format!("run {} was not reported by the engine: --resume runs what is missing", id.index) });
+    }
     let (n_ran, resumed) = (ran.len(), finished.len());
     let mut rows: Vec<Row> = finished.into_iter().chain(ran).collect();
     rows.sort_by_key(|r| r.run);
     let keys: Vec<String> = spec.factors.iter().map(|f| f.key.clone()).collect();
     table::write_csv(&out.join("runs.csv"), &keys, &rows)?;
+    parquet::write(&out.join("runs.parquet"), &keys, &rows)?;
+    let page = summary::page(spec, &rows).map_err(|e| SweepError::Dir { dir: out.to_path_buf(), msg: format!("summary page: {e}") })?;
+    crate::output::write_with(&out.join("summary.html"), |f| std::io::Write::write_all(f, page.as_bytes()))
+        .map_err(|cause| SweepError::Io { path: out.join("summary.html"), cause })?;
     Ok(Outcome { rows, ran: n_ran, resumed })
+}
+
+/// Runs `pending` on `workers` threads of this process, each row to `keep` as it ends.
+fn run_local(
+    spec: &Spec,
+    out: &Path,
+    pending: &[&(RunId, Vec<Level>)],
+    workers: usize,
+    keep: &(dyn Fn(Row) -> Result<(), SweepError> + Sync),
+) -> Result<(), SweepError> {
+    let next = AtomicUsize::new(0);
+    let failure: Mutex<Option<SweepError>> = Mutex::new(None);
+    std::thread::scope(|s| {
+        for _ in 0..workers.max(1).min(pending.len().max(1)) {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some((id, values)) = pending.get(k) else { break };
+                let history = spec.metrics.histories.then(|| out.join("histories").join(format!("run-{:06}.csv", id.index)));
+                if let Err(e) = keep(case::run(spec, *id, values, history.as_deref())) {
+                    failure.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(e);
+                }
+            });
+        }
+    });
+    failure.into_inner().unwrap_or_else(|p| p.into_inner()).map_or(Ok(()), Err)
+}
+
+/// A row the cluster could not run, with the run's manoeuvre and values from the design.
+fn complete(mut row: Row, all: &[(RunId, Vec<Level>)], spec: &Spec) -> Row {
+    if let Some((id, values)) = all.get(row.run).filter(|_| row.maneuver.is_empty()) {
+        row.point = id.point;
+        row.maneuver = spec.maneuvers[id.maneuver].name.clone();
+        row.values = values.iter().map(case::json_of).collect();
+    }
+    row
+}
+
+/// The row of run `index` of `all` (the sweep's `runs`) alone, as a cluster worker's task: nothing written.
+pub fn one_run(spec: &Spec, all: &[(RunId, Vec<Level>)], index: usize) -> Result<Row, SweepError> {
+    let (id, values) =
+        all.get(index).ok_or_else(|| SweepError::spec(&spec.file, format!("--worker-run {index}: the sweep has runs 0 to {}", all.len().saturating_sub(1))))?;
+    Ok(case::run(spec, *id, values, None))
 }
 
 /// The output directory for `spec`: new or empty (the spec is copied in), or, with `resume`, holding this spec's

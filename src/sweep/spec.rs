@@ -41,6 +41,16 @@ pub enum Design {
     MonteCarlo { samples: usize, seed: u64 },
 }
 
+impl std::fmt::Display for Design {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Design::FullFactorial => f.write_str("full factorial"),
+            Design::LatinHypercube { samples, seed } => write!(f, "Latin hypercube of {samples} samples, seed {seed}"),
+            Design::MonteCarlo { samples, seed } => write!(f, "Monte Carlo of {samples} samples, seed {seed}"),
+        }
+    }
+}
+
 /// What is computed per run.
 #[derive(Debug, Clone, PartialEq, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
