@@ -202,3 +202,31 @@ fn the_example_spec_runs_as_printed() {
     assert_eq!(t.lines().count(), 13, "a header and twelve runs");
     assert!(!t.contains(",failed,"), "a run failed: {}", t.lines().find(|l| l.contains(",failed,")).unwrap_or(""));
 }
+
+#[test]
+fn a_saltelli_design_gives_the_static_load_to_the_mass_alone() {
+    // The static wheel load is the weight's share: the sprung mass sets it, the spring rate does not (closed
+    // form: first-order and total index 1 for the mass, 0 for the rate).
+    let d = scratch("saltelli");
+    let s = spec(
+        &d,
+        "[design]\nkind = \"saltelli\"\nsamples = 32\nseed = 3\n[factors.\"axle.front.spring.rate\"]\nuniform = [22000.0, 32000.0]\n\
+         [factors.\"body.mass\"]\nuniform = [1250.0, 1450.0]\n[factors.\"maneuver.duration\"]\nvalues = [1.5]\n",
+    );
+    let out = d.join("out");
+    let o = sweep(&s, &out, &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut r = csv::Reader::from_path(out.join("runs.csv")).unwrap();
+    let header = r.headers().unwrap().clone();
+    let (point, fz) = (header.iter().position(|h| h == "point").unwrap(), header.iter().position(|h| h == "bump.FL.Fz_static").unwrap());
+    let mut rows: Vec<(usize, f64)> = r.records().map(|rec| rec.unwrap()).map(|rec| (rec[point].parse().unwrap(), rec[fz].parse().unwrap())).collect();
+    rows.sort_by_key(|r| r.0);
+    assert_eq!(rows.len(), 32 * (3 + 2), "samples x (factors + 2) points");
+    let y: Vec<f64> = rows.iter().map(|r| r.1).collect();
+    let ix = wheelload::sweep::sobol::indices(3, &y).unwrap();
+    println!("static FL load: S {:?}, ST {:?}", ix.first, ix.total);
+    assert!(ix.first[1] > 0.9 && ix.total[1] > 0.9, "the mass: {ix:?}");
+    assert!(ix.first[0].abs() < 0.05 && ix.total[0] < 0.05, "the spring rate: {ix:?}");
+    let page = std::fs::read_to_string(out.join("summary.html")).unwrap();
+    assert!(page.contains("<table class=sobol>"), "the summary shows the indices");
+}

@@ -10,12 +10,33 @@ pub fn points(design: &Design, factors: &[Factor]) -> Vec<Vec<Level>> {
     match design {
         Design::FullFactorial => full_factorial(factors),
         Design::LatinHypercube { samples, seed } => from_probabilities(factors, &latin_hypercube(factors.len(), *samples, *seed)),
-        Design::MonteCarlo { samples, seed } => {
-            let mut rng = ChaCha8Rng::seed_from_u64(*seed);
-            let u: Vec<Vec<f64>> = (0..factors.len()).map(|_| (0..*samples).map(|_| rng.random::<f64>()).collect()).collect();
-            from_probabilities(factors, &u)
-        }
+        Design::MonteCarlo { samples, seed } => from_probabilities(factors, &uniform(factors.len(), *samples, *seed)),
+        Design::Saltelli { samples, seed } => from_probabilities(factors, &saltelli(factors.len(), *samples, *seed)),
     }
+}
+
+/// Per factor, `n` independent probabilities.
+fn uniform(factors: usize, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..factors).map(|_| (0..n).map(|_| rng.random::<f64>()).collect()).collect()
+}
+
+/// Saltelli's points for `k` factors from `n` base samples: the rows of A, then of B, then of each A_B^(i) (A with
+/// column i from B); `sobol::indices` reads them back in that order.
+fn saltelli(k: usize, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let both = uniform(k, 2 * n, seed);
+    let (a, b): (Vec<&[f64]>, Vec<&[f64]>) = both.iter().map(|col| col.split_at(n)).unzip();
+    (0..k)
+        .map(|j| {
+            let mut col = Vec::with_capacity(n * (k + 2));
+            col.extend_from_slice(a[j]);
+            col.extend_from_slice(b[j]);
+            for i in 0..k {
+                col.extend_from_slice(if i == j { b[j] } else { a[j] });
+            }
+            col
+        })
+        .collect()
 }
 
 /// Every combination of the levels, the first factor varying slowest (no factor: one point, the spec as is).

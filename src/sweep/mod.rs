@@ -9,6 +9,7 @@ pub mod design;
 pub mod error;
 pub mod factor;
 pub mod parquet;
+pub mod sobol;
 pub mod spec;
 pub mod summary;
 pub mod table;

@@ -39,6 +39,9 @@ pub enum Design {
     LatinHypercube { samples: usize, seed: u64 },
     /// `samples` independent draws.
     MonteCarlo { samples: usize, seed: u64 },
+    /// Saltelli's sampling for Sobol indices: two independent sets A and B of `samples` draws, and for each of the
+    /// k factors the set A with that factor's column from B; samples × (k + 2) points (Saltelli et al. 2010).
+    Saltelli { samples: usize, seed: u64 },
 }
 
 impl std::fmt::Display for Design {
@@ -47,6 +50,7 @@ impl std::fmt::Display for Design {
             Design::FullFactorial => f.write_str("full factorial"),
             Design::LatinHypercube { samples, seed } => write!(f, "Latin hypercube of {samples} samples, seed {seed}"),
             Design::MonteCarlo { samples, seed } => write!(f, "Monte Carlo of {samples} samples, seed {seed}"),
+            Design::Saltelli { samples, seed } => write!(f, "Saltelli sampling of {samples} base samples, seed {seed}"),
         }
     }
 }
@@ -150,11 +154,15 @@ impl Spec {
                 }
                 factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.levels().map_or(1, <[Level]>::len))).unwrap_or(usize::MAX)
             }
-            Design::LatinHypercube { samples, .. } | Design::MonteCarlo { samples, .. } => {
+            Design::LatinHypercube { samples, .. } | Design::MonteCarlo { samples, .. } | Design::Saltelli { samples, .. } => {
                 if *samples == 0 {
                     return Err(bad("design.samples: must be at least 1".into()));
                 }
-                *samples
+                if matches!(raw.design, Design::Saltelli { .. }) && factors.is_empty() {
+                    return Err(bad("design: Saltelli sampling needs at least one factor".into()));
+                }
+                let per_sample = if matches!(raw.design, Design::Saltelli { .. }) { factors.len() + 2 } else { 1 };
+                samples.saturating_mul(per_sample)
             }
         };
         if runs.saturating_mul(maneuvers.len()) > MAX_RUNS {

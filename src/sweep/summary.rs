@@ -6,7 +6,8 @@
 //! by their standard deviations: SRC_j = b_j σ_j / σ_y. With the factors drawn independently (a Latin hypercube,
 //! Monte Carlo, a full factorial), SRC_j² is the share of the metric's variance factor j explains linearly, and
 //! their sum is the fit's R² (Saltelli et al., Global Sensitivity Analysis: The Primer, 2008, §1.2.5); an R² well
-//! below 1 says the metric is not linear in the factors and the ranking is rough.
+//! below 1 says the metric is not linear in the factors and the ranking is rough. A Saltelli design adds the
+//! variance-based indices of every metric (`sobol`), which need no linearity.
 
 use super::case::Row;
 use super::spec::Spec;
@@ -120,6 +121,9 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
             }
             html.push_str("</table>");
         }
+        if matches!(spec.design, super::spec::Design::Saltelli { .. }) {
+            html.push_str(&sobol_table(spec, rows, &sm.name, &metrics));
+        }
         // Headline metrics against each factor.
         html.push_str("<h3>Vertical loads against the factors</h3>");
         for m in metrics.iter().filter(|m| headline(m)) {
@@ -142,6 +146,35 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
     }
     html.push_str("</body></html>\n");
     Ok(html)
+}
+
+/// The Sobol indices of every metric on manoeuvre `maneuver` (every run of it must have succeeded: the
+/// estimators pair the points).
+fn sobol_table(spec: &Spec, rows: &[Row], maneuver: &str, metrics: &[String]) -> String {
+    let mut of: Vec<&Row> = rows.iter().filter(|r| r.maneuver == maneuver).collect();
+    of.sort_by_key(|r| r.point);
+    let k = spec.factors.len();
+    let mut html = String::from("<h3>Sobol indices (Saltelli 2010: first order S, total ST)</h3>");
+    if of.iter().any(|r| r.status != "ok") {
+        html.push_str("<p>Not computed: a run of this manoeuvre failed, and the estimators pair every point with others.</p>");
+        return html;
+    }
+    html.push_str("<table class=sobol><tr><th>metric</th>");
+    for f in &spec.factors {
+        html.push_str(&format!("<th>S {0}</th><th>ST {0}</th>", esc(&f.key)));
+    }
+    html.push_str("</tr>");
+    for m in metrics {
+        let y: Option<Vec<f64>> = of.iter().map(|r| r.metrics.iter().find(|(n, _)| n == m).and_then(|(_, v)| *v)).collect();
+        let Some(ix) = y.and_then(|y| super::sobol::indices(k, &y)) else { continue };
+        html.push_str(&format!("<tr><td>{}</td>", esc(m)));
+        for (s, t) in ix.first.iter().zip(&ix.total) {
+            html.push_str(&format!("<td>{s:.3}</td><td>{t:.3}</td>"));
+        }
+        html.push_str("</tr>");
+    }
+    html.push_str("</table>");
+    html
 }
 
 #[cfg(test)]
