@@ -9,6 +9,19 @@
 //! force uses the same update with the stage velocity, so it is a smooth function of v and adds no stiffness.
 //! Units are generic: force/velocity/deflection, or torque/angular rate/angle for a rotational joint.
 
+/// The shape of a LuGre friction the diagnosis refits with its amplitude (every friction of the catalogue is a
+/// LuGre contact).
+pub const SHAPE: &[&str] = &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"];
+/// The shape scanned before the friction is scored (`analysis::shape_scan`): the pre-sliding deflection, the
+/// break-away against the sliding level (the amplitude scales both), then how fast it falls. The strut friction
+/// on the bench only: on the steering rig the one-step score picked a rack friction's pre-sliding and Stribeck
+/// velocity at a quarter of the truth's, from which the refit stalled at twice the noise floor.
+pub const SHAPE_SCAN: &[super::ShapeScan] = &[
+    super::ShapeScan { key: "lugre.presliding", grid: super::Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0]) },
+    super::ShapeScan { key: "lugre.stiction", grid: super::Grid::Factors(&[0.8, 1.0, 1.25, 1.6, 2.0]) },
+    super::ShapeScan { key: "lugre.stribeck_velocity", grid: super::Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0, 8.0]) },
+];
+
 use crate::params;
 use crate::params::RelationError;
 

@@ -49,7 +49,7 @@ impl Effect for KingpinFriction {
         acts_with: None,
         screening: Some(Screening {
             stick_slip: true,
-            shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
+            shape: super::friction::SHAPE,
             look_alikes: &[LookAlike {
                 other: Some("rack_friction"),
                 separate_by: "the tie-rod force (steer.tie_rod_force on the steering rig: it carries the kingpins' friction, not the rack's) or a kingpin's rotation against the rack (at the rack both are dry friction on its travel)",

@@ -28,7 +28,7 @@ impl Effect for RackFriction {
         acts_in: &[Component::Steering],
         split: true,
         acts_with: None,
-        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"], ..Screening::linear(&[Rig::Vehicle, Rig::SteeringRig], 0.2) }),
+        screening: Some(Screening { stick_slip: true, shape: super::friction::SHAPE, ..Screening::linear(&[Rig::Vehicle, Rig::SteeringRig], 0.2) }),
     };
     /// Bristle deflection (m).
     type Memory = f64;

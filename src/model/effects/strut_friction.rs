@@ -4,7 +4,7 @@
 
 use crate::params::RelationError;
 use super::friction::LuGreParams;
-use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, Grid, LookAlike, Screening, ShapeScan};
+use super::{BuildContext, Component, CornerMotion, Descriptor, Effect, LookAlike, Screening};
 use crate::params;
 use crate::rig::Rig;
 
@@ -28,13 +28,7 @@ impl Effect for StrutFriction {
         acts_in: &[Component::Corner],
         split: true,
         acts_with: None,
-        screening: Some(Screening { stick_slip: true, shape: &["lugre.stiction", "lugre.stribeck_velocity", "lugre.presliding"],
-            scan: &[
-                ShapeScan { key: "lugre.presliding", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0]) },
-                // The break-away against the sliding level (the amplitude scales both), then how fast it falls.
-                ShapeScan { key: "lugre.stiction", grid: Grid::Factors(&[0.8, 1.0, 1.25, 1.6, 2.0]) },
-                ShapeScan { key: "lugre.stribeck_velocity", grid: Grid::Factors(&[0.25, 0.5, 1.0, 2.0, 4.0, 8.0]) },
-            ],
+        screening: Some(Screening { stick_slip: true, shape: super::friction::SHAPE, scan: super::friction::SHAPE_SCAN,
             look_alikes: &[
                 LookAlike {
                     other: Some("damper_asymmetry"),
