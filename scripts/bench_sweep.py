@@ -6,7 +6,9 @@ worker processes, and the distribution layer's overhead per run as a share of th
 The sweep: ISO 8608 class C roads of `--duration` s at 80 km/h, one seed per run. On the cluster, a sweep of two
 runs of 10 ms of driving gives the fixed cost (starting the driver, importing Dask, connecting); the overhead per
 run is what a run costs beyond the same run on one local worker, the fixed cost taken off:
-((wall time - fixed) x workers) / runs - one local run."""
+((wall time - fixed) x workers) / runs - one local run. It is split into what the cluster's own processes
+(scheduler, nannies, workers, driver) cost a run by sharing the machine's cores (the local two-worker sweep run
+again while the idle cluster is up) and the rest: scheduling, process starts, shipping rows."""
 
 import argparse
 import os
@@ -50,14 +52,18 @@ def main():
             timed(sweep("warm", *on, spec=tiny))  # ships the binary once
             fixed = timed(sweep("fixed", *on, spec=tiny))
             cluster = timed(sweep("dask", *on))
+            beside = timed(sweep("beside", "--workers", "2"))
     per_run = one / a.runs
     overhead = (cluster - fixed) * 2 / a.runs - per_run
+    shared = beside * 2 / a.runs - per_run
     print(f"{a.runs} runs of a {a.duration:g} s ISO 8608 road, {per_run:.3f} s each on one worker")
     print(f"local, 1 worker:        {a.runs / one:6.2f} runs/s")
     print(f"local, 2 workers:       {a.runs / two:6.2f} runs/s ({one / two:.2f}x one)")
     print(f"LocalCluster, 2 workers:{a.runs / cluster:6.2f} runs/s ({one / cluster:.2f}x one)")
     print(f"Dask fixed cost:        {fixed:6.2f} s per sweep (driver start, Dask import, connection)")
     print(f"Dask overhead per run:  {overhead * 1e3:6.1f} ms ({100 * overhead / per_run:.1f} % of a run)")
+    print(f"  the cluster's processes sharing the cores: {shared * 1e3:.1f} ms per run (two local workers beside the idle cluster)")
+    print(f"  the distribution itself: {(overhead - shared) * 1e3:.1f} ms per run ({100 * (overhead - shared) / per_run:.1f} % of a run)")
 
 
 if __name__ == "__main__":
