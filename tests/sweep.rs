@@ -230,3 +230,17 @@ fn a_saltelli_design_gives_the_static_load_to_the_mass_alone() {
     let page = std::fs::read_to_string(out.join("summary.html")).unwrap();
     assert!(page.contains("<table class=sobol>"), "the summary shows the indices");
 }
+
+#[test]
+fn a_cluster_that_cannot_be_reached_is_named_and_leaves_no_sweep_behind() {
+    let d = scratch("no_cluster");
+    let s = spec(&d, LHS);
+    let out = d.join("out");
+    let o = sweep(&s, &out, &["--dask", "tcp://127.0.0.1:9", "--python", "/nonexistent/python3"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("--dask tcp://127.0.0.1:9") && err.contains("/nonexistent/python3"), "{err}");
+    assert!(!out.exists(), "{} was left behind", out.display());
+    // `--workers` is the local engine's; with --dask it is refused.
+    let o = sweep(&s, &out, &["--dask", "tcp://127.0.0.1:9", "--workers", "2"]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--workers"));
+}

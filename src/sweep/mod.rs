@@ -1,7 +1,8 @@
 //! Design-of-experiment and durability sweeps (`wheelload sweep`, docs/sweep.md): a spec names manoeuvres, a
 //! vehicle and factors by key; the design gives the points; every point runs on every manoeuvre with the native
-//! engine, on as many threads as asked; each finished run is kept at once, and the table of all of them is
-//! written in run order, so the same spec gives the same table whatever the number of workers or their order.
+//! engine, on threads of this process or on a Dask cluster's workers; each finished run is kept at once, and the
+//! table of all of them (CSV and Parquet) and the summary page are written in run order, so the same spec gives
+//! the same table whatever the number of workers, where they ran, or their order.
 
 pub mod case;
 pub mod dask;
@@ -52,12 +53,13 @@ pub fn runs(spec: &Spec) -> Vec<(RunId, Vec<Level>)> {
     points.into_iter().enumerate().flat_map(|(p, values)| (0..nm).map(move |m| (RunId { index: p * nm + m, point: p, maneuver: m }, values.clone()))).collect()
 }
 
-/// Runs what is not finished yet in `out`, `progress` told of every run as it ends, and writes `out/runs.csv`.
+/// Runs what is not finished yet in `out`, `progress` told of every run as it ends, and writes `out/runs.csv`,
+/// `out/runs.parquet` and `out/summary.html`.
 pub fn run(spec: &Spec, out: &Path, opt: &Options, progress: &(dyn Fn(&Row, usize, usize) + Sync)) -> Result<Outcome, SweepError> {
     if matches!(opt.engine, Engine::Dask { .. }) && spec.metrics.histories {
         return Err(SweepError::spec(&spec.file, "metrics.histories: the time histories are written by local runs only (run without --dask)"));
     }
-    prepare(spec, out, opt.resume)?;
+    let fresh = prepare(spec, out, opt.resume)?;
     let all = runs(spec);
     let finished: Vec<Row> =
         table::finished_runs(out).into_iter().filter(|r| all.get(r.run).is_some_and(|(id, _)| spec.maneuvers[id.maneuver].name == r.maneuver)).collect();
@@ -78,14 +80,21 @@ pub fn run(spec: &Spec, out: &Path, opt: &Options, progress: &(dyn Fn(&Row, usiz
         progress(done.last().expect("just pushed"), finished.len() + done.len(), all.len());
         Ok(())
     };
-    match &opt.engine {
-        Engine::Local { workers } => run_local(spec, out, &pending, *workers, &keep)?,
+    let engine = match &opt.engine {
+        Engine::Local { workers } => run_local(spec, out, &pending, *workers, &keep),
         Engine::Dask { cluster, spec: at } => {
             let indices: Vec<usize> = pending.iter().map(|(id, _)| id.index).collect();
-            dask::run(cluster, at, &indices, &mut |row| keep(complete(row, &all, spec)))?;
+            dask::run(cluster, at, &indices, &mut |row| keep(complete(row, &all, spec)))
         }
-    }
+    };
     let (ran, seen) = rows.into_inner().unwrap_or_else(|p| p.into_inner());
+    if let Err(e) = engine {
+        // An engine that could not start (no Python with Dask, no scheduler there) leaves no sweep behind.
+        if ran.is_empty() {
+            unprepare(out, fresh);
+        }
+        return Err(e);
+    }
     if let Some((id, _)) = pending.iter().find(|(id, _)| !seen.contains(&id.index)) {
         return Err(SweepError::Dir { dir: out.to_path_buf(), msg: format!("run {} was not reported by the engine: --resume runs what is missing", id.index) });
     }
@@ -144,10 +153,11 @@ pub fn one_run(spec: &Spec, all: &[(RunId, Vec<Level>)], index: usize) -> Result
 }
 
 /// The output directory for `spec`: new or empty (the spec is copied in), or, with `resume`, holding this spec's
-/// sweep already.
-fn prepare(spec: &Spec, out: &Path, resume: bool) -> Result<(), SweepError> {
+/// sweep already. Returns how a fresh sweep found it (None when resumed).
+fn prepare(spec: &Spec, out: &Path, resume: bool) -> Result<Option<Fresh>, SweepError> {
     let dir_error = |msg: String| SweepError::Dir { dir: out.to_path_buf(), msg };
     let copy = out.join("spec.toml");
+    let mut fresh = None;
     if copy.is_file() {
         let text = std::fs::read_to_string(&copy).map_err(|cause| SweepError::Io { path: copy.clone(), cause })?;
         if text != spec.text {
@@ -160,8 +170,32 @@ fn prepare(spec: &Spec, out: &Path, resume: bool) -> Result<(), SweepError> {
         if out.read_dir().is_ok_and(|mut d| d.next().is_some()) {
             return Err(dir_error("is not empty and holds no sweep (no spec.toml): name a new or empty directory".into()));
         }
+        fresh = Some(if out.exists() { Fresh::EmptyDirectory } else { Fresh::NewDirectory });
         std::fs::create_dir_all(out.join("runs")).map_err(|cause| SweepError::Io { path: out.join("runs"), cause })?;
         table::persist(&copy, |f| std::io::Write::write_all(f, spec.text.as_bytes()))?;
     }
-    std::fs::create_dir_all(out.join("runs")).map_err(|cause| SweepError::Io { path: out.join("runs"), cause })
+    std::fs::create_dir_all(out.join("runs")).map_err(|cause| SweepError::Io { path: out.join("runs"), cause })?;
+    Ok(fresh)
+}
+
+/// What a fresh sweep's output directory was before it.
+#[derive(Clone, Copy)]
+enum Fresh {
+    NewDirectory,
+    EmptyDirectory,
+}
+
+/// Removes what `prepare` made of a fresh sweep's directory.
+fn unprepare(out: &Path, fresh: Option<Fresh>) {
+    match fresh {
+        Some(Fresh::NewDirectory) => {
+            let _ = std::fs::remove_dir_all(out);
+        }
+        Some(Fresh::EmptyDirectory) => {
+            let _ = std::fs::remove_file(out.join("spec.toml"));
+            let _ = std::fs::remove_dir_all(out.join("runs"));
+            let _ = std::fs::remove_dir_all(out.join("histories"));
+        }
+        None => {}
+    }
 }

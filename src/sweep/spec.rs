@@ -95,7 +95,7 @@ pub struct Spec {
     pub file: PathBuf,
     pub description: String,
     pub vehicle: Vehicle,
-    /// (as written, manoeuvre as loaded, its TOML table, its base directory).
+    /// The manoeuvres in the spec's order.
     pub maneuvers: Vec<SpecManeuver>,
     pub design: Design,
     pub metrics: MetricsOptions,
@@ -104,6 +104,8 @@ pub struct Spec {
     pub text: String,
 }
 
+/// A manoeuvre of the spec: its name as written, as loaded, its file's TOML table (which `maneuver.` factors
+/// change), and the directory its own files are read from.
 pub struct SpecManeuver {
     pub name: String,
     pub maneuver: Maneuver,
