@@ -2,7 +2,8 @@
 # One-time machine set-up for wheelload: system packages for the build (libclang for fmi-sys bindgen,
 # a C compiler), headless Chromium for the report's browser test, the FMU libraries' cross toolchains (the
 # Windows Rust target, MinGW-w64; zig and cargo-zigbuild from PyPI for the glibc 2.17 Linux library) with wine
-# to run the Windows one, and a Python venv with fmpy and pytest for the FMU tests. Idempotent: safe to run again.
+# to run the Windows one, and a Python venv with fmpy and pytest for the FMU tests, Dask for the cluster sweeps and
+# pyarrow to read the sweep's Parquet table back. Idempotent: safe to run again.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 need_apt=()
