@@ -4,6 +4,8 @@
 //! heights stated in the Chrono files' `$CT` comments, the detrended RMS stated in the RMS-course
 //! header, placement (x0, y0, z0, heading) and the "keep" border behaviour. Units: m.
 
+#[path = "common/scratch.rs"]
+mod scratch;
 use std::path::{Path, PathBuf};
 
 use wheelload::model::road::{CrgRoad, HalfRoundCleat, LateralBand, Road, RoadSpec, Tracks};
@@ -273,8 +275,7 @@ fn ascii_crg(z: impl Fn(usize, usize) -> String) -> String {
 
 #[test]
 fn elevations_no_road_has_are_refused_naming_the_node() {
-    let dir = std::env::temp_dir().join(format!("wheelload-crg-values-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch::Scratch::new("crg-values");
     let good = dir.join("good.crg");
     std::fs::write(&good, ascii_crg(|i, _| format!("{:.4}", 0.001 * i as f64))).unwrap();
     let road = CrgRoad::load(&good, 0.0, 0.0, 0.0, 0.0).unwrap();
@@ -289,8 +290,7 @@ fn elevations_no_road_has_are_refused_naming_the_node() {
 
 #[test]
 fn text_among_the_numbers_all_missing_values_and_missing_rows_are_refused_with_the_line() {
-    let dir = std::env::temp_dir().join(format!("wheelload-crg-ascii-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch::Scratch::new("crg-ascii");
     let load = |name: &str, text: String| {
         let p = dir.join(name);
         std::fs::write(&p, text).unwrap();
