@@ -91,7 +91,7 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
             continue;
         }
         let factors = numeric_columns(spec, &ok);
-        let metrics = super::table::metric_columns(&ok.iter().map(|r| (*r).clone()).collect::<Vec<_>>());
+        let metrics = super::table::metric_columns(ok.iter().copied());
         let value = |r: &Row, m: &str| r.metrics.iter().find(|(n, _)| n == m).and_then(|(_, v)| *v);
         // Ranking.
         let xs: Vec<&[f64]> = factors.iter().map(|(_, x)| x.as_slice()).collect();

@@ -43,7 +43,7 @@ pub fn finished_runs(dir: &Path) -> Vec<Row> {
 }
 
 /// The metric columns of `rows`: every name, in the order the rows first give them.
-pub fn metric_columns(rows: &[Row]) -> Vec<String> {
+pub fn metric_columns<'a>(rows: impl IntoIterator<Item = &'a Row>) -> Vec<String> {
     let mut cols: Vec<String> = Vec::new();
     for r in rows {
         for (name, _) in &r.metrics {
