@@ -184,14 +184,20 @@ impl Spec {
 }
 
 fn load_maneuver(name: &str, dir: &Path) -> Result<SpecManeuver, String> {
-    let is_builtin = maneuver::builtin().iter().any(|(n, _)| *n == name);
-    let (text, shown) = if is_builtin {
-        (maneuver::builtin().into_iter().find(|(n, _)| *n == name).map(|(_, t)| t.to_string()).unwrap_or_default(), name.to_string())
-    } else {
-        let path = dir.join(name);
-        (crate::input::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?, path.display().to_string())
+    // A built-in is read from its embedded text; a file once, its text kept for the `maneuver.` factors.
+    let (m, base, text, shown) = match maneuver::builtin().into_iter().find(|(n, _)| *n == name) {
+        Some((_, text)) => {
+            let (m, base) = maneuver::load(name).map_err(|e| e.to_string())?;
+            (m, base, text.to_string(), name.to_string())
+        }
+        None => {
+            let path = dir.join(name);
+            let shown = path.display().to_string();
+            let text = crate::input::read_to_string(&path).map_err(|e| format!("{shown}: {e}"))?;
+            let m = Maneuver::from_toml(&text, &shown).map_err(|e| e.to_string())?;
+            (m, path.parent().map(Path::to_path_buf).unwrap_or_default(), text, shown)
+        }
     };
-    let (m, base) = maneuver::load(if is_builtin { name } else { &shown }).map_err(|e| e.to_string())?;
     let table: toml::Table = toml::from_str(&text).map_err(|e| format!("{shown}: {e}"))?;
     Ok(SpecManeuver { name: name.to_string(), maneuver: m, table, base })
 }
