@@ -2,7 +2,8 @@
 //! page out and a check appended to a copy of it reads back what was drawn: every figure's chart has a size and
 //! drawn strokes, its legend sits below the plotting area (clear of the data), the residual maps have their
 //! colour bars, the residual tests have both correlation charts per channel, and the page raised no error; the sweep
-//! summary draws a dot per run in each scatter chart and the bars of each damage histogram.
+//! summary draws a dot per run in each scatter chart (every metric against every factor) and the bars of each damage
+//! histogram (every wheel-load channel of every wheel).
 
 #[path = "common/cli.rs"]
 mod common_cli;
@@ -132,21 +133,31 @@ fn every_figure_of_the_sweep_summary_is_drawn_and_the_page_has_no_errors() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (m, console) = measure(&out.join("summary.html"));
     let figures = m["figures"].as_array().unwrap();
-    // The example: 12 runs, 3 factors; each wheel's Fz peak and damage against each factor, and each wheel's
-    // damage histogram.
+    // The example: 12 runs, 3 factors. Every metric of the table (the columns after `error`) against each factor
+    // in a small scatter chart; each wheel's Fz peak and damage against each factor with axes; a damage histogram
+    // per wheel and wheel-load channel.
+    let header = std::fs::read_to_string(out.join("runs.csv")).unwrap().lines().next().unwrap().to_string();
+    let columns: Vec<&str> = header.split(',').collect();
+    let metrics = &columns[columns.iter().position(|c| *c == "error").unwrap() + 1..];
+    let damage_channels = metrics.iter().filter(|c| c.starts_with("wheel.") && c.ends_with(".damage")).count();
+    assert_eq!(damage_channels, 4 * 6, "{header}");
     let scatters: Vec<_> = figures.iter().filter(|f| f["dots"].as_u64().unwrap() > 0).collect();
+    let (small, large): (Vec<&serde_json::Value>, Vec<_>) = scatters.iter().copied().partition(|f| f["width"].as_f64().unwrap() < 150.0);
     let histograms: Vec<_> = figures.iter().filter(|f| f["dots"].as_u64().unwrap() == 0).collect();
-    assert_eq!((scatters.len(), histograms.len()), (4 * 2 * 3, 4), "{m}");
+    assert_eq!((small.len(), large.len(), histograms.len()), (metrics.len() * 3, 4 * 2 * 3, damage_channels), "{m}");
     for f in &scatters {
         assert!(f["width"].as_f64().unwrap() > 100.0 && f["dots"].as_u64().unwrap() == 12, "a scatter chart with a dot per run: {f}");
     }
     for f in &histograms {
         assert!(
-            f["width"].as_f64().unwrap() > 100.0 && f["rects"].as_u64().unwrap() >= 3 && f["title"].as_str().unwrap().ends_with("Fz.damage"),
+            f["width"].as_f64().unwrap() > 100.0 && f["rects"].as_u64().unwrap() >= 3 && f["title"].as_str().unwrap().ends_with(".damage"),
             "a histogram with its bars: {f}"
         );
     }
     let page = std::fs::read_to_string(out.join("summary.html")).unwrap();
     assert!(page.contains("<table class=ranking>") && page.contains("<td>wheel.FL.Fz.peak</td>"), "the ranking table");
+    for factor in ["axle.front.spring.rate", "body.mass", "maneuver.initial_speed"] {
+        assert!(page.contains(&format!("<th>{factor}<br>")), "a column for the factor {factor}");
+    }
     assert!(m["errors"].as_array().unwrap().is_empty() && console.is_empty(), "page errors: {} {console:?}", m["errors"]);
 }

@@ -1,5 +1,5 @@
 //! Inline SVG charts with plotters (no fonts, no network) for HTML pages: overlays of time histories, x–y loops,
-//! correlation functions with their bands, scatter charts and histograms. Each chart's legend is HTML under it, outside the plotting area, so it
+//! correlation functions with their bands, scatter charts (also small ones for grids) and histograms. Each chart's legend is HTML under it, outside the plotting area, so it
 //! never hides the data.
 
 use crate::analysis::error::AnalysisError;
@@ -51,45 +51,57 @@ pub fn xy(title: &str, x_unit: &str, y_unit: &str, curves: &[(&str, &[f64], &[f6
 }
 
 fn lines(title: &str, x_desc: &str, y_desc: &str, size: (u32, u32), curves: &[(&str, &[f64], &[f64])]) -> Result<String, AnalysisError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let (x0, x1) = padded_range(curves.iter().flat_map(|c| c.1.iter().copied()));
-        let (y0, y1) = padded_range(curves.iter().flat_map(|c| c.2.iter().copied()));
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 16))
-            .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| e.to_string())?;
+    let x = padded_range(curves.iter().flat_map(|c| c.1.iter().copied()));
+    let y = padded_range(curves.iter().flat_map(|c| c.2.iter().copied()));
+    let frame = Frame { size, caption: Some((title, 16)), margin: 8, label_areas: (30, 60) };
+    let svg = frame.draw(x, y, |chart| {
         chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw().map_err(|e| e.to_string())?;
         for (k, (_, x, y)) in curves.iter().enumerate() {
             let c = COLOURS[k % COLOURS.len()];
             chart.draw_series(LineSeries::new(x.iter().copied().zip(y.iter().copied()), c.stroke_width(1))).map_err(|e| e.to_string())?;
         }
-        root.present().map_err(|e| e.to_string())?;
-    }
+        Ok(())
+    })?;
     let keys: Vec<(&str, RGBColor, bool)> = curves.iter().enumerate().map(|(k, c)| (c.0, COLOURS[k % COLOURS.len()], false)).collect();
     Ok(figure(&svg, &legend(&keys)))
 }
 
+/// The drawing area of a chart in f64 coordinates, as each chart here draws on.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// What every chart shares: the SVG's size, the caption (text and font size), the margin and the label areas
+/// (x below, y left) around the plotting area.
+struct Frame<'t> {
+    size: (u32, u32),
+    caption: Option<(&'t str, u32)>,
+    margin: u32,
+    label_areas: (u32, u32),
+}
+
+impl Frame<'_> {
+    /// The SVG of a chart over the ranges `x` and `y` that `draw` fills (axes included).
+    fn draw(&self, x: (f64, f64), y: (f64, f64), draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<(), String>) -> Result<String, AnalysisError> {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, self.size).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| e.to_string())?;
+            let mut builder = ChartBuilder::on(&root);
+            builder.margin(self.margin).x_label_area_size(self.label_areas.0).y_label_area_size(self.label_areas.1);
+            if let Some((text, font)) = self.caption {
+                builder.caption(text, ("sans-serif", font));
+            }
+            let mut chart = builder.build_cartesian_2d(x.0..x.1, y.0..y.1).map_err(|e| e.to_string())?;
+            draw(&mut chart)?;
+            root.present().map_err(|e| e.to_string())?;
+        }
+        Ok(svg)
+    }
+}
+
 /// An SVG scatter chart of y against x (a metric against a factor, one dot per run).
 pub fn scatter(title: &str, x_desc: &str, y_desc: &str, x: &[f64], y: &[f64]) -> Result<String, AnalysisError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (300, 240)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let (x0, x1) = padded_range(x.iter().copied());
-        let (y0, y1) = padded_range(y.iter().copied());
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 13))
-            .margin(6)
-            .x_label_area_size(28)
-            .y_label_area_size(56)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| e.to_string())?;
+    let frame = Frame { size: (300, 240), caption: Some((title, 13)), margin: 6, label_areas: (28, 56) };
+    let svg = frame.draw(padded_range(x.iter().copied()), padded_range(y.iter().copied()), |chart| {
         chart
             .configure_mesh()
             .x_desc(x_desc)
@@ -101,9 +113,23 @@ pub fn scatter(title: &str, x_desc: &str, y_desc: &str, x: &[f64], y: &[f64]) ->
             .draw()
             .map_err(|e| e.to_string())?;
         chart.draw_series(x.iter().zip(y).map(|(&a, &b)| Circle::new((a, b), 2, BLUE.filled()))).map_err(|e| e.to_string())?;
-        root.present().map_err(|e| e.to_string())?;
-    }
+        Ok(())
+    })?;
     Ok(figure(&svg, ""))
+}
+
+/// A small scatter chart without axes (a cell of a grid whose row and column name the ranges): the dots in a
+/// frame, `tooltip` on hover.
+pub fn mini_scatter(tooltip: &str, x: &[f64], y: &[f64]) -> Result<String, AnalysisError> {
+    let (xr, yr) = (padded_range(x.iter().copied()), padded_range(y.iter().copied()));
+    let frame = Frame { size: (110, 70), caption: None, margin: 2, label_areas: (0, 0) };
+    let svg = frame.draw(xr, yr, |chart| {
+        let border = Rectangle::new([(xr.0, yr.0), (xr.1, yr.1)], BLACK.mix(0.3).stroke_width(1));
+        chart.draw_series(std::iter::once(border)).map_err(|e| e.to_string())?;
+        chart.draw_series(x.iter().zip(y).map(|(&a, &b)| Circle::new((a, b), 2, BLUE.filled()))).map_err(|e| e.to_string())?;
+        Ok(())
+    })?;
+    Ok(format!("<figure class=mini title=\"{}\">{svg}</figure>", super::report::esc(tooltip)))
 }
 
 /// An SVG histogram of `values` in `bins` equal bins over their range (the count of runs in each).
@@ -116,25 +142,16 @@ pub fn histogram(title: &str, x_desc: &str, values: &[f64], bins: usize) -> Resu
         counts[(((v - lo) / width) as usize).min(bins - 1)] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.1;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (300, 240)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 13))
-            .margin(6)
-            .x_label_area_size(28)
-            .y_label_area_size(40)
-            .build_cartesian_2d(lo..hi, 0.0..top)
-            .map_err(|e| e.to_string())?;
-        chart.configure_mesh().x_desc(x_desc).y_desc("runs").x_labels(4).x_label_formatter(&|v| tick(*v)).draw().map_err(|e| e.to_string())?;
+    let frame = Frame { size: (260, 200), caption: Some((title, 12)), margin: 6, label_areas: (28, 36) };
+    let svg = frame.draw((lo, hi), (0.0, top), |chart| {
+        chart.configure_mesh().x_desc(x_desc).y_desc("runs").x_labels(3).x_label_formatter(&|v| tick(*v)).draw().map_err(|e| e.to_string())?;
         let bars = counts.iter().enumerate().map(|(k, &n)| {
             let x = lo + k as f64 * width;
             Rectangle::new([(x, 0.0), (x + width, n as f64)], BLUE.mix(0.5).filled())
         });
         chart.draw_series(bars).map_err(|e| e.to_string())?;
-        root.present().map_err(|e| e.to_string())?;
-    }
+        Ok(())
+    })?;
     Ok(figure(&svg, ""))
 }
 
@@ -156,19 +173,10 @@ fn figure(svg: &str, legend: &str) -> String {
 /// correlation a known coloured part makes when there is one.
 pub fn correlation(title: &str, dt: f64, c: &Correlation) -> Result<String, AnalysisError> {
     let ms: Vec<f64> = c.lags.iter().map(|&l| l as f64 * dt * 1e3).collect();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (450, 300)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let (x0, x1) = padded_range(ms.iter().copied());
-        let top = c.values.iter().chain(&c.expected).fold(1.5 * c.band, |a, v| a.max(v.abs())) * 1.1;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 16))
-            .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, -top..top)
-            .map_err(|e| e.to_string())?;
+    let (x0, x1) = padded_range(ms.iter().copied());
+    let top = c.values.iter().chain(&c.expected).fold(1.5 * c.band, |a, v| a.max(v.abs())) * 1.1;
+    let frame = Frame { size: (450, 300), caption: Some((title, 16)), margin: 8, label_areas: (30, 60) };
+    let svg = frame.draw((x0, x1), (-top, top), |chart| {
         chart.configure_mesh().x_desc("lag [ms]").y_desc("correlation [-]").draw().map_err(|e| e.to_string())?;
         chart
             .draw_series(ms.iter().zip(&c.values).map(|(&x, &v)| PathElement::new(vec![(x, 0.0), (x, v)], BLACK.stroke_width(2))))
@@ -180,8 +188,8 @@ pub fn correlation(title: &str, dt: f64, c: &Correlation) -> Result<String, Anal
         if !c.expected.is_empty() {
             chart.draw_series(LineSeries::new(ms.iter().copied().zip(c.expected.iter().copied()), BLUE.stroke_width(1))).map_err(|e| e.to_string())?;
         }
-        root.present().map_err(|e| e.to_string())?;
-    }
+        Ok(())
+    })?;
     let mut keys = vec![("residual", BLACK, false), ("99 % band of a white residual independent of the drive", RED, true)];
     if !c.expected.is_empty() {
         keys.push(("what the drive's own noise makes through the model", BLUE, false));

@@ -1,6 +1,7 @@
 //! The sweep's summary page (`DIR/summary.html`, inline SVG, nothing fetched): per manoeuvre, the ranking of the
-//! factors by their standardised regression coefficients on every metric, the vertical loads' peak and damage
-//! against each factor, and the distribution of each wheel's vertical-load damage over the runs.
+//! factors by their standardised regression coefficients on every metric, every metric against every factor (a
+//! grid of small scatter charts; the vertical loads' peak and damage also with their axes), and the distribution
+//! of each wheel-load channel's pseudo-damage over the runs, per wheel.
 //!
 //! A standardised regression coefficient is the least-squares slope of the metric on the factors, both scaled
 //! by their standard deviations: SRC_j = b_j σ_j / σ_y. With the factors drawn independently (a Latin hypercube,
@@ -11,6 +12,7 @@
 
 use super::case::Row;
 use super::spec::Spec;
+use crate::analysis::error::AnalysisError;
 use crate::analysis::plot;
 use crate::analysis::report::esc;
 use nalgebra::{DMatrix, DVector};
@@ -64,11 +66,117 @@ fn headline(metric: &str) -> bool {
     metric.starts_with("wheel.") && (metric.ends_with(".Fz.peak") || metric.ends_with(".Fz.damage"))
 }
 
-pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error::AnalysisError> {
+fn value(r: &Row, metric: &str) -> Option<f64> {
+    r.metrics.iter().find(|(n, _)| n == metric).and_then(|(_, v)| *v)
+}
+
+/// The most dots a small scatter chart of the grid draws.
+const MINI_DOTS: usize = 200;
+
+/// Every metric against every numeric factor: a row per metric (its range over the runs), a small scatter per
+/// factor (the factor's range in the column's head) with the factor's SRC on the metric under it.
+fn metric_grid(factors: &[(String, Vec<f64>)], metrics: &[String], rankings: &[Ranking], ok: &[&Row]) -> Result<String, AnalysisError> {
+    let mut html = String::from("<h3>Each metric against each factor, the factors ranked by their standardised regression coefficients</h3>");
+    if factors.is_empty() {
+        html.push_str("<p>No numeric factor varies.</p>");
+        return Ok(html);
+    }
+    let dots = if ok.len() > MINI_DOTS { format!("{MINI_DOTS} of the {} runs, evenly spaced in run order", ok.len()) } else { "One dot per run".to_string() };
+    html.push_str(&format!("<p class=legend>{dots}; the metric's range is in its row, the factor's in its column; SRC: the factor's standardised regression coefficient on the metric (from every run).</p>"));
+    if rankings.is_empty() {
+        html.push_str("<p>Not ranked: the design has fewer runs than numeric factors plus two.</p>");
+    }
+    html.push_str("<table class=ranking><tr><th>metric</th><th>min</th><th>max</th>");
+    for (key, x) in factors {
+        let (lo, hi) = range(x);
+        html.push_str(&format!("<th>{}<br>{} – {}</th>", esc(key), number(lo), number(hi)));
+    }
+    html.push_str("<th>R²</th><th>first</th></tr>");
+    for m in metrics {
+        let pairs: Vec<(usize, f64)> = ok.iter().enumerate().filter_map(|(i, r)| value(r, m).map(|v| (i, v))).collect();
+        if pairs.is_empty() {
+            continue;
+        }
+        let (lo, hi) = range(&pairs.iter().map(|p| p.1).collect::<Vec<_>>());
+        html.push_str(&format!("<tr><td>{}</td><td>{}</td><td>{}</td>", esc(m), number(lo), number(hi)));
+        let ranked = rankings.iter().find(|r| &r.metric == m);
+        let src = ranked.map(|r| &r.src);
+        // A campaign's thousands of runs would make the page heavy: at most MINI_DOTS, evenly spaced in run order.
+        let shown: Vec<(usize, f64)> = (0..pairs.len().min(MINI_DOTS)).map(|k| pairs[k * pairs.len() / pairs.len().min(MINI_DOTS)]).collect();
+        for (j, (key, x)) in factors.iter().enumerate() {
+            let (xv, yv): (Vec<f64>, Vec<f64>) = shown.iter().map(|&(i, v)| (x[i], v)).unzip();
+            let coefficient = src.map_or(String::new(), |s| format!("SRC {:+.2}", s[j]));
+            html.push_str(&format!("<td>{}<div class=legend>{coefficient}</div></td>", plot::mini_scatter(&format!("{m} against {key}"), &xv, &yv)?));
+        }
+        match ranked {
+            Some(r) => {
+                let first = r.src.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).map_or("", |(j, _)| factors[j].0.as_str());
+                html.push_str(&format!("<td>{:.3}</td><td>{}</td></tr>", r.r2, esc(first)));
+            }
+            None => html.push_str("<td></td><td></td></tr>"),
+        }
+    }
+    html.push_str("</table>");
+    Ok(html)
+}
+
+/// The distribution of each wheel-load channel's pseudo-damage over the runs: a histogram per channel (rows) and
+/// wheel (columns).
+fn damage_distributions(metrics: &[String], ok: &[&Row]) -> Result<String, AnalysisError> {
+    let mut html = String::from("<h3>Pseudo-damage over the runs, per wheel and channel</h3><table class=damage><tr><th></th>");
+    let corners = crate::model::corner::Corner::ALL.map(|c| c.name());
+    for c in corners {
+        html.push_str(&format!("<th>{c}</th>"));
+    }
+    html.push_str("</tr>");
+    let mut channels: Vec<&str> = Vec::new();
+    for m in metrics {
+        if let Some(ch) = m.strip_prefix("wheel.").and_then(|r| r.strip_suffix(".damage")).and_then(|r| r.split_once('.')).map(|(_, ch)| ch) {
+            if !channels.contains(&ch) {
+                channels.push(ch);
+            }
+        }
+    }
+    for ch in channels {
+        html.push_str(&format!("<tr><th>{}</th>", esc(ch)));
+        for c in corners {
+            let m = format!("wheel.{c}.{ch}.damage");
+            let d: Vec<f64> = ok.iter().filter_map(|r| value(r, &m)).collect();
+            html.push_str("<td>");
+            if !d.is_empty() {
+                let bins = ((d.len() as f64).sqrt().ceil() as usize).clamp(3, 30);
+                let unit = if ch.starts_with('M') { "(N.m)^k" } else { "N^k" };
+                html.push_str(&plot::histogram(&m, &format!("pseudo-damage [{unit}]"), &d, bins)?);
+            }
+            html.push_str("</td>");
+        }
+        html.push_str("</tr>");
+    }
+    html.push_str("</table>");
+    Ok(html)
+}
+
+fn range(x: &[f64]) -> (f64, f64) {
+    x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)))
+}
+
+/// A value for a table cell: four significant digits.
+fn number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return v.to_string();
+    }
+    if !(1e-3..1e6).contains(&v.abs()) {
+        return format!("{v:.3e}");
+    }
+    let decimals = (3 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.decimals$}")
+}
+
+pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, AnalysisError> {
     let failed = rows.iter().filter(|r| r.status != "ok").count();
     let mut html = format!(
         "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>wheelload sweep: {title}</title><style>\
-         body{{font-family:sans-serif;max-width:80em;margin:2em auto}}figure{{display:inline-block;margin:0.3em}}\
+         body{{font-family:sans-serif;max-width:80em;margin:2em auto}}figure{{display:inline-block;margin:0.3em}}figure.mini{{margin:0}}table.ranking td,table.damage td{{padding:1px 4px}}\
          table{{border-collapse:collapse;font-size:85%}}td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}\
          th:first-child,td:first-child{{text-align:left}}.legend{{font-size:80%}}</style></head><body>\
          <h1>Sweep: {title}</h1><p>{runs} runs ({failed} failed) of {points} design points on {m} manoeuvre(s); design {design}; \
@@ -92,7 +200,6 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
         }
         let factors = numeric_columns(spec, &ok);
         let metrics = super::table::metric_columns(ok.iter().copied());
-        let value = |r: &Row, m: &str| r.metrics.iter().find(|(n, _)| n == m).and_then(|(_, v)| *v);
         // Ranking.
         let xs: Vec<&[f64]> = factors.iter().map(|(_, x)| x.as_slice()).collect();
         let rankings: Vec<Ranking> = metrics
@@ -102,29 +209,11 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
                 y.and_then(|y| ranking(m, &xs, &y))
             })
             .collect();
-        html.push_str("<h3>Factors ranked by their standardised regression coefficients</h3>");
-        if rankings.is_empty() {
-            html.push_str("<p>Not ranked: the design has fewer runs than numeric factors plus two, or no factor varies.</p>");
-        } else {
-            html.push_str("<table class=ranking><tr><th>metric</th>");
-            for (k, _) in &factors {
-                html.push_str(&format!("<th>{}</th>", esc(k)));
-            }
-            html.push_str("<th>R²</th><th>first</th></tr>");
-            for r in &rankings {
-                html.push_str(&format!("<tr><td>{}</td>", esc(&r.metric)));
-                for s in &r.src {
-                    html.push_str(&format!("<td>{s:+.3}</td>"));
-                }
-                let first = r.src.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).map_or("", |(j, _)| factors[j].0.as_str());
-                html.push_str(&format!("<td>{:.3}</td><td>{}</td></tr>", r.r2, esc(first)));
-            }
-            html.push_str("</table>");
-        }
+        html.push_str(&metric_grid(&factors, &metrics, &rankings, &ok)?);
         if matches!(spec.design, super::spec::Design::Saltelli { .. }) {
             html.push_str(&sobol_table(spec, rows, &sm.name, &metrics));
         }
-        // Headline metrics against each factor.
+        // Headline metrics against each factor, with their axes.
         html.push_str("<h3>Vertical loads against the factors</h3>");
         for m in metrics.iter().filter(|m| headline(m)) {
             let pairs: Vec<(usize, f64)> = ok.iter().enumerate().filter_map(|(i, r)| value(r, m).map(|v| (i, v))).collect();
@@ -133,16 +222,7 @@ pub fn page(spec: &Spec, rows: &[Row]) -> Result<String, crate::analysis::error:
                 html.push_str(&plot::scatter(m, key, m.rsplit('.').next().unwrap_or(""), &xv, &yv)?);
             }
         }
-        // Damage distribution per wheel.
-        html.push_str("<h3>Vertical-load pseudo-damage over the runs, per wheel</h3>");
-        for c in ["FL", "FR", "RL", "RR"] {
-            let m = format!("wheel.{c}.Fz.damage");
-            let d: Vec<f64> = ok.iter().filter_map(|r| value(r, &m)).collect();
-            if !d.is_empty() {
-                let bins = ((d.len() as f64).sqrt().ceil() as usize).clamp(3, 30);
-                html.push_str(&plot::histogram(&m, "pseudo-damage [N^k]", &d, bins)?);
-            }
-        }
+        html.push_str(&damage_distributions(&metrics, &ok)?);
     }
     html.push_str("</body></html>\n");
     Ok(html)
