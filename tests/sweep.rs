@@ -70,7 +70,7 @@ fn an_interrupted_sweep_resumes_to_the_uninterrupted_table() {
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--resume continues it"), "{}", String::from_utf8_lossy(&o.stderr));
     let o = sweep(&s, &cut, &["--resume", "--workers", "2"]);
     let said = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success() && said.contains(&format!("{} run now", 40 - before)) && said.contains(&format!("{before} already done")), "{said}");
+    assert!(o.status.success() && said.contains(&format!("{} ran now", 40 - before)) && said.contains(&format!("{before} already done")), "{said}");
     assert_same_table(&table(&cut), &table(&whole));
 }
 

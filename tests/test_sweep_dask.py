@@ -1,6 +1,8 @@
 """`wheelload sweep --dask` on a dask.distributed LocalCluster the test starts (two worker processes): the table
 equals the local engine's row for row; with a worker killed mid-sweep every run is in the table exactly once and
-the table is still the local one."""
+the table is still the local one; the progress shows in the log while the runs go on."""
+
+import re
 
 import csv
 import os
@@ -35,8 +37,8 @@ def cluster():
         yield c
 
 
-def sweep(spec, out, *extra, wait=True):
-    args = [BIN, "sweep", str(spec), "--out", str(out), "--quiet", *extra]
+def sweep(spec, out, *extra, wait=True, quiet=True):
+    args = [BIN, "sweep", str(spec), "--out", str(out), *(["--quiet"] if quiet else []), *extra]
     if not wait:
         return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     done = subprocess.run(args, capture_output=True, text=True)
@@ -79,3 +81,21 @@ def test_a_worker_killed_mid_sweep_loses_no_run_and_counts_none_twice(cluster, t
         ids = [int(r["run"]) for r in csv.DictReader(f)]
     assert sorted(ids) == list(range(RUNS)), ids
     assert (out / "runs.csv").read_text() == local
+
+
+def test_the_progress_shows_in_the_log_while_the_cluster_runs(cluster, tmp_path):
+    spec = tmp_path / "spec.toml"
+    spec.write_text(SPEC)
+    out = tmp_path / "progress"
+    proc = sweep(spec, out, "--dask", cluster.scheduler_address, "--python", sys.executable, wait=False, quiet=False)
+    counts, running = [], []
+    for line in proc.stderr:  # a pipe, as a CI log is: lines, not a bar
+        m = re.match(r"(\d+)/(\d+) runs done, (\d+) failed", line)
+        if m:
+            assert int(m.group(2)) == RUNS, line
+            counts.append(int(m.group(1)))
+            running.append(proc.poll() is None and not (out / "runs.csv").exists())
+    proc.wait(timeout=300)
+    assert proc.returncode == 0
+    assert counts == sorted(counts) and counts[-1] == RUNS, counts
+    assert len(counts) >= 3 and running[0], f"progress lines {counts}, the sweep still running at the first: {running[:1]}"

@@ -37,18 +37,19 @@ pub fn run(a: &Args) -> Result<(), CliError> {
         None => format!("on {workers} worker{}", if workers == 1 { "" } else { "s" }),
     };
     let total = sweep::runs(&spec).len();
-    let bar = if a.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
-    bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs, {elapsed} elapsed, {eta} left  {msg}").expect("a valid template"));
+    let progress = crate::progress::Counter::start("runs", total, !a.quiet);
+    let failed = std::sync::atomic::AtomicUsize::new(0);
     let outcome = sweep::run(&spec, a.out, &Options { engine, resume: a.resume }, &|row, done, _| {
-        bar.set_position(done as u64);
         if row.status != "ok" {
-            bar.println(format!("run {} ({}) failed: {}", row.run, row.maneuver, row.error));
+            failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            progress.println(&format!("run {} ({}) failed: {}", row.run, row.maneuver, row.error));
         }
+        progress.set(done, failed.load(std::sync::atomic::Ordering::Relaxed));
     })?;
-    bar.finish_and_clear();
+    drop(progress);
     let failed = outcome.rows.iter().filter(|r| r.status != "ok").count();
     println!(
-        "{} runs ({} run now {on}, {} already done), {failed} failed: {}",
+        "{} runs ({} ran now {on}, {} already done), {failed} failed: {}",
         outcome.rows.len(),
         outcome.ran,
         outcome.resumed,
