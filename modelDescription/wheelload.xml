@@ -1451,8 +1451,8 @@
       <Unknown index="291" dependencies=""/>
       <Unknown index="292" dependencies="271" dependenciesKind="dependent"/>
       <Unknown index="293" dependencies="271" dependenciesKind="dependent"/>
-      <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
+      <Unknown index="294" dependencies="271" dependenciesKind="dependent"/>
+      <Unknown index="295" dependencies="271" dependenciesKind="dependent"/>
       <Unknown index="296" dependencies=""/>
       <Unknown index="297" dependencies="271" dependenciesKind="dependent"/>
       <Unknown index="298" dependencies="271" dependenciesKind="dependent"/>
@@ -1487,8 +1487,8 @@
       <Unknown index="327" dependencies=""/>
       <Unknown index="328" dependencies="272" dependenciesKind="dependent"/>
       <Unknown index="329" dependencies="272" dependenciesKind="dependent"/>
-      <Unknown index="330" dependencies=""/>
-      <Unknown index="331" dependencies=""/>
+      <Unknown index="330" dependencies="272" dependenciesKind="dependent"/>
+      <Unknown index="331" dependencies="272" dependenciesKind="dependent"/>
       <Unknown index="332" dependencies=""/>
       <Unknown index="333" dependencies="272" dependenciesKind="dependent"/>
       <Unknown index="334" dependencies="272" dependenciesKind="dependent"/>
@@ -1508,7 +1508,7 @@
       <Unknown index="348" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="349" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="350" dependencies="273" dependenciesKind="dependent"/>
-      <Unknown index="351" dependencies="270 273" dependenciesKind="dependent dependent"/>
+      <Unknown index="351" dependencies="269 270 273" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="352" dependencies="273" dependenciesKind="dependent"/>
       <Unknown index="353" dependencies=""/>
       <Unknown index="354" dependencies=""/>
@@ -1523,8 +1523,8 @@
       <Unknown index="363" dependencies=""/>
       <Unknown index="364" dependencies="273" dependenciesKind="dependent"/>
       <Unknown index="365" dependencies="273" dependenciesKind="dependent"/>
-      <Unknown index="366" dependencies=""/>
-      <Unknown index="367" dependencies=""/>
+      <Unknown index="366" dependencies="273" dependenciesKind="dependent"/>
+      <Unknown index="367" dependencies="273" dependenciesKind="dependent"/>
       <Unknown index="368" dependencies=""/>
       <Unknown index="369" dependencies="273" dependenciesKind="dependent"/>
       <Unknown index="370" dependencies="273" dependenciesKind="dependent"/>
@@ -1544,7 +1544,7 @@
       <Unknown index="384" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="385" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="386" dependencies="274" dependenciesKind="dependent"/>
-      <Unknown index="387" dependencies="270 274" dependenciesKind="dependent dependent"/>
+      <Unknown index="387" dependencies="269 270 274" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="388" dependencies="274" dependenciesKind="dependent"/>
       <Unknown index="389" dependencies=""/>
       <Unknown index="390" dependencies=""/>
@@ -1559,8 +1559,8 @@
       <Unknown index="399" dependencies=""/>
       <Unknown index="400" dependencies="274" dependenciesKind="dependent"/>
       <Unknown index="401" dependencies="274" dependenciesKind="dependent"/>
-      <Unknown index="402" dependencies=""/>
-      <Unknown index="403" dependencies=""/>
+      <Unknown index="402" dependencies="274" dependenciesKind="dependent"/>
+      <Unknown index="403" dependencies="274" dependenciesKind="dependent"/>
       <Unknown index="404" dependencies=""/>
       <Unknown index="405" dependencies="274" dependenciesKind="dependent"/>
       <Unknown index="406" dependencies="274" dependenciesKind="dependent"/>
@@ -1592,7 +1592,7 @@
       <Unknown index="432" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="433" dependencies="269 270 271 272 273 274" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="434" dependencies=""/>
-      <Unknown index="435" dependencies="267" dependenciesKind="dependent"/>
+      <Unknown index="435" dependencies="267" dependenciesKind="fixed"/>
       <Unknown index="436" dependencies="267" dependenciesKind="dependent"/>
       <Unknown index="437" dependencies=""/>
       <Unknown index="438" dependencies=""/>

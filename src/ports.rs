@@ -159,3 +159,105 @@ pub fn input_table<T>(read: impl FnOnce(&mut dyn InputSource) -> T) -> Vec<Port>
     read(&mut c);
     c.0
 }
+
+/// How an output depends on an input it feeds through to (FMI 2.0 `dependenciesKind`, §2.2.8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// Any function of the input.
+    Dependent,
+    /// Linear in the input with a factor set by parameters (fixed after initialisation).
+    Fixed,
+    /// Linear in the input with a constant factor (the output is the input).
+    Constant,
+}
+
+impl DependencyKind {
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            DependencyKind::Dependent => "dependent",
+            DependencyKind::Fixed => "fixed",
+            DependencyKind::Constant => "constant",
+        }
+    }
+}
+
+/// A model's direct feedthrough, declared by the model from its output equations: which inputs each output
+/// reads at the same instant (an output computed from the states alone reads none). It holds for every value
+/// of the parameters (a coupling through a coefficient that is zero in one vehicle file is declared all the
+/// same: a user may set it), so it is the equations' structure, not what one parameter set makes of it. Every
+/// output must be in a rule: an output left out is an error where the table is resolved, never a silent
+/// "independent of every input".
+#[derive(Debug, Clone, Default)]
+pub struct Feedthrough {
+    rules: Vec<Rule>,
+}
+
+/// Outputs and the inputs they read, each with its kind.
+type Rule = (Vec<String>, Vec<(String, DependencyKind)>);
+
+impl Feedthrough {
+    /// `outputs` read `inputs` (any function of them).
+    pub fn reads(&mut self, outputs: impl IntoIterator<Item = String>, inputs: impl IntoIterator<Item = String>) -> &mut Self {
+        self.reads_as(outputs, inputs, DependencyKind::Dependent)
+    }
+
+    /// `outputs` read `inputs`, each as `kind` says.
+    pub fn reads_as(&mut self, outputs: impl IntoIterator<Item = String>, inputs: impl IntoIterator<Item = String>, kind: DependencyKind) -> &mut Self {
+        self.rules.push((outputs.into_iter().collect(), inputs.into_iter().map(|i| (i, kind)).collect()));
+        self
+    }
+
+    /// `outputs` come from the states alone.
+    pub fn reads_none(&mut self, outputs: impl IntoIterator<Item = String>) -> &mut Self {
+        self.reads(outputs, std::iter::empty())
+    }
+
+    /// Every output the rules name.
+    pub fn outputs(&self) -> impl Iterator<Item = &str> {
+        self.rules.iter().flat_map(|(o, _)| o.iter().map(String::as_str))
+    }
+
+    /// The inputs `output` reads, each with its kind (the strongest any rule gives: `Dependent` over the linear
+    /// kinds); None when no rule names the output.
+    pub fn of(&self, output: &str) -> Option<Vec<(&str, DependencyKind)>> {
+        let mut found: Option<Vec<(&str, DependencyKind)>> = None;
+        for (_, ins) in self.rules.iter().filter(|(o, _)| o.iter().any(|n| n == output)) {
+            let list = found.get_or_insert_with(Vec::new);
+            for (name, kind) in ins {
+                match list.iter_mut().find(|(n, _)| n == name) {
+                    Some(entry) if entry.1 != *kind => entry.1 = DependencyKind::Dependent,
+                    Some(_) => {}
+                    None => list.push((name.as_str(), *kind)),
+                }
+            }
+        }
+        found
+    }
+}
+
+/// The names of a group of ports: `names(&[&A, &B], corner)`.
+pub fn names<'a>(decls: impl IntoIterator<Item = &'a PortDecl>, corner: Option<Corner>) -> Vec<String> {
+    decls.into_iter().map(|d| port_name(d.group, corner, d.quantity)).collect()
+}
+
+/// The names `<group>.<corner>.<quantity>` of several quantities of one group.
+pub fn quantities(group: &str, corner: Option<Corner>, quantities: &[&str]) -> Vec<String> {
+    quantities.iter().map(|q| port_name(group, corner, q)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_output_reads_the_union_of_its_rules_and_a_kind_two_rules_disagree_on_is_dependent() {
+        let mut f = Feedthrough::default();
+        f.reads_as(["y".to_string()], ["a".to_string(), "b".to_string()], DependencyKind::Fixed)
+            .reads(["y".to_string(), "z".to_string()], ["b".to_string()])
+            .reads_none(["w".to_string()]);
+        assert_eq!(f.of("y").unwrap(), vec![("a", DependencyKind::Fixed), ("b", DependencyKind::Dependent)]);
+        assert_eq!(f.of("z").unwrap(), vec![("b", DependencyKind::Dependent)]);
+        assert_eq!(f.of("w").unwrap(), vec![], "an output of the states alone reads nothing");
+        assert!(f.of("v").is_none(), "an output no rule names is not taken as independent");
+    }
+}

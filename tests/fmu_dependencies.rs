@@ -1,9 +1,11 @@
-//! ModelStructure `dependencies` (direct feedthrough) of the full-vehicle FMU and of every subsystem FMU of the
-//! split export, checked through the Rust `fmi` crate as importer at operating points other than those the export
-//! probed (`fmi::feedthrough`): random points from other seeds, another speed, a steering manoeuvre under way,
-//! inputs moved by another amount. Moving one input moves exactly the outputs that list it, within a band of
-//! relative change where a negligible coupling and amplified rounding cannot be told apart; and the listing is not
-//! "everything" (the point of declaring it: a master can order the split system's members).
+//! ModelStructure `dependencies` and `dependenciesKind` of the full-vehicle FMU and of every subsystem FMU of the
+//! split export, which the models declare from their output equations (`ports::Feedthrough`), checked through the
+//! Rust `fmi` crate as importer by perturbing each input within one step: at random operating points, at a
+//! steering manoeuvre under way, parked with the brake holding the drive, in each steering and road mode, on the
+//! default car and on one whose couplings through parameters that are zero in it are live (the declaration holds
+//! for every parameter value), and the tyres on a banked, sloped road. Moving an input moves exactly the outputs
+//! that list it: none that does not (beyond rounding), and each that does at one point at least. A dependency
+//! declared linear ("fixed", "constant") changes in proportion to its input by a factor the state does not set.
 
 #[path = "common/cli.rs"]
 mod common_cli;
@@ -43,6 +45,94 @@ fn declared(xml: &str) -> Vec<(usize, Option<BTreeSet<usize>>)> {
         }
     }
     out
+}
+
+/// The `Outputs`' (output index, input index, kind) of every dependency whose kind is not "dependent", 1-based.
+fn linear_kinds(xml: &str) -> Vec<(usize, usize, String)> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut out = Vec::new();
+    loop {
+        match reader.read_event().unwrap() {
+            Event::Empty(e) if e.name().as_ref() == b"Unknown" => {
+                let attr = |n: &[u8]| e.try_get_attribute(n).unwrap().map(|a| a.unescape_value().unwrap().into_owned());
+                let (Some(deps), Some(kinds)) = (attr(b"dependencies"), attr(b"dependenciesKind")) else { continue };
+                let index: usize = attr(b"index").unwrap().parse().unwrap();
+                for (d, k) in deps.split_whitespace().zip(kinds.split_whitespace()).filter(|(_, k)| *k != "dependent") {
+                    out.push((index, d.parse().unwrap(), k.to_string()));
+                }
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    out
+}
+
+/// For each (output, input) pair, the output's change per unit of the input when the input moves by `step`
+/// and by twice that, at a state under way from the `setup` (parameters and inputs) after 0.3 s of 10 ms steps.
+fn slopes(fmu: &Path, setup: &[(&str, f64)], pairs: &[(usize, usize, String)], step: f64) -> Vec<(f64, f64)> {
+    let import: Fmi2Import = fmi::import::from_path(fmu).unwrap();
+    let vars: Vec<_> = import.model_description().get_model_variables().collect();
+    let vr = |n: &str| vars.iter().find(|v| v.name == n).unwrap_or_else(|| panic!("{n}")).value_reference;
+    let mut inst = import.instantiate_cs("kinds", false, true).unwrap();
+    let is_input = |n: &str| vars.iter().any(|v| v.name == n && format!("{:?}", v.causality) == "Input");
+    for (n, v) in setup.iter().filter(|(n, _)| !is_input(n)) {
+        match &vars.iter().find(|x| x.name == *n).unwrap().elem {
+            ScalarVariableElement::Integer(_) => inst.set_integer(&[vr(n)], &[*v as i32]).unwrap(),
+            ScalarVariableElement::Boolean(_) => inst.set_boolean(&[vr(n)], &[*v as i32]).unwrap(),
+            _ => inst.set_real(&[vr(n)], &[*v]).unwrap(),
+        };
+    }
+    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+    for (n, v) in setup.iter().filter(|(n, _)| is_input(n)) {
+        inst.set_real(&[vr(n)], &[*v]).unwrap();
+    }
+    for k in 0..30 {
+        inst.do_step(k as f64 * 0.01, 0.01, true).unwrap();
+    }
+    let get = |inst: &mut InstanceCS, i: usize| {
+        let mut y = [0.0];
+        inst.get_real(&[vars[i - 1].value_reference], &mut y).unwrap();
+        y[0]
+    };
+    pairs
+        .iter()
+        .map(|(o, i, _)| {
+            let (u, y) = (get(&mut inst, *i), get(&mut inst, *o));
+            let slope = |inst: &mut InstanceCS, d: f64| {
+                inst.set_real(&[vars[i - 1].value_reference], &[u + d]).unwrap();
+                let moved = get(inst, *o);
+                inst.set_real(&[vars[i - 1].value_reference], &[u]).unwrap();
+                (moved - y) / d
+            };
+            (slope(&mut inst, step), slope(&mut inst, 2.0 * step))
+        })
+        .collect()
+}
+
+/// An output declared linear in an input ("fixed": a factor the parameters set; "constant": a constant factor)
+/// changes in proportion to the input (the same slope for a step and twice it), by a factor that does not depend
+/// on the state (the same at two operating points), and "constant" by 1 (the output is the input).
+fn check_linear_kinds(fmu: &Path, points: &[Vec<(&str, f64)>], step: f64) -> usize {
+    let pairs = linear_kinds(&xml_of(fmu));
+    let at: Vec<Vec<(f64, f64)>> = points.iter().map(|p| slopes(fmu, p, &pairs, step)).collect();
+    for (k, (o, i, kind)) in pairs.iter().enumerate() {
+        let first = at[0][k].0;
+        for (a, b) in at.iter().map(|s| s[k]) {
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-6 * x.abs().max(y.abs()).max(1e-12);
+            assert!(
+                close(a, b) && close(a, first),
+                "{}: output {o} on input {i} declared {kind}, slopes {a:e} and {b:e} (first point {first:e})",
+                fmu.display()
+            );
+        }
+        if kind == "constant" {
+            assert!((first - 1.0).abs() < 1e-9, "output {o} on input {i} declared constant: slope {first}");
+        }
+    }
+    pairs.len()
 }
 
 /// The `nominal` of every Real variable that has one, by name.
@@ -155,10 +245,13 @@ fn moved(
     found
 }
 
-/// The declaration counts a dependency from a relative change of `feedthrough::DECLARED_CHANGE` on (a 1 % move of
-/// the input); a change ten times that is one a master must not miss, a change below it is within the band where
-/// rounding amplified by a cancellation and a real but negligible coupling cannot be told apart.
-const MISSED_CHANGE: f64 = 10.0 * wheelload::fmi::feedthrough::DECLARED_CHANGE;
+/// A relative change of an output (a 2 % move of the input) from which a coupling counts as seen: above the few
+/// 1e-12 that rounding makes when a moved input passes through a rotation into another component, or a
+/// cancellation amplifies it (a contact point taken relative to a wheel centre metres from the origin).
+const SEEN_CHANGE: f64 = 1e-10;
+/// A change ten times that is one a master must not miss; below it, rounding and a real but negligible coupling
+/// cannot be told apart.
+const MISSED_CHANGE: f64 = 10.0 * SEEN_CHANGE;
 
 /// Compares what moving the inputs moved at several operating points with the declaration: at none does an input
 /// move an output by `MISSED_CHANGE` or more when that output does not list it (a master relying on the declaration
@@ -180,7 +273,7 @@ fn compare(fmu: &Path, points: &[Vec<BTreeMap<usize, f64>>], unseen_allowed: f64
                 if change >= MISSED_CHANGE && !deps.contains(&input) {
                     missed.push(format!("{name} moved by {} ({change:.1e}) but does not list it", vars[input - 1].name));
                 }
-                if change >= wheelload::fmi::feedthrough::DECLARED_CHANGE {
+                if change >= SEEN_CHANGE {
                     union.insert(input);
                 }
             }
@@ -207,9 +300,12 @@ fn the_full_vehicle_declares_the_inputs_each_output_moves_with() {
     package::write_fmu(&files, "wheelload", "test", v.params.solver.step, &wheelload::fmu::binaries::find().unwrap(), &fmu).unwrap();
     // Each input is used in some mode only (the steering channel by the steering mode, the road heights with the
     // external road): the declaration is what any mode moves, and no mode moves more.
+    // The declaration holds for every parameter value (it is the equations' structure): so does the check, on the
+    // default car and on one whose couplings through parameters that are zero in the default are all active (the
+    // rear axle driven, the relaxation lengths following the load).
     let mut points = Vec::new();
-    for (mode, road) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)] {
-        let setup = [
+    for (mode, road, generic) in [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 1.0), (1.0, 1.0, 1.0)] {
+        let mut setup = vec![
             ("fmu.initial_speed", 27.0),
             ("fmu.steering_mode", mode),
             ("fmu.external_road", road),
@@ -218,6 +314,9 @@ fn the_full_vehicle_declares_the_inputs_each_output_moves_with() {
             ("road.FL.height", 0.004),
             ("road.RR.height", -0.002),
         ];
+        if generic == 1.0 {
+            setup.extend([("driveline.front_drive_share", 0.6), ("effects.tire_relaxation.enabled", 1.0)]);
+        }
         let steer = |inst: &mut InstanceCS, vr: &dyn Fn(&str) -> u32, t: f64| {
             inst.set_real(&[vr("driver.sw_angle"), vr("driver.sw_torque")], &[0.3 * (2.0 * t).sin(), 3.0 * (2.0 * t).sin()]).unwrap();
         };
@@ -225,7 +324,17 @@ fn the_full_vehicle_declares_the_inputs_each_output_moves_with() {
     }
     let (ni, no, pairs) = compare(&fmu, &points, 0.0);
     println!("full vehicle: {pairs} of {} input-output pairs have direct feedthrough", ni * no);
+    let linear = check_linear_kinds(
+        &fmu,
+        &[vec![("fmu.initial_speed", 27.0), ("driver.sw_angle", 0.1)], vec![("fmu.initial_speed", 12.0), ("driver.sw_angle", -0.2)]],
+        1e-3,
+    );
+    assert!(linear > 0, "the steering-wheel angle channel is declared linear in its input");
 }
+
+/// Parameters that are zero on the default car and switch couplings on: set at some of the points.
+const GENERIC: [(&str, f64); 4] =
+    [("body.ixz", 40.0), ("driveline.front_drive_share", 0.6), ("axle.rear.compliance.toe_per_longitudinal_force", 5e-7), ("tire.enveloping.enabled", 1.0)];
 
 /// An input moved off its start: by `share` of its nominal value from zero, by a tenth of that share otherwise.
 fn shifted(start: f64, nominal: f64, share: f64) -> f64 {
@@ -238,7 +347,7 @@ fn shifted(start: f64, nominal: f64, share: f64) -> f64 {
 
 /// A random operating point (seeds not used anywhere else): rolling at a speed between 2 and 30 m/s (odd seeds) or
 /// at standstill (even ones), every input off its start by up to a tenth of its nominal value either way.
-fn random_point(fmu: &Path, seed: u64) -> Vec<BTreeMap<usize, f64>> {
+fn random_point(fmu: &Path, seed: u64, parameters: &[(&str, f64)]) -> Vec<BTreeMap<usize, f64>> {
     use rand::{Rng, SeedableRng};
     let rng = std::cell::RefCell::new(rand_chacha::ChaCha8Rng::seed_from_u64(seed));
     let speed = if seed % 2 == 1 { rng.borrow_mut().random_range(2.0..30.0) } else { 0.0 };
@@ -246,7 +355,8 @@ fn random_point(fmu: &Path, seed: u64) -> Vec<BTreeMap<usize, f64>> {
         let share: f64 = rng.borrow_mut().random_range(-0.1..0.1);
         start + share * if start == 0.0 { nominal } else { nominal.min(start.abs()) }
     };
-    moved(fmu, &[("fmu.initial_speed", speed)], Some(&off), |_, _, _| {})
+    let setup: Vec<(&str, f64)> = [("fmu.initial_speed", speed)].into_iter().chain(parameters.iter().copied()).collect();
+    moved(fmu, &setup, Some(&off), |_, _, _| {})
 }
 
 /// At the points the export's probes are drawn like (random) but from other seeds, and at structured ones (a
@@ -255,22 +365,41 @@ fn random_point(fmu: &Path, seed: u64) -> Vec<BTreeMap<usize, f64>> {
 #[test]
 fn every_subsystem_fmu_declares_the_inputs_each_output_moves_with() {
     let dir = scratch_in("dependencies", "split");
-    export::split(&Vehicle::default_car(), None, &wheelload::fmu::binaries::find().unwrap(), &dir).unwrap();
+    // On a banked, sloped OpenCRG road (Chrono's, under the whole car): the tyre's road varies with x and y, so
+    // its couplings on the wheel centre's x and y are live.
+    let crg = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/crg/handmade_curved_banked_sloped.crg");
+    let table: toml::Table = toml::from_str(&format!("kind = \"crg\"\nfile = {:?}\nx0 = -10.0", crg.display().to_string())).unwrap();
+    let road = wheelload::fmu::resources::ResourceRoad::of(&table, Path::new("/")).unwrap();
+    export::split(&Vehicle::default_car(), Some(&road), &wheelload::fmu::binaries::find().unwrap(), &dir).unwrap();
     for (kind, corner) in wheelload::sim::subsystem::split_members() {
         let name = kind.instance(corner);
         let fmu = dir.join(format!("{name}.fmu"));
-        let mut points: Vec<_> = (7001u64..7009).map(|seed| random_point(&fmu, seed)).collect();
+        let mut points: Vec<_> = (7001u64..7009).map(|seed| random_point(&fmu, seed, &[])).collect();
+        // Couplings through parameters that are zero on the default car: the roll-yaw product of inertia, the
+        // rear axle driven, the rear toe following the longitudinal force, the tyre feeling the road's tilt through
+        // its enveloping cams.
+        let xml = xml_of(&fmu);
+        let generic: Vec<(&str, f64)> = GENERIC.iter().copied().filter(|(key, _)| xml.contains(&format!("name=\"{key}\""))).collect();
+        if !generic.is_empty() {
+            points.extend((7101u64..7104).map(|seed| random_point(&fmu, seed, &generic)));
+        }
         for share in [0.03, 0.08] {
             points.push(moved(&fmu, &[("fmu.initial_speed", 15.0)], Some(&|start: f64, nominal: f64| shifted(start, nominal, share)), |_, _, _| {}));
         }
         // Parked with the brake holding the drive torque: the brake's reaction, whatever the drive, passes to the
-        // wheel centre at once (random points rarely reach this regime; the export's probes do).
-        let xml = xml_of(&fmu);
+        // wheel centre at once (random points rarely reach this regime), on the default car and the generic one.
         if xml.contains("name=\"driver.drive_torque\"") && xml.contains("name=\"driver.brake_torque\"") {
             let parked = [("fmu.initial_speed", 0.0), ("driver.drive_torque", 100.0), ("driver.brake_torque", 400.0)];
             points.push(moved(&fmu, &parked, None, |_, _, _| {}));
+            let parked_generic: Vec<(&str, f64)> = parked.iter().copied().chain(generic.iter().copied()).collect();
+            points.push(moved(&fmu, &parked_generic, None, |_, _, _| {}));
         }
-        let (ni, no, pairs) = compare(&fmu, &points, 0.02);
+        let (ni, no, pairs) = compare(&fmu, &points, 0.0);
         println!("{name}: {pairs} of {} input-output pairs have direct feedthrough", ni * no);
+        // The linear kinds, at two operating points (the chassis' accelerations with the corners' forces moved by
+        // a newton, the anti-roll bar with the partner's travel moved by a tenth of a millimetre).
+        let step = if name == "chassis" { 1.0 } else { 1e-4 };
+        let linear = check_linear_kinds(&fmu, &[vec![("fmu.initial_speed", 20.0)], vec![("fmu.initial_speed", 5.0)]], step);
+        println!("{name}: {linear} dependencies declared linear checked");
     }
 }

@@ -92,12 +92,11 @@ pub trait CoSimModel: Send {
     }
     /// Back to the state right after instantiation (all start values).
     fn reset(&mut self) -> Result<(), ModelError>;
-    /// Operating points at which [`crate::fmi::feedthrough`] finds which outputs depend directly on which
-    /// inputs (ModelStructure `dependencies`): each the (value reference, value) pairs to set after a reset
-    /// before initialising, parameters and inputs alike. Every configuration that changes which inputs are used
-    /// (a mode switch) needs one. None: no dependencies are declared (every output depends on every input).
-    fn feedthrough_probes(&self) -> Vec<Vec<(usize, f64)>> {
-        Vec::new()
+    /// Which inputs each output reads at the same instant (ModelStructure `dependencies`,
+    /// [`crate::fmi::feedthrough`]), over the model's port names. None: not declared, every output depends on
+    /// every input.
+    fn feedthrough(&self) -> Option<crate::ports::Feedthrough> {
+        None
     }
     /// Everything needed to continue later: self-contained, versioned bytes.
     fn save_state(&self) -> Vec<u8>;

@@ -43,9 +43,9 @@ pub enum FmuError {
     Unwired(#[from] Unwired),
     #[error("system output {name}: no component has it")]
     NoSystemOutput { name: String },
-    /// Probing the model for its direct feedthrough (ModelStructure `dependencies`) failed.
-    #[error("finding the outputs' dependencies on the inputs: {}", crate::error::chain(.0.as_ref()))]
-    Feedthrough(crate::fmi::model::ModelError),
+    /// The model's feedthrough declaration (ModelStructure `dependencies`) does not fit its port table.
+    #[error("the outputs' dependencies on the inputs: {0}")]
+    Feedthrough(String),
 }
 
 crate::error::boxed_from!(FmuError: Vehicle(VehicleError), Sim(SimError), Model(RuntimeError));

@@ -26,9 +26,9 @@ pub struct Description<'a> {
     pub step_size: f64,
     /// The model follows input derivatives (`canInterpolateInputs`).
     pub can_interpolate_inputs: bool,
-    /// Per output (variable order), the variable indices (0-based) of the inputs it depends on directly
-    /// (`fmi::feedthrough`); None: not declared, every output depends on every input.
-    pub dependencies: Option<&'a [Vec<usize>]>,
+    /// Per output (variable order), the variable indices (0-based) of the inputs it depends on directly, each
+    /// with its kind (`fmi::feedthrough`); None: not declared, every output depends on every input.
+    pub dependencies: Option<&'a [crate::fmi::feedthrough::Dependencies]>,
 }
 
 fn attr_num(x: f64) -> String {
@@ -184,10 +184,10 @@ pub fn write(d: &Description, vars: &[Variable]) -> Result<String, FmuError> {
         for (k, i) in outputs.iter().enumerate() {
             let mut attrs = vec![("index", i.to_string())];
             if let Some(on) = d.dependencies.map(|all| &all[k]) {
-                attrs.push(("dependencies", on.iter().map(|j| (j + 1).to_string()).collect::<Vec<_>>().join(" ")));
-                // Each a nonlinear function of its inputs (FMI 2.0 §2.2.8: "dependent"); an empty list has none.
+                attrs.push(("dependencies", on.iter().map(|(j, _)| (j + 1).to_string()).collect::<Vec<_>>().join(" ")));
+                // FMI 2.0 §2.2.8, one kind per dependency; an empty list has none.
                 if !on.is_empty() {
-                    attrs.push(("dependenciesKind", vec!["dependent"; on.len()].join(" ")));
+                    attrs.push(("dependenciesKind", on.iter().map(|(_, kind)| kind.fmi_name()).collect::<Vec<_>>().join(" ")));
                 }
             }
             empty(&mut w, "Unknown", &attrs)?;

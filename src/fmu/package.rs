@@ -57,7 +57,7 @@ fn documentation(name: &str, description: &str, guid: &str, vars: &[Variable], k
 
 /// The model description of a set of resources (the XML the snapshot test compares).
 pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64) -> Result<(String, String, usize, Vec<Variable>), FmuError> {
-    // The model runs here (its dependencies are probed), reading its road's files from its resources as the
+    // The model is built here (its variables and declared dependencies), reading its road's files from its resources as the
     // importer will: they are unpacked into a directory of their own.
     static DESCRIBED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
     let n = DESCRIBED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -70,9 +70,9 @@ pub fn describe(files: &ResourceFiles, name: &str, description: &str, step: f64)
 
 fn describe_in(files: &ResourceFiles, name: &str, description: &str, step: f64, dir: &Path) -> Result<(String, String, usize, Vec<Variable>), FmuError> {
     files.write_into(dir)?;
-    let mut model = files.model(dir)?;
+    let model = files.model(dir)?;
     let vars = model.variables().to_vec();
-    let dependencies = crate::fmi::feedthrough::dependencies(model.as_mut()).map_err(FmuError::Feedthrough)?;
+    let dependencies = crate::fmi::feedthrough::dependencies(model.as_ref()).map_err(FmuError::Feedthrough)?;
     let guid = files.guid(&vars);
     let d = Description {
         model_name: name,

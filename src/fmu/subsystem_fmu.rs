@@ -50,6 +50,8 @@ pub struct SubsystemFmu {
     provisional: Option<SubsystemSim>,
     outputs: Vec<f64>,
     outputs_valid: bool,
+    /// The subsystem's declaration of which inputs its outputs read (`Subsystem::feedthrough`).
+    feedthrough: crate::ports::Feedthrough,
 }
 
 impl SubsystemFmu {
@@ -122,6 +124,7 @@ impl SubsystemFmu {
             provisional: None,
             outputs: Vec::new(),
             outputs_valid: false,
+            feedthrough: sub.feedthrough(),
         })
     }
 
@@ -245,33 +248,8 @@ impl CoSimModel for SubsystemFmu {
         Ok(())
     }
 
-    /// Operating points drawn at random from fixed seeds (the export is reproducible): rolling at a speed between
-    /// 5 and 30 m/s, and creeping at standstill (where the tyre's low-speed damping acts on the slip velocities
-    /// directly), every input off its start by up to a tenth of its nominal value either way (a pose turned by a
-    /// few degrees, forces of tens of newtons, a creep of centimetres per second). At a structured point (a unit
-    /// quaternion, an axis along a coordinate) a dependency can vanish by a product of zeros; at random points it
-    /// vanishes only by chance, and a weak one that is lost at one shows at another.
-    fn feedthrough_probes(&self) -> Vec<Vec<(usize, f64)>> {
-        use rand::{Rng, SeedableRng};
-        let first_input = self.vars.iter().position(|v| v.causality == Causality::Input).unwrap_or(self.vars.len());
-        let speed_vr = self.vars.iter().position(|v| v.name == "fmu.initial_speed").expect("the FMU's own parameter");
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(PROBE_SEED);
-        let mut probes = Vec::new();
-        for rolling in (0..ROLLING_PROBES + STANDSTILL_PROBES).map(|k| k < ROLLING_PROBES) {
-            let speed = if rolling { rng.random_range(5.0..30.0) } else { 0.0 };
-            let Ok(design) = Self::build_subsystem(self.kind, self.corner, &self.base, self.road_spec.as_ref(), &self.resources, speed) else {
-                return Vec::new();
-            };
-            let mut probe = vec![(speed_vr, speed)];
-            for (k, port) in design.inputs().iter().enumerate() {
-                let var = &self.vars[first_input + k];
-                let (start, nominal) = (port.start.unwrap_or(0.0), var.nominal.unwrap_or(1.0));
-                let offset = rng.random_range(-0.1..0.1) * if start == 0.0 { nominal } else { nominal.min(start.abs()) };
-                probe.push((first_input + k, (start + offset).clamp(var.min.unwrap_or(f64::MIN), var.max.unwrap_or(f64::MAX))));
-            }
-            probes.push(probe);
-        }
-        probes
+    fn feedthrough(&self) -> Option<crate::ports::Feedthrough> {
+        Some(self.feedthrough.clone())
     }
 
     fn save_state(&self) -> Vec<u8> {
@@ -301,11 +279,6 @@ impl CoSimModel for SubsystemFmu {
         self.sim.as_ref().map_or(0.0, |s| s.t)
     }
 }
-
-/// The seed of the operating points `feedthrough_probes` draws, and how many it draws rolling and at standstill.
-const PROBE_SEED: u64 = 17;
-const ROLLING_PROBES: usize = 24;
-const STANDSTILL_PROBES: usize = 12;
 
 impl SubsystemFmu {
     fn restore(&mut self, bytes: &[u8]) -> Result<(), RuntimeError> {

@@ -19,7 +19,6 @@ use crate::fmi::model::{Causality, CoSimModel, ModelError, StepError, VarType, V
 use crate::fmi::state_bytes::{StateReader, StateWriter};
 use crate::fmi::table::{Slot, ValueReferences};
 use crate::fmu::error::RuntimeError;
-use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::road::{FlatRoad, Road, RoadSpec};
 use crate::model::vehicle::{Vehicle, VehicleParams};
@@ -400,27 +399,8 @@ impl CoSimModel for VehicleFmu {
         Ok(())
     }
 
-    /// Rolling at 20 m/s with every input away from zero, in each steering mode, with the road of the resources
-    /// and from the inputs.
-    fn feedthrough_probes(&self) -> Vec<Vec<(usize, f64)>> {
-        let vr = |name: &str| self.vars.iter().position(|v| v.name == name).expect("the FMU's own variables");
-        let mut operating_point = vec![
-            (vr("fmu.initial_speed"), 20.0),
-            (vr("driver.sw_angle"), 0.05),
-            (vr("driver.sw_torque"), 1.0),
-            (vr("driver.drive_torque"), 300.0),
-            (vr("driver.brake_torque"), 200.0),
-        ];
-        operating_point.extend(Corner::ALL.iter().enumerate().map(|(k, c)| (vr(&format!("road.{}.height", c.name())), 0.001 * k as f64)));
-        let mut probes = Vec::new();
-        for mode in [0.0, 1.0] {
-            for external_road in [0.0, 1.0] {
-                let mut p = operating_point.clone();
-                p.extend([(vr("fmu.steering_mode"), mode), (vr("fmu.external_road"), external_road)]);
-                probes.push(p);
-            }
-        }
-        probes
+    fn feedthrough(&self) -> Option<crate::ports::Feedthrough> {
+        VehicleModel::new(&self.base, SteeringInput::Angle).ok().map(|m| m.feedthrough())
     }
 
     fn save_state(&self) -> Vec<u8> {

@@ -447,6 +447,11 @@ impl VehicleModel {
 
     /// The road as corner i's tyre feels it at the wheel kinematics `kin`: the point under the wheel centre, or
     /// the effective road of the enveloping cams along the wheel's heading (`tire.enveloping`).
+    /// Corner i's tyre model (what its file makes of the contact, for the feedthrough declarations).
+    pub(crate) fn tyre(&self, i: usize) -> &MagicFormula {
+        &self.tires[i]
+    }
+
     pub(crate) fn road_under(&self, i: usize, road: &dyn Road, kin: &WheelKinematics) -> RoadSample {
         match &self.cams[i] {
             None => sample_road(road, kin.centre.x, kin.centre.y),

@@ -6,7 +6,7 @@ use crate::model::body;
 use crate::model::corner::Corner;
 use crate::model::effects::Effect;
 use crate::model::tire::contact::ContactResult;
-use crate::ports::OutputSink;
+use crate::ports::{names, quantities, DependencyKind, Feedthrough, OutputSink};
 use crate::sim::assembly::{layout, Eval, Inputs, SteeringInput, VehicleModel, GRAVITY};
 use crate::sim::inputs;
 use crate::sim::interface::{BODY_MOTION, BODY_POS, BODY_V, BODY_W, CONTACT_WRENCH, TRAVEL, WHEEL_SPIN};
@@ -84,6 +84,47 @@ impl VehicleModel {
         put_steering(out, &steering);
     }
 
+    /// Which inputs (`sim::inputs`) each output reads at the same instant (ModelStructure `dependencies`), from
+    /// `evaluate` and `outputs`: a road height loads its own tyre's contact, and through the contact its kingpin
+    /// moment (the rack force at the fronts); the contact forces of every corner and the drive and brake torques
+    /// (any axle's, by their shares) enter the generalised forces whose solve gives every acceleration, so the
+    /// hub transducers' forces (the unsprung inertia outboard of them) and the CG's accelerations read them all;
+    /// a transducer's moments read its own contact, and about the spin axis its spin acceleration, which the
+    /// torques drive. The rack is driven by the column apart from that solve, so the steering channels feed the
+    /// column torque only; the compliances read the contact forces of the last step (held), the slips the
+    /// relaxation states, so poses, travels and suspension forces are states.
+    pub fn feedthrough(&self) -> Feedthrough {
+        let (sw, torques) = (names([&inputs::SW_ANGLE], None), names([&crate::sim::interface::DRIVE_TORQUE, &crate::sim::interface::BRAKE_TORQUE], None));
+        let road = |c: Corner| names([&inputs::ROAD_HEIGHT], Some(c));
+        let every_force: Vec<String> = torques.iter().cloned().chain(Corner::ALL.into_iter().flat_map(road)).collect();
+        let mut f = Feedthrough::default();
+        for c in Corner::ALL {
+            let co = Some(c);
+            f.reads(quantities("wheel", co, &["Fx", "Fy", "Fz"]), every_force.clone())
+                .reads(quantities("wheel", co, &["Mx", "Mz"]), road(c))
+                .reads(quantities("wheel", co, &["My"]), torques.iter().cloned().chain(road(c)))
+                .reads_none(quantities("wheel", co, &["x", "y", "z", "toe", "camber", "steer"]))
+                .reads_none(names([&WHEEL_SPIN], co))
+                .reads(contact_wrench_with_couple(self, c), road(c))
+                .reads_none(contact_wrench_without_couple(self, c))
+                .reads(quantities("tire", co, &["slip_ratio", "slip_angle", "deflection", "rolling_radius"]), road(c))
+                .reads_none(quantities("tire", co, &["inclination", "carcass_dx", "carcass_dy", "carcass_dz", "carcass_rx", "carcass_ry", "carcass_rz"]))
+                .reads_none(names([&TRAVEL], co))
+                .reads_none(quantities("susp", co, &["travel_rate", "spring_force", "damper_force", "arb_force", "effects_force"]));
+        }
+        f.reads_none(names(&BODY_MOTION[BODY_POS..BODY_POS + 3], None))
+            .reads_none(quantities("body", None, &["roll", "pitch", "yaw", "sideslip"]))
+            .reads_none(names(&BODY_MOTION[BODY_V..BODY_W + 3], None))
+            .reads(quantities("body", None, &["ax", "ay", "az"]), every_force)
+            // The input itself in angle mode, the column's state in torque mode: linear with a factor the fixed steering
+            // mode sets.
+            .reads_as(quantities("steer", None, &["sw_angle"]), sw.clone(), DependencyKind::Fixed)
+            .reads(quantities("steer", None, &["sw_torque"]), sw)
+            .reads_none(quantities("steer", None, &["rack", "rack_rate", "assist_torque"]))
+            .reads(quantities("steer", None, &["rack_force"]), [Corner::FL, Corner::FR].into_iter().flat_map(road));
+        f
+    }
+
     /// The driver inputs as channels (the same names as the FMU's inputs), for recording.
     pub fn driver_channels(&self, inp: &Inputs, out: &mut dyn OutputSink) {
         let (angle, torque) = match self.steering_input {
@@ -95,6 +136,19 @@ impl VehicleModel {
         out.port(&crate::sim::interface::DRIVE_TORQUE, None, inp.drive_torque);
         out.port(&crate::sim::interface::BRAKE_TORQUE, None, inp.brake_torque);
     }
+}
+
+/// The contact wrench's channels of corner c that follow the contact: all but Mx when the tyre file gives no
+/// overturning couple (it is then 0 whatever the contact).
+pub(crate) fn contact_wrench_with_couple(m: &VehicleModel, c: Corner) -> Vec<String> {
+    let couple = m.tyre(c.index()).has_overturning_couple();
+    CONTACT_WRENCH.iter().filter(|d| couple || d.quantity != "Mx").map(|d| crate::ports::port_name(d.group, Some(c), d.quantity)).collect()
+}
+
+/// The rest of the contact wrench's channels (Mx without an overturning couple).
+pub(crate) fn contact_wrench_without_couple(m: &VehicleModel, c: Corner) -> Vec<String> {
+    let with = contact_wrench_with_couple(m, c);
+    names(&CONTACT_WRENCH, Some(c)).into_iter().filter(|n| !with.contains(n)).collect()
 }
 
 /// The loads at the wheel centre as a hub wheel-force transducer reports them (carrier frame).

@@ -8,9 +8,9 @@
 use super::{Kind, Subsystem};
 use crate::model::body;
 use crate::model::corner::Corner;
-use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port};
+use crate::ports::{input_table, names, quantities, DependencyKind, Feedthrough, InputSource, InputValues, OutputSink, Port};
 use crate::sim::assembly::{layout, VehicleModel, GRAVITY};
-use crate::sim::interface::{BODY_MOTION, CORNER_WRENCH};
+use crate::sim::interface::{BODY_MOTION, BODY_V_DOT, BODY_W_DOT, CORNER_WRENCH};
 use crate::sim::outputs::{put_cg_acceleration, put_euler_angles};
 use nalgebra::{Matrix3, Vector3};
 
@@ -103,6 +103,24 @@ impl Subsystem for ChassisSubsystem {
         let w = Vector3::new(x[OMEGA], x[OMEGA + 1], x[OMEGA + 2]);
         put_euler_angles(out, roll, pitch, yaw);
         put_cg_acceleration(out, &(v_dot + w.cross(&v)), &v);
+    }
+    /// Newton–Euler: the body's accelerations (and the CG's) are linear in the corners' wrenches, with the mass
+    /// and the inertia as factors: v̇ and a_x... on the force components along their own axis, ω̇ on the moments
+    /// the inertia tensor couples (roll with yaw through I_xz); the pose and the velocities are states.
+    fn feedthrough(&self) -> Feedthrough {
+        let mut f = Feedthrough::default();
+        f.reads_none(names(&BODY_MOTION[..BODY_V_DOT], None)).reads_none(quantities("body", None, &["roll", "pitch", "yaw", "sideslip"]));
+        let wrench = |k: usize| Corner::ALL.map(|c| crate::ports::port_name(CORNER_WRENCH[k].group, Some(c), CORNER_WRENCH[k].quantity));
+        for (k, cg) in ["ax", "ay", "az"].into_iter().enumerate() {
+            let mut outs = names([&BODY_MOTION[BODY_V_DOT + k]], None);
+            outs.push(format!("body.{cg}"));
+            f.reads_as(outs, wrench(k), DependencyKind::Fixed);
+        }
+        let coupled: [&[usize]; 3] = [&[3, 5], &[4], &[3, 5]];
+        for (k, on) in coupled.into_iter().enumerate() {
+            f.reads_as(names([&BODY_MOTION[BODY_W_DOT + k]], None), on.iter().flat_map(|&m| wrench(m)), DependencyKind::Fixed);
+        }
+        f
     }
     fn step(&self) -> f64 {
         self.model.step

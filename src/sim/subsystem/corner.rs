@@ -16,7 +16,7 @@ use crate::model::body;
 use crate::model::corner::Corner;
 use crate::model::effects::EffectState;
 use crate::model::tire::contact::ContactResult;
-use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port};
+use crate::ports::{input_table, names, port_name, quantities, DependencyKind, Feedthrough, InputSource, InputValues, OutputSink, Port};
 use crate::sim::assembly::corner::{BodyMotion, CornerLoads, CornerPose};
 use crate::sim::assembly::{layout, VehicleModel};
 use crate::sim::interface::*;
@@ -186,6 +186,48 @@ impl Subsystem for CornerSubsystem {
         let l = &ev.loads;
         let forces = SuspensionForces { spring: l.spring_force, damper: l.damper_force, arb: l.arb_force, effects: l.effects_force };
         put_suspension(out, self.corner, x[0], x[1], &forces);
+    }
+    /// From `eval`: the wheel's pose follows the body's and, through the compliances, the held contact forces
+    /// (positions on Fx and Fy, angles on Fx, Fy and Mz; camber on Fy), and at the fronts the rack's angle and its
+    /// rate; the spin acceleration reads the tyre's moment about the spin axis and the torques; the wrench on the
+    /// body and the hub transducer's forces read every input but the tyre's wrench rate (extrapolation only) and
+    /// the body's position; the anti-roll bar reads the partner's travel through its rate.
+    fn feedthrough(&self) -> Feedthrough {
+        let co = Some(self.corner);
+        let body = |range: std::ops::Range<usize>| names(&BODY_MOTION[range], None);
+        let (q, v, w) = (body(BODY_Q..BODY_Q + 4), body(BODY_V..BODY_V + 3), body(BODY_W..BODY_W + 3));
+        let (v_dot, w_dot) = (body(BODY_V_DOT..BODY_V_DOT + 3), body(BODY_W_DOT..BODY_W_DOT + 3));
+        let contact = |ks: &[usize]| ks.iter().map(|&k| port_name(CONTACT_WRENCH[k].group, co, CONTACT_WRENCH[k].quantity)).collect::<Vec<_>>();
+        let front = self.corner.is_front();
+        let steer = if front { names([&STEER_ANGLE], co) } else { Vec::new() };
+        let steer_rate = if front { names([&STEER_ANGLE_RATE], co) } else { Vec::new() };
+        let torques = names([&DRIVE_TORQUE, &BRAKE_TORQUE], None);
+        let centre_wrench = names(&CENTRE_WRENCH, co);
+        let cat = |parts: &[&[String]]| parts.iter().flat_map(|p| p.iter().cloned()).collect::<Vec<_>>();
+        let axis = cat(&[&q, &contact(&[0, 1, 5]), &steer]);
+        let moments = cat(&[&axis, &centre_wrench[3..]]);
+        let loads = cat(&[&q, &v, &w, &v_dot, &w_dot, &centre_wrench, &contact(&[0, 1, 5]), &names([&TRAVEL], Some(self.corner.partner())), &torques, &steer]);
+        let wheel = |qs: &[&str]| quantities("wheel", co, qs);
+        let mut f = Feedthrough::default();
+        for (k, coordinate) in WHEEL_CENTRE.iter().enumerate() {
+            f.reads(names([coordinate], co), cat(&[&body(BODY_POS + k..BODY_POS + k + 1), &q, &contact(&[0, 1])]));
+        }
+        f.reads(names(&WHEEL_VELOCITY, co), cat(&[&q, &v, &w, &contact(&[0, 1])]))
+            .reads(names(&CARRIER_RATE, co), cat(&[&q, &w, &steer_rate]))
+            .reads(names(&SPIN_AXIS, co), axis)
+            .reads_none(names([&WHEEL_SPIN, &TRAVEL], co))
+            .reads_none(quantities("susp", co, &["travel_rate", "spring_force", "damper_force", "effects_force"]))
+            .reads(names([&SPIN_ACCEL], co), cat(&[&moments, &torques]))
+            .reads(wheel(&["My"]), cat(&[&moments, &torques]))
+            .reads(wheel(&["Mx", "Mz"]), moments)
+            .reads(names(&CORNER_WRENCH, co), loads.clone())
+            .reads(wheel(&["Fx", "Fy", "Fz"]), loads)
+            .reads(wheel(&["toe"]), contact(&[0, 1, 5]))
+            .reads(wheel(&["camber"]), contact(&[1]))
+            .reads_as(quantities("susp", co, &["arb_force"]), names([&TRAVEL], Some(self.corner.partner())), DependencyKind::Fixed);
+        // Only a steered corner has a kingpin moment: the contact wrench about the axis.
+        f.reads(names([&KINGPIN_MOMENT], co), if front { contact(&[0, 1, 2, 3, 4, 5]) } else { Vec::new() });
+        f
     }
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()

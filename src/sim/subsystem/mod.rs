@@ -31,7 +31,7 @@ use crate::model::corner::Corner;
 use crate::model::effects::{Component, CATALOGUE};
 use crate::model::road::{FlatRoad, Road};
 use crate::model::vehicle::Vehicle;
-use crate::ports::{OutputSink, Port, PortCollector};
+use crate::ports::{Feedthrough, OutputSink, Port, PortCollector};
 use crate::sim::assembly::{SteeringInput, VehicleModel};
 
 /// Which subsystem.
@@ -118,6 +118,8 @@ pub trait Subsystem: Send {
     fn after_step(&mut self, _x: &mut [f64], _u: &[f64], _h: f64) {}
     /// Outputs at state x with inputs u, written in port-table order.
     fn outputs(&self, x: &[f64], u: &[f64], out: &mut dyn OutputSink);
+    /// Which inputs each output reads at the same instant (`outputs`' equations; ModelStructure `dependencies`).
+    fn feedthrough(&self) -> Feedthrough;
     /// The discrete memory (effects) as numbers, for FMU state saving.
     fn memory(&self) -> Vec<f64> {
         Vec::new()

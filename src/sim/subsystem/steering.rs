@@ -8,7 +8,7 @@
 use super::{Kind, Subsystem, SubsystemError};
 use crate::model::corner::Corner;
 use crate::model::effects::{Effect, EffectState};
-use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port, PortDecl};
+use crate::ports::{input_table, names, quantities, DependencyKind, Feedthrough, InputSource, InputValues, OutputSink, Port, PortDecl};
 use crate::sim::assembly::{layout, VehicleModel};
 use crate::sim::interface::{BODY_MOTION, BODY_V, KINGPIN_MOMENT, STEER_ANGLE, STEER_ANGLE_RATE};
 use crate::sim::outputs::{put_steering, SteeringChannels};
@@ -104,6 +104,20 @@ impl Subsystem for SteeringSubsystem {
             assist_torque: self.model.p.effects.steering_assist.active() * self.effects.steering_assist,
         };
         put_steering(out, &channels);
+    }
+    /// The road-wheel angles and the rack's motion are states, the assist torque the effect's memory; the
+    /// steering-wheel angle is the input itself, its torque the column's torsion against it; the rack force the
+    /// kingpin moments through the steer curves' ratio at the rack's travel.
+    fn feedthrough(&self) -> Feedthrough {
+        let mut f = Feedthrough::default();
+        for c in FRONTS {
+            f.reads_none(names([&STEER_ANGLE, &STEER_ANGLE_RATE], Some(c)));
+        }
+        f.reads_none(quantities("steer", None, &["rack", "rack_rate", "assist_torque"]))
+            .reads_as(quantities("steer", None, &["sw_angle"]), names([&SW_ANGLE], None), DependencyKind::Constant)
+            .reads(quantities("steer", None, &["sw_torque"]), names([&SW_ANGLE], None))
+            .reads(quantities("steer", None, &["rack_force"]), FRONTS.map(|c| crate::ports::port_name(KINGPIN_MOMENT.group, Some(c), KINGPIN_MOMENT.quantity)));
+        f
     }
     fn memory(&self) -> Vec<f64> {
         self.effects.to_vec()

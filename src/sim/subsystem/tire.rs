@@ -14,11 +14,11 @@ use super::{Kind, Subsystem};
 use crate::model::corner::Corner;
 use crate::model::road::Road;
 use crate::model::tire::contact::{ContactResult, RoadSample, WheelKinematics};
-use crate::ports::{input_table, InputSource, InputValues, OutputSink, Port, PortDecl};
+use crate::ports::{input_table, names, quantities, Feedthrough, InputSource, InputValues, OutputSink, Port, PortDecl};
 use crate::sim::assembly::corner::centre_wrench;
 use crate::sim::assembly::{layout, VehicleModel};
-use crate::sim::interface::{CARRIER_RATE, CENTRE_WRENCH, CENTRE_WRENCH_RATE, SPIN_ACCEL, SPIN_AXIS, WHEEL_CENTRE, WHEEL_SPIN, WHEEL_VELOCITY};
-use crate::sim::outputs::put_contact;
+use crate::sim::interface::{CARRIER_RATE, CENTRE_WRENCH, CENTRE_WRENCH_RATE, CONTACT_WRENCH, SPIN_ACCEL, SPIN_AXIS, WHEEL_CENTRE, WHEEL_SPIN, WHEEL_VELOCITY};
+use crate::sim::outputs::{contact_wrench_with_couple, contact_wrench_without_couple, put_contact};
 use nalgebra::Vector3;
 
 /// Unlike the full vehicle's road input, the tyre's adds to its own road.
@@ -141,6 +141,39 @@ impl Subsystem for TireSubsystem {
         for k in 0..6 {
             out.port(&CENTRE_WRENCH_RATE[k], co, rate[k]);
         }
+    }
+    /// From `tire::contact`: the road is sampled under the centre (its height, gradient and normal vary with x
+    /// and y), the contact point lies below the centre along the wheel plane, the deflection rate reads the
+    /// centre's velocity, the slip velocities the contact point's (velocity and carrier rate), the longitudinal
+    /// slip the spin; the wrench at the centre adds the lever from the contact point; only its rate reads the spin
+    /// acceleration (it extrapolates the spin). Where the tyre file leaves a term out (an overturning couple, a
+    /// radius growing with the spin, a rolling resistance following Fx), its coupling is not declared: the file
+    /// is the FMU's own and fixed.
+    fn feedthrough(&self) -> Feedthrough {
+        let co = Some(self.corner);
+        let centre = names(&WHEEL_CENTRE, co);
+        let (velocity, rate, axis) = (names(&WHEEL_VELOCITY, co), names(&CARRIER_RATE, co), names(&SPIN_AXIS, co));
+        let (spin, road) = (names([&WHEEL_SPIN], co), names([&ROAD_HEIGHT], co));
+        let cat = |parts: &[&Vec<String>]| parts.iter().flat_map(|p| p.iter().cloned()).collect::<Vec<_>>();
+        let deflection = cat(&[&centre, &axis, &road]);
+        let normal_force = cat(&[&centre, &velocity, &axis, &road]);
+        let lateral_slip = cat(&[&centre, &velocity, &rate, &axis, &road]);
+        let every_slip = cat(&[&lateral_slip, &spin]);
+        let mf = self.model.tyre(self.corner.index());
+        let mut f = Feedthrough::default();
+        f.reads(quantities("tire", co, &["inclination"]), cat(&[&centre[..2].to_vec(), &axis]))
+            .reads(quantities("tire", co, &["deflection"]), deflection)
+            .reads(names([&CONTACT_WRENCH[2]], co), normal_force.clone())
+            .reads(quantities("tire", co, &["rolling_radius"]), if mf.radius_follows_spin() { cat(&[&normal_force, &spin]) } else { normal_force.clone() })
+            .reads(quantities("tire", co, &["slip_angle"]), lateral_slip.clone())
+            .reads(quantities("tire", co, &["slip_ratio"]), every_slip.clone())
+            // My reads the load, inclination and speed, and the spin only through Fx (QSY2).
+            .reads(names([&CONTACT_WRENCH[4]], co), if mf.rolling_resistance_follows_fx() { every_slip.clone() } else { lateral_slip.clone() })
+            .reads(contact_wrench_with_couple(&self.model, self.corner).into_iter().filter(|n| !n.ends_with(".Fz") && !n.ends_with(".My")), every_slip.clone())
+            .reads_none(contact_wrench_without_couple(&self.model, self.corner))
+            .reads(names(&CENTRE_WRENCH, co), every_slip.clone())
+            .reads(names(&CENTRE_WRENCH_RATE, co), cat(&[&every_slip, &names([&SPIN_ACCEL], co)]));
+        f
     }
     fn step(&self) -> f64 {
         self.model.step

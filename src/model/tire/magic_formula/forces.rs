@@ -263,13 +263,24 @@ impl MagicFormula {
         ContactForces { fx: fx * scale, fy: fy * scale, mx: mx * scale, my: my * scale, mz: mz * scale }
     }
 
+    /// True when the file gives an overturning couple (some QSX not zero): without one Mx is 0 whatever the
+    /// contact, which is part of the tyre's structure (its direct feedthrough).
+    pub fn has_overturning_couple(&self) -> bool {
+        self.c.QSX.iter().any(|x| *x != 0.0)
+    }
+
+    /// True when the rolling-resistance moment follows the longitudinal force (QSY2 not zero).
+    pub fn rolling_resistance_follows_fx(&self) -> bool {
+        self.c.QSY[2] != 0.0
+    }
+
     /// Overturning moment (TNO manual form, reduces to MF 5.2).
     #[inline(always)]
     fn mx(&self, fz: f64, fy: f64, gamma: f64) -> f64 {
-        let q = &self.c.QSX;
-        if q.iter().all(|x| *x == 0.0) {
+        if !self.has_overturning_couple() {
             return 0.0;
         }
+        let q = &self.c.QSX;
         let c = &self.c;
         let fzn = fz * self.inv_fz0;
         let fyn = fy * self.inv_fz0;

@@ -63,6 +63,11 @@ impl MagicFormula {
         }
     }
 
+    /// True when the rolling radius grows with the spin (Q_V1 not zero).
+    pub fn radius_follows_spin(&self) -> bool {
+        self.c.Q_V1 != 0.0
+    }
+
     /// Effective rolling radius (m) at load fz (N) and wheel spin omega (rad/s). With BREFF/DREFF/FREFF
     /// in the file (MF 6.1, 4.E / docs/physics.md §2.1): `Re = R_omega - (FNOMIN/Cz)(DREFF atan(BREFF Fz/FNOMIN)
     /// + FREFF Fz/FNOMIN)`, `R_omega = R0 (Q_RE0 + Q_V1 (R0 omega/LONGVL)^2)`, Cz = effective vertical
