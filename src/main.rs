@@ -55,6 +55,10 @@ enum Command {
         /// Corner(s) of a per-wheel subsystem (FL FR RL RR); all four when omitted.
         #[arg(long, num_args = 1.., value_name = "CORNER")]
         corner: Vec<String>,
+        /// With --subsystem tire: the tyre property file (.tir) to export; without --vehicle, a tyre on its own
+        /// (a supplier's, carrying nothing of any car).
+        #[arg(long, value_name = "TIR")]
+        tire: Option<PathBuf>,
         /// Export every subsystem and an .ssp that reconnects them (`--out` is then a directory).
         #[arg(long)]
         split: bool,
@@ -253,8 +257,8 @@ fn paths(c: &Command) -> (Vec<PathBuf>, Vec<PathBuf>, Vec<PathBuf>) {
         Command::Simulate { vehicle, maneuver, out, json, .. } => {
             ([some(&[vehicle]), file(maneuver).into_iter().collect()].concat(), [vec![out.clone()], some(&[json])].concat(), vec![])
         }
-        Command::Export { vehicle, road_from, split, out, json, .. } => {
-            let inputs = [some(&[vehicle]), road_from.as_deref().and_then(file).into_iter().collect()].concat();
+        Command::Export { vehicle, road_from, split, out, json, tire, .. } => {
+            let inputs = [some(&[vehicle, tire]), road_from.as_deref().and_then(file).into_iter().collect()].concat();
             // An export of several FMUs writes into a directory.
             if *split || out.is_dir() {
                 (inputs, some(&[json]), vec![out.clone()])
@@ -298,8 +302,9 @@ fn main() -> ExitCode {
             sample_rate,
             progress: !quiet,
         }),
-        Command::Export { vehicle, set, road_from, subsystem, corner, split, out, json } => cli::export::run(&cli::export::Args {
+        Command::Export { vehicle, set, road_from, subsystem, corner, tire, split, out, json } => cli::export::run(&cli::export::Args {
             json: json.as_deref(),
+            tire: tire.as_deref(),
             vehicle: vehicle.as_deref(),
             set: &set,
             road_from: road_from.as_deref(),

@@ -83,7 +83,17 @@ pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), CliError> {
     };
     step("exporting the default FMU");
     let fmu = dir.join("wheelload.fmu");
-    super::export::run(&super::export::Args { vehicle: None, set: &[], road_from: None, subsystem: None, corners: &[], split: false, out: &fmu, json: None })?;
+    super::export::run(&super::export::Args {
+        vehicle: None,
+        set: &[],
+        road_from: None,
+        subsystem: None,
+        corners: &[],
+        tire: None,
+        split: false,
+        out: &fmu,
+        json: None,
+    })?;
     step("generating the bench record (hidden effect)");
     let data = BenchData { hidden: &["effects.strut_friction.enabled=true"], drift: 0.003, seed: 2026, ..BenchData::default() };
     let exp_path = data.write(&Vehicle::default_car(), &dir.join("bench"))?;

@@ -20,6 +20,8 @@ pub struct Args<'a> {
     pub road_from: Option<&'a str>,
     pub subsystem: Option<&'a str>,
     pub corners: &'a [String],
+    /// A tyre file for `--subsystem tire` (without a vehicle file: a tyre on its own).
+    pub tire: Option<&'a Path>,
     pub split: bool,
     pub out: &'a Path,
     pub json: Option<&'a Path>,
@@ -35,7 +37,16 @@ pub fn run(a: &Args) -> Result<(), CliError> {
 
 /// Writes what the arguments ask for; returns the FMUs written and the SSP, if any.
 fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliError> {
-    let vehicle = super::load_vehicle(a.vehicle, a.set)?;
+    let mut vehicle = super::load_vehicle(a.vehicle, a.set)?;
+    // A tyre on its own: no car's data, nothing of a car in the FMU (`Mounting::free_standing`).
+    let free_tyre = a.tire.is_some() && a.vehicle.is_none();
+    if let Some(tir) = a.tire {
+        if a.subsystem != Some("tire") {
+            return Err("--tire: only with --subsystem tire (a vehicle's tyre is the file its tire.file names)".to_string().into());
+        }
+        vehicle.tire_text = crate::input::read_to_string(tir).map_err(CliError::file(tir))?;
+        vehicle.tire_source = tir.display().to_string();
+    }
     // Built once from the user's files, so what the FMU would refuse is named with them (not with its resources).
     VehicleModel::new(&vehicle, SteeringInput::Angle)?;
     let road = match a.road_from {
@@ -72,8 +83,12 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
     } else {
         a.corners.iter().map(|c| Corner::parse(c).map(Some).ok_or_else(|| format!("--corner {c}: one of FL, FR, RL, RR"))).collect::<Result<_, _>>()?
     };
+    let write = |c: Option<Corner>, out: &Path| match (free_tyre, c) {
+        (true, Some(c)) => write_free_tyre(&vehicle, a.tire.unwrap_or(Path::new("")), road.as_ref(), c, libraries, out),
+        _ => write_member(&vehicle, road.as_ref(), kind, c, libraries, out),
+    };
     if corners.len() == 1 {
-        let e = write_member(&vehicle, road.as_ref(), kind, corners[0], libraries, a.out)?;
+        let e = write(corners[0], a.out)?;
         println!("FMU written: {} ({} variables, GUID {}; {})", e.path.display(), e.n_variables, e.guid, libraries.summary());
         return Ok((vec![e], None));
     }
@@ -81,7 +96,7 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
     let mut out = Vec::new();
     for c in corners {
         let path = a.out.join(format!("{}.fmu", kind.instance(c)));
-        let e = write_member(&vehicle, road.as_ref(), kind, c, libraries, &path)?;
+        let e = write(c, &path)?;
         println!("FMU written: {} ({} variables; {})", e.path.display(), e.n_variables, libraries.summary());
         out.push(e);
     }
@@ -99,6 +114,22 @@ pub fn write_member(
     let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
     let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
     let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
+    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, libraries, out)?)
+}
+
+/// A tyre FMU from the tyre file alone, upright on its nominal load: what a tyre supplier sends, named after its
+/// file.
+fn write_free_tyre(
+    vehicle: &Vehicle,
+    tir: &Path,
+    road: Option<&ResourceRoad>,
+    corner: Corner,
+    libraries: &Binaries,
+    out: &Path,
+) -> Result<package::Exported, CliError> {
+    let files = ResourceFiles::for_free_tyre(vehicle, road, corner)?;
+    let name = tir.file_stem().map_or_else(|| "tyre".into(), |s| s.to_string_lossy().into_owned());
+    let desc = format!("{name}: tire {} subsystem (wheelload)", corner.name());
     Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, libraries, out)?)
 }
 

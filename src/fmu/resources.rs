@@ -1,6 +1,7 @@
 //! The FMU's resources directory: what the binary builds its model from at fmi2Instantiate.
 //!
-//! `fmu.toml` names the model kind (vehicle, tire, corner, steering, chassis) and corner; `vehicle.toml` is the full documented vehicle file,
+//! `fmu.toml` names the model kind (vehicle, tire, corner, steering, chassis) and corner, and for a tyre where it
+//! sits on its car (`[mounting]`); `vehicle.toml` is the full documented vehicle file (a tyre's: its own keys only),
 //! `tire.tir` the tyre property file, `road.toml` (optional) the internal road as a manoeuvre's `[road]` table, with
 //! the file it reads beside it (an OpenCRG road's data as `road.crg`).
 //! The exporter writes these files and the binary reads the same bytes, so the GUID both derive agrees.
@@ -14,7 +15,7 @@ use crate::model::corner::Corner;
 use crate::model::road::{RoadError, RoadSpec};
 use crate::model::vehicle::Vehicle;
 use crate::sim::error::SimError;
-use crate::sim::subsystem::{start_offsets, Kind};
+use crate::sim::subsystem::{start_offsets, tire::Mounting, Kind};
 use std::path::Path;
 
 pub const CONFIG: &str = "fmu.toml";
@@ -47,6 +48,37 @@ impl ResourceRoad {
     }
 }
 
+/// The vehicle file of the keys `own` accepts (flattened keys, `wheelload params`'): the whole documented file
+/// when it accepts every key, else the accepted keys alone (missing keys read as the embedded default's).
+fn part_file(v: &mut Vehicle, own: &dyn Fn(&str) -> bool) -> Result<String, FmuError> {
+    let whole = v.to_documented_toml();
+    let table: toml::Table = whole.parse().map_err(|e| resource(VEHICLE, e))?;
+    fn keep(t: &toml::Table, prefix: &str, own: &dyn Fn(&str) -> bool) -> toml::Table {
+        let mut out = toml::Table::new();
+        for (k, val) in t {
+            let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+            match val {
+                toml::Value::Table(sub) => {
+                    let kept = keep(sub, &key, own);
+                    if !kept.is_empty() {
+                        out.insert(k.clone(), toml::Value::Table(kept));
+                    }
+                }
+                _ if own(&key) => {
+                    out.insert(k.clone(), val.clone());
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+    let part = keep(&table, "", own);
+    if part == table {
+        return Ok(whole);
+    }
+    toml::to_string(&part).map_err(|e| resource(VEHICLE, e))
+}
+
 /// The files of a vehicle FMU's resources, as (name, bytes).
 pub struct ResourceFiles(pub Vec<(String, Vec<u8>)>);
 
@@ -56,25 +88,57 @@ fn resource(name: &str, problem: impl std::fmt::Display) -> FmuError {
 
 impl ResourceFiles {
     pub fn for_vehicle(vehicle: &Vehicle, road: Option<&ResourceRoad>) -> Result<Self, FmuError> {
-        Self::with_config(vehicle, road, "kind = \"vehicle\"\n")
+        Self::with_config(vehicle, road, &format!("kind = \"vehicle\"\nroad = {}\n", road.is_some()), &|_| true)
     }
 
-    /// Resources of a subsystem FMU: the whole vehicle file (its neighbours' design data), the tyre file and,
-    /// for a tyre, its road; the configuration holds where the car's static equilibrium puts its states.
+    /// Resources of a subsystem FMU: the vehicle file, the tyre file and, for a tyre, its road; the configuration
+    /// holds where the car's static equilibrium puts its states. A tyre's vehicle file holds its own keys only,
+    /// and the configuration where it sits on the car and what it carries there (`Mounting`); the other kinds
+    /// still read their neighbours' design data from the whole vehicle file.
     pub fn for_subsystem(vehicle: &Vehicle, road: Option<&ResourceRoad>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
+        let offsets = start_offsets(kind, corner, vehicle).map_err(|e| resource(CONFIG, e))?;
+        let model = crate::sim::assembly::VehicleModel::new(vehicle, crate::sim::assembly::SteeringInput::Angle)?;
+        let mounting = match (kind, corner) {
+            (Kind::Tire, Some(c)) => Some(Mounting::on(&model, c)),
+            _ => None,
+        };
+        Self::for_part(vehicle, road, kind, corner, offsets, mounting)
+    }
+
+    /// Resources of a tyre FMU from its file alone, with no vehicle (a supplier's): upright on its nominal load.
+    pub fn for_free_tyre(vehicle: &Vehicle, road: Option<&ResourceRoad>, corner: Corner) -> Result<Self, FmuError> {
+        let model = crate::sim::assembly::VehicleModel::new(vehicle, crate::sim::assembly::SteeringInput::Angle)?;
+        let tyre = crate::sim::subsystem::build(Kind::Tire, Some(corner), vehicle, Box::new(crate::model::road::FlatRoad), 0.0);
+        let states = tyre.map_err(|e| resource(CONFIG, e))?.vehicle_states();
+        Self::for_part(vehicle, road, Kind::Tire, Some(corner), vec![0.0; states.len()], Some(Mounting::free_standing(&model, corner)))
+    }
+
+    fn for_part(
+        vehicle: &Vehicle,
+        road: Option<&ResourceRoad>,
+        kind: Kind,
+        corner: Option<Corner>,
+        offsets: Vec<f64>,
+        mounting: Option<Mounting>,
+    ) -> Result<Self, FmuError> {
         let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
         let road = if kind == Kind::Tire { road } else { None };
-        let offsets = start_offsets(kind, corner, vehicle).map_err(|e| resource(CONFIG, e))?;
         let offsets = toml::Value::Array(offsets.into_iter().map(toml::Value::Float).collect());
-        Self::with_config(vehicle, road, &format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\n", kind.name()))
+        let mounting = match mounting {
+            Some(m) => format!("[mounting]\n{}", toml::to_string(&m).map_err(|e| resource(CONFIG, e))?),
+            None => String::new(),
+        };
+        let own = |key: &str| kind != Kind::Tire || kind.exposes(key, corner);
+        let config = format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\nroad = {}\n{mounting}", kind.name(), road.is_some());
+        Self::with_config(vehicle, road, &config, &own)
     }
 
-    fn with_config(vehicle: &Vehicle, road: Option<&ResourceRoad>, config: &str) -> Result<Self, FmuError> {
+    fn with_config(vehicle: &Vehicle, road: Option<&ResourceRoad>, config: &str, own: &dyn Fn(&str) -> bool) -> Result<Self, FmuError> {
         let mut v = vehicle.clone();
         v.params.tire.file = TIRE.to_string();
         let mut files = vec![
-            (CONFIG.to_string(), format!("# wheelload FMU resources\n{config}road = {}\n", road.is_some()).into_bytes()),
-            (VEHICLE.to_string(), v.to_documented_toml().into_bytes()),
+            (CONFIG.to_string(), format!("# wheelload FMU resources\n{config}").into_bytes()),
+            (VEHICLE.to_string(), part_file(&mut v, own)?.into_bytes()),
             (TIRE.to_string(), vehicle.tire_text.clone().into_bytes()),
         ];
         if let Some(r) = road {
@@ -141,7 +205,15 @@ impl ResourceFiles {
                     .ok_or_else(|| resource(CONFIG, "start_offset is not an array of finite numbers"))?,
             ),
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, start_offset)?))
+        let mounting = match config.get("mounting") {
+            None => None,
+            Some(m) => {
+                let m: Mounting = m.clone().try_into().map_err(|e| resource(CONFIG, format!("[mounting]: {e}")))?;
+                m.check().map_err(|e| resource(CONFIG, e))?;
+                Some(m)
+            }
+        };
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, start_offset, mounting)?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).

@@ -21,7 +21,7 @@ use crate::sim::assembly::layout;
 use crate::sim::error::SimError;
 use crate::sim::integrator::Method;
 use crate::sim::subsystem::runner::SubsystemSim;
-use crate::sim::subsystem::{build, Kind, Subsystem};
+use crate::sim::subsystem::{build_mounted, tire::Mounting, Kind, Subsystem};
 use std::path::{Path, PathBuf};
 
 const STATE_MAGIC: &[u8; 4] = b"WLSS";
@@ -52,6 +52,8 @@ pub struct SubsystemFmu {
     outputs_valid: bool,
     /// The subsystem's declaration of which inputs its outputs read (`Subsystem::feedthrough`).
     feedthrough: crate::ports::Feedthrough,
+    /// A tyre's place on its vehicle (its resources hold the tyre's part only); None: where the vehicle puts it.
+    mounting: Option<Mounting>,
 }
 
 impl SubsystemFmu {
@@ -63,6 +65,7 @@ impl SubsystemFmu {
         road_spec: Option<toml::Table>,
         resources: &Path,
         start_offset: Option<Vec<f64>>,
+        mounting: Option<Mounting>,
     ) -> Result<Self, RuntimeError> {
         let mut params = base.params.clone();
         let flags = flag_keys(&mut params);
@@ -80,7 +83,7 @@ impl SubsystemFmu {
             max: Some(100.0),
             nominal: None,
         });
-        let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0)?;
+        let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0, mounting.as_ref())?;
         let states = sub.vehicle_states();
         let start_offset = start_offset.unwrap_or_else(|| vec![0.0; states.len()]);
         if start_offset.len() != states.len() {
@@ -125,6 +128,7 @@ impl SubsystemFmu {
             outputs: Vec::new(),
             outputs_valid: false,
             feedthrough: sub.feedthrough(),
+            mounting,
         })
     }
 
@@ -135,12 +139,13 @@ impl SubsystemFmu {
         road_spec: Option<&toml::Table>,
         dir: &Path,
         speed: f64,
+        mounting: Option<&Mounting>,
     ) -> Result<Box<dyn Subsystem>, RuntimeError> {
         let road: Box<dyn Road> = match road_spec {
             Some(t) => resource_road(t, dir)?,
             None => Box::new(FlatRoad),
         };
-        Ok(build(kind, corner, v, road, speed)?)
+        Ok(build_mounted(kind, corner, v, road, speed, mounting)?)
     }
 
     fn refresh_outputs(&mut self) -> Result<(), RuntimeError> {
@@ -160,7 +165,7 @@ impl SubsystemFmu {
     fn build_sim(&self) -> Result<SubsystemSim, RuntimeError> {
         let mut v = self.base.clone();
         v.params = self.params.clone();
-        let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed)?;
+        let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed, self.mounting.as_ref())?;
         let method = Method::from_order(v.params.solver.order).map_err(|e| SimError::from(e.within("solver")))?;
         let mut sim = SubsystemSim::new(sub, method);
         for (x, offset) in sim.x.iter_mut().zip(&self.start_offset) {
@@ -244,6 +249,7 @@ impl CoSimModel for SubsystemFmu {
             self.road_spec.clone(),
             &self.resources.clone(),
             Some(self.start_offset_default.clone()),
+            self.mounting,
         )?;
         Ok(())
     }

@@ -447,6 +447,16 @@ impl VehicleModel {
 
     /// The road as corner i's tyre feels it at the wheel kinematics `kin`: the point under the wheel centre, or
     /// the effective road of the enveloping cams along the wheel's heading (`tire.enveloping`).
+    /// Corner i's tyre carries `load` at design (its static deflection, the enveloping cams' spacing and the
+    /// rolling radius at the start follow): how a tyre built without the rest of its car learns what it carries.
+    pub(crate) fn mount_tyre(&mut self, i: usize, load: f64) {
+        self.design[i].static_load = load;
+        self.design[i].static_deflection = static_deflection(&self.tires[i], load);
+        if self.p.tire.enveloping.enabled {
+            self.cams[i] = Some(Cams::new(&self.p.tire.enveloping, self.tires[i].unloaded_radius(), self.design[i].static_deflection));
+        }
+    }
+
     /// Corner i's tyre model (what its file makes of the contact, for the feedthrough declarations).
     pub(crate) fn tyre(&self, i: usize) -> &MagicFormula {
         &self.tires[i]

@@ -143,6 +143,19 @@ impl dyn Subsystem {
 
 /// Builds a subsystem of a vehicle (`corner` for the per-wheel kinds); `road` is the tyre's internal road.
 pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, SubsystemError> {
+    build_mounted(kind, corner, vehicle, road, initial_speed, None)
+}
+
+/// As [`build`], a tyre mounted as `mounting` says (None: where `vehicle` puts it); `vehicle` then needs to hold
+/// the tyre's part only (its file and tyre keys).
+pub fn build_mounted(
+    kind: Kind,
+    corner: Option<Corner>,
+    vehicle: &Vehicle,
+    road: Box<dyn Road>,
+    initial_speed: f64,
+    mounting: Option<&tire::Mounting>,
+) -> Result<Box<dyn Subsystem>, SubsystemError> {
     // Effects whose states span subsystems are not available split; name the first that is on.
     if let Some(d) = CATALOGUE.iter().find(|d| !d.split && vehicle.params.effects.acts(d.name)) {
         return Err(SubsystemError::NotSplit { effect: d.name });
@@ -150,7 +163,11 @@ pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dy
     let need_corner = |c: Option<Corner>| c.ok_or(SubsystemError::NeedsCorner { kind: kind.name() });
     let model = VehicleModel::new(vehicle, SteeringInput::Angle)?;
     Ok(match kind {
-        Kind::Tire => Box::new(tire::TireSubsystem::new(model, need_corner(corner)?, road, initial_speed)),
+        Kind::Tire => {
+            let corner = need_corner(corner)?;
+            let mounting = mounting.copied().unwrap_or_else(|| tire::Mounting::on(&model, corner));
+            Box::new(tire::TireSubsystem::new(model, corner, road, initial_speed, &mounting))
+        }
         Kind::Corner => Box::new(corner::CornerSubsystem::new(model, need_corner(corner)?, initial_speed)),
         Kind::Steering => Box::new(steering::SteeringSubsystem::new(model, initial_speed)),
         Kind::Chassis => Box::new(chassis::ChassisSubsystem::new(model, initial_speed)),

@@ -47,13 +47,61 @@ fn v3(a: [f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
+/// Where a tyre sits on its vehicle at design and what it carries there: all a tyre needs of its car (the start
+/// of its inputs, its static deflection and with it the enveloping cams' spacing and the start's rolling radius).
+/// A tyre FMU keeps it in its `fmu.toml` instead of the car's data.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mounting {
+    /// Wheel centre at design, world (m).
+    pub centre: [f64; 3],
+    /// Spin axis at design, world (unit).
+    pub axis: [f64; 3],
+    /// Vertical load at design, at rest (N).
+    pub static_load: f64,
+}
+
+impl Mounting {
+    /// Corner c of the vehicle `model`, at rest at design.
+    pub fn on(model: &VehicleModel, c: Corner) -> Mounting {
+        let i = c.index();
+        let kin = model.corner_pose(i, &model.initial_body_motion(0.0), 0.0, 0.0, 0.0, 0.0, 0.0, &[0.0; 3], [0.0; 4]).kin;
+        Mounting { centre: kin.centre.into(), axis: kin.axis_y.into(), static_load: model.design[i].static_load }
+    }
+
+    /// A tyre on its own, with no vehicle (a supplier's): upright at the origin on its file's nominal load.
+    pub fn free_standing(model: &VehicleModel, c: Corner) -> Mounting {
+        let tyre = model.tyre(c.index());
+        let load = tyre.nominal_load();
+        let loaded_radius = tyre.unloaded_radius() - crate::sim::assembly::static_deflection(tyre, load);
+        Mounting { centre: [0.0, 0.0, loaded_radius], axis: [0.0, 1.0, 0.0], static_load: load }
+    }
+
+    /// The mounting is a pose: finite, the axis a unit vector, the load positive.
+    pub fn check(&self) -> Result<(), String> {
+        let finite = self.centre.iter().chain(&self.axis).chain([&self.static_load]).all(|v| v.is_finite());
+        let norm = self.axis.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if !finite || (norm - 1.0).abs() > 1e-6 || !(self.static_load > 0.0) {
+            return Err(format!("a tyre mounting needs a finite centre, a unit axis and a positive static load: {self:?}"));
+        }
+        Ok(())
+    }
+}
+
 impl TireSubsystem {
-    pub fn new(model: VehicleModel, corner: Corner, road: Box<dyn Road>, initial_speed: f64) -> Self {
+    /// The tyre of `corner` of `model` (its file and tyre keys), mounted as `mounting` says.
+    pub fn new(mut model: VehicleModel, corner: Corner, road: Box<dyn Road>, initial_speed: f64, mounting: &Mounting) -> Self {
         let i = corner.index();
-        let body = model.initial_body_motion(initial_speed);
+        model.mount_tyre(i, mounting.static_load);
         let x0 = model.initial_state(initial_speed, 0.0);
-        let spin = x0[layout::corner(i, layout::SPIN)];
-        let design = model.corner_pose(i, &body, 0.0, 0.0, spin, 0.0, 0.0, &[0.0; 3], [0.0; 4]).kin;
+        // At design, rolling straight: the centre moves forward with the car, the carrier does not turn.
+        let design = WheelKinematics {
+            centre: v3(mounting.centre),
+            velocity: Vector3::new(initial_speed, 0.0, 0.0),
+            carrier_rate: Vector3::zeros(),
+            axis_y: v3(mounting.axis),
+            spin: x0[layout::corner(i, layout::SPIN)],
+        };
         let mut sub = Self { model, corner, road, inputs: Vec::new(), design };
         sub.inputs = input_table(|src| sub.read(src));
         sub

@@ -1,0 +1,132 @@
+//! A tyre FMU carries its own part of the car only: its `.tir`, the tyre keys of the vehicle file and where it
+//! sits on the car (`Mounting`: design pose and static load), nothing of the suspension, body, steering or
+//! driveline, in its resources, its XML or its documentation; a supplier makes one from its `.tir` with no vehicle
+//! at all. Built from that part, the tyre gives bitwise what the tyre built from the whole car gives.
+
+#[path = "common/cli.rs"]
+mod common_cli;
+use common_cli::{scratch_in, wheelload};
+use std::io::Read;
+use std::path::Path;
+use wheelload::model::corner::Corner;
+use wheelload::model::road::FlatRoad;
+use wheelload::model::vehicle::Vehicle;
+use wheelload::sim::integrator::Method;
+use wheelload::sim::subsystem::runner::SubsystemSim;
+use wheelload::sim::subsystem::{build, build_mounted, tire::Mounting, Kind};
+
+/// The keys of the vehicle file (`wheelload params`) that are not the tyre's: the other subsystems' parameters.
+fn foreign_keys(corner: Corner) -> Vec<String> {
+    let mut p = Vehicle::default_car().params;
+    wheelload::params::flatten(&mut p).into_iter().map(|f| f.key).filter(|k| !Kind::Tire.exposes(k, Some(corner))).collect()
+}
+
+/// Every file of the FMU, by name.
+fn files(fmu: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    (0..zip.len())
+        .map(|i| {
+            let mut f = zip.by_index(i).unwrap();
+            let name = f.name().unwrap().to_string();
+            let mut bytes = Vec::new();
+            f.read_to_end(&mut bytes).unwrap();
+            (name, bytes)
+        })
+        .collect()
+}
+
+/// The flattened keys of a TOML table (`a.b.c`).
+fn keys(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+    for (k, v) in t {
+        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+        match v {
+            toml::Value::Table(sub) => keys(sub, &key, out),
+            _ => out.push(key),
+        }
+    }
+}
+
+fn assert_own_part_only(fmu: &Path, corner: Corner) {
+    let files = files(fmu);
+    let vehicle = files.iter().find(|(n, _)| n == "resources/vehicle.toml").expect("the tyre's part of the vehicle file");
+    let mut found = Vec::new();
+    keys(&std::str::from_utf8(&vehicle.1).unwrap().parse().unwrap(), "", &mut found);
+    assert!(!found.is_empty());
+    for key in &found {
+        assert!(Kind::Tire.exposes(key, Some(corner)), "{}: resources/vehicle.toml holds {key}, not the tyre's", fmu.display());
+    }
+    // Every text file (resources, XML, documentation), the binary aside: no other subsystem's key by its name,
+    // and the configuration names nothing of a vehicle file.
+    let foreign = foreign_keys(corner);
+    assert!(foreign.iter().any(|k| k == "body.mass") && foreign.iter().any(|k| k.starts_with("axle.front.spring")));
+    for (name, bytes) in files.iter().filter(|(n, _)| !n.starts_with("binaries/")) {
+        let text = String::from_utf8_lossy(bytes);
+        for key in &foreign {
+            assert!(!text.contains(&format!("{key}\"")) && !text.contains(&format!("{key}<")), "{}: {name} holds `{key}`", fmu.display());
+        }
+        for header in ["[axle", "[body", "[steering", "[driveline"] {
+            assert!(!text.contains(header), "{}: {name} holds a `{header}` table", fmu.display());
+        }
+    }
+}
+
+#[test]
+fn every_tyre_fmu_of_a_split_and_a_suppliers_holds_its_own_part_only() {
+    let dir = scratch_in("tyre-part", "split");
+    let o = wheelload().args(["export", "--split", "--out"]).arg(dir.join("split")).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for c in Corner::ALL {
+        assert_own_part_only(&dir.join("split").join(format!("tire_{}.fmu", c.name())), c);
+    }
+    // A supplier's tyre: a third-party file (Chrono's Sedan tyre), no vehicle.
+    let tir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/tir/Sedan_Pac02Tire.tir");
+    let supplier = dir.join("supplier.fmu");
+    let o = wheelload().args(["export", "--subsystem", "tire", "--corner", "FL", "--tire"]).arg(&tir).arg("--out").arg(&supplier).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_own_part_only(&supplier, Corner::FL);
+    let tir_text = std::fs::read(&tir).unwrap();
+    assert!(files(&supplier).iter().any(|(n, b)| n == "resources/tire.tir" && *b == tir_text), "the supplier's file as it is");
+    // --tire is for a tyre only.
+    let o = wheelload().args(["export", "--subsystem", "corner", "--corner", "FL", "--tire"]).arg(&tir).arg("--out").arg(dir.join("x.fmu")).output().unwrap();
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--tire") && !dir.join("x.fmu").exists());
+}
+
+#[test]
+fn a_tyre_built_from_its_part_gives_bitwise_what_the_whole_cars_tyre_gives() {
+    // A car other than the default (Chrono's Sedan and its tyre), so the part's missing keys, read as the
+    // default car's, differ from the car's own.
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let dir = scratch_in("tyre-part", "bitwise");
+    std::fs::copy(data.join("chrono_sedan/sedan.toml"), dir.join("sedan.toml")).unwrap();
+    std::fs::copy(data.join("tir/Sedan_Pac02Tire.tir"), dir.join("Sedan_Pac02Tire.tir")).unwrap();
+    let sedan = Vehicle::load(&dir.join("sedan.toml")).unwrap();
+    for c in [Corner::FL, Corner::RR] {
+        let files = wheelload::fmu::resources::ResourceFiles::for_subsystem(&sedan, None, Kind::Tire, Some(c)).unwrap();
+        files.write_into(&dir).unwrap();
+        let text = |n: &str| std::fs::read_to_string(dir.join(n)).unwrap();
+        let part = Vehicle::from_parts(&text("vehicle.toml"), "part", &text("tire.tir"), "tir").unwrap();
+        let config: toml::Table = text("fmu.toml").parse().unwrap();
+        let mounting: Mounting = config["mounting"].clone().try_into().unwrap();
+        let method = Method::from_order(sedan.params.solver.order).unwrap();
+        let speed = 22.0;
+        let mut whole = SubsystemSim::new(build(Kind::Tire, Some(c), &sedan, Box::new(FlatRoad), speed).unwrap(), method);
+        let mut from_part = SubsystemSim::new(build_mounted(Kind::Tire, Some(c), &part, Box::new(FlatRoad), speed, Some(&mounting)).unwrap(), method);
+        assert_eq!(whole.u, from_part.u, "{c:?}: the inputs' starts (the design pose)");
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for k in 0..500 {
+            let t = k as f64 * 1e-3;
+            // The wheel bouncing and steering a little, braking: every input of the tyre moving.
+            let mut u = whole.u.clone();
+            for (j, v) in u.iter_mut().enumerate() {
+                *v += 0.002 * (1.0 + j as f64 * 0.1) * (7.0 * t + j as f64).sin() * if j < 3 { 1.0 } else { v.abs().max(1.0) };
+            }
+            whole.u.copy_from_slice(&u);
+            from_part.u.copy_from_slice(&u);
+            whole.step(1e-3).unwrap();
+            from_part.step(1e-3).unwrap();
+            whole.outputs(&mut a);
+            from_part.outputs(&mut b);
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{c:?} at {t} s: {a:?} against {b:?}");
+        }
+    }
+}
