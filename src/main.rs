@@ -59,6 +59,13 @@ enum Command {
         /// (a supplier's, carrying nothing of any car).
         #[arg(long, value_name = "TIR")]
         tire: Option<PathBuf>,
+        /// With --subsystem: a protected FMU, its data packed unreadable, only the exposed parameters variables.
+        #[arg(long)]
+        protect: bool,
+        /// With --protect: the parameters (keys) the FMU exposes; default the calibration scales (keys ending in
+        /// _scale or _ratio, effect amplitudes).
+        #[arg(long, num_args = 1.., value_name = "KEY", requires = "protect")]
+        expose: Vec<String>,
         /// Export every subsystem and an .ssp that reconnects them (`--out` is then a directory).
         #[arg(long)]
         split: bool,
@@ -302,9 +309,10 @@ fn main() -> ExitCode {
             sample_rate,
             progress: !quiet,
         }),
-        Command::Export { vehicle, set, road_from, subsystem, corner, tire, split, out, json } => cli::export::run(&cli::export::Args {
+        Command::Export { vehicle, set, road_from, subsystem, corner, tire, protect, expose, split, out, json } => cli::export::run(&cli::export::Args {
             json: json.as_deref(),
             tire: tire.as_deref(),
+            protect: protect.then_some(expose.as_slice()),
             vehicle: vehicle.as_deref(),
             set: &set,
             road_from: road_from.as_deref(),

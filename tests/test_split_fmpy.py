@@ -211,3 +211,33 @@ def test_an_initialisation_exchange_starts_the_parked_split_vehicle_in_the_full_
     print(f"settled in {sweeps} sweeps: " + ", ".join(f"{n} {outputs[n]:.2f} N (full vehicle {ref[n]:.2f})" for n in fz))
     for n in fz:
         assert abs(outputs[n] - ref[n]) < 0.5, (n, outputs[n], ref[n])
+
+
+def test_protected_tyres_validate_and_replace_the_originals_with_the_same_loads(split, tmp_path):
+    """Protected tyre FMUs (data packed unreadable, only the calibration scales exposed) in the .ssp in place of
+    the originals: fmpy validates them, and the system gives the same wheel loads, bit for bit."""
+    protected = {}
+    for c in ("FL", "FR", "RL", "RR"):
+        f = str(tmp_path / f"tire_{c}.fmu")
+        subprocess.run([BIN, "export", "--subsystem", "tire", "--corner", c, "--road-from", "ride_bump", "--protect", "--out", f], check=True)
+        assert validate_fmu(f) == [], f
+        names = {v.name for v in read_model_description(f).modelVariables}
+        assert "tire.low_speed" not in names and "tire.vertical_stiffness_scale" in names
+        protected[f"resources/tire_{c}.fmu"] = f
+    ssp = str(tmp_path / "protected.ssp")
+    with zipfile.ZipFile(split["ssp"]) as zin, zipfile.ZipFile(ssp, "w") as zout:
+        for item in zin.infolist():
+            data = open(protected[item.filename], "rb").read() if item.filename in protected else zin.read(item.filename)
+            zout.writestr(item, data)
+    params = read_ssv(ssp, resource="resources/parameters.ssv")
+    for p in params.parameters:
+        if p.name.endswith(".fmu.initial_speed"):
+            p.value = str(SPEED)
+    exposed = {c: {v.name for v in read_model_description(protected[f"resources/tire_{c}.fmu"]).modelVariables} for c in ("FL", "FR", "RL", "RR")}
+    # The parameters a protected tyre does not expose are fixed inside it (at the values the .ssv gives too).
+    params.parameters = [p for p in params.parameters if not p.name.startswith("tire_") or p.name.split(".", 1)[1] in exposed[p.name[5:7]]]
+    nat = split["native"]
+    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
+    res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+    for name in LOADS:
+        assert np.array_equal(res[name], split["res"][name]), name

@@ -90,6 +90,7 @@ pub fn demo(dir: &Path, json: Option<&Path>) -> Result<(), CliError> {
         subsystem: None,
         corners: &[],
         tire: None,
+        protect: None,
         split: false,
         out: &fmu,
         json: None,

@@ -22,6 +22,8 @@ pub struct Args<'a> {
     pub corners: &'a [String],
     /// A tyre file for `--subsystem tire` (without a vehicle file: a tyre on its own).
     pub tire: Option<&'a Path>,
+    /// `--protect`, with the keys `--expose` names (empty: the calibration scales).
+    pub protect: Option<&'a [String]>,
     pub split: bool,
     pub out: &'a Path,
     pub json: Option<&'a Path>,
@@ -40,6 +42,9 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
     let mut vehicle = super::load_vehicle(a.vehicle, a.set)?;
     // A tyre on its own: no car's data, nothing of a car in the FMU (`Mounting::free_standing`).
     let free_tyre = a.tire.is_some() && a.vehicle.is_none();
+    if a.protect.is_some() && a.subsystem.is_none() {
+        return Err("--protect: only with --subsystem (the full vehicle and the split are exported unprotected)".to_string().into());
+    }
     if let Some(tir) = a.tire {
         if a.subsystem != Some("tire") {
             return Err("--tire: only with --subsystem tire (a vehicle's tyre is the file its tire.file names)".to_string().into());
@@ -83,9 +88,20 @@ fn export(a: &Args) -> Result<(Vec<package::Exported>, Option<PathBuf>), CliErro
     } else {
         a.corners.iter().map(|c| Corner::parse(c).map(Some).ok_or_else(|| format!("--corner {c}: one of FL, FR, RL, RR"))).collect::<Result<_, _>>()?
     };
-    let write = |c: Option<Corner>, out: &Path| match (free_tyre, c) {
-        (true, Some(c)) => write_free_tyre(&vehicle, a.tire.unwrap_or(Path::new("")), road.as_ref(), c, libraries, out),
-        _ => write_member(&vehicle, road.as_ref(), kind, c, libraries, out),
+    let write = |c: Option<Corner>, out: &Path| {
+        let files = match (free_tyre, c) {
+            (true, Some(c)) => ResourceFiles::for_free_tyre(&vehicle, road.as_ref(), c)?,
+            _ => ResourceFiles::for_subsystem(&vehicle, road.as_ref(), kind, c)?,
+        };
+        let files = match a.protect {
+            Some(asked) => files.protected(&exposed(&vehicle, kind, c, asked)?)?,
+            None => files,
+        };
+        let owner = match (free_tyre, a.tire.and_then(|t| t.file_stem())) {
+            (true, Some(stem)) => stem.to_string_lossy().into_owned(),
+            _ => vehicle.params.name.clone(),
+        };
+        write_files(&files, &owner, kind, c, libraries, out)
     };
     if corners.len() == 1 {
         let e = write(corners[0], a.out)?;
@@ -111,26 +127,36 @@ pub fn write_member(
     libraries: &Binaries,
     out: &Path,
 ) -> Result<package::Exported, CliError> {
-    let files = ResourceFiles::for_subsystem(vehicle, road, kind, corner)?;
-    let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
-    let desc = format!("{}: {}{which} subsystem (wheelload split)", vehicle.params.name, kind.name());
-    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, libraries, out)?)
+    write_files(&ResourceFiles::for_subsystem(vehicle, road, kind, corner)?, &vehicle.params.name, kind, corner, libraries, out)
 }
 
-/// A tyre FMU from the tyre file alone, upright on its nominal load: what a tyre supplier sends, named after its
-/// file.
-fn write_free_tyre(
-    vehicle: &Vehicle,
-    tir: &Path,
-    road: Option<&ResourceRoad>,
-    corner: Corner,
+/// A subsystem FMU of these resources, described as `owner`'s (the vehicle's name, or a supplier tyre's file).
+fn write_files(
+    files: &ResourceFiles,
+    owner: &str,
+    kind: Kind,
+    corner: Option<Corner>,
     libraries: &Binaries,
     out: &Path,
 ) -> Result<package::Exported, CliError> {
-    let files = ResourceFiles::for_free_tyre(vehicle, road, corner)?;
-    let name = tir.file_stem().map_or_else(|| "tyre".into(), |s| s.to_string_lossy().into_owned());
-    let desc = format!("{name}: tire {} subsystem (wheelload)", corner.name());
-    Ok(package::write_fmu(&files, "wheelload", &desc, 0.001, libraries, out)?)
+    let which = corner.map(|c| format!(" {}", c.name())).unwrap_or_default();
+    let desc = format!("{owner}: {}{which} subsystem (wheelload)", kind.name());
+    Ok(package::write_fmu(files, "wheelload", &desc, 0.001, libraries, out)?)
+}
+
+/// The parameters a protected FMU of `kind` exposes: those `asked` (each one of the subsystem's), or by default
+/// its calibration scales (keys ending in `_scale` or `_ratio`, effect amplitudes).
+fn exposed(vehicle: &Vehicle, kind: Kind, corner: Option<Corner>, asked: &[String]) -> Result<Vec<String>, CliError> {
+    let own: Vec<String> = crate::params::flatten(&mut vehicle.params.clone()).into_iter().map(|f| f.key).filter(|k| kind.exposes(k, corner)).collect();
+    if asked.is_empty() {
+        return Ok(own.into_iter().filter(|k| k.ends_with("_scale") || k.ends_with("_ratio") || k.ends_with(".amplitude")).collect());
+    }
+    for key in asked {
+        if !own.contains(key) {
+            return Err(format!("--expose {key}: not a parameter of the {} subsystem (its parameters: {})", kind.name(), own.join(", ")).into());
+        }
+    }
+    Ok(asked.to_vec())
 }
 
 /// All subsystems into `dir`, and `dir/wheelload_split.ssp` holding them, the connections and the parameters.

@@ -6,6 +6,7 @@ pub mod factory;
 pub mod guid;
 pub mod model_description;
 pub mod package;
+pub mod protect;
 pub mod resources;
 pub mod ssp;
 pub mod subsystem_fmu;

@@ -9,7 +9,7 @@
 use crate::fmi::model::{CoSimModel, Variable};
 use crate::fmu::error::FmuError;
 use crate::fmu::guid;
-use crate::fmu::subsystem_fmu::SubsystemFmu;
+use crate::fmu::subsystem_fmu::{Config, SubsystemFmu};
 use crate::fmu::vehicle_fmu::VehicleFmu;
 use crate::model::corner::Corner;
 use crate::model::road::{RoadError, RoadSpec};
@@ -80,6 +80,7 @@ fn part_file(v: &mut Vehicle, own: &dyn Fn(&str) -> bool) -> Result<String, FmuE
 }
 
 /// The files of a vehicle FMU's resources, as (name, bytes).
+#[derive(Clone)]
 pub struct ResourceFiles(pub Vec<(String, Vec<u8>)>);
 
 fn resource(name: &str, problem: impl std::fmt::Display) -> FmuError {
@@ -148,7 +149,42 @@ impl ResourceFiles {
         Ok(Self(files))
     }
 
+    /// The same resources protected (`fmu::protect`): packed into one opaque file, the configuration naming the
+    /// parameters the FMU exposes (`expose`, flattened keys); nothing else of them is an FMU variable.
+    pub fn protected(&self, expose: &[String]) -> Result<Self, FmuError> {
+        if self.get(ROAD_CRG).is_some() {
+            return Err(resource(
+                ROAD_CRG,
+                "a road read from an OpenCRG file is not packed into a protected FMU; export the tyre with a road of its own kind or none",
+            ));
+        }
+        let list = toml::Value::Array(expose.iter().map(|k| toml::Value::String(k.clone())).collect());
+        let mut files = self.0.clone();
+        for (_, bytes) in files.iter_mut().filter(|(n, _)| n == CONFIG) {
+            // Before the tables (`[mounting]`), where a key belongs to the top level.
+            let text = String::from_utf8(std::mem::take(bytes)).map_err(|_| resource(CONFIG, "not UTF-8"))?;
+            let at = text.find("\n[").map_or(text.len(), |i| i + 1);
+            *bytes = format!("{}expose = {list}\n{}", &text[..at], &text[at..]).into_bytes();
+        }
+        let packed = crate::fmu::protect::pack(&files).map_err(|e| resource(crate::fmu::protect::PACKED, e))?;
+        Ok(Self(vec![(crate::fmu::protect::PACKED.to_string(), packed)]))
+    }
+
+    /// The files a protected FMU's packed resource holds (the files themselves otherwise).
+    fn unpacked(&self) -> Result<std::borrow::Cow<'_, Self>, FmuError> {
+        use crate::fmu::protect::{unpack, PACKED};
+        match self.get(PACKED) {
+            Some(bytes) => Ok(std::borrow::Cow::Owned(Self(unpack(bytes).map_err(|e| resource(PACKED, e))?))),
+            None => Ok(std::borrow::Cow::Borrowed(self)),
+        }
+    }
+
     pub fn read(dir: &Path) -> Result<Self, FmuError> {
+        let packed = dir.join(crate::fmu::protect::PACKED);
+        if packed.is_file() {
+            let bytes = std::fs::read(&packed).map_err(|cause| FmuError::Io { path: packed.clone(), cause })?;
+            return Ok(Self(vec![(crate::fmu::protect::PACKED.to_string(), bytes)]));
+        }
         let mut files = Vec::new();
         // In the order `with_config` writes them: the GUID is derived from the files in order.
         for name in [CONFIG, VEHICLE, TIRE, ROAD, ROAD_CRG] {
@@ -180,8 +216,13 @@ impl ResourceFiles {
         std::str::from_utf8(b).map_err(|_| resource(name, "not UTF-8"))
     }
 
-    /// Builds the model these files describe. `dir` resolves relative paths (CRG road files).
+    /// Builds the model these files describe (unpacked first when protected). `dir` resolves relative paths (CRG
+    /// road files).
     pub fn model(&self, dir: &Path) -> Result<Box<dyn CoSimModel>, FmuError> {
+        self.unpacked()?.build(dir)
+    }
+
+    fn build(&self, dir: &Path) -> Result<Box<dyn CoSimModel>, FmuError> {
         let config: toml::Table = self.text(CONFIG)?.parse().map_err(|e| resource(CONFIG, e))?;
         let vehicle = Vehicle::from_parts(self.text(VEHICLE)?, &format!("resources {VEHICLE}"), self.text(TIRE)?, &format!("resources {TIRE}"))?;
         let road = match self.get(ROAD) {
@@ -213,12 +254,22 @@ impl ResourceFiles {
                 Some(m)
             }
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, start_offset, mounting)?))
+        let expose = match config.get("expose") {
+            None => None,
+            Some(v) => Some(
+                v.as_array()
+                    .and_then(|a| a.iter().map(|k| k.as_str().map(str::to_string)).collect::<Option<Vec<String>>>())
+                    .ok_or_else(|| resource(CONFIG, "expose is not a list of parameter keys"))?,
+            ),
+        };
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, Config { start_offset, mounting, expose })?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).
     pub fn kind(&self) -> String {
-        self.text(CONFIG)
+        let Ok(files) = self.unpacked() else { return "vehicle".into() };
+        files
+            .text(CONFIG)
             .ok()
             .and_then(|t| t.parse::<toml::Table>().ok())
             .and_then(|c| c.get("kind").and_then(|k| k.as_str()).map(str::to_string))
@@ -229,7 +280,8 @@ impl ResourceFiles {
     /// `wheelload_<kind>[_<corner>]` for a subsystem (`wheelload_tire_FL`), so that a tool holding several FMUs at
     /// once (and Windows, which keys a loaded DLL by its name) tells their libraries apart.
     pub fn model_identifier(&self) -> String {
-        let config = self.text(CONFIG).ok().and_then(|t| t.parse::<toml::Table>().ok()).unwrap_or_default();
+        let Ok(files) = self.unpacked() else { return "wheelload".into() };
+        let config = files.text(CONFIG).ok().and_then(|t| t.parse::<toml::Table>().ok()).unwrap_or_default();
         let field = |k: &str| config.get(k).and_then(|v| v.as_str()).map(str::to_string);
         match (field("kind").filter(|k| k != "vehicle"), field("corner")) {
             (Some(kind), Some(corner)) => format!("wheelload_{kind}_{corner}"),

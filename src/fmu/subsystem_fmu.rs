@@ -54,22 +54,37 @@ pub struct SubsystemFmu {
     feedthrough: crate::ports::Feedthrough,
     /// A tyre's place on its vehicle (its resources hold the tyre's part only); None: where the vehicle puts it.
     mounting: Option<Mounting>,
+    /// The parameters a protected FMU exposes (None: every one of the subsystem's).
+    expose: Option<Vec<String>>,
+}
+
+/// What a subsystem FMU's configuration (`fmu.toml`) says beyond its kind and corner.
+#[derive(Debug, Clone, Default)]
+pub struct Config {
+    /// The start's offset from the design state, one per state (None: the design state).
+    pub start_offset: Option<Vec<f64>>,
+    /// A tyre's place on its vehicle (None: where the vehicle file puts it).
+    pub mounting: Option<Mounting>,
+    /// The parameters a protected FMU exposes (None: all of the subsystem's).
+    pub expose: Option<Vec<String>>,
 }
 
 impl SubsystemFmu {
-    /// `start_offset`: the start's offset from the design state, one per state (None: the design state).
+    /// The FMU of subsystem `kind` (and `corner`) of `base`, its configuration as `fmu.toml` gives it.
     pub fn new(
         kind: Kind,
         corner: Option<Corner>,
         base: Vehicle,
         road_spec: Option<toml::Table>,
         resources: &Path,
-        start_offset: Option<Vec<f64>>,
-        mounting: Option<Mounting>,
+        config: Config,
     ) -> Result<Self, RuntimeError> {
+        let Config { start_offset, mounting, expose } = config;
         let mut params = base.params.clone();
         let flags = flag_keys(&mut params);
-        let flat: Vec<_> = params::flatten(&mut params).into_iter().filter(|f| kind.exposes(&f.key, corner)).collect();
+        // A protected FMU's parameters are the ones its owner exposes, the rest fixed at their values.
+        let exposed = |key: &str| kind.exposes(key, corner) && expose.as_ref().is_none_or(|list| list.iter().any(|k| k == key));
+        let flat: Vec<_> = params::flatten(&mut params).into_iter().filter(|f| exposed(&f.key)).collect();
         let mut vars: Vec<Variable> = flat.iter().map(|f| param_var(f, flags.contains(&f.key))).collect();
         vars.push(Variable {
             name: "fmu.initial_speed".into(),
@@ -129,6 +144,7 @@ impl SubsystemFmu {
             outputs_valid: false,
             feedthrough: sub.feedthrough(),
             mounting,
+            expose,
         })
     }
 
@@ -248,8 +264,7 @@ impl CoSimModel for SubsystemFmu {
             self.base.clone(),
             self.road_spec.clone(),
             &self.resources.clone(),
-            Some(self.start_offset_default.clone()),
-            self.mounting,
+            Config { start_offset: Some(self.start_offset_default.clone()), mounting: self.mounting, expose: self.expose.clone() },
         )?;
         Ok(())
     }
