@@ -6,25 +6,15 @@
 
 #[path = "common/cli.rs"]
 mod common_cli;
+#[path = "common/fmu_files.rs"]
+mod common_fmu_files;
+use common_fmu_files::files;
 use common_cli::{scratch_in, wheelload};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::Path;
-
-fn files(fmu: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
-    (0..zip.len())
-        .map(|i| {
-            let mut f = zip.by_index(i).unwrap();
-            let name = f.name().unwrap().to_string();
-            let mut bytes = Vec::new();
-            f.read_to_end(&mut bytes).unwrap();
-            (name, bytes)
-        })
-        .collect()
-}
 
 fn export(dir: &Path, name: &str, extra: &[&str]) -> std::path::PathBuf {
     let out = dir.join(name);

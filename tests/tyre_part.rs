@@ -5,8 +5,10 @@
 
 #[path = "common/cli.rs"]
 mod common_cli;
+#[path = "common/fmu_files.rs"]
+mod common_fmu_files;
+use common_fmu_files::files;
 use common_cli::{scratch_in, wheelload};
-use std::io::Read;
 use std::path::Path;
 use wheelload::model::corner::Corner;
 use wheelload::model::road::FlatRoad;
@@ -19,20 +21,6 @@ use wheelload::sim::subsystem::{build, build_mounted, tire::Mounting, Kind};
 fn foreign_keys(corner: Corner) -> Vec<String> {
     let mut p = Vehicle::default_car().params;
     wheelload::params::flatten(&mut p).into_iter().map(|f| f.key).filter(|k| !Kind::Tire.exposes(k, Some(corner))).collect()
-}
-
-/// Every file of the FMU, by name.
-fn files(fmu: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
-    (0..zip.len())
-        .map(|i| {
-            let mut f = zip.by_index(i).unwrap();
-            let name = f.name().unwrap().to_string();
-            let mut bytes = Vec::new();
-            f.read_to_end(&mut bytes).unwrap();
-            (name, bytes)
-        })
-        .collect()
 }
 
 /// The flattened keys of a TOML table (`a.b.c`).
