@@ -8,8 +8,8 @@
 mod common_cli;
 #[path = "common/fmu_files.rs"]
 mod common_fmu_files;
-use common_fmu_files::files;
 use common_cli::{scratch_in, wheelload};
+use common_fmu_files::files;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};

@@ -93,9 +93,10 @@ impl ResourceFiles {
     }
 
     /// Resources of a subsystem FMU: the vehicle file, the tyre file and, for a tyre, its road; the configuration
-    /// holds where the car's static equilibrium puts its states. A tyre's vehicle file holds its own keys only,
-    /// and the configuration where it sits on the car and what it carries there (`Mounting`); the other kinds
-    /// still read their neighbours' design data from the whole vehicle file.
+    /// holds where the car's static equilibrium puts its states. A tyre's and the steering's vehicle file hold
+    /// their own keys only (a tyre's configuration also where it sits on the car and what it carries there,
+    /// `Mounting`); a corner and the chassis still read their neighbours' design data from the whole file
+    /// (`Kind::needs_the_whole_vehicle_file`).
     pub fn for_subsystem(vehicle: &Vehicle, road: Option<&ResourceRoad>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
         let offsets = start_offsets(kind, corner, vehicle).map_err(|e| resource(CONFIG, e))?;
         let model = crate::sim::assembly::VehicleModel::new(vehicle, crate::sim::assembly::SteeringInput::Angle)?;
@@ -129,7 +130,7 @@ impl ResourceFiles {
             Some(m) => format!("[mounting]\n{}", toml::to_string(&m).map_err(|e| resource(CONFIG, e))?),
             None => String::new(),
         };
-        let own = |key: &str| kind != Kind::Tire || kind.exposes(key, corner);
+        let own = |key: &str| kind.needs_the_whole_vehicle_file() || kind.exposes(key, corner);
         let config = format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\nroad = {}\n{mounting}", kind.name(), road.is_some());
         Self::with_config(vehicle, road, &config, &own)
     }

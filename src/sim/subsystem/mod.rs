@@ -92,6 +92,14 @@ impl Kind {
         solver || groups.iter().any(|p| key.starts_with(p)) || own_effect()
     }
 
+    /// True for the kinds whose FMU still carries the whole vehicle file: a corner reads the static load at its
+    /// wheel (the body's mass and centre of gravity), the tyre's radius and stiffness (its design ride height) and
+    /// the kingpin axis (`steering.caster`, ...); the chassis the corners' unsprung masses (its inputs' starts).
+    /// A tyre's neighbours reach it as its `Mounting`; the steering reads nothing of its neighbours.
+    pub fn needs_the_whole_vehicle_file(self) -> bool {
+        matches!(self, Kind::Corner | Kind::Chassis)
+    }
+
     /// Instance name in a system: `tire_FL`, `steering`.
     pub fn instance(self, corner: Option<Corner>) -> String {
         match corner {

@@ -1,14 +1,15 @@
 //! A tyre FMU carries its own part of the car only: its `.tir`, the tyre keys of the vehicle file and where it
 //! sits on the car (`Mounting`: design pose and static load), nothing of the suspension, body, steering or
 //! driveline, in its resources, its XML or its documentation; a supplier makes one from its `.tir` with no vehicle
-//! at all. Built from that part, the tyre gives bitwise what the tyre built from the whole car gives.
+//! at all. So does the steering FMU (its keys only). Built from that part, the tyre and the steering give bitwise
+//! what they give built from the whole car.
 
 #[path = "common/cli.rs"]
 mod common_cli;
 #[path = "common/fmu_files.rs"]
 mod common_fmu_files;
-use common_fmu_files::files;
 use common_cli::{scratch_in, wheelload};
+use common_fmu_files::files;
 use std::path::Path;
 use wheelload::model::corner::Corner;
 use wheelload::model::road::FlatRoad;
@@ -17,10 +18,10 @@ use wheelload::sim::integrator::Method;
 use wheelload::sim::subsystem::runner::SubsystemSim;
 use wheelload::sim::subsystem::{build, build_mounted, tire::Mounting, Kind};
 
-/// The keys of the vehicle file (`wheelload params`) that are not the tyre's: the other subsystems' parameters.
-fn foreign_keys(corner: Corner) -> Vec<String> {
+/// The keys of the vehicle file (`wheelload params`) that are not the subsystem's: the others' parameters.
+fn foreign_keys(kind: Kind, corner: Option<Corner>) -> Vec<String> {
     let mut p = Vehicle::default_car().params;
-    wheelload::params::flatten(&mut p).into_iter().map(|f| f.key).filter(|k| !Kind::Tire.exposes(k, Some(corner))).collect()
+    wheelload::params::flatten(&mut p).into_iter().map(|f| f.key).filter(|k| !kind.exposes(k, corner)).collect()
 }
 
 /// The flattened keys of a TOML table (`a.b.c`).
@@ -34,44 +35,46 @@ fn keys(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
     }
 }
 
-fn assert_own_part_only(fmu: &Path, corner: Corner) {
+fn assert_own_part_only(fmu: &Path, kind: Kind, corner: Option<Corner>) {
     let files = files(fmu);
     let vehicle = files.iter().find(|(n, _)| n == "resources/vehicle.toml").expect("the tyre's part of the vehicle file");
     let mut found = Vec::new();
     keys(&std::str::from_utf8(&vehicle.1).unwrap().parse().unwrap(), "", &mut found);
     assert!(!found.is_empty());
     for key in &found {
-        assert!(Kind::Tire.exposes(key, Some(corner)), "{}: resources/vehicle.toml holds {key}, not the tyre's", fmu.display());
+        assert!(kind.exposes(key, corner), "{}: resources/vehicle.toml holds {key}, not the {}'s", fmu.display(), kind.name());
     }
     // Every text file (resources, XML, documentation), the binary aside: no other subsystem's key by its name,
     // and the configuration names nothing of a vehicle file.
-    let foreign = foreign_keys(corner);
+    let foreign = foreign_keys(kind, corner);
     assert!(foreign.iter().any(|k| k == "body.mass") && foreign.iter().any(|k| k.starts_with("axle.front.spring")));
     for (name, bytes) in files.iter().filter(|(n, _)| !n.starts_with("binaries/")) {
         let text = String::from_utf8_lossy(bytes);
         for key in &foreign {
             assert!(!text.contains(&format!("{key}\"")) && !text.contains(&format!("{key}<")), "{}: {name} holds `{key}`", fmu.display());
         }
-        for header in ["[axle", "[body", "[steering", "[driveline"] {
+        let own_group = if kind == Kind::Steering { "[steering" } else { "[tire" };
+        for header in ["[axle", "[body", "[steering", "[driveline", "[tire"].into_iter().filter(|h| *h != own_group) {
             assert!(!text.contains(header), "{}: {name} holds a `{header}` table", fmu.display());
         }
     }
 }
 
 #[test]
-fn every_tyre_fmu_of_a_split_and_a_suppliers_holds_its_own_part_only() {
-    let dir = scratch_in("tyre-part", "split");
+fn every_tyre_fmu_and_the_steering_of_a_split_and_a_suppliers_tyre_hold_their_own_part_only() {
+    let dir = scratch_in("own-part", "split");
     let o = wheelload().args(["export", "--split", "--out"]).arg(dir.join("split")).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for c in Corner::ALL {
-        assert_own_part_only(&dir.join("split").join(format!("tire_{}.fmu", c.name())), c);
+        assert_own_part_only(&dir.join("split").join(format!("tire_{}.fmu", c.name())), Kind::Tire, Some(c));
     }
+    assert_own_part_only(&dir.join("split").join("steering.fmu"), Kind::Steering, None);
     // A supplier's tyre: a third-party file (Chrono's Sedan tyre), no vehicle.
     let tir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/tir/Sedan_Pac02Tire.tir");
     let supplier = dir.join("supplier.fmu");
     let o = wheelload().args(["export", "--subsystem", "tire", "--corner", "FL", "--tire"]).arg(&tir).arg("--out").arg(&supplier).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_own_part_only(&supplier, Corner::FL);
+    assert_own_part_only(&supplier, Kind::Tire, Some(Corner::FL));
     let tir_text = std::fs::read(&tir).unwrap();
     assert!(files(&supplier).iter().any(|(n, b)| n == "resources/tire.tir" && *b == tir_text), "the supplier's file as it is");
     // --tire is for a tyre only.
@@ -80,30 +83,32 @@ fn every_tyre_fmu_of_a_split_and_a_suppliers_holds_its_own_part_only() {
 }
 
 #[test]
-fn a_tyre_built_from_its_part_gives_bitwise_what_the_whole_cars_tyre_gives() {
+fn a_tyre_and_the_steering_built_from_their_part_give_bitwise_what_the_whole_cars_give() {
     // A car other than the default (Chrono's Sedan and its tyre), so the part's missing keys, read as the
     // default car's, differ from the car's own.
     let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
-    let dir = scratch_in("tyre-part", "bitwise");
+    let dir = scratch_in("own-part", "bitwise");
     std::fs::copy(data.join("chrono_sedan/sedan.toml"), dir.join("sedan.toml")).unwrap();
     std::fs::copy(data.join("tir/Sedan_Pac02Tire.tir"), dir.join("Sedan_Pac02Tire.tir")).unwrap();
     let sedan = Vehicle::load(&dir.join("sedan.toml")).unwrap();
-    for c in [Corner::FL, Corner::RR] {
-        let files = wheelload::fmu::resources::ResourceFiles::for_subsystem(&sedan, None, Kind::Tire, Some(c)).unwrap();
+    for (kind, c) in [(Kind::Tire, Some(Corner::FL)), (Kind::Tire, Some(Corner::RR)), (Kind::Steering, None)] {
+        let files = wheelload::fmu::resources::ResourceFiles::for_subsystem(&sedan, None, kind, c).unwrap();
         files.write_into(&dir).unwrap();
         let text = |n: &str| std::fs::read_to_string(dir.join(n)).unwrap();
         let part = Vehicle::from_parts(&text("vehicle.toml"), "part", &text("tire.tir"), "tir").unwrap();
         let config: toml::Table = text("fmu.toml").parse().unwrap();
-        let mounting: Mounting = config["mounting"].clone().try_into().unwrap();
+        let mounting: Option<Mounting> = config.get("mounting").map(|m| m.clone().try_into().unwrap());
         let method = Method::from_order(sedan.params.solver.order).unwrap();
         let speed = 22.0;
-        let mut whole = SubsystemSim::new(build(Kind::Tire, Some(c), &sedan, Box::new(FlatRoad), speed).unwrap(), method);
-        let mut from_part = SubsystemSim::new(build_mounted(Kind::Tire, Some(c), &part, Box::new(FlatRoad), speed, Some(&mounting)).unwrap(), method);
+        assert_eq!(mounting.is_some(), kind == Kind::Tire);
+        let mut whole = SubsystemSim::new(build(kind, c, &sedan, Box::new(FlatRoad), speed).unwrap(), method);
+        let mut from_part = SubsystemSim::new(build_mounted(kind, c, &part, Box::new(FlatRoad), speed, mounting.as_ref()).unwrap(), method);
         assert_eq!(whole.u, from_part.u, "{c:?}: the inputs' starts (the design pose)");
         let (mut a, mut b) = (Vec::new(), Vec::new());
         for k in 0..500 {
             let t = k as f64 * 1e-3;
-            // The wheel bouncing and steering a little, braking: every input of the tyre moving.
+            // Every input moving (the tyre's wheel bouncing, steering, braking; the steering wheel turning and the
+            // kingpin moments following).
             let mut u = whole.u.clone();
             for (j, v) in u.iter_mut().enumerate() {
                 *v += 0.002 * (1.0 + j as f64 * 0.1) * (7.0 * t + j as f64).sin() * if j < 3 { 1.0 } else { v.abs().max(1.0) };
@@ -114,7 +119,7 @@ fn a_tyre_built_from_its_part_gives_bitwise_what_the_whole_cars_tyre_gives() {
             from_part.step(1e-3).unwrap();
             whole.outputs(&mut a);
             from_part.outputs(&mut b);
-            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{c:?} at {t} s: {a:?} against {b:?}");
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{} {c:?} at {t} s: {a:?} against {b:?}", kind.name());
         }
     }
 }
