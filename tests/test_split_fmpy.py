@@ -50,6 +50,34 @@ def split(tmp_path_factory):
     return {"dir": str(d), "ssp": ssp, "res": res, "native": nat, "params": params}
 
 
+
+def assert_settles_to_the_full_vehicle(res, nat):
+    """The split system's wheel loads against the full vehicle's over t = 1.0 ... 3.0 s: static loads before the
+    bump within 0.5 %, bump peaks within 5 %, every load's RMS error under a tenth of its range."""
+    t = res["time"] + H  # fmpy records the connectors after the step
+    worst = 0.0
+    for n in LOADS:
+        ref = np.interp(t, nat["time"], nat[n])
+        window = t >= 1.0
+        rng = np.ptp(ref[window])
+        err = np.sqrt(np.mean((res[n][window] - ref[window]) ** 2)) / rng
+        worst = max(worst, err)
+        if n.endswith("Fz"):
+            # static load before the bump within 0.5 %
+            before = (t > 1.0) & (t < 2.0)
+            assert abs(np.mean(res[n][before]) / np.mean(ref[before]) - 1) < 5e-3, n
+    # fmpy's Jacobi master exchanges once per step, so each link of the chain body -> corner -> tyre -> corner
+    # adds a step of delay (the Rust master of tests/split_fmu.rs iterates the exchange and stays within 1 %):
+    # here the peak loads of the bump are compared, not the time histories; the delays raise them by 4 to 5 %.
+    for c in ("FL", "RL"):
+        n = f"wheel.{c}.Fz"
+        peak, ref_peak = np.max(res[n]), np.max(nat[n][nat["time"] <= STOP])
+        print(f"{n}: bump peak {peak:.0f} N split (fmpy) vs {ref_peak:.0f} N full vehicle")
+        assert abs(peak / ref_peak - 1) < 0.05, n
+    print(f"fmpy simulate_ssp vs full vehicle, t >= 1 s: worst wheel-load RMS error {worst:.2e} of range")
+    assert worst < 0.1
+
+
 def test_every_subsystem_fmu_validates(split):
     fmus = sorted(glob.glob(os.path.join(split["dir"], "*.fmu")))
     assert len(fmus) == 10
@@ -79,28 +107,7 @@ def test_fmpy_runs_the_ssp_and_settles_to_the_full_vehicle(split):
         assert np.all(np.isfinite(res[n])), n
     # fmpy starts every connection at 0, so the first step runs on zero inputs (the FMUs then use their design
     # state); after that transient, over the drive onto and off the front-wheel bump (t = 1.0 ... 3.0 s):
-    t = res["time"] + H  # fmpy records the connectors after the step
-    worst = 0.0
-    for n in LOADS:
-        ref = np.interp(t, nat["time"], nat[n])
-        window = t >= 1.0
-        rng = np.ptp(ref[window])
-        err = np.sqrt(np.mean((res[n][window] - ref[window]) ** 2)) / rng
-        worst = max(worst, err)
-        if n.endswith("Fz"):
-            # static load before the bump within 0.5 %
-            before = (t > 1.0) & (t < 2.0)
-            assert abs(np.mean(res[n][before]) / np.mean(ref[before]) - 1) < 5e-3, n
-    # fmpy's Jacobi master exchanges once per step, so each link of the chain body -> corner -> tyre -> corner
-    # adds a step of delay (the Rust master of tests/split_fmu.rs iterates the exchange and stays within 1 %):
-    # here the peak loads of the bump are compared, not the time histories; the delays raise them by 4 to 5 %.
-    for c in ("FL", "RL"):
-        n = f"wheel.{c}.Fz"
-        peak, ref_peak = np.max(res[n]), np.max(nat[n][nat["time"] <= STOP])
-        print(f"{n}: bump peak {peak:.0f} N split (fmpy) vs {ref_peak:.0f} N full vehicle")
-        assert abs(peak / ref_peak - 1) < 0.05, n
-    print(f"fmpy simulate_ssp vs full vehicle, t >= 1 s: worst wheel-load RMS error {worst:.2e} of range")
-    assert worst < 0.1
+    assert_settles_to_the_full_vehicle(res, nat)
 
 
 def component_connectors(ssp):
@@ -241,3 +248,35 @@ def test_protected_tyres_validate_and_replace_the_originals_with_the_same_loads(
     res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
     for name in LOADS:
         assert np.array_equal(res[name], split["res"][name]), name
+
+
+def test_a_suppliers_tyre_from_its_file_alone_drops_into_the_ssp(tmp_path):
+    """The supplier path: the car maker's split of a car on a third-party tyre (Chrono's Sedan tyre), with the four
+    tyre FMUs replaced by ones the supplier made from the .tir alone (no vehicle file): the system settles to the
+    full vehicle on that tyre as the car maker's own split does."""
+    tir = os.path.join(ROOT, "tests", "data", "tir", "Sedan_Pac02Tire.tir")
+    vehicle = tmp_path / "car.toml"
+    vehicle.write_text(f'[tire]\nfile = "{tir}"\n')
+    split_dir = tmp_path / "split"
+    subprocess.run([BIN, "export", "--split", "--vehicle", str(vehicle), "--road-from", "ride_bump", "--out", str(split_dir)], check=True)
+    native = str(tmp_path / "native.csv")
+    subprocess.run([BIN, "simulate", "--vehicle", str(vehicle), "--maneuver", "ride_bump", "--set", "solver.step=0.001", "--quiet", "--out", native], check=True)
+    supplier = {}
+    for c in ("FL", "FR", "RL", "RR"):
+        f = str(tmp_path / f"supplier_{c}.fmu")
+        subprocess.run([BIN, "export", "--subsystem", "tire", "--corner", c, "--tire", tir, "--road-from", "ride_bump", "--out", f], check=True)
+        assert validate_fmu(f) == [], f
+        supplier[f"resources/tire_{c}.fmu"] = f
+    ssp = str(tmp_path / "supplier.ssp")
+    with zipfile.ZipFile(str(split_dir / "wheelload_split.ssp")) as zin, zipfile.ZipFile(ssp, "w") as zout:
+        for item in zin.infolist():
+            data = open(supplier[item.filename], "rb").read() if item.filename in supplier else zin.read(item.filename)
+            zout.writestr(item, data)
+    params = read_ssv(ssp, resource="resources/parameters.ssv")
+    for p in params.parameters:
+        if p.name.endswith(".fmu.initial_speed"):
+            p.value = str(SPEED)
+    nat = read_csv(native)
+    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
+    res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+    assert_settles_to_the_full_vehicle(res, nat)
