@@ -123,3 +123,22 @@ fn a_tyre_and_the_steering_built_from_their_part_give_bitwise_what_the_whole_car
         }
     }
 }
+
+#[test]
+fn a_tyre_mounting_that_is_no_pose_is_refused_with_its_reason() {
+    let dir = scratch_in("own-part", "bad-mounting");
+    let car = Vehicle::default_car();
+    let good = wheelload::fmu::resources::ResourceFiles::for_subsystem(&car, None, Kind::Tire, Some(Corner::FL)).unwrap();
+    for (bad, reason) in
+        [("axis = [0.0, 0.0, 0.0]", "unit axis"), ("static_load = -10.0", "positive static load"), ("centre = [1.0, nan, 0.3]", "finite centre")]
+    {
+        let field = bad.split(' ').next().unwrap();
+        let mut files = good.clone();
+        for (_, bytes) in files.0.iter_mut().filter(|(n, _)| n == "fmu.toml") {
+            let text = String::from_utf8(bytes.clone()).unwrap();
+            *bytes = text.lines().map(|l| if l.starts_with(&format!("{field} =")) { bad } else { l }).collect::<Vec<_>>().join("\n").into_bytes();
+        }
+        let err = files.model(&dir).err().unwrap_or_else(|| panic!("{bad}: accepted")).to_string();
+        assert!(err.contains("fmu.toml") && err.contains(reason), "{bad}: {err}");
+    }
+}

@@ -77,12 +77,17 @@ impl Mounting {
         Mounting { centre: [0.0, 0.0, loaded_radius], axis: [0.0, 1.0, 0.0], static_load: load }
     }
 
-    /// The mounting is a pose: finite, the axis a unit vector, the load positive.
+    /// The mounting is a pose: a finite centre, a unit axis, a positive static load; the error names what is not.
     pub fn check(&self) -> Result<(), String> {
-        let finite = self.centre.iter().chain(&self.axis).chain([&self.static_load]).all(|v| v.is_finite());
         let norm = self.axis.iter().map(|a| a * a).sum::<f64>().sqrt();
-        if !finite || (norm - 1.0).abs() > 1e-6 || !(self.static_load > 0.0) {
-            return Err(format!("a tyre mounting needs a finite centre, a unit axis and a positive static load: {self:?}"));
+        if !self.centre.iter().all(|v| v.is_finite()) {
+            return Err(format!("[mounting] centre {:?}: a tyre mounting needs a finite centre", self.centre));
+        }
+        if !((norm - 1.0).abs() <= 1e-6) {
+            return Err(format!("[mounting] axis {:?}: a tyre mounting needs a unit axis", self.axis));
+        }
+        if !(self.static_load > 0.0 && self.static_load.is_finite()) {
+            return Err(format!("[mounting] static_load {}: a tyre mounting needs a positive static load", self.static_load));
         }
         Ok(())
     }
