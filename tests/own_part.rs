@@ -1,8 +1,8 @@
 //! A tyre FMU carries its own part of the car only: its `.tir`, the tyre keys of the vehicle file and where it
 //! sits on the car (`Mounting`: design pose and static load), nothing of the suspension, body, steering or
 //! driveline, in its resources, its XML or its documentation; a supplier makes one from its `.tir` with no vehicle
-//! at all. So does the steering FMU (its keys only). Built from that part, the tyre and the steering give bitwise
-//! what they give built from the whole car.
+//! at all. So do the steering FMU (its keys only) and the chassis (its keys and what the corners carry of it,
+//! `Support`). Built from their part, they give bitwise what they give built from the whole car.
 
 #[path = "common/cli.rs"]
 mod common_cli;
@@ -16,7 +16,7 @@ use wheelload::model::road::FlatRoad;
 use wheelload::model::vehicle::Vehicle;
 use wheelload::sim::integrator::Method;
 use wheelload::sim::subsystem::runner::SubsystemSim;
-use wheelload::sim::subsystem::{build, build_mounted, tire::Mounting, Kind};
+use wheelload::sim::subsystem::{build, build_mounted, Kind, Neighbours};
 
 /// The keys of the vehicle file (`wheelload params`) that are not the subsystem's: the others' parameters.
 fn foreign_keys(kind: Kind, corner: Option<Corner>) -> Vec<String> {
@@ -47,13 +47,17 @@ fn assert_own_part_only(fmu: &Path, kind: Kind, corner: Option<Corner>) {
     // Every text file (resources, XML, documentation), the binary aside: no other subsystem's key by its name,
     // and the configuration names nothing of a vehicle file.
     let foreign = foreign_keys(kind, corner);
-    assert!(foreign.iter().any(|k| k == "body.mass") && foreign.iter().any(|k| k.starts_with("axle.front.spring")));
+    assert!(foreign.len() > 50 && foreign.iter().any(|k| k.starts_with("axle.front.spring")), "{foreign:?}");
     for (name, bytes) in files.iter().filter(|(n, _)| !n.starts_with("binaries/")) {
         let text = String::from_utf8_lossy(bytes);
         for key in &foreign {
             assert!(!text.contains(&format!("{key}\"")) && !text.contains(&format!("{key}<")), "{}: {name} holds `{key}`", fmu.display());
         }
-        let own_group = if kind == Kind::Steering { "[steering" } else { "[tire" };
+        let own_group = match kind {
+            Kind::Steering => "[steering",
+            Kind::Chassis => "[body",
+            _ => "[tire",
+        };
         for header in ["[axle", "[body", "[steering", "[driveline", "[tire"].into_iter().filter(|h| *h != own_group) {
             assert!(!text.contains(header), "{}: {name} holds a `{header}` table", fmu.display());
         }
@@ -61,7 +65,7 @@ fn assert_own_part_only(fmu: &Path, kind: Kind, corner: Option<Corner>) {
 }
 
 #[test]
-fn every_tyre_fmu_and_the_steering_of_a_split_and_a_suppliers_tyre_hold_their_own_part_only() {
+fn the_tyres_steering_and_chassis_of_a_split_and_a_suppliers_tyre_hold_their_own_part_only() {
     let dir = scratch_in("own-part", "split");
     let o = wheelload().args(["export", "--split", "--out"]).arg(dir.join("split")).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -69,6 +73,7 @@ fn every_tyre_fmu_and_the_steering_of_a_split_and_a_suppliers_tyre_hold_their_ow
         assert_own_part_only(&dir.join("split").join(format!("tire_{}.fmu", c.name())), Kind::Tire, Some(c));
     }
     assert_own_part_only(&dir.join("split").join("steering.fmu"), Kind::Steering, None);
+    assert_own_part_only(&dir.join("split").join("chassis.fmu"), Kind::Chassis, None);
     // A supplier's tyre: a third-party file (Chrono's Sedan tyre), no vehicle.
     let tir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/tir/Sedan_Pac02Tire.tir");
     let supplier = dir.join("supplier.fmu");
@@ -83,7 +88,7 @@ fn every_tyre_fmu_and_the_steering_of_a_split_and_a_suppliers_tyre_hold_their_ow
 }
 
 #[test]
-fn a_tyre_and_the_steering_built_from_their_part_give_bitwise_what_the_whole_cars_give() {
+fn a_tyre_the_steering_and_the_chassis_built_from_their_part_give_bitwise_what_the_whole_cars_give() {
     // A car other than the default (Chrono's Sedan and its tyre), so the part's missing keys, read as the
     // default car's, differ from the car's own.
     let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
@@ -91,18 +96,21 @@ fn a_tyre_and_the_steering_built_from_their_part_give_bitwise_what_the_whole_car
     std::fs::copy(data.join("chrono_sedan/sedan.toml"), dir.join("sedan.toml")).unwrap();
     std::fs::copy(data.join("tir/Sedan_Pac02Tire.tir"), dir.join("Sedan_Pac02Tire.tir")).unwrap();
     let sedan = Vehicle::load(&dir.join("sedan.toml")).unwrap();
-    for (kind, c) in [(Kind::Tire, Some(Corner::FL)), (Kind::Tire, Some(Corner::RR)), (Kind::Steering, None)] {
+    for (kind, c) in [(Kind::Tire, Some(Corner::FL)), (Kind::Tire, Some(Corner::RR)), (Kind::Steering, None), (Kind::Chassis, None)] {
         let files = wheelload::fmu::resources::ResourceFiles::for_subsystem(&sedan, None, kind, c).unwrap();
         files.write_into(&dir).unwrap();
         let text = |n: &str| std::fs::read_to_string(dir.join(n)).unwrap();
         let part = Vehicle::from_parts(&text("vehicle.toml"), "part", &text("tire.tir"), "tir").unwrap();
         let config: toml::Table = text("fmu.toml").parse().unwrap();
-        let mounting: Option<Mounting> = config.get("mounting").map(|m| m.clone().try_into().unwrap());
+        let given = Neighbours {
+            mounting: config.get("mounting").map(|m| m.clone().try_into().unwrap()),
+            support: config.get("support").map(|m| m.clone().try_into().unwrap()),
+        };
         let method = Method::from_order(sedan.params.solver.order).unwrap();
         let speed = 22.0;
-        assert_eq!(mounting.is_some(), kind == Kind::Tire);
+        assert_eq!((given.mounting.is_some(), given.support.is_some()), (kind == Kind::Tire, kind == Kind::Chassis));
         let mut whole = SubsystemSim::new(build(kind, c, &sedan, Box::new(FlatRoad), speed).unwrap(), method);
-        let mut from_part = SubsystemSim::new(build_mounted(kind, c, &part, Box::new(FlatRoad), speed, mounting.as_ref()).unwrap(), method);
+        let mut from_part = SubsystemSim::new(build_mounted(kind, c, &part, Box::new(FlatRoad), speed, &given).unwrap(), method);
         assert_eq!(whole.u, from_part.u, "{c:?}: the inputs' starts (the design pose)");
         let (mut a, mut b) = (Vec::new(), Vec::new());
         for k in 0..500 {

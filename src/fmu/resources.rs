@@ -15,7 +15,7 @@ use crate::model::corner::Corner;
 use crate::model::road::{RoadError, RoadSpec};
 use crate::model::vehicle::Vehicle;
 use crate::sim::error::SimError;
-use crate::sim::subsystem::{start_offsets, tire::Mounting, Kind};
+use crate::sim::subsystem::{chassis::Support, start_offsets, tire::Mounting, Kind, Neighbours};
 use std::path::Path;
 
 pub const CONFIG: &str = "fmu.toml";
@@ -100,11 +100,14 @@ impl ResourceFiles {
     pub fn for_subsystem(vehicle: &Vehicle, road: Option<&ResourceRoad>, kind: Kind, corner: Option<Corner>) -> Result<Self, FmuError> {
         let offsets = start_offsets(kind, corner, vehicle).map_err(|e| resource(CONFIG, e))?;
         let model = crate::sim::assembly::VehicleModel::new(vehicle, crate::sim::assembly::SteeringInput::Angle)?;
-        let mounting = match (kind, corner) {
-            (Kind::Tire, Some(c)) => Some(Mounting::on(&model, c)),
-            _ => None,
+        let neighbours = Neighbours {
+            mounting: match (kind, corner) {
+                (Kind::Tire, Some(c)) => Some(Mounting::on(&model, c)),
+                _ => None,
+            },
+            support: (kind == Kind::Chassis).then(|| Support::on(&model)),
         };
-        Self::for_part(vehicle, road, kind, corner, offsets, mounting)
+        Self::for_part(vehicle, road, kind, corner, offsets, neighbours)
     }
 
     /// Resources of a tyre FMU from its file alone, with no vehicle (a supplier's): upright on its nominal load.
@@ -112,7 +115,8 @@ impl ResourceFiles {
         let model = crate::sim::assembly::VehicleModel::new(vehicle, crate::sim::assembly::SteeringInput::Angle)?;
         let tyre = crate::sim::subsystem::build(Kind::Tire, Some(corner), vehicle, Box::new(crate::model::road::FlatRoad), 0.0);
         let states = tyre.map_err(|e| resource(CONFIG, e))?.vehicle_states();
-        Self::for_part(vehicle, road, Kind::Tire, Some(corner), vec![0.0; states.len()], Some(Mounting::free_standing(&model, corner)))
+        let neighbours = Neighbours { mounting: Some(Mounting::free_standing(&model, corner)), support: None };
+        Self::for_part(vehicle, road, Kind::Tire, Some(corner), vec![0.0; states.len()], neighbours)
     }
 
     fn for_part(
@@ -121,17 +125,21 @@ impl ResourceFiles {
         kind: Kind,
         corner: Option<Corner>,
         offsets: Vec<f64>,
-        mounting: Option<Mounting>,
+        neighbours: Neighbours,
     ) -> Result<Self, FmuError> {
         let corner_line = corner.map(|c| format!("corner = \"{}\"\n", c.name())).unwrap_or_default();
         let road = if kind == Kind::Tire { road } else { None };
         let offsets = toml::Value::Array(offsets.into_iter().map(toml::Value::Float).collect());
-        let mounting = match mounting {
-            Some(m) => format!("[mounting]\n{}", toml::to_string(&m).map_err(|e| resource(CONFIG, e))?),
-            None => String::new(),
-        };
+        let table = |name: &str, t: Result<String, toml::ser::Error>| t.map(|t| format!("[{name}]\n{t}")).map_err(|e| resource(CONFIG, e));
+        let mut tables = String::new();
+        if let Some(m) = &neighbours.mounting {
+            tables.push_str(&table("mounting", toml::to_string(m))?);
+        }
+        if let Some(s) = &neighbours.support {
+            tables.push_str(&table("support", toml::to_string(s))?);
+        }
         let own = |key: &str| kind.needs_the_whole_vehicle_file() || kind.exposes(key, corner);
-        let config = format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\nroad = {}\n{mounting}", kind.name(), road.is_some());
+        let config = format!("kind = \"{}\"\n{corner_line}start_offset = {offsets}\nroad = {}\n{tables}", kind.name(), road.is_some());
         Self::with_config(vehicle, road, &config, &own)
     }
 
@@ -255,6 +263,14 @@ impl ResourceFiles {
                 Some(m)
             }
         };
+        let support = match config.get("support") {
+            None => None,
+            Some(s) => {
+                let s: Support = s.clone().try_into().map_err(|e| resource(CONFIG, format!("[support]: {e}")))?;
+                s.check().map_err(|e| resource(CONFIG, e))?;
+                Some(s)
+            }
+        };
         let expose = match config.get("expose") {
             None => None,
             Some(v) => Some(
@@ -263,7 +279,7 @@ impl ResourceFiles {
                     .ok_or_else(|| resource(CONFIG, "expose is not a list of parameter keys"))?,
             ),
         };
-        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, Config { start_offset, mounting, expose })?))
+        Ok(Box::new(SubsystemFmu::new(kind, corner, vehicle, road, dir, Config { start_offset, neighbours: Neighbours { mounting, support }, expose })?))
     }
 
     /// The model kind named in `fmu.toml` ("vehicle" when unreadable).

@@ -21,7 +21,7 @@ use crate::sim::assembly::layout;
 use crate::sim::error::SimError;
 use crate::sim::integrator::Method;
 use crate::sim::subsystem::runner::SubsystemSim;
-use crate::sim::subsystem::{build_mounted, tire::Mounting, Kind, Subsystem};
+use crate::sim::subsystem::{build_mounted, Kind, Neighbours, Subsystem};
 use std::path::{Path, PathBuf};
 
 const STATE_MAGIC: &[u8; 4] = b"WLSS";
@@ -52,8 +52,8 @@ pub struct SubsystemFmu {
     outputs_valid: bool,
     /// The subsystem's declaration of which inputs its outputs read (`Subsystem::feedthrough`).
     feedthrough: crate::ports::Feedthrough,
-    /// A tyre's place on its vehicle (its resources hold the tyre's part only); None: where the vehicle puts it.
-    mounting: Option<Mounting>,
+    /// What it is told of its neighbours (its resources hold its own part only).
+    neighbours: Neighbours,
     /// The parameters a protected FMU exposes (None: every one of the subsystem's).
     expose: Option<Vec<String>>,
 }
@@ -63,8 +63,8 @@ pub struct SubsystemFmu {
 pub struct Config {
     /// The start's offset from the design state, one per state (None: the design state).
     pub start_offset: Option<Vec<f64>>,
-    /// A tyre's place on its vehicle (None: where the vehicle file puts it).
-    pub mounting: Option<Mounting>,
+    /// What it is told of its neighbours' design (a tyre's mounting, the chassis' support).
+    pub neighbours: Neighbours,
     /// The parameters a protected FMU exposes (None: all of the subsystem's).
     pub expose: Option<Vec<String>>,
 }
@@ -79,7 +79,7 @@ impl SubsystemFmu {
         resources: &Path,
         config: Config,
     ) -> Result<Self, RuntimeError> {
-        let Config { start_offset, mounting, expose } = config;
+        let Config { start_offset, neighbours, expose } = config;
         let mut params = base.params.clone();
         let flags = flag_keys(&mut params);
         // A protected FMU's parameters are the ones its owner exposes, the rest fixed at their values.
@@ -98,7 +98,7 @@ impl SubsystemFmu {
             max: Some(100.0),
             nominal: None,
         });
-        let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0, mounting.as_ref())?;
+        let sub = Self::build_subsystem(kind, corner, &base, road_spec.as_ref(), resources, 0.0, &neighbours)?;
         let states = sub.vehicle_states();
         let start_offset = start_offset.unwrap_or_else(|| vec![0.0; states.len()]);
         if start_offset.len() != states.len() {
@@ -143,7 +143,7 @@ impl SubsystemFmu {
             outputs: Vec::new(),
             outputs_valid: false,
             feedthrough: sub.feedthrough(),
-            mounting,
+            neighbours,
             expose,
         })
     }
@@ -155,13 +155,13 @@ impl SubsystemFmu {
         road_spec: Option<&toml::Table>,
         dir: &Path,
         speed: f64,
-        mounting: Option<&Mounting>,
+        neighbours: &Neighbours,
     ) -> Result<Box<dyn Subsystem>, RuntimeError> {
         let road: Box<dyn Road> = match road_spec {
             Some(t) => resource_road(t, dir)?,
             None => Box::new(FlatRoad),
         };
-        Ok(build_mounted(kind, corner, v, road, speed, mounting)?)
+        Ok(build_mounted(kind, corner, v, road, speed, neighbours)?)
     }
 
     fn refresh_outputs(&mut self) -> Result<(), RuntimeError> {
@@ -181,7 +181,7 @@ impl SubsystemFmu {
     fn build_sim(&self) -> Result<SubsystemSim, RuntimeError> {
         let mut v = self.base.clone();
         v.params = self.params.clone();
-        let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed, self.mounting.as_ref())?;
+        let sub = Self::build_subsystem(self.kind, self.corner, &v, self.road_spec.as_ref(), &self.resources, self.initial_speed, &self.neighbours)?;
         let method = Method::from_order(v.params.solver.order).map_err(|e| SimError::from(e.within("solver")))?;
         let mut sim = SubsystemSim::new(sub, method);
         for (x, offset) in sim.x.iter_mut().zip(&self.start_offset) {
@@ -264,7 +264,7 @@ impl CoSimModel for SubsystemFmu {
             self.base.clone(),
             self.road_spec.clone(),
             &self.resources.clone(),
-            Config { start_offset: Some(self.start_offset_default.clone()), mounting: self.mounting, expose: self.expose.clone() },
+            Config { start_offset: Some(self.start_offset_default.clone()), neighbours: self.neighbours, expose: self.expose.clone() },
         )?;
         Ok(())
     }

@@ -19,13 +19,38 @@ pub struct ChassisSubsystem {
     inputs: Vec<Port>,
     x0: Vec<f64>,
     inertia_inv: Matrix3<f64>,
+    support: Support,
+}
+
+/// What the corners carry of the body at rest (N, FL FR RL RR): all the chassis needs of them (the start values
+/// of its inputs). A chassis FMU keeps it in its `fmu.toml` instead of the corners' data.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Support {
+    pub sprung_loads: [f64; 4],
+}
+
+impl Support {
+    /// The sprung share of each corner's static load on the vehicle `model`.
+    pub fn on(model: &VehicleModel) -> Support {
+        Support { sprung_loads: Corner::ALL.map(|c| model.design[c.index()].static_load - model.unsprung_mass(c.index()) * GRAVITY) }
+    }
+
+    /// Finite loads; the error names the first that is not.
+    pub fn check(&self) -> Result<(), String> {
+        match self.sprung_loads.iter().position(|l| !l.is_finite()) {
+            Some(k) => Err(format!("[support] sprung_loads[{k}] = {}: a corner's load on the body must be finite", self.sprung_loads[k])),
+            None => Ok(()),
+        }
+    }
 }
 
 impl ChassisSubsystem {
-    pub fn new(model: VehicleModel, initial_speed: f64) -> Self {
+    /// The chassis of `model` (its body keys), the corners carrying it as `support` says.
+    pub fn new(model: VehicleModel, initial_speed: f64, support: Support) -> Self {
         let x0 = model.initial_state(initial_speed, 0.0)[..layout::CORNER0].to_vec();
         let inertia_inv = model.p.body.inertia().try_inverse().unwrap_or_else(Matrix3::identity);
-        let mut sub = Self { model, inputs: Vec::new(), x0, inertia_inv };
+        let mut sub = Self { model, inputs: Vec::new(), x0, inertia_inv, support };
         sub.inputs = input_table(|src| sub.read(src));
         sub
     }
@@ -33,7 +58,7 @@ impl ChassisSubsystem {
     /// Reads the corners' wrenches on the body in table order (their starts: each corner's sprung static load).
     fn read(&self, src: &mut dyn InputSource) -> [[f64; 6]; 4] {
         Corner::ALL.map(|c| {
-            let sprung = self.model.design[c.index()].static_load - self.model.unsprung_mass(c.index()) * GRAVITY;
+            let sprung = self.support.sprung_loads[c.index()];
             std::array::from_fn(|k| src.get(&CORNER_WRENCH[k], Some(c), if k == 2 { sprung } else { 0.0 }))
         })
     }

@@ -94,10 +94,10 @@ impl Kind {
 
     /// True for the kinds whose FMU still carries the whole vehicle file: a corner reads the static load at its
     /// wheel (the body's mass and centre of gravity), the tyre's radius and stiffness (its design ride height) and
-    /// the kingpin axis (`steering.caster`, ...); the chassis the corners' unsprung masses (its inputs' starts).
-    /// A tyre's neighbours reach it as its `Mounting`; the steering reads nothing of its neighbours.
+    /// the kingpin axis (`steering.caster`, ...). A tyre's and the chassis' neighbours reach them as
+    /// [`Neighbours`]; the steering reads nothing of its neighbours.
     pub fn needs_the_whole_vehicle_file(self) -> bool {
-        matches!(self, Kind::Corner | Kind::Chassis)
+        matches!(self, Kind::Corner)
     }
 
     /// Instance name in a system: `tire_FL`, `steering`.
@@ -151,18 +151,26 @@ impl dyn Subsystem {
 
 /// Builds a subsystem of a vehicle (`corner` for the per-wheel kinds); `road` is the tyre's internal road.
 pub fn build(kind: Kind, corner: Option<Corner>, vehicle: &Vehicle, road: Box<dyn Road>, initial_speed: f64) -> Result<Box<dyn Subsystem>, SubsystemError> {
-    build_mounted(kind, corner, vehicle, road, initial_speed, None)
+    build_mounted(kind, corner, vehicle, road, initial_speed, &Neighbours::default())
 }
 
-/// As [`build`], a tyre mounted as `mounting` says (None: where `vehicle` puts it); `vehicle` then needs to hold
-/// the tyre's part only (its file and tyre keys).
+/// What a subsystem built from its own part of the vehicle file is told of its neighbours' design (their data
+/// stay with them): a tyre where it sits and what it carries, the chassis what each corner carries. None: what
+/// the vehicle file says (which then needs to be the whole car's).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Neighbours {
+    pub mounting: Option<tire::Mounting>,
+    pub support: Option<chassis::Support>,
+}
+
+/// As [`build`], with what `given` says of the neighbours; `vehicle` then needs to hold the subsystem's part only.
 pub fn build_mounted(
     kind: Kind,
     corner: Option<Corner>,
     vehicle: &Vehicle,
     road: Box<dyn Road>,
     initial_speed: f64,
-    mounting: Option<&tire::Mounting>,
+    given: &Neighbours,
 ) -> Result<Box<dyn Subsystem>, SubsystemError> {
     // Effects whose states span subsystems are not available split; name the first that is on.
     if let Some(d) = CATALOGUE.iter().find(|d| !d.split && vehicle.params.effects.acts(d.name)) {
@@ -173,12 +181,15 @@ pub fn build_mounted(
     Ok(match kind {
         Kind::Tire => {
             let corner = need_corner(corner)?;
-            let mounting = mounting.copied().unwrap_or_else(|| tire::Mounting::on(&model, corner));
+            let mounting = given.mounting.unwrap_or_else(|| tire::Mounting::on(&model, corner));
             Box::new(tire::TireSubsystem::new(model, corner, road, initial_speed, &mounting))
         }
         Kind::Corner => Box::new(corner::CornerSubsystem::new(model, need_corner(corner)?, initial_speed)),
         Kind::Steering => Box::new(steering::SteeringSubsystem::new(model, initial_speed)),
-        Kind::Chassis => Box::new(chassis::ChassisSubsystem::new(model, initial_speed)),
+        Kind::Chassis => {
+            let support = given.support.unwrap_or_else(|| chassis::Support::on(&model));
+            Box::new(chassis::ChassisSubsystem::new(model, initial_speed, support))
+        }
     })
 }
 
