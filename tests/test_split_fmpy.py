@@ -78,6 +78,25 @@ def assert_settles_to_the_full_vehicle(res, nat):
     assert worst < 0.1
 
 
+def run_with_tyres(ssp_in, tyres, ssp_out, nat):
+    """The system of `ssp_in` with its tyre FMUs replaced by `tyres` (corner -> FMU file), run as the split
+    fixture runs it; the .ssv's tyre parameters that a replacement does not have (a protected one's) are left
+    out, fixed inside it."""
+    with zipfile.ZipFile(ssp_in) as zin, zipfile.ZipFile(ssp_out, "w") as zout:
+        for item in zin.infolist():
+            corner = item.filename[len("resources/tire_"):-len(".fmu")] if item.filename.startswith("resources/tire_") else None
+            data = open(tyres[corner], "rb").read() if corner in tyres else zin.read(item.filename)
+            zout.writestr(item, data)
+    params = read_ssv(ssp_out, resource="resources/parameters.ssv")
+    for p in params.parameters:
+        if p.name.endswith(".fmu.initial_speed"):
+            p.value = str(SPEED)
+    names = {c: {v.name for v in read_model_description(f).modelVariables} for c, f in tyres.items()}
+    params.parameters = [p for p in params.parameters if not p.name.startswith("tire_") or p.name.split(".", 1)[1] in names[p.name[5:7]]]
+    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
+    return simulate_ssp(ssp_out, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+
+
 def test_every_subsystem_fmu_validates(split):
     fmus = sorted(glob.glob(os.path.join(split["dir"], "*.fmu")))
     assert len(fmus) == 10
@@ -230,30 +249,16 @@ def test_protected_tyres_validate_and_replace_the_originals_with_the_same_loads(
         assert validate_fmu(f) == [], f
         names = {v.name for v in read_model_description(f).modelVariables}
         assert "tire.low_speed" not in names and "tire.vertical_stiffness_scale" in names
-        protected[f"resources/tire_{c}.fmu"] = f
-    ssp = str(tmp_path / "protected.ssp")
-    with zipfile.ZipFile(split["ssp"]) as zin, zipfile.ZipFile(ssp, "w") as zout:
-        for item in zin.infolist():
-            data = open(protected[item.filename], "rb").read() if item.filename in protected else zin.read(item.filename)
-            zout.writestr(item, data)
-    params = read_ssv(ssp, resource="resources/parameters.ssv")
-    for p in params.parameters:
-        if p.name.endswith(".fmu.initial_speed"):
-            p.value = str(SPEED)
-    exposed = {c: {v.name for v in read_model_description(protected[f"resources/tire_{c}.fmu"]).modelVariables} for c in ("FL", "FR", "RL", "RR")}
-    # The parameters a protected tyre does not expose are fixed inside it (at the values the .ssv gives too).
-    params.parameters = [p for p in params.parameters if not p.name.startswith("tire_") or p.name.split(".", 1)[1] in exposed[p.name[5:7]]]
-    nat = split["native"]
-    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
-    res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+        protected[c] = f
+    res = run_with_tyres(split["ssp"], protected, str(tmp_path / "protected.ssp"), split["native"])
     for name in LOADS:
         assert np.array_equal(res[name], split["res"][name]), name
 
 
 def test_a_suppliers_tyre_from_its_file_alone_drops_into_the_ssp(tmp_path):
     """The supplier path: the car maker's split of a car on a third-party tyre (Chrono's Sedan tyre), with the four
-    tyre FMUs replaced by ones the supplier made from the .tir alone (no vehicle file): the system settles to the
-    full vehicle on that tyre as the car maker's own split does."""
+    tyre FMUs replaced by protected ones the supplier made from the .tir alone (no vehicle file): the system
+    settles to the full vehicle on that tyre as the car maker's own split does."""
     tir = os.path.join(ROOT, "tests", "data", "tir", "Sedan_Pac02Tire.tir")
     vehicle = tmp_path / "car.toml"
     vehicle.write_text(f'[tire]\nfile = "{tir}"\n')
@@ -264,19 +269,9 @@ def test_a_suppliers_tyre_from_its_file_alone_drops_into_the_ssp(tmp_path):
     supplier = {}
     for c in ("FL", "FR", "RL", "RR"):
         f = str(tmp_path / f"supplier_{c}.fmu")
-        subprocess.run([BIN, "export", "--subsystem", "tire", "--corner", c, "--tire", tir, "--road-from", "ride_bump", "--out", f], check=True)
+        subprocess.run([BIN, "export", "--subsystem", "tire", "--corner", c, "--tire", tir, "--road-from", "ride_bump", "--protect", "--out", f], check=True)
         assert validate_fmu(f) == [], f
-        supplier[f"resources/tire_{c}.fmu"] = f
-    ssp = str(tmp_path / "supplier.ssp")
-    with zipfile.ZipFile(str(split_dir / "wheelload_split.ssp")) as zin, zipfile.ZipFile(ssp, "w") as zout:
-        for item in zin.infolist():
-            data = open(supplier[item.filename], "rb").read() if item.filename in supplier else zin.read(item.filename)
-            zout.writestr(item, data)
-    params = read_ssv(ssp, resource="resources/parameters.ssv")
-    for p in params.parameters:
-        if p.name.endswith(".fmu.initial_speed"):
-            p.value = str(SPEED)
+        supplier[c] = f
     nat = read_csv(native)
-    drive = lambda t: float(np.interp(t, nat["time"], nat["driver.drive_torque"]))
-    res = simulate_ssp(ssp, stop_time=STOP, step_size=H, parameter_set=params, input={"driver.drive_torque": drive})
+    res = run_with_tyres(str(split_dir / "wheelload_split.ssp"), supplier, str(tmp_path / "supplier.ssp"), nat)
     assert_settles_to_the_full_vehicle(res, nat)
