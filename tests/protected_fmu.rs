@@ -1,5 +1,5 @@
-//! A protected tyre FMU (`export --subsystem tire --protect`): unzipped, no file holds the tyre file's key names
-//! or, binary included, its coefficient values as the file writes them; its parameters are the exposed ones only
+//! A protected tyre FMU of a supplier's own tyre (`export --subsystem tire --tire FILE --protect`): unzipped, no
+//! file holds the tyre file's key names or, binaries included, its coefficient values as the file writes them; its parameters are the exposed ones only
 //! (a key not exposed is no variable, its value reference refused like any unknown one); through the `fmi`
 //! importer it gives bitwise the outputs of the unprotected FMU; an altered byte of its packed data is refused at
 //! instantiation.
@@ -40,6 +40,33 @@ fn tir_names_and_values(text: &str) -> (Vec<String>, Vec<String>) {
     (names, values)
 }
 
+/// A supplier's own tyre: Chrono's Sedan file with every decimal coefficient moved by a hundredth of a per cent
+/// or more and written with seven significant digits, so that its values as written are its own (wheelload's
+/// binaries embed their default tyre, which shares coefficients with the Sedan's).
+fn suppliers_tyre(dir: &Path) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/tir/Sedan_Pac02Tire.tir")).unwrap();
+    let mut k = 0;
+    let lines: Vec<String> = text
+        .lines()
+        .map(|line| {
+            let (data, comment) = line.split_once('$').map_or((line, ""), |(d, c)| (d, c));
+            let Some((key, value)) = data.split_once('=') else { return line.to_string() };
+            let v = value.trim();
+            match v.parse::<f64>() {
+                Ok(x) if v.contains('.') && x != 0.0 && x.abs() < 1e4 => {
+                    k += 1;
+                    let moved = x * (1.0 + 1e-4 * (1 + k % 7) as f64);
+                    format!("{key}= {moved:.7e} ${comment}")
+                }
+                _ => line.to_string(),
+            }
+        })
+        .collect();
+    let path = dir.join("supplier.tir");
+    std::fs::write(&path, lines.join("\n")).unwrap();
+    path
+}
+
 /// Outputs at every 1 ms step of an input sequence that moves every input.
 fn run(fmu: &Path) -> Vec<Vec<f64>> {
     let import: Fmi2Import = fmi::import::from_path(fmu).unwrap();
@@ -69,14 +96,15 @@ fn run(fmu: &Path) -> Vec<Vec<f64>> {
 #[test]
 fn a_protected_tyre_hides_its_data_exposes_its_scales_and_gives_the_same_outputs() {
     let dir = scratch_in("protected", "tyre");
-    let open = export(&dir, "open.fmu", &[]);
-    let protected = export(&dir, "protected.fmu", &["--protect"]);
+    let tir = suppliers_tyre(&dir);
+    let tir_arg = tir.to_str().unwrap();
+    let open = export(&dir, "open.fmu", &["--tire", tir_arg]);
+    let protected = export(&dir, "protected.fmu", &["--tire", tir_arg, "--protect"]);
     let packed = files(&protected);
     let names: Vec<&str> = packed.iter().map(|(n, _)| n.as_str()).collect();
     assert!(names.iter().filter(|n| n.starts_with("resources/")).eq(["resources/data.bin"].iter()), "one opaque resource: {names:?}");
-    let tir = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/default_tire.tir")).unwrap();
-    let (keys, values) = tir_names_and_values(&tir);
-    assert!(keys.len() > 100 && values.len() > 30, "{} keys, {} values", keys.len(), values.len());
+    let (keys, values) = tir_names_and_values(&std::fs::read_to_string(&tir).unwrap());
+    assert!(keys.len() > 80 && values.len() > 60, "{} keys, {} values", keys.len(), values.len());
     // The search finds them where they are: in the unprotected FMU's resources.
     let in_open = files(&open).into_iter().find(|(n, _)| n == "resources/tire.tir").map(|(_, b)| String::from_utf8(b).unwrap()).unwrap();
     assert!(keys.iter().all(|k| in_open.contains(k.as_str())) && values.iter().all(|v| in_open.contains(v.as_str())));
