@@ -48,6 +48,15 @@ impl ResourceRoad {
     }
 }
 
+/// A table of `fmu.toml` that tells a subsystem of its neighbours (`[mounting]`, `[support]`), read and checked;
+/// None when absent.
+fn neighbour_table<T: serde::de::DeserializeOwned>(config: &toml::Table, name: &str, check: fn(&T) -> Result<(), String>) -> Result<Option<T>, FmuError> {
+    let Some(value) = config.get(name) else { return Ok(None) };
+    let table: T = value.clone().try_into().map_err(|e| resource(CONFIG, format!("[{name}]: {e}")))?;
+    check(&table).map_err(|e| resource(CONFIG, e))?;
+    Ok(Some(table))
+}
+
 /// The vehicle file of the keys `own` accepts (flattened keys, `wheelload params`'): the whole documented file
 /// when it accepts every key, else the accepted keys alone (missing keys read as the embedded default's).
 fn part_file(v: &mut Vehicle, own: &dyn Fn(&str) -> bool) -> Result<String, FmuError> {
@@ -255,22 +264,8 @@ impl ResourceFiles {
                     .ok_or_else(|| resource(CONFIG, "start_offset is not an array of finite numbers"))?,
             ),
         };
-        let mounting = match config.get("mounting") {
-            None => None,
-            Some(m) => {
-                let m: Mounting = m.clone().try_into().map_err(|e| resource(CONFIG, format!("[mounting]: {e}")))?;
-                m.check().map_err(|e| resource(CONFIG, e))?;
-                Some(m)
-            }
-        };
-        let support = match config.get("support") {
-            None => None,
-            Some(s) => {
-                let s: Support = s.clone().try_into().map_err(|e| resource(CONFIG, format!("[support]: {e}")))?;
-                s.check().map_err(|e| resource(CONFIG, e))?;
-                Some(s)
-            }
-        };
+        let mounting = neighbour_table(&config, "mounting", Mounting::check)?;
+        let support = neighbour_table(&config, "support", Support::check)?;
         let expose = match config.get("expose") {
             None => None,
             Some(v) => Some(
